@@ -1,0 +1,31 @@
+# Entry points of deck_landing (see README.md). Each target installs what is missing and builds the
+# package in a catkin workspace of its own under $(BUILD_DIR) (git-ignored).
+BUILD_DIR ?= .build
+JOBS ?= 2
+TEST_JOBS ?= 1
+
+export BUILD_DIR JOBS TEST_JOBS
+# Debian's ROS runs on /usr/bin/python3; another python3 first on PATH breaks catkin.
+export PATH := /usr/bin:$(PATH)
+export ROS_IP := 127.0.0.1
+
+.PHONY: deps build test demo bench campaign format clean
+
+deps:
+	@scripts/install_deps
+
+build: deps
+	@scripts/build
+
+test: build
+	@scripts/run_tests
+
+demo bench campaign: build
+	@echo "make $@: not available yet (its issue has not landed)" >&2
+	@exit 1
+
+format:
+	@find include src test -name '*.h' -o -name '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD_DIR)

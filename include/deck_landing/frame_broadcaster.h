@@ -1,0 +1,42 @@
+// ROS wrapper: broadcasts the estimated frames N -> L and L -> B from StateEstimate, so rviz can
+// show N, L and B (paper Sec. 2.2).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "deck_landing/StateEstimate.h"
+
+namespace deck_landing {
+
+class FrameBroadcaster {
+ public:
+  /// Reads parameters from `private_nh` (see config/frame_broadcaster.yaml) and subscribes to
+  /// `state_estimate` in `nh`. Throws std::invalid_argument naming a bad parameter.
+  FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+  FrameBroadcaster(const FrameBroadcaster&) = delete;
+  FrameBroadcaster& operator=(const FrameBroadcaster&) = delete;
+
+  /// Estimates rejected so far because a field was NaN or inf.
+  std::uint64_t rejectedCount() const { return rejected_count_; }
+
+ private:
+  void onEstimate(const StateEstimate::ConstPtr& estimate);
+
+  std::string inertial_frame_;
+  std::string local_frame_;
+  std::string body_frame_;
+  Eigen::Vector3d h_centre_in_inertial_m_ = Eigen::Vector3d::Zero();
+
+  ros::Subscriber estimate_sub_;
+  ros::Publisher rejected_pub_;
+  tf2_ros::TransformBroadcaster broadcaster_;
+  std::uint64_t rejected_count_ = 0;
+};
+
+}  // namespace deck_landing

@@ -1,0 +1,9 @@
+<!-- The package's nodelets. Every part adds its own <library> entry. -->
+<class_libraries>
+  <library path="lib/libdeck_landing_frame_broadcaster">
+    <class name="deck_landing/FrameBroadcaster" type="deck_landing::FrameBroadcasterNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Broadcasts the estimated tf N -> L -> B from deck_landing/StateEstimate.</description>
+    </class>
+  </library>
+</class_libraries>

@@ -1,0 +1,96 @@
+#include "deck_landing/frame_broadcaster.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/UInt64.h>
+
+#include "deck_landing/geometry/frames.h"
+#include "deck_landing/ros/message_checks.h"
+
+namespace deck_landing {
+
+namespace {
+geometry_msgs::Quaternion toMsg(const Eigen::Matrix3d& rotation) {
+  const Eigen::Quaterniond q(rotation);
+  geometry_msgs::Quaternion msg;
+  msg.w = q.w();
+  msg.x = q.x();
+  msg.y = q.y();
+  msg.z = q.z();
+  return msg;
+}
+
+std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::string& fallback) {
+  std::string value = nh.param(name, fallback);
+  if (value.empty()) throw std::invalid_argument("parameter ~" + name + " must not be empty");
+  return value;
+}
+}  // namespace
+
+FrameBroadcaster::FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_nh) {
+  inertial_frame_ = frameParam(private_nh, "inertial_frame", "N");
+  local_frame_ = frameParam(private_nh, "local_frame", "L");
+  body_frame_ = frameParam(private_nh, "body_frame", "B");
+  std::vector<double> h_centre{0.0, 0.0, 0.0};
+  private_nh.param("h_centre_in_inertial", h_centre, h_centre);
+  if (h_centre.size() != 3 || !std::isfinite(h_centre[0]) || !std::isfinite(h_centre[1]) ||
+      !std::isfinite(h_centre[2])) {
+    throw std::invalid_argument("parameter ~h_centre_in_inertial must be three finite numbers [m]");
+  }
+  h_centre_in_inertial_m_ = Eigen::Vector3d(h_centre[0], h_centre[1], h_centre[2]);
+  ROS_INFO("frame_broadcaster: %s -> %s -> %s, H centre in %s at (%.3f, %.3f, %.3f) m",
+           inertial_frame_.c_str(), local_frame_.c_str(), body_frame_.c_str(),
+           inertial_frame_.c_str(), h_centre[0], h_centre[1], h_centre[2]);
+
+  rejected_pub_ = private_nh.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
+  estimate_sub_ = nh.subscribe("state_estimate", 10, &FrameBroadcaster::onEstimate, this);
+}
+
+void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
+  if (!ros_checks::allFinite(*estimate)) {
+    ++rejected_count_;
+    std_msgs::UInt64 count;
+    count.data = rejected_count_;
+    rejected_pub_.publish(count);
+    ROS_WARN_THROTTLE(1.0, "frame_broadcaster: ignored a state estimate with a NaN or inf field "
+                      "(%lu so far)", static_cast<unsigned long>(rejected_count_));
+    return;
+  }
+  const ros::Time stamp = estimate->header.stamp.isZero() ? ros::Time::now() : estimate->header.stamp;
+  std::vector<geometry_msgs::TransformStamped> transforms;
+
+  if (estimate->position_valid && estimate->altitude_valid) {
+    // N -> L: L's origin is the drone, its rotation the constant C_L^N of Eq. 5.
+    const Eigen::Vector3d h_in_local(estimate->x_l, estimate->y_l, estimate->z_l);
+    const Eigen::Vector3d drone_in_inertial =
+        geometry::dronePositionInInertial(h_in_local, h_centre_in_inertial_m_);
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
+    t.header.frame_id = inertial_frame_;
+    t.child_frame_id = local_frame_;
+    t.transform.translation.x = drone_in_inertial.x();
+    t.transform.translation.y = drone_in_inertial.y();
+    t.transform.translation.z = drone_in_inertial.z();
+    t.transform.rotation = toMsg(geometry::rotationLocalToInertial());
+    transforms.push_back(t);
+  }
+  if (estimate->attitude_valid) {
+    // L -> B: C_B^L of Eq. 6. Without a yaw estimate the yaw is taken as 0 (x_B north).
+    geometry::EulerAngles angles;
+    angles.roll_rad = estimate->roll;
+    angles.pitch_rad = estimate->pitch;
+    angles.yaw_rad = estimate->yaw_valid ? estimate->yaw : 0.0;
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
+    t.header.frame_id = local_frame_;
+    t.child_frame_id = body_frame_;
+    t.transform.rotation = toMsg(geometry::rotationBodyToLocal(angles));
+    transforms.push_back(t);
+  }
+  if (!transforms.empty()) broadcaster_.sendTransform(transforms);
+}
+
+}  // namespace deck_landing

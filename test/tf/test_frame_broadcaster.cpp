@@ -1,0 +1,136 @@
+// rostest: the FrameBroadcaster nodelet turns StateEstimate into tf N -> L -> B and rejects
+// estimates with NaN or inf, counting them and warning.
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
+#include <std_msgs/UInt64.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "deck_landing/StateEstimate.h"
+#include "deck_landing/geometry/frames.h"
+
+namespace dg = deck_landing::geometry;
+
+namespace {
+
+// Calls `step` every 50 ms until `done` returns true or `timeout_s` of wall time has passed.
+template <typename Step, typename Done>
+bool waitFor(Step step, Done done, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    step();
+    ros::spinOnce();
+    if (done()) return true;
+    ros::WallDuration(0.05).sleep();
+  }
+  return done();
+}
+
+deck_landing::StateEstimate validEstimate() {
+  deck_landing::StateEstimate e;
+  e.header.frame_id = "L";
+  e.stage = deck_landing::StateEstimate::STAGE_LANDING;
+  e.x_l = 0.3;   // H 0.3 m north of the drone
+  e.y_l = -0.2;  // and 0.2 m west
+  e.z_l = 1.0;   // and 1 m below
+  e.roll = 0.05;
+  e.pitch = -0.1;
+  e.yaw = 0.4;
+  e.position_valid = e.altitude_valid = e.attitude_valid = e.yaw_valid = true;
+  return e;
+}
+
+}  // namespace
+
+TEST(FrameBroadcaster, BroadcastsInertialLocalAndBody) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<deck_landing::StateEstimate>("state_estimate", 10);
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+
+  const deck_landing::StateEstimate e = validEstimate();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        deck_landing::StateEstimate stamped = e;
+        stamped.header.stamp = ros::Time::now();
+        pub.publish(stamped);
+      },
+      [&] { return buffer.canTransform("N", "B", ros::Time(0)); }, 20.0))
+      << "no N -> B transform";
+
+  const Eigen::Isometry3d n_from_l = tf2::transformToEigen(buffer.lookupTransform("N", "L", ros::Time(0)));
+  const Eigen::Isometry3d l_from_b = tf2::transformToEigen(buffer.lookupTransform("L", "B", ros::Time(0)));
+  // The H centre is at (0.5, -0.25, 0.1) in N (the launch file's parameter): the drone is there
+  // minus C_L^N (0.3, -0.2, 1.0) = (0.5 + 0.2, -0.25 - 0.3, 0.1 + 1.0).
+  EXPECT_NEAR(n_from_l.translation().x(), 0.7, 1e-6);
+  EXPECT_NEAR(n_from_l.translation().y(), -0.55, 1e-6);
+  EXPECT_NEAR(n_from_l.translation().z(), 1.1, 1e-6);
+  EXPECT_LT((n_from_l.linear() - dg::rotationLocalToInertial()).cwiseAbs().maxCoeff(), 1e-6);
+  dg::EulerAngles angles;
+  angles.roll_rad = e.roll;
+  angles.pitch_rad = e.pitch;
+  angles.yaw_rad = e.yaw;
+  EXPECT_LT((l_from_b.linear() - dg::rotationBodyToLocal(angles)).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(l_from_b.translation().norm(), 0.0, 1e-9);
+  // The H centre seen from N through L lands where the parameter says.
+  const Eigen::Vector3d h_in_n = n_from_l * Eigen::Vector3d(e.x_l, e.y_l, e.z_l);
+  EXPECT_TRUE(h_in_n.isApprox(Eigen::Vector3d(0.5, -0.25, 0.1), 1e-6));
+}
+
+TEST(FrameBroadcaster, RejectsNonFiniteEstimatesCountsAndWarns) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<deck_landing::StateEstimate>("state_estimate", 10);
+  std::uint64_t rejected = 0;
+  ros::Subscriber count_sub = nh.subscribe<std_msgs::UInt64>(
+      "frame_broadcaster/rejected_estimates", 10,
+      [&](const std_msgs::UInt64::ConstPtr& msg) { rejected = msg->data; });
+  bool warned = false;
+  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>(
+      "/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& log) {
+        if (log->level == rosgraph_msgs::Log::WARN &&
+            log->msg.find("NaN or inf") != std::string::npos)
+          warned = true;
+      });
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+
+  // A poisoned estimate, far from the valid one, with a NaN in the covariance.
+  deck_landing::StateEstimate bad = validEstimate();
+  bad.x_l = 50.0;
+  bad.covariance[7] = std::nan("");
+  ASSERT_TRUE(waitFor(
+      [&] {
+        bad.header.stamp = ros::Time::now();
+        pub.publish(bad);
+      },
+      [&] { return rejected >= 3 && warned; }, 20.0))
+      << "rejected " << rejected << ", warned " << warned;
+
+  deck_landing::StateEstimate inf_yaw = validEstimate();
+  inf_yaw.yaw = INFINITY;
+  const std::uint64_t before = rejected;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        inf_yaw.header.stamp = ros::Time::now();
+        pub.publish(inf_yaw);
+      },
+      [&] { return rejected > before; }, 20.0));
+
+  // Nothing of the poisoned estimates reached tf: N -> L never took the 50 m offset.
+  if (buffer.canTransform("N", "L", ros::Time(0))) {
+    const auto t = buffer.lookupTransform("N", "L", ros::Time(0));
+    EXPECT_LT(std::fabs(t.transform.translation.y), 10.0);
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_frame_broadcaster");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
