@@ -26,7 +26,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry
+  LIBRARIES deck_landing_geometry deck_landing_pad
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
@@ -82,6 +82,7 @@ endif()
 
 # The parts of the package. Each adds its libraries, nodelets, executables and tests.
 add_subdirectory(src/deck_landing/geometry)
+add_subdirectory(src/deck_landing/pad)
 add_subdirectory(src/deck_landing/tf)
 
 # The core must stay ROS-free: no core library may link roscpp.
