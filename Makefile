@@ -20,7 +20,10 @@ build: deps
 test: build
 	@scripts/run_tests
 
-demo bench campaign: build
+bench: build
+	@scripts/bench
+
+demo campaign: build
 	@echo "make $@: not available yet (its issue has not landed)" >&2
 	@exit 1
 

@@ -17,14 +17,16 @@ std::vector<std::string> split(const std::string& text, char separator) {
   std::stringstream stream(text);
   std::string part;
   while (std::getline(stream, part, separator)) {
-    if (!part.empty()) parts.push_back(part);
+    if (!part.empty())
+      parts.push_back(part);
   }
   return parts;
 }
 
 bool readFile(const std::string& path, std::string* text) {
   std::ifstream file(path);
-  if (!file) return false;
+  if (!file)
+    return false;
   std::stringstream buffer;
   buffer << file.rdbuf();
   *text = buffer.str();
@@ -39,14 +41,17 @@ const std::regex kRosNamespace(R"(\bros::)");
 
 void check(const std::string& path, const std::string& include_root, std::set<std::string>* seen,
            std::vector<std::string>* problems) {
-  if (!seen->insert(path).second) return;
+  if (!seen->insert(path).second)
+    return;
   std::string text;
   if (!readFile(path, &text)) {
     problems->push_back(path + ": cannot be read (a generated message header?)");
     return;
   }
-  if (std::regex_search(text, kRosInclude)) problems->push_back(path + ": includes a ROS header");
-  if (std::regex_search(text, kRosNamespace)) problems->push_back(path + ": names ros::");
+  if (std::regex_search(text, kRosInclude))
+    problems->push_back(path + ": includes a ROS header");
+  if (std::regex_search(text, kRosNamespace))
+    problems->push_back(path + ": names ros::");
   for (std::sregex_iterator it(text.begin(), text.end(), kProjectInclude), end; it != end; ++it) {
     check(include_root + "/" + (*it)[1].str(), include_root, seen, problems);
   }
@@ -61,8 +66,10 @@ TEST(CoreIsRosFree, NoRosHeaderReachesACoreLibrary) {
   ASSERT_FALSE(sources.empty());
   std::set<std::string> seen;
   std::vector<std::string> problems;
-  for (const std::string& source : sources) check(source, DECK_LANDING_INCLUDE_ROOT, &seen, &problems);
-  for (const std::string& problem : problems) ADD_FAILURE() << problem;
+  for (const std::string& source : sources)
+    check(source, DECK_LANDING_INCLUDE_ROOT, &seen, &problems);
+  for (const std::string& problem : problems)
+    ADD_FAILURE() << problem;
   EXPECT_GE(seen.size(), sources.size());
 }
 

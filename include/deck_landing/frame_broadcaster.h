@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include <Eigen/Core>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <Eigen/Core>
 
 #include "deck_landing/StateEstimate.h"
 

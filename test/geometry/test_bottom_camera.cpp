@@ -2,8 +2,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "deck_landing/geometry/bottom_camera.h"
 
@@ -48,7 +48,8 @@ TEST(BottomCamera, RayAndProjectionAreInverse) {
 TEST(BottomCamera, IntrinsicMatrixAgreesWithProjection) {
   const dg::BottomCameraModel camera;
   const Eigen::Vector3d p_body(0.3, -0.2, 1.1);
-  const Eigen::Vector3d p_optical = dg::BottomCameraModel::rotationOpticalToBody().transpose() * p_body;
+  const Eigen::Vector3d p_optical =
+      dg::BottomCameraModel::rotationOpticalToBody().transpose() * p_body;
   const Eigen::Vector3d h = camera.intrinsicMatrix() * p_optical;
   Eigen::Vector2d uv;
   ASSERT_TRUE(camera.project(p_body, &uv));
@@ -74,7 +75,8 @@ TEST(BottomCamera, LocatePixelRecoversThePointForRandomPoses) {
     const Eigen::Vector3d p_local(offset(rng) * z_l, offset(rng) * z_l, z_l);
     const Eigen::Vector3d p_body = dg::rotationBodyToLocal(attitude).transpose() * p_local;
     Eigen::Vector2d uv;
-    if (!camera.project(p_body, &uv) || !camera.contains(uv)) continue;
+    if (!camera.project(p_body, &uv) || !camera.contains(uv))
+      continue;
     dg::PixelOnPlane found;
     ASSERT_TRUE(dg::locatePixel(camera, uv.x(), uv.y(), attitude, z_l, &found));
     ASSERT_LT((found.in_local_m - p_local).cwiseAbs().maxCoeff(), 1e-9);

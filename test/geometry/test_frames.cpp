@@ -2,9 +2,9 @@
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "deck_landing/geometry/frames.h"
 
@@ -22,9 +22,9 @@ dg::EulerAngles angles(double roll, double pitch, double yaw) {
 
 TEST(Frames, LocalToInertialSwapsNorthEastAndFlipsDown) {
   const Eigen::Matrix3d c = dg::rotationLocalToInertial();
-  EXPECT_TRUE((c * Eigen::Vector3d(1, 0, 0)).isApprox(Eigen::Vector3d(0, 1, 0)));  // north
-  EXPECT_TRUE((c * Eigen::Vector3d(0, 1, 0)).isApprox(Eigen::Vector3d(1, 0, 0)));  // east
-  EXPECT_TRUE((c * Eigen::Vector3d(0, 0, 1)).isApprox(Eigen::Vector3d(0, 0, -1))); // down
+  EXPECT_TRUE((c * Eigen::Vector3d(1, 0, 0)).isApprox(Eigen::Vector3d(0, 1, 0)));   // north
+  EXPECT_TRUE((c * Eigen::Vector3d(0, 1, 0)).isApprox(Eigen::Vector3d(1, 0, 0)));   // east
+  EXPECT_TRUE((c * Eigen::Vector3d(0, 0, 1)).isApprox(Eigen::Vector3d(0, 0, -1)));  // down
   EXPECT_NEAR(c.determinant(), 1.0, 1e-12);
   EXPECT_TRUE((c * c.transpose()).isApprox(Eigen::Matrix3d::Identity()));
 }
@@ -34,11 +34,10 @@ TEST(Frames, BodyToLocalMatchesAngleAxisComposition) {
   std::uniform_real_distribution<double> any(-M_PI, M_PI), tilt(-1.5, 1.5);
   for (int i = 0; i < 1000; ++i) {
     const double roll = any(rng), pitch = tilt(rng), yaw = any(rng);
-    const Eigen::Matrix3d expected =
-        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    const Eigen::Matrix3d expected = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                         .toRotationMatrix();
     const Eigen::Matrix3d c = dg::rotationBodyToLocal(angles(roll, pitch, yaw));
     ASSERT_LT((c - expected).cwiseAbs().maxCoeff(), 1e-12) << "roll " << roll << " pitch " << pitch;
     ASSERT_LT((c * c.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "deck_landing/geometry/front_camera.h"
 
@@ -26,9 +26,9 @@ TEST(FrontCamera, Eq14AnchorValues) {
 
 TEST(FrontCamera, Eqs15To18AnchorValues) {
   const dg::FrontCameraModel camera;
-  EXPECT_NEAR(dg::rayAngleFromAxis(camera, 320), 0.0, 1e-12);            // u = 320 -> theta = 0
+  EXPECT_NEAR(dg::rayAngleFromAxis(camera, 320), 0.0, 1e-12);              // u = 320 -> theta = 0
   EXPECT_NEAR(camera.focalLengthUPx(), 320.0 / std::tan(M_PI / 6), 1e-9);  // Eq. 16
-  EXPECT_NEAR(dg::rayAngleFromAxis(camera, 0), 30.0 * kDeg, 1e-12);       // top of the FOV
+  EXPECT_NEAR(dg::rayAngleFromAxis(camera, 0), 30.0 * kDeg, 1e-12);        // top of the FOV
   EXPECT_NEAR(dg::rayAngleFromAxis(camera, 100), std::atan(220 * std::tan(M_PI / 6) / 320), 1e-12);
   dg::ApproachGeometry g;
   ASSERT_TRUE(dg::approachFromPixelPaper(camera, 320, 180, 2.0, &g));
@@ -85,7 +85,8 @@ TEST(FrontCamera, ExactRecoversThePlatformForRandomPoses) {
     const Eigen::Vector3d p_body =
         dg::rotationBodyToLocal(attitude).transpose() * Eigen::Vector3d(x, y, h);
     Eigen::Vector2d uv;
-    if (!camera.project(p_body, &uv) || !camera.contains(uv)) continue;
+    if (!camera.project(p_body, &uv) || !camera.contains(uv))
+      continue;
     dg::ApproachGeometry g;
     ASSERT_TRUE(dg::approachFromPixelExact(camera, uv.x(), uv.y(), attitude.roll_rad,
                                            attitude.pitch_rad, h, &g));

@@ -15,7 +15,8 @@ TEST(LandingPad, DefaultIsValidAndSymmetric) {
   const auto outline = pad.hOutline();
   ASSERT_EQ(outline.size(), 12u);
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const auto& p : outline) sum += p;
+  for (const auto& p : outline)
+    sum += p;
   EXPECT_LT(sum.norm(), 1e-12);  // symmetric about the H centre
   // Shoelace area: two bars plus the crossbar, positive for counter-clockwise (x up, y right is
   // a left-handed drawing, so the signed area in (x, y) is negative).

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <std_msgs/UInt64.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
+#include <Eigen/Geometry>
 
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/geometry/frames.h"
@@ -25,7 +25,8 @@ bool waitFor(Step step, Done done, double timeout_s) {
   while (ros::ok() && ros::WallTime::now() < deadline) {
     step();
     ros::spinOnce();
-    if (done()) return true;
+    if (done())
+      return true;
     ros::WallDuration(0.05).sleep();
   }
   return done();
@@ -63,8 +64,10 @@ TEST(FrameBroadcaster, BroadcastsInertialLocalAndBody) {
       [&] { return buffer.canTransform("N", "B", ros::Time(0)); }, 20.0))
       << "no N -> B transform";
 
-  const Eigen::Isometry3d n_from_l = tf2::transformToEigen(buffer.lookupTransform("N", "L", ros::Time(0)));
-  const Eigen::Isometry3d l_from_b = tf2::transformToEigen(buffer.lookupTransform("L", "B", ros::Time(0)));
+  const Eigen::Isometry3d n_from_l =
+      tf2::transformToEigen(buffer.lookupTransform("N", "L", ros::Time(0)));
+  const Eigen::Isometry3d l_from_b =
+      tf2::transformToEigen(buffer.lookupTransform("L", "B", ros::Time(0)));
   // The H centre is at (0.5, -0.25, 0.1) in N (the launch file's parameter): the drone is there
   // minus C_L^N (0.3, -0.2, 1.0) = (0.5 + 0.2, -0.25 - 0.3, 0.1 + 1.0).
   EXPECT_NEAR(n_from_l.translation().x(), 0.7, 1e-6);

@@ -2,8 +2,8 @@
 // its pixel (Eqs. 25-27).
 //
 // The bottom camera's lens is the origin of B and its axis is z_B. In the image frame I (origin
-// top-left), u grows with y_B and v grows with -x_B (Eqs. 7-8). k/f is the pixel size over the focal
-// length (Eqs. 9-12), so 1/(k/f) is the focal length in pixels.
+// top-left), u grows with y_B and v grows with -x_B (Eqs. 7-8). k/f is the pixel size over the
+// focal length (Eqs. 9-12), so 1/(k/f) is the focal length in pixels.
 //
 // ROS-free: Eigen and std only.
 #pragma once
@@ -18,11 +18,12 @@ namespace deck_landing {
 namespace geometry {
 
 struct BottomCameraModel {
-  int width_px = 640;        ///< image width, along u [px]
-  int height_px = 360;       ///< image height, along v [px]
-  double k_over_f = 0.00146; ///< pixel size over focal length [1/px] (paper: least squares, 0.00146)
-  double u0_px = 320.0;      ///< principal point, column [px]
-  double v0_px = 180.0;      ///< principal point, row [px]
+  int width_px = 640;   ///< image width, along u [px]
+  int height_px = 360;  ///< image height, along v [px]
+  double k_over_f =
+      0.00146;           ///< pixel size over focal length [1/px] (paper: least squares, 0.00146)
+  double u0_px = 320.0;  ///< principal point, column [px]
+  double v0_px = 180.0;  ///< principal point, row [px]
 
   /// True when every field is finite and in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
@@ -30,8 +31,8 @@ struct BottomCameraModel {
   /// Focal length [px].
   double focalLengthPx() const { return 1.0 / k_over_f; }
 
-  /// The ray through pixel (u, v) in B, scaled so that its z_B component is 1: (x_b/z_b, y_b/z_b, 1)
-  /// of Eqs. 11-12.
+  /// The ray through pixel (u, v) in B, scaled so that its z_B component is 1: (x_b/z_b, y_b/z_b,
+  /// 1) of Eqs. 11-12.
   Eigen::Vector3d rayInBody(double u_px, double v_px) const;
 
   /// Pixel of the point `point_in_body_m` (Eqs. 7-10). False when the point is not in front of the

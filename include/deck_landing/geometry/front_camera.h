@@ -2,11 +2,12 @@
 // (Sec. 4.3): heading to the platform from v (Eq. 14) and horizontal distance from u and the
 // altitude (Eqs. 15-19), with their exact pinhole counterparts.
 //
-// The camera's axis lies in the x_B-z_B plane, `axis_depression_rad` (75 degrees) below x_B, and the
-// camera is rolled 90 degrees: its 640-pixel side (u) spans the vertical plane, u = 0 looking
+// The camera's axis lies in the x_B-z_B plane, `axis_depression_rad` (75 degrees) below x_B, and
+// the camera is rolled 90 degrees: its 640-pixel side (u) spans the vertical plane, u = 0 looking
 // farthest forward and u = 640 looking backward past the vertical; its 360-pixel side (v) spans the
 // horizontal, v growing toward -y_B (the left). Its REP-103 optical frame in B is
-//   x_opt (u) = (-sin a, 0, cos a),  y_opt (v) = (0, -1, 0),  z_opt = (cos a, 0, sin a),  a = 75 deg.
+//   x_opt (u) = (-sin a, 0, cos a),  y_opt (v) = (0, -1, 0),  z_opt = (cos a, 0, sin a),  a = 75
+//   deg.
 //
 // ROS-free: Eigen and std only.
 #pragma once
@@ -21,13 +22,13 @@ namespace deck_landing {
 namespace geometry {
 
 struct FrontCameraModel {
-  int width_px = 640;                  ///< along u [px]
-  int height_px = 360;                 ///< along v [px]
+  int width_px = 640;                              ///< along u [px]
+  int height_px = 360;                             ///< along v [px]
   double axis_depression_rad = 1.308996938995747;  ///< axis below x_B [rad] (75 degrees)
   double fov_u_rad = 1.0471975511965976;  ///< field of view across u [rad] (60 degrees, Sec. 4.1)
   double fov_v_rad = 0.5235987755982988;  ///< field of view across v [rad] (30 degrees, Sec. 4.1)
-  double u0_px = 320.0;                ///< principal point, column [px]
-  double v0_px = 180.0;                ///< principal point, row [px]
+  double u0_px = 320.0;                   ///< principal point, column [px]
+  double v0_px = 180.0;                   ///< principal point, row [px]
 
   /// True when every field is finite and in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;

@@ -21,13 +21,13 @@ namespace deck_landing {
 namespace pad {
 
 struct LandingPad {
-  double plate_size_m = 0.60;          ///< side of the square plate [m] (Sec. 3.1: 60 cm)
-  double h_length_m = 0.12;            ///< the H along its vertical axis (bar length) [m]
-  double h_width_m = 0.08;             ///< the H across its vertical axis [m]
-  double h_bar_width_m = 0.02;         ///< width of each of the two bars [m]
-  double h_crossbar_height_m = 0.02;   ///< height of the crossbar, along x [m]
-  double led_offset_m = 0.015;         ///< each LED sits this far outside the H's corner, in x and y [m]
-  double led_radius_m = 0.008;         ///< radius of an LED's lit disc [m]
+  double plate_size_m = 0.60;         ///< side of the square plate [m] (Sec. 3.1: 60 cm)
+  double h_length_m = 0.12;           ///< the H along its vertical axis (bar length) [m]
+  double h_width_m = 0.08;            ///< the H across its vertical axis [m]
+  double h_bar_width_m = 0.02;        ///< width of each of the two bars [m]
+  double h_crossbar_height_m = 0.02;  ///< height of the crossbar, along x [m]
+  double led_offset_m = 0.015;  ///< each LED sits this far outside the H's corner, in x and y [m]
+  double led_radius_m = 0.008;  ///< radius of an LED's lit disc [m]
 
   /// True when the sizes are finite, positive and fit together (bars narrower than half the H,
   /// the LEDs on the plate); otherwise false and `why` names the field.
@@ -37,7 +37,8 @@ struct LandingPad {
   /// drawing, in pad coordinates [m].
   std::vector<Eigen::Vector2d> hOutline() const;
 
-  /// Centres of the four LEDs in pad coordinates [m], in the order (+x,+y), (+x,-y), (-x,-y), (-x,+y).
+  /// Centres of the four LEDs in pad coordinates [m], in the order (+x,+y), (+x,-y), (-x,-y),
+  /// (-x,+y).
   std::array<Eigen::Vector2d, 4> ledCentres() const;
 
   /// Side lengths of the LED rectangle [m]: along x and along y.

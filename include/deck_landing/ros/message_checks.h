@@ -12,14 +12,24 @@ namespace ros_checks {
 
 /// True when every floating-point field of the estimate is finite.
 inline bool allFinite(const StateEstimate& e) {
-  const double scalars[] = {e.x_l,   e.y_l,  e.z_l,  e.vx_l, e.vy_l,
-                            e.vz_l,  e.roll, e.pitch, e.yaw, e.approach_heading,
+  const double scalars[] = {e.x_l,
+                            e.y_l,
+                            e.z_l,
+                            e.vx_l,
+                            e.vy_l,
+                            e.vz_l,
+                            e.roll,
+                            e.pitch,
+                            e.yaw,
+                            e.approach_heading,
                             e.approach_distance};
   for (double value : scalars) {
-    if (!std::isfinite(value)) return false;
+    if (!std::isfinite(value))
+      return false;
   }
   for (double value : e.covariance) {
-    if (!std::isfinite(value)) return false;
+    if (!std::isfinite(value))
+      return false;
   }
   return true;
 }

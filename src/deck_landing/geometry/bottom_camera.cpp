@@ -11,14 +11,17 @@ namespace {
 constexpr double kMinDownComponent = 1e-6;
 
 bool fail(std::string* why, const char* text) {
-  if (why) *why = text;
+  if (why)
+    *why = text;
   return false;
 }
 }  // namespace
 
 bool BottomCameraModel::isValid(std::string* why) const {
-  if (width_px <= 0) return fail(why, "width_px must be positive");
-  if (height_px <= 0) return fail(why, "height_px must be positive");
+  if (width_px <= 0)
+    return fail(why, "width_px must be positive");
+  if (height_px <= 0)
+    return fail(why, "height_px must be positive");
   if (!std::isfinite(k_over_f) || k_over_f <= 0.0)
     return fail(why, "k_over_f must be finite and positive");
   if (!std::isfinite(u0_px) || u0_px < 0.0 || u0_px > width_px)
@@ -34,7 +37,8 @@ Eigen::Vector3d BottomCameraModel::rayInBody(double u_px, double v_px) const {
 }
 
 bool BottomCameraModel::project(const Eigen::Vector3d& p, Eigen::Vector2d* uv_px) const {
-  if (!(p.z() > 0.0)) return false;
+  if (!(p.z() > 0.0))
+    return false;
   // Eqs. 7-10: u = y_0 / k + u_0 and v = -x_0 / k + v_0 with x_0 = f x_b / z_b, y_0 = f y_b / z_b.
   const double focal_px = focalLengthPx();
   *uv_px = Eigen::Vector2d(u0_px + focal_px * p.y() / p.z(), v0_px - focal_px * p.x() / p.z());
@@ -73,10 +77,11 @@ bool locatePixel(const BottomCameraModel& camera, double u_px, double v_px,
   const Eigen::Vector3d ray = camera.rayInBody(u_px, v_px);
   // Eq. 27: z_l = (C_20 r_x + C_21 r_y + C_22) z_b.
   const double down_per_unit_z_b = c.row(2).dot(ray);
-  if (!(down_per_unit_z_b > kMinDownComponent * ray.norm())) return false;
+  if (!(down_per_unit_z_b > kMinDownComponent * ray.norm()))
+    return false;
   const double z_b = z_l_m / down_per_unit_z_b;
-  result->in_body_m = ray * z_b;                   // Eqs. 11-12
-  result->in_local_m = c * result->in_body_m;      // Eq. 25
+  result->in_body_m = ray * z_b;               // Eqs. 11-12
+  result->in_local_m = c * result->in_body_m;  // Eq. 25
   return true;
 }
 

@@ -40,13 +40,15 @@ EulerAngles eulerAnglesFromRotation(const Eigen::Matrix3d& c) {
 
 double wrapAngle(double angle_rad) {
   double wrapped = std::remainder(angle_rad, 2.0 * M_PI);  // in [-pi, pi]
-  if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
+  if (wrapped <= -M_PI)
+    wrapped += 2.0 * M_PI;
   return wrapped;
 }
 
 double wrapHalfTurn(double angle_rad) {
   double wrapped = std::remainder(angle_rad, M_PI);  // in [-pi/2, pi/2]
-  if (wrapped <= -M_PI_2) wrapped += M_PI;
+  if (wrapped <= -M_PI_2)
+    wrapped += M_PI;
   return wrapped;
 }
 

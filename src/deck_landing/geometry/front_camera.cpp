@@ -9,14 +9,17 @@ namespace {
 constexpr double kMinDownComponent = 1e-6;  // rays flatter than this never reach the deck plane
 
 bool fail(std::string* why, const char* text) {
-  if (why) *why = text;
+  if (why)
+    *why = text;
   return false;
 }
 }  // namespace
 
 bool FrontCameraModel::isValid(std::string* why) const {
-  if (width_px <= 0) return fail(why, "width_px must be positive");
-  if (height_px <= 0) return fail(why, "height_px must be positive");
+  if (width_px <= 0)
+    return fail(why, "width_px must be positive");
+  if (height_px <= 0)
+    return fail(why, "height_px must be positive");
   if (!std::isfinite(axis_depression_rad) || axis_depression_rad < 0.0 ||
       axis_depression_rad > M_PI_2)
     return fail(why, "axis_depression_rad must lie in [0, pi/2]");
@@ -64,7 +67,8 @@ Eigen::Vector3d FrontCameraModel::rayInBody(double u_px, double v_px) const {
 
 bool FrontCameraModel::project(const Eigen::Vector3d& point_in_body_m, Eigen::Vector2d* uv) const {
   const Eigen::Vector3d p = rotationOpticalToBody().transpose() * point_in_body_m;
-  if (!(p.z() > 0.0)) return false;
+  if (!(p.z() > 0.0))
+    return false;
   *uv = Eigen::Vector2d(u0_px + focalLengthUPx() * p.x() / p.z(),
                         v0_px + focalLengthVPx() * p.y() / p.z());
   return true;
@@ -87,11 +91,14 @@ bool approachFromPixelPaper(const FrontCameraModel& camera, double u_px, double 
   }
   // Eq. 14: linear in v, fov_v over height_px (1/12 degree per pixel with the defaults).
   const double heading = (v_px - camera.v0_px) * camera.fov_v_rad / camera.height_px;
-  // Eqs. 17-18. The angle of the ray from the vertical is (90 deg - depression) + theta; the paper's
-  // 15 degrees is 90 - 75. Eq. 19 flips the sign for rays behind the vertical so that l stays
-  // positive; we keep Eq. 18's sign throughout so that l < 0 marks "behind" (the switch condition).
-  const double from_vertical = (M_PI_2 - camera.axis_depression_rad) + rayAngleFromAxis(camera, u_px);
-  if (!(std::fabs(from_vertical) < M_PI_2 - kMinDownComponent)) return false;
+  // Eqs. 17-18. The angle of the ray from the vertical is (90 deg - depression) + theta; the
+  // paper's 15 degrees is 90 - 75. Eq. 19 flips the sign for rays behind the vertical so that l
+  // stays positive; we keep Eq. 18's sign throughout so that l < 0 marks "behind" (the switch
+  // condition).
+  const double from_vertical =
+      (M_PI_2 - camera.axis_depression_rad) + rayAngleFromAxis(camera, u_px);
+  if (!(std::fabs(from_vertical) < M_PI_2 - kMinDownComponent))
+    return false;
   result->heading_rad = heading;
   result->distance_m = altitude_m * std::tan(from_vertical);
   return true;
@@ -110,7 +117,8 @@ bool approachFromPixelExact(const FrontCameraModel& camera, double u_px, double 
   level.roll_rad = roll_rad;
   level.pitch_rad = pitch_rad;
   const Eigen::Vector3d ray = rotationBodyToLocal(level) * camera.rayInBody(u_px, v_px);
-  if (!(ray.z() > kMinDownComponent)) return false;
+  if (!(ray.z() > kMinDownComponent))
+    return false;
   const Eigen::Vector3d ground = ray * (altitude_m / ray.z());
   // Bearing of the platform from x_B is atan2(y, x), positive to the right; the heading of x_B
   // relative to the line to the platform is its negative.

@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/UInt64.h>
+#include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
 #include "deck_landing/ros/message_checks.h"
@@ -25,7 +25,8 @@ geometry_msgs::Quaternion toMsg(const Eigen::Matrix3d& rotation) {
 
 std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::string& fallback) {
   std::string value = nh.param(name, fallback);
-  if (value.empty()) throw std::invalid_argument("parameter ~" + name + " must not be empty");
+  if (value.empty())
+    throw std::invalid_argument("parameter ~" + name + " must not be empty");
   return value;
 }
 }  // namespace
@@ -55,11 +56,14 @@ void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
     std_msgs::UInt64 count;
     count.data = rejected_count_;
     rejected_pub_.publish(count);
-    ROS_WARN_THROTTLE(1.0, "frame_broadcaster: ignored a state estimate with a NaN or inf field "
-                      "(%lu so far)", static_cast<unsigned long>(rejected_count_));
+    ROS_WARN_THROTTLE(1.0,
+                      "frame_broadcaster: ignored a state estimate with a NaN or inf field "
+                      "(%lu so far)",
+                      static_cast<unsigned long>(rejected_count_));
     return;
   }
-  const ros::Time stamp = estimate->header.stamp.isZero() ? ros::Time::now() : estimate->header.stamp;
+  const ros::Time stamp =
+      estimate->header.stamp.isZero() ? ros::Time::now() : estimate->header.stamp;
   std::vector<geometry_msgs::TransformStamped> transforms;
 
   if (estimate->position_valid && estimate->altitude_valid) {
@@ -90,7 +94,8 @@ void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
     t.transform.rotation = toMsg(geometry::rotationBodyToLocal(angles));
     transforms.push_back(t);
   }
-  if (!transforms.empty()) broadcaster_.sendTransform(transforms);
+  if (!transforms.empty())
+    broadcaster_.sendTransform(transforms);
 }
 
 }  // namespace deck_landing
