@@ -1,0 +1,99 @@
+// Sensor models of the simulator: the AR.Drone's IMU (roll and pitch with small noise, a yaw that
+// drifts: about 12 deg/min flying and 4 deg/min standing, paper Sec. 2.1.1) and its ultrasonic
+// altimeter (a Bullet ray along z_B to the deck or the floor, with noise, range limits and optional
+// outliers). Every random draw comes from the generator passed in.
+//
+// ROS-free: Eigen and std only.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "deck_landing/geometry/frames.h"
+#include "deck_sim/world.h"
+
+namespace deck_sim {
+
+struct ImuParams {
+  double rate_hz = 100.0;                   ///< [Hz]
+  double roll_pitch_noise_std_rad = 0.002;  ///< white noise on roll and pitch [rad]
+  double yaw_noise_std_rad = 0.002;         ///< white noise on yaw [rad]
+  double yaw_drift_flying_radps =
+      12.0 * M_PI / 180.0 / 60.0;  ///< while the rotors turn [rad/s] (12 deg/min)
+  double yaw_drift_ground_radps =
+      4.0 * M_PI / 180.0 / 60.0;        ///< with the rotors off [rad/s] (4 deg/min)
+  double gyro_noise_std_radps = 0.005;  ///< [rad/s]
+  double accel_noise_std_mps2 = 0.05;   ///< [m/s^2]
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// One IMU reading, as the drone's firmware reports it.
+struct ImuSample {
+  double stamp_s = 0.0;
+  /// Attitude estimate: Eq. 6 angles of B relative to L (roll, pitch noisy; yaw noisy and
+  /// drifting).
+  deck_landing::geometry::EulerAngles attitude;
+  /// The same as a rotation B -> N (what sensor_msgs/Imu's orientation carries).
+  Eigen::Quaterniond orientation_body_to_inertial = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();  ///< in B
+  /// Specific force in B [m/s^2]: at rest (0, 0, -g), since z_B points down.
+  Eigen::Vector3d linear_acceleration_mps2 = Eigen::Vector3d::Zero();
+};
+
+class ImuModel {
+ public:
+  /// Draws the drift's direction from `rng`. Throws std::invalid_argument on bad parameters.
+  ImuModel(const ImuParams& params, double gravity_mps2, std::mt19937_64* rng);
+  /// A reading of `truth` at `stamp_s`; the yaw drift grows since the previous reading at the
+  /// flying or standing rate.
+  ImuSample sample(const DroneState& truth, bool rotors_on, double stamp_s);
+  /// The drift accumulated so far [rad].
+  double yawDriftRad() const { return yaw_drift_rad_; }
+
+ private:
+  ImuParams params_;
+  double gravity_mps2_;
+  std::mt19937_64* rng_;
+  double drift_sign_ = 1.0;
+  double yaw_drift_rad_ = 0.0;
+  double last_stamp_s_ = 0.0;
+  bool first_ = true;
+};
+
+struct SonarParams {
+  double rate_hz = 25.0;             ///< [Hz]
+  double noise_std_m = 0.005;        ///< white noise on the range [m]
+  double min_range_m = 0.05;         ///< shorter readings are invalid (-inf, REP 117) [m]
+  double max_range_m = 6.0;          ///< no echo beyond (+inf, REP 117) [m]
+  double outlier_probability = 0.0;  ///< chance that a reading is a uniform draw in the range [-]
+  double field_of_view_rad = 0.35;   ///< the cone's opening, for sensor_msgs/Range only [rad]
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+struct SonarSample {
+  double stamp_s = 0.0;
+  double range_m = 0.0;              ///< measured; +inf beyond max_range_m, -inf below min_range_m
+  double true_range_m = 0.0;         ///< geometry along z_B (NaN when the ray hit nothing)
+  bool valid = false;                ///< range_m within [min_range_m, max_range_m]
+  bool outlier = false;              ///< range_m is an injected outlier
+  Surface surface = Surface::kNone;  ///< what the ray hit
+};
+
+class SonarModel {
+ public:
+  SonarModel(const SonarParams& params, std::mt19937_64* rng);
+  /// A reading from the drone's pose in `world`: the ray from B's origin along z_B.
+  SonarSample sample(const World& world, double stamp_s);
+
+ private:
+  SonarParams params_;
+  std::mt19937_64* rng_;
+};
+
+}  // namespace deck_sim

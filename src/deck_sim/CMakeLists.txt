@@ -1,0 +1,19 @@
+# deck_sim: the Bullet drone-and-deck simulator. A ROS-free core (deck motion, drone dynamics,
+# sensors, renderer, scenarios) and the deck_landing/Simulator nodelet around it.
+deck_landing_core_library(deck_sim_core
+  deck_motion.cpp
+  world.cpp
+  sensors.cpp)
+target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
+  ${OpenCV_LIBS} yaml-cpp)
+install(TARGETS deck_sim_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+deck_landing_core_gtest(test_deck_sim_core
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_deck_motion.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp)
+if(TARGET test_deck_sim_core)
+  target_link_libraries(test_deck_sim_core deck_sim_core)
+endif()

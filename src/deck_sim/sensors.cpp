@@ -1,0 +1,133 @@
+#include "deck_sim/sensors.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace deck_sim {
+
+namespace {
+bool fail(std::string* why, const std::string& text) {
+  if (why)
+    *why = text;
+  return false;
+}
+bool nonNegative(double v) {
+  return std::isfinite(v) && v >= 0.0;
+}
+
+double gaussian(std::mt19937_64* rng, double std_dev) {
+  if (std_dev <= 0.0)
+    return 0.0;  // no draw: switching a noise off leaves the other streams alone
+  return std::normal_distribution<double>(0.0, std_dev)(*rng);
+}
+}  // namespace
+
+bool ImuParams::isValid(std::string* why) const {
+  if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
+    return fail(why, "rate_hz must be positive");
+  if (!nonNegative(roll_pitch_noise_std_rad))
+    return fail(why, "roll_pitch_noise_std_rad must not be negative");
+  if (!nonNegative(yaw_noise_std_rad))
+    return fail(why, "yaw_noise_std_rad must not be negative");
+  if (!nonNegative(yaw_drift_flying_radps))
+    return fail(why, "yaw_drift_flying_radps must not be negative");
+  if (!nonNegative(yaw_drift_ground_radps))
+    return fail(why, "yaw_drift_ground_radps must not be negative");
+  if (!nonNegative(gyro_noise_std_radps))
+    return fail(why, "gyro_noise_std_radps must not be negative");
+  if (!nonNegative(accel_noise_std_mps2))
+    return fail(why, "accel_noise_std_mps2 must not be negative");
+  return true;
+}
+
+ImuModel::ImuModel(const ImuParams& params, double gravity_mps2, std::mt19937_64* rng)
+    : params_(params), gravity_mps2_(gravity_mps2), rng_(rng) {
+  std::string why;
+  if (!params_.isValid(&why))
+    throw std::invalid_argument("imu." + why);
+  drift_sign_ = std::bernoulli_distribution(0.5)(*rng_) ? 1.0 : -1.0;
+}
+
+ImuSample ImuModel::sample(const DroneState& truth, bool rotors_on, double stamp_s) {
+  const double dt = first_ ? 0.0 : stamp_s - last_stamp_s_;
+  first_ = false;
+  last_stamp_s_ = stamp_s;
+  yaw_drift_rad_ += drift_sign_ * dt *
+                    (rotors_on ? params_.yaw_drift_flying_radps : params_.yaw_drift_ground_radps);
+
+  ImuSample s;
+  s.stamp_s = stamp_s;
+  s.attitude.roll_rad = truth.attitude.roll_rad + gaussian(rng_, params_.roll_pitch_noise_std_rad);
+  s.attitude.pitch_rad =
+      truth.attitude.pitch_rad + gaussian(rng_, params_.roll_pitch_noise_std_rad);
+  s.attitude.yaw_rad = deck_landing::geometry::wrapAngle(truth.attitude.yaw_rad + yaw_drift_rad_ +
+                                                         gaussian(rng_, params_.yaw_noise_std_rad));
+  s.orientation_body_to_inertial = Eigen::Quaterniond(bodyToInertial(s.attitude));
+  for (int i = 0; i < 3; ++i) {
+    s.angular_velocity_radps[i] =
+        truth.angular_velocity_body_radps[i] + gaussian(rng_, params_.gyro_noise_std_radps);
+  }
+  // An accelerometer measures the specific force a - g, in B.
+  const Eigen::Vector3d specific_force_n =
+      truth.acceleration_mps2 + Eigen::Vector3d(0.0, 0.0, gravity_mps2_);
+  s.linear_acceleration_mps2 = truth.pose.linear().transpose() * specific_force_n;
+  for (int i = 0; i < 3; ++i) {
+    s.linear_acceleration_mps2[i] += gaussian(rng_, params_.accel_noise_std_mps2);
+  }
+  return s;
+}
+
+bool SonarParams::isValid(std::string* why) const {
+  if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
+    return fail(why, "rate_hz must be positive");
+  if (!nonNegative(noise_std_m))
+    return fail(why, "noise_std_m must not be negative");
+  if (!nonNegative(min_range_m))
+    return fail(why, "min_range_m must not be negative");
+  if (!std::isfinite(max_range_m) || max_range_m <= min_range_m)
+    return fail(why, "max_range_m must be greater than min_range_m");
+  if (!std::isfinite(outlier_probability) || outlier_probability < 0.0 || outlier_probability > 1.0)
+    return fail(why, "outlier_probability must lie in [0, 1]");
+  if (!std::isfinite(field_of_view_rad) || field_of_view_rad <= 0.0 || field_of_view_rad >= M_PI)
+    return fail(why, "field_of_view_rad must lie in (0, pi)");
+  return true;
+}
+
+SonarModel::SonarModel(const SonarParams& params, std::mt19937_64* rng)
+    : params_(params), rng_(rng) {
+  std::string why;
+  if (!params_.isValid(&why))
+    throw std::invalid_argument("sonar." + why);
+}
+
+SonarSample SonarModel::sample(const World& world, double stamp_s) {
+  SonarSample s;
+  s.stamp_s = stamp_s;
+  const DroneState truth = world.droneState();
+  const Eigen::Vector3d down_body = truth.pose.linear().col(2);  // z_B in N
+  double distance = 0.0;
+  // Look a little beyond the maximum so that a reading just past it is reported as such.
+  const bool hit = world.rayTest(truth.pose.translation(), down_body, 2.0 * params_.max_range_m,
+                                 &distance, &s.surface);
+  s.true_range_m = hit ? distance : std::numeric_limits<double>::quiet_NaN();
+  double measured = hit ? distance + gaussian(rng_, params_.noise_std_m)
+                        : std::numeric_limits<double>::infinity();
+  if (params_.outlier_probability > 0.0 &&
+      std::bernoulli_distribution(params_.outlier_probability)(*rng_)) {
+    measured =
+        std::uniform_real_distribution<double>(params_.min_range_m, params_.max_range_m)(*rng_);
+    s.outlier = true;
+  }
+  if (measured > params_.max_range_m) {
+    s.range_m = std::numeric_limits<double>::infinity();
+  } else if (measured < params_.min_range_m) {
+    s.range_m = -std::numeric_limits<double>::infinity();
+  } else {
+    s.range_m = measured;
+    s.valid = true;
+  }
+  return s;
+}
+
+}  // namespace deck_sim
