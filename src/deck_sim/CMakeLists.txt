@@ -3,7 +3,8 @@
 deck_landing_core_library(deck_sim_core
   deck_motion.cpp
   world.cpp
-  sensors.cpp)
+  sensors.cpp
+  renderer.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
@@ -13,7 +14,13 @@ install(TARGETS deck_sim_core
 
 deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_deck_motion.cpp
-  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp)
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)
 endif()
+
+add_executable(render_samples tools/render_samples.cpp)
+target_link_libraries(render_samples deck_sim_core)
+deck_landing_warnings(render_samples)
+install(TARGETS render_samples RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

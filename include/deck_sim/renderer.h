@@ -1,0 +1,137 @@
+// The cameras' renderer (DESIGN.md Sec. 4): a planar deck under a pinhole camera is exactly a
+// plane-induced homography, so each frame is the floor (or sea) texture and the pad texture warped
+// with cv::warpPerspective into a preallocated 640x360 bgr8 buffer, then the LEDs' glow drawn in
+// image space (so that they stay visible from the front camera at 5 m, as the real LEDs do), then
+// exposure, blur and noise. The textures are drawn once, from the one pad description
+// (deck_landing/pad/landing_pad.h).
+//
+// Pixel convention: a pixel's centre is at its integer coordinates, as in the geometry headers'
+// project(): the point projecting to (u, v) is drawn centred on pixel (u, v).
+//
+// ROS-free: OpenCV, Eigen and std only.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "deck_landing/geometry/bottom_camera.h"
+#include "deck_landing/geometry/front_camera.h"
+#include "deck_landing/pad/landing_pad.h"
+
+namespace deck_sim {
+
+enum class Background : std::uint8_t { kFloor, kSea };
+
+/// What the cameras can see, fixed for a run.
+struct SceneParams {
+  deck_landing::pad::LandingPad pad;  ///< the plate, the H and the LEDs
+  double floor_height_m = -0.15;      ///< the floor's (or sea's) z in N [m]
+  Background background = Background::kFloor;
+  /// A deck surface around the plate (a ship's deck), along the pad's x and y [m]; 0 for none.
+  Eigen::Vector2d deck_surface_size_m = Eigen::Vector2d::Zero();
+  double pad_texture_pixels_per_m = 1200.0;   ///< resolution of the pad texture [px/m]
+  double floor_texture_pixels_per_m = 100.0;  ///< resolution of the floor texture [px/m]
+  double floor_extent_m = 16.0;         ///< side of the textured floor square around N's origin [m]
+  double led_core_min_radius_px = 2.0;  ///< an LED's saturated core is never smaller [px]
+  double led_glow_sigma_px = 2.5;       ///< minimum spread of the glow around the core [px]
+  double led_glow_strength = 0.85;      ///< peak opacity of the glow [0, 1]
+  std::uint64_t texture_seed = 1;       ///< seeds the floor's and plate's grain
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// Per-frame image effects.
+struct ImageEffects {
+  double noise_std = 2.0;      ///< additive Gaussian noise [grey levels]
+  double blur_sigma_px = 0.0;  ///< Gaussian blur; 0 for none [px]
+  double exposure_gain = 1.0;  ///< multiplies every channel [-]
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// A red light that is not the pad's (a distractor, paper Sec. 4.2's limitation).
+struct RedLight {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< in N
+  double radius_m = 0.01;                                ///< of the lit disc
+};
+
+/// A pinhole camera for one frame.
+struct CameraView {
+  Eigen::Matrix3d intrinsics = Eigen::Matrix3d::Identity();        ///< K
+  Eigen::Isometry3d optical_in_n = Eigen::Isometry3d::Identity();  ///< REP-103 optical frame in N
+  int width_px = 640;
+  int height_px = 360;
+};
+
+/// The bottom camera's view with the drone (B) at `body_in_n`: lens at B's origin.
+CameraView bottomCameraView(const deck_landing::geometry::BottomCameraModel& camera,
+                            const Eigen::Isometry3d& body_in_n);
+/// The front camera's view; its lens sits at `lens_in_body_m` in B (the geometry headers assume
+/// B's origin, the default).
+CameraView frontCameraView(const deck_landing::geometry::FrontCameraModel& camera,
+                           const Eigen::Isometry3d& body_in_n,
+                           const Eigen::Vector3d& lens_in_body_m = Eigen::Vector3d::Zero());
+
+/// The textures, drawn once and shared by the cameras' renderers.
+class SceneTextures {
+ public:
+  /// Throws std::invalid_argument naming a bad parameter.
+  explicit SceneTextures(const SceneParams& params);
+  const SceneParams& params() const { return params_; }
+  const cv::Mat& pad() const { return pad_; }      ///< bgr8, the plate seen from above
+  const cv::Mat& floor() const { return floor_; }  ///< bgr8
+  /// Texture pixel (column, row, 1) -> deck-plane point (x_deck, y_deck, 1) [m].
+  const Eigen::Matrix3d& padTextureToDeck() const { return pad_to_deck_; }
+  /// Texture pixel (column, row, 1) -> floor point (x_N, y_N, 1) [m].
+  const Eigen::Matrix3d& floorTextureToPlane() const { return floor_to_plane_; }
+
+ private:
+  SceneParams params_;
+  cv::Mat pad_, floor_;
+  Eigen::Matrix3d pad_to_deck_, floor_to_plane_;
+};
+
+/// Renders one camera's frames into buffers it owns; allocates nothing per frame (the buffers are
+/// made by the constructor, or on the first frame of a new size).
+class CameraRenderer {
+ public:
+  CameraRenderer(std::shared_ptr<const SceneTextures> textures, int width_px, int height_px,
+                 std::uint64_t noise_seed);
+
+  /// Draws the scene seen by `view` with the deck at `deck_pose` (deck frame in N, deck_motion.h)
+  /// into `out` (made 640x360 bgr8 if it is not already). `rng` picks the noise pattern.
+  void render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+              const std::vector<RedLight>& distractors, const ImageEffects& effects,
+              std::mt19937_64* rng, cv::Mat* out);
+
+  /// Where `point_in_n_m` projects in `view`; false when it is behind the camera.
+  static bool project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
+                      Eigen::Vector2d* uv);
+
+ private:
+  void drawFloor(const CameraView& view, cv::Mat* out);
+  void drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                      const Eigen::Vector2d& half_size_m, const cv::Mat* texture,
+                      const Eigen::Matrix3d& texture_to_plane, const cv::Scalar& colour,
+                      cv::Mat* out);
+  void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
+                const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
+  void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
+
+  std::shared_ptr<const SceneTextures> textures_;
+  int width_px_, height_px_;
+  cv::Mat floor_half_;      // the floor at half resolution, upsampled into the frame
+  cv::Mat scratch_, mask_;  // for quads that cross the camera's near plane
+  std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
+  double noise_bank_std_ = -1.0;
+  std::uint64_t noise_seed_;
+};
+
+}  // namespace deck_sim

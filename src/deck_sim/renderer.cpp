@@ -1,0 +1,424 @@
+#include "deck_sim/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "deck_sim/deck_motion.h"
+
+namespace deck_sim {
+
+namespace {
+
+bool fail(std::string* why, const std::string& text) {
+  if (why)
+    *why = text;
+  return false;
+}
+bool positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
+
+// Points closer to the lens than this are clipped away (a quad crossing the near plane) [m].
+constexpr double kNearPlaneM = 0.02;
+// Sub-pixel bits for cv::fillConvexPoly.
+constexpr int kShiftBits = 4;
+constexpr double kShiftScale = 1 << kShiftBits;
+// Noise banks are this much larger than a frame on each side, so a random offset varies the
+// pattern.
+constexpr int kNoiseMarginPx = 48;
+constexpr int kNoiseBanks = 3;
+
+const cv::Vec3b kLedCore(30, 30, 255);  // bgr: saturated red, passes R > 150, G < 80, B < 80
+const cv::Vec3d kLedGlow(50.0, 50.0, 255.0);
+
+cv::Matx33d toCv(const Eigen::Matrix3d& m) {
+  cv::Matx33d out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      out(r, c) = m(r, c);
+  return out;
+}
+
+// Sutherland-Hodgman against z >= kNearPlaneM, for a convex polygon in the camera frame.
+std::vector<Eigen::Vector3d> clipNear(const std::vector<Eigen::Vector3d>& polygon) {
+  std::vector<Eigen::Vector3d> out;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector3d& a = polygon[i];
+    const Eigen::Vector3d& b = polygon[(i + 1) % polygon.size()];
+    const bool a_in = a.z() >= kNearPlaneM, b_in = b.z() >= kNearPlaneM;
+    if (a_in)
+      out.push_back(a);
+    if (a_in != b_in)
+      out.push_back(a + (b - a) * ((kNearPlaneM - a.z()) / (b.z() - a.z())));
+  }
+  return out;
+}
+
+// Grey (equal in the three channels) Gaussian grain of `std_dev` grey levels, smooth over
+// `cell_px`.
+cv::Mat greyGrain(cv::RNG* rng, const cv::Size& size, int cell_px, double std_dev) {
+  cv::Mat small(size.height / cell_px + 2, size.width / cell_px + 2, CV_8UC1), grey, bgr;
+  rng->fill(small, cv::RNG::NORMAL, cv::Scalar(0), cv::Scalar(std_dev));
+  if (cell_px > 1) {
+    cv::resize(small, grey, size, 0, 0, cv::INTER_CUBIC);
+  } else {
+    grey = small(cv::Rect(0, 0, size.width, size.height));
+  }
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+}  // namespace
+
+bool SceneParams::isValid(std::string* why) const {
+  std::string pad_why;
+  if (!pad.isValid(&pad_why))
+    return fail(why, "pad." + pad_why);
+  if (!std::isfinite(floor_height_m) || floor_height_m > 0.0)
+    return fail(why, "floor_height_m must be finite and not above the deck (<= 0)");
+  if (!std::isfinite(deck_surface_size_m.x()) || !std::isfinite(deck_surface_size_m.y()) ||
+      deck_surface_size_m.minCoeff() < 0.0)
+    return fail(why, "deck_surface_size_m must be two sizes >= 0");
+  if (!positive(pad_texture_pixels_per_m) || pad_texture_pixels_per_m > 5000.0)
+    return fail(why, "pad_texture_pixels_per_m must lie in (0, 5000]");
+  if (!positive(floor_texture_pixels_per_m) || floor_texture_pixels_per_m > 1000.0)
+    return fail(why, "floor_texture_pixels_per_m must lie in (0, 1000]");
+  if (!positive(floor_extent_m) || floor_extent_m * floor_texture_pixels_per_m > 8000.0)
+    return fail(why, "floor_extent_m must be positive and at most 8000 texture pixels");
+  if (!positive(led_core_min_radius_px))
+    return fail(why, "led_core_min_radius_px must be positive");
+  if (!positive(led_glow_sigma_px))
+    return fail(why, "led_glow_sigma_px must be positive");
+  if (!std::isfinite(led_glow_strength) || led_glow_strength < 0.0 || led_glow_strength > 1.0)
+    return fail(why, "led_glow_strength must lie in [0, 1]");
+  return true;
+}
+
+bool ImageEffects::isValid(std::string* why) const {
+  if (!std::isfinite(noise_std) || noise_std < 0.0 || noise_std > 60.0)
+    return fail(why, "noise_std must lie in [0, 60]");
+  if (!std::isfinite(blur_sigma_px) || blur_sigma_px < 0.0 || blur_sigma_px > 10.0)
+    return fail(why, "blur_sigma_px must lie in [0, 10]");
+  if (!std::isfinite(exposure_gain) || exposure_gain <= 0.0 || exposure_gain > 4.0)
+    return fail(why, "exposure_gain must lie in (0, 4]");
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+CameraView bottomCameraView(const deck_landing::geometry::BottomCameraModel& camera,
+                            const Eigen::Isometry3d& body_in_n) {
+  CameraView view;
+  view.intrinsics = camera.intrinsicMatrix();
+  view.width_px = camera.width_px;
+  view.height_px = camera.height_px;
+  Eigen::Isometry3d optical_in_body = Eigen::Isometry3d::Identity();
+  optical_in_body.linear() = deck_landing::geometry::BottomCameraModel::rotationOpticalToBody();
+  view.optical_in_n = body_in_n * optical_in_body;
+  return view;
+}
+
+CameraView frontCameraView(const deck_landing::geometry::FrontCameraModel& camera,
+                           const Eigen::Isometry3d& body_in_n,
+                           const Eigen::Vector3d& lens_in_body_m) {
+  CameraView view;
+  view.intrinsics = camera.intrinsicMatrix();
+  view.width_px = camera.width_px;
+  view.height_px = camera.height_px;
+  Eigen::Isometry3d optical_in_body = Eigen::Isometry3d::Identity();
+  optical_in_body.linear() = camera.rotationOpticalToBody();
+  optical_in_body.translation() = lens_in_body_m;
+  view.optical_in_n = body_in_n * optical_in_body;
+  return view;
+}
+
+SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
+  std::string why;
+  if (!params_.isValid(&why))
+    throw std::invalid_argument("scene." + why);
+  cv::RNG grain(params_.texture_seed);
+
+  // The pad: a white plate with a faint grain, the black H and the LEDs' unlit red discs. Column
+  // grows with the pad's y, row with its -x (the H's bars point up in the texture), as in the
+  // reference image.
+  const deck_landing::pad::LandingPad& pad = params_.pad;
+  const double ppm = params_.pad_texture_pixels_per_m;
+  const int side = std::max(8, static_cast<int>(std::lround(pad.plate_size_m * ppm)));
+  pad_.create(side, side, CV_8UC3);
+  pad_.setTo(cv::Scalar(236, 238, 240));
+  cv::subtract(pad_, greyGrain(&grain, pad_.size(), 8, 4.0), pad_);
+  cv::rectangle(pad_, cv::Rect(0, 0, side, side), cv::Scalar(170, 170, 170), 2);  // the plate's rim
+  const double c = 0.5 * (side - 1);
+  auto toTexture = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround((c + p.y() * ppm) * kShiftScale)),
+                     static_cast<int>(std::lround((c - p.x() * ppm) * kShiftScale)));
+  };
+  std::vector<cv::Point> outline;
+  for (const Eigen::Vector2d& corner : pad.hOutline())
+    outline.push_back(toTexture(corner));
+  cv::fillPoly(pad_, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(28, 28, 28),
+               cv::LINE_AA, kShiftBits);
+  for (const Eigen::Vector2d& led : pad.ledCentres()) {
+    cv::circle(
+        pad_, toTexture(led), static_cast<int>(std::lround(pad.led_radius_m * ppm * kShiftScale)),
+        cv::Scalar(kLedCore[0], kLedCore[1], kLedCore[2]), cv::FILLED, cv::LINE_AA, kShiftBits);
+  }
+  // Texture (column, row) -> deck (x, y): x_deck = y_pad = (column - c) / ppm, y_deck = x_pad =
+  // (c - row) / ppm.
+  pad_to_deck_ << 1.0 / ppm, 0.0, -c / ppm,  //
+      0.0, -1.0 / ppm, c / ppm,              //
+      0.0, 0.0, 1.0;
+
+  // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves.
+  const double fppm = params_.floor_texture_pixels_per_m;
+  const int fside = std::max(8, static_cast<int>(std::lround(params_.floor_extent_m * fppm)));
+  floor_.create(fside, fside, CV_8UC3);
+  const cv::Mat blotch = greyGrain(&grain, floor_.size(), 16, 10.0);
+  const cv::Mat fine = greyGrain(&grain, floor_.size(), 1, 5.0);
+  if (params_.background == Background::kFloor) {
+    floor_.setTo(cv::Scalar(118, 124, 128));
+    const int tile = std::max(2, static_cast<int>(std::lround(0.5 * fppm)));
+    for (int k = 0; k < fside; k += tile) {
+      cv::line(floor_, cv::Point(k, 0), cv::Point(k, fside - 1), cv::Scalar(96, 100, 104), 1);
+      cv::line(floor_, cv::Point(0, k), cv::Point(fside - 1, k), cv::Scalar(96, 100, 104), 1);
+    }
+  } else {
+    floor_.setTo(cv::Scalar(112, 74, 28));
+    cv::Mat waves(fside, fside, CV_8UC3);
+    for (int r = 0; r < fside; ++r) {
+      for (int col = 0; col < fside; ++col) {
+        const double s = 12.0 * std::sin(0.11 * col + 0.05 * r) * std::sin(0.07 * r - 0.02 * col);
+        const int v = static_cast<int>(std::lround(std::max(0.0, s)));
+        waves.at<cv::Vec3b>(r, col) = cv::Vec3b(v, v, v);
+      }
+    }
+    cv::add(floor_, waves, floor_);
+  }
+  cv::add(floor_, blotch, floor_);
+  cv::subtract(floor_, fine, floor_);
+  const double fc = 0.5 * (fside - 1);
+  floor_to_plane_ << 1.0 / fppm, 0.0, -fc / fppm,  //
+      0.0, -1.0 / fppm, fc / fppm,                 //
+      0.0, 0.0, 1.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+CameraRenderer::CameraRenderer(std::shared_ptr<const SceneTextures> textures, int width_px,
+                               int height_px, std::uint64_t noise_seed)
+    : textures_(std::move(textures)),
+      width_px_(width_px),
+      height_px_(height_px),
+      noise_seed_(noise_seed) {
+  if (!textures_)
+    throw std::invalid_argument("CameraRenderer: no textures");
+  if (width_px_ <= 0 || height_px_ <= 0)
+    throw std::invalid_argument("CameraRenderer: empty image");
+  floor_half_.create((height_px_ + 1) / 2, (width_px_ + 1) / 2, CV_8UC3);
+  scratch_.create(height_px_, width_px_, CV_8UC3);
+  mask_.create(height_px_, width_px_, CV_8UC1);
+}
+
+bool CameraRenderer::project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
+                             Eigen::Vector2d* uv) {
+  const Eigen::Vector3d p = view.optical_in_n.inverse() * point_in_n_m;
+  if (!(p.z() > 0.0))
+    return false;
+  const Eigen::Vector3d h = view.intrinsics * p;
+  *uv = h.head<2>() / h.z();
+  return true;
+}
+
+void CameraRenderer::drawFloor(const CameraView& view, cv::Mat* out) {
+  // The floor plane z = floor_height in N: H = K [r1 r2 (z_f r3 + t)] (texture -> plane).
+  const Eigen::Isometry3d n_in_camera = view.optical_in_n.inverse();
+  const double z_f = textures_->params().floor_height_m;
+  Eigen::Matrix3d plane_to_camera;
+  plane_to_camera.col(0) = n_in_camera.linear().col(0);
+  plane_to_camera.col(1) = n_in_camera.linear().col(1);
+  plane_to_camera.col(2) = z_f * n_in_camera.linear().col(2) + n_in_camera.translation();
+  // Rendered at half resolution (the floor has no fine detail a detector needs): a half-size
+  // pixel (x, y) is full-size pixel (2x + 0.5, 2y + 0.5), cv::resize's convention.
+  Eigen::Matrix3d half;
+  half << 0.5, 0.0, -0.25, 0.0, 0.5, -0.25, 0.0, 0.0, 1.0;
+  const Eigen::Matrix3d h =
+      half * view.intrinsics * plane_to_camera * textures_->floorTextureToPlane();
+  const cv::Scalar far_floor = textures_->params().background == Background::kFloor
+                                   ? cv::Scalar(110, 116, 120)
+                                   : cv::Scalar(112, 74, 28);
+  cv::warpPerspective(textures_->floor(), floor_half_, toCv(h), floor_half_.size(),
+                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+  cv::resize(floor_half_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+}
+
+void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                                    const Eigen::Vector2d& half_size_m, const cv::Mat* texture,
+                                    const Eigen::Matrix3d& texture_to_plane,
+                                    const cv::Scalar& colour, cv::Mat* out) {
+  const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
+  // Seen from below (the camera under the plane), the quad shows its underside: not drawn.
+  if (!((plane_in_camera.inverse().translation()).z() > 0.0))
+    return;
+  std::vector<Eigen::Vector3d> corners;
+  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  for (int i = 0; i < 4; ++i) {
+    corners.push_back(plane_in_camera *
+                      Eigen::Vector3d(sx[i] * half_size_m.x(), sy[i] * half_size_m.y(), 0.0));
+  }
+  const std::vector<Eigen::Vector3d> clipped = clipNear(corners);
+  if (clipped.size() < 3)
+    return;
+  const bool was_clipped = clipped.size() != 4 || corners[0].z() < kNearPlaneM ||
+                           corners[1].z() < kNearPlaneM || corners[2].z() < kNearPlaneM ||
+                           corners[3].z() < kNearPlaneM;
+  std::vector<cv::Point> polygon;
+  double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+  for (const Eigen::Vector3d& p : clipped) {
+    const Eigen::Vector3d h = view.intrinsics * p;
+    const double u = h.x() / h.z(), v = h.y() / h.z();
+    u_min = std::min(u_min, u);
+    u_max = std::max(u_max, u);
+    v_min = std::min(v_min, v);
+    v_max = std::max(v_max, v);
+    polygon.emplace_back(static_cast<int>(std::lround(std::clamp(u, -1e5, 1e5) * kShiftScale)),
+                         static_cast<int>(std::lround(std::clamp(v, -1e5, 1e5) * kShiftScale)));
+  }
+  const cv::Rect image(0, 0, out->cols, out->rows);
+  const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(std::floor(std::max(u_min, -1.0))) - 1,
+                                          static_cast<int>(std::floor(std::max(v_min, -1.0))) - 1),
+                                cv::Point(static_cast<int>(std::ceil(std::min(u_max, 1e5))) + 2,
+                                          static_cast<int>(std::ceil(std::min(v_max, 1e5))) + 2)) &
+                       image;
+  if (roi.empty())
+    return;
+  if (!texture) {
+    cv::fillConvexPoly(*out, polygon, colour, cv::LINE_AA, kShiftBits);
+    return;
+  }
+  // H = K [r1 r2 t] (texture -> plane), shifted to the region of interest.
+  Eigen::Matrix3d plane_to_camera;
+  plane_to_camera.col(0) = plane_in_camera.linear().col(0);
+  plane_to_camera.col(1) = plane_in_camera.linear().col(1);
+  plane_to_camera.col(2) = plane_in_camera.translation();
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = -roi.x;
+  shift(1, 2) = -roi.y;
+  const cv::Matx33d h = toCv(shift * view.intrinsics * plane_to_camera * texture_to_plane);
+  cv::Mat target = (*out)(roi);
+  if (!was_clipped) {
+    // The whole quad is in front: pixels outside it map outside the texture and stay untouched.
+    cv::warpPerspective(*texture, target, h, roi.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+    return;
+  }
+  // Crossing the near plane: pixels beyond the plane's horizon would map to a mirrored texture, so
+  // only the clipped polygon is copied.
+  cv::Mat scratch = scratch_(cv::Rect(0, 0, roi.width, roi.height));
+  cv::Mat mask = mask_(cv::Rect(0, 0, roi.width, roi.height));
+  cv::warpPerspective(*texture, scratch, h, roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  mask.setTo(0);
+  for (cv::Point& p : polygon)
+    p -= cv::Point(roi.x * (1 << kShiftBits), roi.y * (1 << kShiftBits));
+  cv::fillConvexPoly(mask, polygon, cv::Scalar(255), cv::LINE_8, kShiftBits);
+  scratch.copyTo(target, mask);
+}
+
+void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
+                              double radius_m, const Eigen::Vector3d* surface_normal_n,
+                              cv::Mat* out) {
+  const Eigen::Vector3d camera_n = view.optical_in_n.translation();
+  // An LED on the plate lights the half-space above it only.
+  if (surface_normal_n && !(surface_normal_n->dot(camera_n - centre_n) > 0.0))
+    return;
+  const Eigen::Vector3d p = view.optical_in_n.inverse() * centre_n;
+  if (!(p.z() > kNearPlaneM))
+    return;
+  const Eigen::Vector3d h = view.intrinsics * p;
+  const double u = h.x() / h.z(), v = h.y() / h.z();
+  const SceneParams& sp = textures_->params();
+  const double focal = 0.5 * (view.intrinsics(0, 0) + view.intrinsics(1, 1));
+  const double core = std::max(sp.led_core_min_radius_px, focal * radius_m / p.z());
+  const double sigma = std::max(sp.led_glow_sigma_px, 0.6 * core);
+  const double reach = core + 3.0 * sigma;
+  const int c0 = std::max(0, static_cast<int>(std::floor(u - reach)));
+  const int c1 = std::min(out->cols - 1, static_cast<int>(std::ceil(u + reach)));
+  const int r0 = std::max(0, static_cast<int>(std::floor(v - reach)));
+  const int r1 = std::min(out->rows - 1, static_cast<int>(std::ceil(v + reach)));
+  const double inv_two_sigma2 = 1.0 / (2.0 * sigma * sigma);
+  for (int r = r0; r <= r1; ++r) {
+    cv::Vec3b* row = out->ptr<cv::Vec3b>(r);
+    for (int c = c0; c <= c1; ++c) {
+      const double d = std::hypot(c - u, r - v);
+      if (d <= core) {
+        row[c] = kLedCore;
+        continue;
+      }
+      const double excess = d - core;
+      const double alpha = sp.led_glow_strength * std::exp(-excess * excess * inv_two_sigma2);
+      if (alpha < 0.01)
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        row[c][k] = cv::saturate_cast<uchar>((1.0 - alpha) * row[c][k] + alpha * kLedGlow[k]);
+      }
+    }
+  }
+}
+
+void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out) {
+  if (std_dev <= 0.0)
+    return;
+  if (std_dev != noise_bank_std_) {
+    // Drawn once per noise level: a frame adds a bank at a random offset, so noise costs two
+    // saturating additions per frame instead of a Gaussian draw per pixel.
+    cv::RNG bank_rng(noise_seed_);
+    noise_plus_.assign(kNoiseBanks, cv::Mat());
+    noise_minus_.assign(kNoiseBanks, cv::Mat());
+    cv::Mat noise(height_px_ + 2 * kNoiseMarginPx, width_px_ + 2 * kNoiseMarginPx, CV_32FC3);
+    for (int b = 0; b < kNoiseBanks; ++b) {
+      bank_rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(std_dev));
+      noise.convertTo(noise_plus_[b], CV_8UC3);  // saturates the negative half to 0
+      cv::Mat negated = -noise;
+      negated.convertTo(noise_minus_[b], CV_8UC3);
+    }
+    noise_bank_std_ = std_dev;
+  }
+  const int bank = static_cast<int>((*rng)() % kNoiseBanks);
+  const int dx = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
+  const int dy = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
+  const cv::Rect window(dx, dy, out->cols, out->rows);
+  cv::add(*out, noise_plus_[bank](window), *out);
+  cv::subtract(*out, noise_minus_[bank](window), *out);
+}
+
+void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                            const std::vector<RedLight>& distractors, const ImageEffects& effects,
+                            std::mt19937_64* rng, cv::Mat* out) {
+  out->create(height_px_, width_px_, CV_8UC3);
+  const SceneParams& sp = textures_->params();
+  drawFloor(view, out);
+  // The deck frame's x is the pad's y (deck_motion.h): half sizes along the deck's x and y.
+  if (sp.deck_surface_size_m.minCoeff() > 0.0) {
+    drawPlanarQuad(view, deck_pose,
+                   0.5 * Eigen::Vector2d(sp.deck_surface_size_m.y(), sp.deck_surface_size_m.x()),
+                   nullptr, Eigen::Matrix3d::Identity(), cv::Scalar(92, 96, 98), out);
+  }
+  const double half_plate = 0.5 * sp.pad.plate_size_m;
+  drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate), &textures_->pad(),
+                 textures_->padTextureToDeck(), cv::Scalar(), out);
+  const Eigen::Vector3d normal = deck_pose.linear().col(2);
+  for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
+    drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+  }
+  for (const RedLight& light : distractors)
+    drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+
+  if (effects.exposure_gain != 1.0)
+    out->convertTo(*out, CV_8UC3, effects.exposure_gain);
+  if (effects.blur_sigma_px > 0.0)
+    cv::GaussianBlur(*out, *out, cv::Size(0, 0), effects.blur_sigma_px);
+  addNoise(effects.noise_std, rng, out);
+}
+
+}  // namespace deck_sim

@@ -1,0 +1,260 @@
+// The renderer: each LED centre and the H centre render at the pinhole pixel (the geometry
+// headers' project()) within 1 px, in both cameras, for random drone poses over a tilted deck; the
+// LEDs stay visible to the paper's red rule from the front camera at 5 m; no per-frame
+// reallocation.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "deck_sim/deck_motion.h"
+#include "deck_sim/renderer.h"
+#include "deck_sim/world.h"
+
+using namespace deck_sim;
+namespace dg = deck_landing::geometry;
+
+namespace {
+
+bool isRed(const cv::Vec3b& bgr) {
+  return bgr[2] > 150 && bgr[1] < 80 && bgr[0] < 80;
+}  // Sec. 4.2
+bool isDark(const cv::Vec3b& bgr) {
+  return bgr[0] < 70 && bgr[1] < 70 && bgr[2] < 70;
+}
+
+// Centroid of the pixels within `radius` of `centre` for which `keep` holds; false if none.
+template <typename Keep>
+bool centroid(const cv::Mat& image, const Eigen::Vector2d& centre, double radius, Keep keep,
+              Eigen::Vector2d* result, int* count = nullptr) {
+  double su = 0, sv = 0;
+  int n = 0;
+  for (int r = std::max(0, int(centre.y() - radius));
+       r <= std::min(image.rows - 1, int(centre.y() + radius) + 1); ++r) {
+    for (int c = std::max(0, int(centre.x() - radius));
+         c <= std::min(image.cols - 1, int(centre.x() + radius) + 1); ++c) {
+      if (std::hypot(c - centre.x(), r - centre.y()) > radius)
+        continue;
+      if (!keep(image.at<cv::Vec3b>(r, c)))
+        continue;
+      su += c;
+      sv += r;
+      ++n;
+    }
+  }
+  if (count)
+    *count = n;
+  if (n == 0)
+    return false;
+  *result = Eigen::Vector2d(su / n, sv / n);
+  return true;
+}
+
+bool inside(const Eigen::Vector2d& uv, double margin, int w = 640, int h = 360) {
+  return uv.x() > margin && uv.x() < w - 1 - margin && uv.y() > margin && uv.y() < h - 1 - margin;
+}
+
+struct Fixture {
+  Fixture() {
+    SceneParams scene;
+    textures = std::make_shared<SceneTextures>(scene);
+    bottom_renderer = std::make_unique<CameraRenderer>(textures, 640, 360, 1);
+    front_renderer = std::make_unique<CameraRenderer>(textures, 640, 360, 2);
+    deck = std::make_unique<EmulatorDeck>(EmulatorParams(), Eigen::Vector3d::Zero(), 0.4);
+  }
+  std::shared_ptr<SceneTextures> textures;
+  std::unique_ptr<CameraRenderer> bottom_renderer, front_renderer;
+  std::unique_ptr<EmulatorDeck> deck;
+  dg::BottomCameraModel bottom;
+  dg::FrontCameraModel front;
+};
+
+Eigen::Isometry3d bodyPose(const Eigen::Vector3d& position, double roll, double pitch, double yaw) {
+  dg::EulerAngles a;
+  a.roll_rad = roll;
+  a.pitch_rad = pitch;
+  a.yaw_rad = yaw;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = bodyToInertial(a);
+  pose.translation() = position;
+  return pose;
+}
+
+// Checks the H centre (dark-pixel centroid) and each separable LED (red-pixel centroid) against
+// the pinhole projections `project(point_in_body)`; counts the checks made.
+template <typename Project>
+void checkFrame(const Fixture& f, const cv::Mat& image, const Eigen::Isometry3d& body,
+                const Eigen::Isometry3d& deck_pose, Project project, double h_margin, int* h_checks,
+                int* led_checks) {
+  const Eigen::Isometry3d n_to_body = body.inverse();
+  Eigen::Vector2d h_uv;
+  const deck_landing::pad::LandingPad& pad = f.textures->params().pad;
+  if (project(n_to_body * deck_pose.translation(), &h_uv) && inside(h_uv, h_margin)) {
+    // The window: the H's outline projected, its farthest vertex plus 2 px.
+    double radius = 0.0;
+    bool all_in = true;
+    for (const Eigen::Vector2d& corner : pad.hOutline()) {
+      Eigen::Vector2d uv;
+      all_in =
+          all_in && project(n_to_body * (deck_pose * padPointInDeck(corner)), &uv) && inside(uv, 2);
+      radius = std::max(radius, (uv - h_uv).norm());
+    }
+    if (all_in && radius > 6.0) {
+      Eigen::Vector2d measured;
+      ASSERT_TRUE(centroid(image, h_uv, radius + 2.0, isDark, &measured))
+          << "no H at " << h_uv.transpose();
+      EXPECT_LT((measured - h_uv).norm(), 1.0)
+          << "H centre at " << measured.transpose() << ", pinhole " << h_uv.transpose();
+      ++*h_checks;
+    }
+  }
+  std::vector<Eigen::Vector2d> leds;
+  for (const Eigen::Vector2d& led : pad.ledCentres()) {
+    Eigen::Vector2d uv(-1e9, -1e9);
+    project(n_to_body * (deck_pose * padPointInDeck(led)), &uv);
+    leds.push_back(uv);
+  }
+  for (size_t i = 0; i < leds.size(); ++i) {
+    double nearest = 1e9;
+    for (size_t j = 0; j < leds.size(); ++j) {
+      if (j != i)
+        nearest = std::min(nearest, (leds[i] - leds[j]).norm());
+    }
+    const double window = 0.45 * nearest;
+    if (window < 6.0 || !inside(leds[i], window + 1))
+      continue;  // cores too close to tell apart
+    Eigen::Vector2d measured;
+    ASSERT_TRUE(centroid(image, leds[i], window, isRed, &measured))
+        << "no LED at " << leds[i].transpose();
+    EXPECT_LT((measured - leds[i]).norm(), 1.0)
+        << "LED " << i << " at " << measured.transpose() << ", pinhole " << leds[i].transpose();
+    ++*led_checks;
+  }
+}
+
+}  // namespace
+
+TEST(Renderer, BottomCameraDrawsTheHAndTheLedsAtThePinholePixel) {
+  Fixture f;
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> offset(-0.25, 0.25), height(0.5, 1.8), tilt(-0.15, 0.15),
+      yaw(-M_PI, M_PI), time(0.0, 30.0);
+  cv::Mat image;
+  int h_checks = 0, led_checks = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::Isometry3d deck_pose = f.deck->poseAt(time(rng));
+    const Eigen::Isometry3d body =
+        bodyPose(deck_pose.translation() + Eigen::Vector3d(offset(rng), offset(rng), height(rng)),
+                 tilt(rng), tilt(rng), yaw(rng));
+    f.bottom_renderer->render(bottomCameraView(f.bottom, body), deck_pose, {}, ImageEffects(), &rng,
+                              &image);
+    ASSERT_EQ(image.type(), CV_8UC3);
+    ASSERT_EQ(image.cols, 640);
+    ASSERT_EQ(image.rows, 360);
+    checkFrame(
+        f, image, body, deck_pose,
+        [&](const Eigen::Vector3d& p, Eigen::Vector2d* uv) { return f.bottom.project(p, uv); },
+        10.0, &h_checks, &led_checks);
+  }
+  EXPECT_GT(h_checks, 20);
+  EXPECT_GT(led_checks, 80);
+}
+
+TEST(Renderer, FrontCameraDrawsTheHAndTheLedsAtThePinholePixel) {
+  Fixture f;
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> distance(0.6, 2.5), height(0.8, 2.0), tilt(-0.1, 0.1),
+      bearing(-M_PI, M_PI), yaw_error(-0.2, 0.2), time(0.0, 30.0);
+  cv::Mat image;
+  int h_checks = 0, led_checks = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Eigen::Isometry3d deck_pose = f.deck->poseAt(time(rng));
+    // The drone `distance` from the pad, heading roughly at it (the approach stage).
+    const double b = bearing(rng), d = distance(rng);
+    const Eigen::Vector3d position =
+        deck_pose.translation() + Eigen::Vector3d(d * std::sin(b), d * std::cos(b), height(rng));
+    const double heading_to_pad = dg::wrapAngle(b + M_PI);  // clockwise from north
+    const Eigen::Isometry3d body =
+        bodyPose(position, tilt(rng), tilt(rng), heading_to_pad + yaw_error(rng));
+    f.front_renderer->render(frontCameraView(f.front, body), deck_pose, {}, ImageEffects(), &rng,
+                             &image);
+    checkFrame(
+        f, image, body, deck_pose,
+        [&](const Eigen::Vector3d& p, Eigen::Vector2d* uv) { return f.front.project(p, uv); }, 10.0,
+        &h_checks, &led_checks);
+  }
+  EXPECT_GT(h_checks, 20);
+  EXPECT_GT(led_checks, 60);
+}
+
+TEST(Renderer, LedsAreVisibleToThePaperRuleFromFiveMetres) {
+  Fixture f;
+  std::mt19937_64 rng(23);
+  cv::Mat image;
+  // 3.8 m up and 3.2 m south of the pad (5 m away), heading north: the LEDs 50 degrees below the
+  // horizon, near the forward edge of the front camera's view (45 degrees).
+  const Eigen::Isometry3d deck_pose = f.deck->poseAt(0.0);
+  const Eigen::Isometry3d body =
+      bodyPose(deck_pose.translation() + Eigen::Vector3d(0.0, -3.2, 3.8), 0.0, 0.0, 0.0);
+  ASSERT_NEAR((body.translation() - deck_pose.translation()).norm(), 5.0, 0.05);
+  f.front_renderer->render(frontCameraView(f.front, body), deck_pose, {}, ImageEffects(), &rng,
+                           &image);
+  Eigen::Vector2d expected;
+  ASSERT_TRUE(f.front.project(body.inverse() * deck_pose.translation(), &expected));
+  ASSERT_TRUE(inside(expected, 5)) << expected.transpose();
+  int red = 0, red_total = 0;
+  Eigen::Vector2d measured;
+  ASSERT_TRUE(centroid(image, expected, 20.0, isRed, &measured, &red));
+  centroid(image, Eigen::Vector2d(320, 180), 1000.0, isRed, &measured, &red_total);
+  EXPECT_GE(red, 20);                            // four cores of at least 2 px radius
+  EXPECT_EQ(red, red_total);                     // and nothing else in the frame is red
+  EXPECT_LT((measured - expected).norm(), 1.5);  // the platform centroid of Sec. 4.2
+}
+
+TEST(Renderer, DistractorLightsAreRed) {
+  Fixture f;
+  std::mt19937_64 rng(24);
+  cv::Mat image;
+  const Eigen::Isometry3d body = bodyPose(Eigen::Vector3d(0.0, -2.0, 1.5), 0.0, 0.0, 0.0);
+  RedLight light;
+  light.position_m = Eigen::Vector3d(0.3, -0.6, -0.15);
+  const CameraView view = frontCameraView(f.front, body);
+  Eigen::Vector2d expected;
+  ASSERT_TRUE(CameraRenderer::project(view, light.position_m, &expected));
+  ASSERT_TRUE(inside(expected, 10));
+  f.front_renderer->render(view, f.deck->poseAt(0.0), {light}, ImageEffects(), &rng, &image);
+  Eigen::Vector2d measured;
+  ASSERT_TRUE(centroid(image, expected, 8.0, isRed, &measured));
+  EXPECT_LT((measured - expected).norm(), 1.0);
+}
+
+TEST(Renderer, ReusesItsBuffersAndIsDeterministic) {
+  Fixture f;
+  std::mt19937_64 rng_a(5), rng_b(5);
+  cv::Mat a, b;
+  const Eigen::Isometry3d body = bodyPose(Eigen::Vector3d(0.1, 0.0, 1.0), 0.05, -0.02, 0.3);
+  ImageEffects effects;
+  effects.blur_sigma_px = 0.8;
+  effects.exposure_gain = 1.2;
+  f.bottom_renderer->render(bottomCameraView(f.bottom, body), f.deck->poseAt(1.0), {}, effects,
+                            &rng_a, &a);
+  const uchar* data = a.data;
+  for (int i = 0; i < 5; ++i) {
+    f.bottom_renderer->render(bottomCameraView(f.bottom, body), f.deck->poseAt(1.0 + i), {},
+                              effects, &rng_a, &a);
+  }
+  EXPECT_EQ(a.data, data);  // rendered in place
+  CameraRenderer other(f.textures, 640, 360, 1);
+  other.render(bottomCameraView(f.bottom, body), f.deck->poseAt(1.0), {}, effects, &rng_b, &b);
+  for (int i = 0; i < 5; ++i) {
+    other.render(bottomCameraView(f.bottom, body), f.deck->poseAt(1.0 + i), {}, effects, &rng_b,
+                 &b);
+  }
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  // The noise is there: a flat region varies.
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(a(cv::Rect(0, 0, 20, 20)), mean, stddev);
+  EXPECT_GT(stddev[0], 0.5);
+}
