@@ -4,7 +4,9 @@ deck_landing_core_library(deck_sim_core
   deck_motion.cpp
   world.cpp
   sensors.cpp
-  renderer.cpp)
+  renderer.cpp
+  scenario.cpp
+  simulation.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
@@ -15,9 +17,13 @@ install(TARGETS deck_sim_core
 deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_deck_motion.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp
-  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp)
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)
+  target_compile_definitions(test_deck_sim_core PRIVATE
+    DECK_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
 endif()
 
 add_executable(render_samples tools/render_samples.cpp)

@@ -1,0 +1,122 @@
+# Every scenario key with its default and unit (test_scenario checks that this file equals the
+# built-in defaults). A scenario file sets only what it changes; an unknown key, a wrong type or an
+# out-of-range value stops the simulator with a message naming the key.
+# Frames: N is east-north-up with its origin at the H centre of the deck at rest; yaw angles are
+# the paper's Eq. 6 heading (from north, clockwise seen from above).
+seed: 1                       # seeds every random draw (initial draw, noise, faults, gusts)
+physics_rate_hz: 400.0        # Bullet steps per second [Hz]; the sensor rates must divide it
+camera_rate_hz: 20.0          # both cameras; also the lockstep control period [Hz]
+
+initial:
+  position_m: [0.9, -2.0, 0.0]        # B's origin (bottom lens) in N [m]; z only used when flying
+  position_spread_m: [0.0, 0.0, 0.0]  # uniform draw in +- these half-widths [m]
+  yaw_rad: 0.0                        # heading of x_B, clockwise from north [rad]
+  yaw_spread_rad: 0.0                 # uniform draw in +- this [rad], at most pi
+  flying: false                       # true: hovering at position_m; false: resting below it
+
+deck:
+  model: stationary           # stationary | emulator (paper Sec. 3) | ship
+  position_m: [0.0, 0.0, 0.0] # H centre at rest (emulator: all servos at h = 0) in N [m]
+  pad_angle_rad: 0.0          # delta (Eq. 24): the H's bars from north, clockwise [rad]
+  floor_height_m: -0.15       # the floor (or sea surface) in N [m]
+  emulator:                   # the 3-servo plate (Sec. 3.1, Eq. 13: h = l sin(alpha) - d)
+    plate_size_m: 0.60        # side of the square plate [m]
+    triangle_side_m: 0.40     # side of the servos' equilateral triangle [m]
+    arm_length_m: 0.07        # l [m]
+    joint_offset_m: 0.01      # d [m]
+    mean_height_m: 0.03       # centre of each servo's height set-point [m]
+    servos:                   # each servo point's height set-point: mean + amplitude sin(2 pi t / period + phase)
+      - {amplitude_m: 0.03, period_s: 4.0, phase_rad: 0.0}
+      - {amplitude_m: 0.03, period_s: 5.0, phase_rad: 2.1}
+      - {amplitude_m: 0.03, period_s: 6.0, phase_rad: 4.2}
+  ship:                       # a full-scale deck: sums of sinusoids and a forward speed
+    heave: []                 # [{amplitude_m, period_s, phase_rad}] along z_N
+    roll: []                  # [{amplitude_rad, period_s, phase_rad}] about the forward axis (the pad's +x)
+    pitch: []                 # [{amplitude_rad, period_s, phase_rad}] about the starboard axis (the pad's +y)
+    forward_speed_mps: 0.0    # along the pad's +x [m/s]
+    deck_length_m: 20.0       # along the pad's +x [m]
+    deck_width_m: 10.0        # along the pad's +y [m]
+
+pad:                          # the landing pad (deck_landing/pad/landing_pad.h)
+  plate_size_m: 0.60          # [m]
+  h_length_m: 0.12            # the H along its bars [m]
+  h_width_m: 0.08             # the H across its bars [m]
+  h_bar_width_m: 0.02         # [m]
+  h_crossbar_height_m: 0.02   # [m]
+  led_offset_m: 0.015         # each LED this far outside the H's corner in x and y [m]
+  led_radius_m: 0.008         # [m]
+
+drone:                        # AR.Drone 2.0-like, indoor hull
+  mass_kg: 0.42
+  body_size_m: [0.45, 0.52, 0.12]      # collision box along x_B, y_B, z_B [m]
+  lens_above_bottom_m: 0.01            # bottom lens above the box's bottom face [m]
+  attitude_time_constant_s: 0.15       # first-order roll/pitch response [s]
+  yaw_rate_time_constant_s: 0.10       # [s]
+  vertical_speed_time_constant_s: 0.25 # [s]
+  max_tilt_rad: 0.21                   # saturation of u1, u2 [rad]
+  max_yaw_rate_radps: 1.75             # saturation of u3 [rad/s]
+  max_vertical_speed_mps: 1.0          # saturation of u4 [m/s]
+  max_vertical_accel_mps2: 4.0         # [m/s^2]
+  max_thrust_to_weight: 2.0            # [-]
+  horizontal_drag_n_s_per_m: 0.36      # linear drag [N s/m]
+  vertical_drag_n_s_per_m: 0.5         # [N s/m]
+  takeoff_height_m: 0.8                # takeoff climbs to this height above the surface [m]
+  takeoff_speed_mps: 0.6               # [m/s]
+  land_speed_mps: 0.4                  # [m/s]
+  command_timeout_s: 0.5               # no command for this long -> hover [s]
+  friction: 0.9                        # [-]
+  restitution: 0.1                     # [-]
+
+cameras:
+  front:                      # Sec. 4.1: axis 75 deg below x_B, rolled 90 deg
+    noise_std: 2.0            # additive Gaussian noise [grey levels]
+    blur_sigma_px: 0.0        # [px], 0 for none
+    exposure_gain: 1.0        # [-]
+    axis_depression_rad: 1.308996938995747  # [rad] (75 deg)
+    fov_u_rad: 1.0471975511965976           # across the 640-pixel side [rad] (60 deg)
+    fov_v_rad: 0.5235987755982988           # across the 360-pixel side [rad] (30 deg)
+    lens_in_body_m: [0.0, 0.0, 0.0]         # [m]; the estimator's geometry assumes B's origin
+  bottom:                     # Eqs. 7-12
+    noise_std: 2.0            # [grey levels]
+    blur_sigma_px: 0.0        # [px]
+    exposure_gain: 1.0        # [-]
+    k_over_f: 0.00146         # pixel size over focal length [1/px]
+
+imu:
+  rate_hz: 100.0                         # [Hz]
+  roll_pitch_noise_std_rad: 0.002        # [rad]
+  yaw_noise_std_rad: 0.002               # [rad]
+  yaw_drift_flying_radps: 0.0034906585039886587  # [rad/s] (12 deg/min, Sec. 2.1.1)
+  yaw_drift_ground_radps: 0.0011635528346628863  # [rad/s] (4 deg/min)
+  gyro_noise_std_radps: 0.005            # [rad/s]
+  accel_noise_std_mps2: 0.05             # [m/s^2]
+
+sonar:
+  rate_hz: 25.0               # [Hz]
+  noise_std_m: 0.005          # [m]
+  min_range_m: 0.05           # shorter readings are reported as -inf (REP 117) [m]
+  max_range_m: 6.0            # no echo beyond: +inf [m]
+  field_of_view_rad: 0.35     # for sensor_msgs/Range [rad]
+
+wind:
+  steady_mps: [0.0, 0.0, 0.0] # in N [m/s]
+
+faults:
+  frame_drop_probability: 0.0     # each camera frame lost with this probability [-]
+  latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
+  sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
+  gusts:
+    rate_per_s: 0.0               # mean gusts per second [1/s]; 0 for none
+    speed_mps: 1.0                # peak horizontal speed, random direction [m/s]
+    duration_s: 2.0               # rises and falls as sin^2 over this [s]
+  distractor_lights: []           # [{position_m: [x, y, z], radius_m: r}] red lights in N
+
+render:
+  background: floor               # floor | sea
+  pad_texture_pixels_per_m: 1200.0
+  floor_texture_pixels_per_m: 100.0
+  floor_extent_m: 16.0            # textured floor square around N's origin [m]
+  led_core_min_radius_px: 2.0     # an LED's saturated core is never smaller [px]
+  led_glow_sigma_px: 2.5          # [px]
+  led_glow_strength: 0.85         # [0, 1]
+  texture_seed: 1                 # the floor's and plate's grain

@@ -1,0 +1,103 @@
+// A scenario: everything one simulated trial needs (initial pose or the ranges to draw it from,
+// deck model and its parameters, the drone, noise levels, faults, seed), read from one YAML file.
+// config/scenarios/reference.yaml lists every key with its default and unit; a scenario file sets
+// only the keys it changes. An unknown key, a wrong type or an out-of-range value throws
+// ScenarioError whose message names the key (e.g. "deck.emulator.servos[1].period_s").
+//
+// ROS-free: yaml-cpp, Eigen and std only.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "deck_landing/geometry/bottom_camera.h"
+#include "deck_landing/geometry/front_camera.h"
+#include "deck_landing/pad/landing_pad.h"
+#include "deck_sim/deck_motion.h"
+#include "deck_sim/renderer.h"
+#include "deck_sim/sensors.h"
+#include "deck_sim/world.h"
+
+namespace deck_sim {
+
+class ScenarioError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Where the drone starts: `position_m` plus a uniform draw in +-`position_spread_m`, and likewise
+/// the yaw.
+struct InitialConditions {
+  Eigen::Vector3d position_m =
+      Eigen::Vector3d(0.9, -2.0, 0.0);  ///< B's origin in N [m]; z only when flying
+  Eigen::Vector3d position_spread_m = Eigen::Vector3d::Zero();  ///< half-widths of the draw [m]
+  double yaw_rad = 0.0;         ///< Eq. 6 heading, clockwise from north [rad]
+  double yaw_spread_rad = 0.0;  ///< half-width of the draw [rad]
+  bool flying = false;  ///< true: hovering at position_m; false: on the floor or deck below it
+};
+
+enum class DeckModelType : std::uint8_t { kStationary, kEmulator, kShip };
+
+struct DeckConfig {
+  DeckModelType model = DeckModelType::kStationary;
+  Eigen::Vector3d position_m =
+      Eigen::Vector3d::Zero();    ///< H centre at rest (servos at h = 0) in N [m]
+  double pad_angle_rad = 0.0;     ///< delta of Eq. 24: the H's bars from north, clockwise [rad]
+  double floor_height_m = -0.15;  ///< the floor (or the sea) in N [m]
+  EmulatorParams emulator;
+  ShipParams ship;
+};
+
+struct WindConfig {
+  Eigen::Vector3d steady_mps = Eigen::Vector3d::Zero();  ///< in N [m/s]
+  double gust_rate_per_s = 0.0;                          ///< mean gusts per second (Poisson) [1/s]
+  double gust_speed_mps = 1.0;   ///< peak speed of a gust, horizontal, random direction [m/s]
+  double gust_duration_s = 2.0;  ///< a gust rises and falls as sin^2 over this time [s]
+};
+
+struct FaultConfig {
+  double frame_drop_probability = 0.0;      ///< each camera frame is lost with this probability [-]
+  double latency_s = 0.0;                   ///< frames are delivered this long after capture [s]
+  std::vector<RedLight> distractor_lights;  ///< red lights that are not the pad's
+};
+
+struct Scenario {
+  std::uint64_t seed = 1;          ///< seeds every random draw of the run
+  double physics_rate_hz = 400.0;  ///< Bullet steps per second [Hz]
+  double camera_rate_hz = 20.0;    ///< both cameras, and the control period [Hz]
+  InitialConditions initial;
+  DeckConfig deck;
+  deck_landing::pad::LandingPad pad;
+  DroneParams drone;
+  ImuParams imu;
+  SonarParams sonar;
+  ImageEffects front_camera;
+  ImageEffects bottom_camera;
+  Eigen::Vector3d front_camera_lens_in_body_m = Eigen::Vector3d::Zero();  ///< [m]
+  deck_landing::geometry::FrontCameraModel front_camera_model;
+  deck_landing::geometry::BottomCameraModel bottom_camera_model;
+  WindConfig wind;
+  FaultConfig faults;
+  SceneParams render;  ///< background and texture settings; pad and floor are filled from above
+
+  /// Throws ScenarioError naming the first bad key.
+  void validate() const;
+  /// The scene the renderer needs (render with pad, floor and deck surface filled in).
+  SceneParams sceneParams() const;
+};
+
+/// Parses a scenario from YAML text over the defaults. Throws ScenarioError naming the key.
+Scenario parseScenario(const std::string& yaml_text);
+/// Reads and parses a file; the error names the file and the key.
+Scenario loadScenario(const std::string& path);
+
+/// The scenario as YAML with every key (the values in effect; parseScenario() reads it back).
+std::string scenarioToYaml(const Scenario& scenario);
+
+const char* deckModelName(DeckModelType model);
+
+}  // namespace deck_sim

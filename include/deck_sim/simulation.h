@@ -1,0 +1,146 @@
+// The whole simulated trial: the Bullet world, the deck's motion, the sensors and both cameras,
+// stepped by the caller (time is passed in) and emitting every sensor reading as it falls due.
+// This is what the deck_landing/Simulator nodelet wraps; it is usable without ROS (tests, benches).
+//
+// Schedule: physics at Scenario::physics_rate_hz; a camera frame from each camera every
+// physics_rate / camera_rate steps (frames may be dropped or delayed by the scenario's faults), an
+// IMU reading and a ground-truth sample every physics_rate / imu.rate_hz steps, a sonar reading
+// every physics_rate / sonar.rate_hz steps. Samples are emitted at the end of the step they fall
+// on, so the first camera frame has the stamp 1 / camera_rate_hz.
+//
+// Determinism: every random draw comes from generators seeded from Scenario::seed (one stream per
+// subsystem, so that switching a noise on does not change another's draws): the same scenario and
+// seed give bit-identical outputs.
+//
+// ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "deck_sim/deck_motion.h"
+#include "deck_sim/renderer.h"
+#include "deck_sim/scenario.h"
+#include "deck_sim/sensors.h"
+#include "deck_sim/world.h"
+
+namespace deck_sim {
+
+enum class Camera : std::uint8_t { kFront, kBottom };
+
+struct CameraFrame {
+  Camera camera = Camera::kFront;
+  double stamp_s = 0.0;        ///< capture time (what the image shows)
+  std::uint64_t sequence = 0;  ///< counts this camera's captured frames, dropped ones included
+  /// bgr8 640x360. Shares the simulator's buffer: valid until the buffer is reused, which happens
+  /// only once nobody else holds a reference (cv::Mat reference counting).
+  cv::Mat image;
+};
+
+struct TruthSample {
+  double stamp_s = 0.0;
+  DroneState drone;
+  DeckState deck;
+  FlightMode mode = FlightMode::kLanded;
+};
+
+/// Everything that fell due during one advance() call, in time order within each list.
+struct SensorOutputs {
+  std::vector<ImuSample> imu;
+  std::vector<SonarSample> sonar;
+  std::vector<CameraFrame> frames;
+  std::vector<TruthSample> truth;
+  void clear();
+};
+
+struct SimulationCounters {
+  std::uint64_t physics_steps = 0;
+  std::uint64_t frames_rendered = 0;
+  std::uint64_t frames_dropped = 0;
+  std::uint64_t commands_rejected = 0;  ///< NaN or inf in a channel
+  std::uint64_t commands_clamped = 0;   ///< beyond a saturation
+  std::uint64_t gusts = 0;
+};
+
+class Simulation {
+ public:
+  /// Validates the scenario (throws ScenarioError naming the key) and draws the initial pose.
+  explicit Simulation(const Scenario& scenario);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances `steps` physics steps, appending what fell due to `out` (not cleared).
+  void advanceSteps(std::int64_t steps, SensorOutputs* out);
+  /// Advances by `duration_s`, rounded to whole physics steps.
+  void advance(double duration_s, SensorOutputs* out);
+
+  double timeS() const { return static_cast<double>(step_) * physics_step_s_; }
+  std::int64_t stepIndex() const { return step_; }
+  double physicsStepS() const { return physics_step_s_; }
+  /// The camera period, which is also the control period [s].
+  double cameraPeriodS() const { return camera_divider_ * physics_step_s_; }
+  int stepsPerCameraFrame() const { return camera_divider_; }
+
+  /// The four channels (clamped to the saturations; NaN/inf rejected). Counted in counters().
+  CommandResult command(const AttitudeSetpoint& setpoint);
+  bool takeoff() { return world_->takeoff(); }
+  bool land() { return world_->land(); }
+  void toggleEmergency() { world_->toggleEmergency(); }
+  FlightMode flightMode() const { return world_->mode(); }
+
+  DroneState droneTruth() const { return world_->droneState(); }
+  DeckState deckTruth() const { return world_->deckState(); }
+  const World& world() const { return *world_; }
+  const Scenario& scenario() const { return scenario_; }
+  /// The initial conditions actually drawn.
+  const DroneStart& start() const { return start_; }
+  const SimulationCounters& counters() const { return counters_; }
+  /// The current wind, steady plus gust, in N [m/s].
+  const Eigen::Vector3d& windMps() const { return wind_mps_; }
+
+  /// The camera views for the drone's current pose (for tests and tools).
+  CameraView frontView() const;
+  CameraView bottomView() const;
+
+ private:
+  void updateWind();
+  void captureFrame(Camera camera, SensorOutputs* out);
+
+  Scenario scenario_;
+  double physics_step_s_;
+  int camera_divider_, imu_divider_, sonar_divider_;
+  std::int64_t latency_steps_;
+  std::int64_t step_ = 0;
+
+  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_front_, rng_bottom_, rng_faults_,
+      rng_wind_;
+  DroneStart start_;
+  std::shared_ptr<const DeckMotionModel> deck_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<ImuModel> imu_;
+  std::unique_ptr<SonarModel> sonar_;
+  std::shared_ptr<SceneTextures> textures_;
+  std::unique_ptr<CameraRenderer> front_renderer_, bottom_renderer_;
+
+  static constexpr int kPoolSize = 4;
+  std::vector<cv::Mat> front_pool_, bottom_pool_;
+  int front_slot_ = 0, bottom_slot_ = 0;
+  std::uint64_t front_sequence_ = 0, bottom_sequence_ = 0;
+  struct Pending {
+    std::int64_t release_step;
+    CameraFrame frame;
+  };
+  std::deque<Pending> pending_;
+
+  Eigen::Vector3d wind_mps_ = Eigen::Vector3d::Zero();
+  double gust_start_s_ = -1.0;
+  Eigen::Vector3d gust_direction_ = Eigen::Vector3d::UnitX();
+  SimulationCounters counters_;
+};
+
+}  // namespace deck_sim

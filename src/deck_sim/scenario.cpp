@@ -1,0 +1,653 @@
+#include "deck_sim/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace deck_sim {
+
+namespace {
+
+// Reads one YAML map strictly: every key must be read by the caller (finish() rejects the rest),
+// and a value of the wrong type throws with the key's full path.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (!node_.IsMap())
+      throw ScenarioError(where() + "must be a map");
+    for (const auto& entry : node_)
+      keys_.insert(entry.first.as<std::string>());
+  }
+
+  std::string key(const std::string& name) const {
+    return path_.empty() ? name : path_ + "." + name;
+  }
+  bool has(const std::string& name) const { return keys_.count(name) > 0; }
+
+  YAML::Node take(const std::string& name) {
+    read_.insert(name);
+    return node_[name];
+  }
+
+  void number(const std::string& name, double* value) {
+    if (!has(name))
+      return;
+    const YAML::Node n = take(name);
+    *value = scalarNumber(n, key(name));
+  }
+
+  void integer(const std::string& name, std::uint64_t* value) {
+    if (!has(name))
+      return;
+    const YAML::Node n = take(name);
+    try {
+      if (!n.IsScalar())
+        throw YAML::BadConversion(n.Mark());
+      const std::string text = n.Scalar();
+      if (text.empty() || text[0] == '-')
+        throw YAML::BadConversion(n.Mark());
+      *value = n.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      throw ScenarioError("scenario key '" + key(name) + "': expected a non-negative integer");
+    }
+  }
+
+  void boolean(const std::string& name, bool* value) {
+    if (!has(name))
+      return;
+    const YAML::Node n = take(name);
+    try {
+      if (!n.IsScalar())
+        throw YAML::BadConversion(n.Mark());
+      *value = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw ScenarioError("scenario key '" + key(name) + "': expected true or false");
+    }
+  }
+
+  void text(const std::string& name, std::string* value) {
+    if (!has(name))
+      return;
+    const YAML::Node n = take(name);
+    if (!n.IsScalar())
+      throw ScenarioError("scenario key '" + key(name) + "': expected a string");
+    *value = n.Scalar();
+  }
+
+  template <int N>
+  void vector(const std::string& name, Eigen::Matrix<double, N, 1>* value) {
+    if (!has(name))
+      return;
+    const YAML::Node n = take(name);
+    if (!n.IsSequence() || n.size() != N) {
+      throw ScenarioError("scenario key '" + key(name) + "': expected a list of " +
+                          std::to_string(N) + " numbers");
+    }
+    for (int i = 0; i < N; ++i) {
+      (*value)[i] = scalarNumber(n[i], key(name) + "[" + std::to_string(i) + "]");
+    }
+  }
+
+  /// Rejects the keys nobody read.
+  void finish() const {
+    for (const std::string& k : keys_) {
+      if (!read_.count(k))
+        throw ScenarioError("scenario key '" + key(k) + "': unknown key");
+    }
+  }
+
+ private:
+  std::string where() const {
+    return "scenario key '" + (path_.empty() ? std::string("<top>") : path_) + "': ";
+  }
+
+  static double scalarNumber(const YAML::Node& n, const std::string& full_key) {
+    try {
+      if (!n.IsScalar())
+        throw YAML::BadConversion(n.Mark());
+      const std::string& s = n.Scalar();
+      // yaml-cpp turns "true" into a double error already; ".nan" and ".inf" are numbers to it but
+      // not to a scenario.
+      const double v = n.as<double>();
+      if (!std::isfinite(v))
+        throw YAML::BadConversion(n.Mark());
+      (void)s;
+      return v;
+    } catch (const YAML::Exception&) {
+      throw ScenarioError("scenario key '" + full_key + "': expected a finite number");
+    }
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> keys_, read_;
+};
+
+void readSinusoid(const YAML::Node& node, const std::string& path, const char* amplitude_key,
+                  Sinusoid* s) {
+  MapReader m(node, path);
+  m.number(amplitude_key, &s->amplitude);
+  m.number("period_s", &s->period_s);
+  m.number("phase_rad", &s->phase_rad);
+  m.finish();
+}
+
+std::vector<Sinusoid> readSinusoids(MapReader* parent, const std::string& name,
+                                    const char* amplitude_key) {
+  std::vector<Sinusoid> terms;
+  const YAML::Node n = parent->take(name);
+  const std::string path = parent->key(name);
+  if (!n.IsSequence())
+    throw ScenarioError("scenario key '" + path + "': expected a list");
+  for (size_t i = 0; i < n.size(); ++i) {
+    Sinusoid s;
+    readSinusoid(n[i], path + "[" + std::to_string(i) + "]", amplitude_key, &s);
+    terms.push_back(s);
+  }
+  return terms;
+}
+
+void parseInto(const YAML::Node& root, Scenario* s) {
+  if (root.IsNull())
+    return;  // an empty file: all defaults
+  MapReader top(root, "");
+  top.integer("seed", &s->seed);
+  top.number("physics_rate_hz", &s->physics_rate_hz);
+  top.number("camera_rate_hz", &s->camera_rate_hz);
+  if (top.has("initial")) {
+    MapReader m(top.take("initial"), "initial");
+    m.vector<3>("position_m", &s->initial.position_m);
+    m.vector<3>("position_spread_m", &s->initial.position_spread_m);
+    m.number("yaw_rad", &s->initial.yaw_rad);
+    m.number("yaw_spread_rad", &s->initial.yaw_spread_rad);
+    m.boolean("flying", &s->initial.flying);
+    m.finish();
+  }
+  if (top.has("deck")) {
+    MapReader m(top.take("deck"), "deck");
+    std::string model = deckModelName(s->deck.model);
+    m.text("model", &model);
+    if (model == "stationary") {
+      s->deck.model = DeckModelType::kStationary;
+    } else if (model == "emulator") {
+      s->deck.model = DeckModelType::kEmulator;
+    } else if (model == "ship") {
+      s->deck.model = DeckModelType::kShip;
+    } else {
+      throw ScenarioError("scenario key 'deck.model': '" + model +
+                          "' is not stationary, emulator or ship");
+    }
+    m.vector<3>("position_m", &s->deck.position_m);
+    m.number("pad_angle_rad", &s->deck.pad_angle_rad);
+    m.number("floor_height_m", &s->deck.floor_height_m);
+    if (m.has("emulator")) {
+      MapReader e(m.take("emulator"), "deck.emulator");
+      EmulatorParams& p = s->deck.emulator;
+      e.number("plate_size_m", &p.plate_size_m);
+      e.number("triangle_side_m", &p.triangle_side_m);
+      e.number("arm_length_m", &p.arm_length_m);
+      e.number("joint_offset_m", &p.joint_offset_m);
+      e.number("mean_height_m", &p.mean_height_m);
+      if (e.has("servos")) {
+        const std::vector<Sinusoid> servos = readSinusoids(&e, "servos", "amplitude_m");
+        if (servos.size() != 3)
+          throw ScenarioError("scenario key 'deck.emulator.servos': expected 3 servos");
+        for (int i = 0; i < 3; ++i)
+          p.servos[i] = servos[i];
+      }
+      e.finish();
+    }
+    if (m.has("ship")) {
+      MapReader sh(m.take("ship"), "deck.ship");
+      ShipParams& p = s->deck.ship;
+      if (sh.has("heave"))
+        p.heave = readSinusoids(&sh, "heave", "amplitude_m");
+      if (sh.has("roll"))
+        p.roll = readSinusoids(&sh, "roll", "amplitude_rad");
+      if (sh.has("pitch"))
+        p.pitch = readSinusoids(&sh, "pitch", "amplitude_rad");
+      sh.number("forward_speed_mps", &p.forward_speed_mps);
+      sh.number("deck_length_m", &p.deck_length_m);
+      sh.number("deck_width_m", &p.deck_width_m);
+      sh.finish();
+    }
+    m.finish();
+  }
+  if (top.has("pad")) {
+    MapReader m(top.take("pad"), "pad");
+    deck_landing::pad::LandingPad& p = s->pad;
+    m.number("plate_size_m", &p.plate_size_m);
+    m.number("h_length_m", &p.h_length_m);
+    m.number("h_width_m", &p.h_width_m);
+    m.number("h_bar_width_m", &p.h_bar_width_m);
+    m.number("h_crossbar_height_m", &p.h_crossbar_height_m);
+    m.number("led_offset_m", &p.led_offset_m);
+    m.number("led_radius_m", &p.led_radius_m);
+    m.finish();
+  }
+  if (top.has("drone")) {
+    MapReader m(top.take("drone"), "drone");
+    DroneParams& p = s->drone;
+    m.number("mass_kg", &p.mass_kg);
+    m.vector<3>("body_size_m", &p.body_size_m);
+    m.number("lens_above_bottom_m", &p.lens_above_bottom_m);
+    m.number("attitude_time_constant_s", &p.attitude_time_constant_s);
+    m.number("yaw_rate_time_constant_s", &p.yaw_rate_time_constant_s);
+    m.number("vertical_speed_time_constant_s", &p.vertical_speed_time_constant_s);
+    m.number("max_tilt_rad", &p.max_tilt_rad);
+    m.number("max_yaw_rate_radps", &p.max_yaw_rate_radps);
+    m.number("max_vertical_speed_mps", &p.max_vertical_speed_mps);
+    m.number("max_vertical_accel_mps2", &p.max_vertical_accel_mps2);
+    m.number("max_thrust_to_weight", &p.max_thrust_to_weight);
+    m.number("horizontal_drag_n_s_per_m", &p.horizontal_drag_n_s_per_m);
+    m.number("vertical_drag_n_s_per_m", &p.vertical_drag_n_s_per_m);
+    m.number("takeoff_height_m", &p.takeoff_height_m);
+    m.number("takeoff_speed_mps", &p.takeoff_speed_mps);
+    m.number("land_speed_mps", &p.land_speed_mps);
+    m.number("command_timeout_s", &p.command_timeout_s);
+    m.number("friction", &p.friction);
+    m.number("restitution", &p.restitution);
+    m.finish();
+  }
+  if (top.has("cameras")) {
+    MapReader m(top.take("cameras"), "cameras");
+    if (m.has("front")) {
+      MapReader f(m.take("front"), "cameras.front");
+      f.number("noise_std", &s->front_camera.noise_std);
+      f.number("blur_sigma_px", &s->front_camera.blur_sigma_px);
+      f.number("exposure_gain", &s->front_camera.exposure_gain);
+      f.number("axis_depression_rad", &s->front_camera_model.axis_depression_rad);
+      f.number("fov_u_rad", &s->front_camera_model.fov_u_rad);
+      f.number("fov_v_rad", &s->front_camera_model.fov_v_rad);
+      f.vector<3>("lens_in_body_m", &s->front_camera_lens_in_body_m);
+      f.finish();
+    }
+    if (m.has("bottom")) {
+      MapReader b(m.take("bottom"), "cameras.bottom");
+      b.number("noise_std", &s->bottom_camera.noise_std);
+      b.number("blur_sigma_px", &s->bottom_camera.blur_sigma_px);
+      b.number("exposure_gain", &s->bottom_camera.exposure_gain);
+      b.number("k_over_f", &s->bottom_camera_model.k_over_f);
+      b.finish();
+    }
+    m.finish();
+  }
+  if (top.has("imu")) {
+    MapReader m(top.take("imu"), "imu");
+    ImuParams& p = s->imu;
+    m.number("rate_hz", &p.rate_hz);
+    m.number("roll_pitch_noise_std_rad", &p.roll_pitch_noise_std_rad);
+    m.number("yaw_noise_std_rad", &p.yaw_noise_std_rad);
+    m.number("yaw_drift_flying_radps", &p.yaw_drift_flying_radps);
+    m.number("yaw_drift_ground_radps", &p.yaw_drift_ground_radps);
+    m.number("gyro_noise_std_radps", &p.gyro_noise_std_radps);
+    m.number("accel_noise_std_mps2", &p.accel_noise_std_mps2);
+    m.finish();
+  }
+  if (top.has("sonar")) {
+    MapReader m(top.take("sonar"), "sonar");
+    SonarParams& p = s->sonar;
+    m.number("rate_hz", &p.rate_hz);
+    m.number("noise_std_m", &p.noise_std_m);
+    m.number("min_range_m", &p.min_range_m);
+    m.number("max_range_m", &p.max_range_m);
+    m.number("field_of_view_rad", &p.field_of_view_rad);
+    m.finish();
+  }
+  if (top.has("wind")) {
+    MapReader m(top.take("wind"), "wind");
+    m.vector<3>("steady_mps", &s->wind.steady_mps);
+    m.finish();
+  }
+  if (top.has("faults")) {
+    MapReader m(top.take("faults"), "faults");
+    m.number("frame_drop_probability", &s->faults.frame_drop_probability);
+    m.number("latency_s", &s->faults.latency_s);
+    m.number("sonar_outlier_probability", &s->sonar.outlier_probability);
+    if (m.has("gusts")) {
+      MapReader g(m.take("gusts"), "faults.gusts");
+      g.number("rate_per_s", &s->wind.gust_rate_per_s);
+      g.number("speed_mps", &s->wind.gust_speed_mps);
+      g.number("duration_s", &s->wind.gust_duration_s);
+      g.finish();
+    }
+    if (m.has("distractor_lights")) {
+      const YAML::Node lights = m.take("distractor_lights");
+      if (!lights.IsSequence())
+        throw ScenarioError("scenario key 'faults.distractor_lights': expected a list");
+      s->faults.distractor_lights.clear();
+      for (size_t i = 0; i < lights.size(); ++i) {
+        MapReader l(lights[i], "faults.distractor_lights[" + std::to_string(i) + "]");
+        RedLight light;
+        l.vector<3>("position_m", &light.position_m);
+        l.number("radius_m", &light.radius_m);
+        l.finish();
+        s->faults.distractor_lights.push_back(light);
+      }
+    }
+    m.finish();
+  }
+  if (top.has("render")) {
+    MapReader m(top.take("render"), "render");
+    SceneParams& p = s->render;
+    std::string background = p.background == Background::kFloor ? "floor" : "sea";
+    m.text("background", &background);
+    if (background == "floor") {
+      p.background = Background::kFloor;
+    } else if (background == "sea") {
+      p.background = Background::kSea;
+    } else {
+      throw ScenarioError("scenario key 'render.background': '" + background +
+                          "' is not floor or sea");
+    }
+    m.number("pad_texture_pixels_per_m", &p.pad_texture_pixels_per_m);
+    m.number("floor_texture_pixels_per_m", &p.floor_texture_pixels_per_m);
+    m.number("floor_extent_m", &p.floor_extent_m);
+    m.number("led_core_min_radius_px", &p.led_core_min_radius_px);
+    m.number("led_glow_sigma_px", &p.led_glow_sigma_px);
+    m.number("led_glow_strength", &p.led_glow_strength);
+    std::uint64_t texture_seed = p.texture_seed;
+    m.integer("texture_seed", &texture_seed);
+    p.texture_seed = texture_seed;
+    m.finish();
+  }
+  top.finish();
+}
+
+void check(bool ok, const std::string& key, const std::string& what) {
+  if (!ok)
+    throw ScenarioError("scenario key '" + key + "': " + what);
+}
+
+// isValid() messages start with the field's name: prefix them with the section's key.
+void checkStruct(bool ok, const std::string& section, const std::string& why) {
+  if (!ok) {
+    const size_t space = why.find(' ');
+    throw ScenarioError("scenario key '" + section + "." + why.substr(0, space) +
+                        "':" + (space == std::string::npos ? std::string() : why.substr(space)));
+  }
+}
+
+bool divides(double physics_hz, double rate_hz) {
+  const double ratio = physics_hz / rate_hz;
+  return std::fabs(ratio - std::round(ratio)) < 1e-9 && std::round(ratio) >= 1.0;
+}
+
+}  // namespace
+
+const char* deckModelName(DeckModelType model) {
+  switch (model) {
+    case DeckModelType::kStationary:
+      return "stationary";
+    case DeckModelType::kEmulator:
+      return "emulator";
+    case DeckModelType::kShip:
+      return "ship";
+  }
+  return "unknown";
+}
+
+void Scenario::validate() const {
+  std::string why;
+  check(physics_rate_hz >= 200.0 && physics_rate_hz <= 5000.0, "physics_rate_hz",
+        "must lie in [200, 5000] Hz");
+  check(camera_rate_hz > 0.0 && divides(physics_rate_hz, camera_rate_hz), "camera_rate_hz",
+        "must be positive and divide physics_rate_hz");
+  check(imu.rate_hz > 0.0 && divides(physics_rate_hz, imu.rate_hz), "imu.rate_hz",
+        "must be positive and divide physics_rate_hz");
+  check(sonar.rate_hz > 0.0 && divides(physics_rate_hz, sonar.rate_hz), "sonar.rate_hz",
+        "must be positive and divide physics_rate_hz");
+  check(initial.position_spread_m.minCoeff() >= 0.0, "initial.position_spread_m",
+        "must not be negative");
+  check(initial.yaw_spread_rad >= 0.0 && initial.yaw_spread_rad <= M_PI, "initial.yaw_spread_rad",
+        "must lie in [0, pi]");
+  check(std::fabs(initial.yaw_rad) <= 4.0 * M_PI, "initial.yaw_rad", "must lie in [-4 pi, 4 pi]");
+  check(initial.position_m.head<2>().norm() < 1000.0, "initial.position_m",
+        "must lie within 1 km of N's origin");
+  check(!initial.flying || initial.position_m.z() > deck.floor_height_m + 0.1, "initial.position_m",
+        "a flying start must be at least 0.1 m above the floor");
+  check(deck.floor_height_m <= 0.0 && deck.floor_height_m >= -100.0, "deck.floor_height_m",
+        "must lie in [-100, 0] m (the deck at rest is at z = deck.position_m[2] >= floor)");
+  check(deck.position_m.z() >= deck.floor_height_m, "deck.position_m",
+        "must not be below the floor");
+  check(std::fabs(deck.pad_angle_rad) <= 2.0 * M_PI, "deck.pad_angle_rad",
+        "must lie in [-2 pi, 2 pi]");
+  checkStruct(deck.emulator.isValid(&why), "deck.emulator", why);
+  checkStruct(deck.ship.isValid(&why), "deck.ship", why);
+  checkStruct(pad.isValid(&why), "pad", why);
+  checkStruct(drone.isValid(&why), "drone", why);
+  checkStruct(imu.isValid(&why), "imu", why);
+  if (!sonar.isValid(&why)) {
+    // The outlier probability is set under faults.
+    if (why.rfind("outlier_probability", 0) == 0)
+      throw ScenarioError("scenario key 'faults.sonar_outlier_probability': must lie in [0, 1]");
+    checkStruct(false, "sonar", why);
+  }
+  checkStruct(front_camera.isValid(&why), "cameras.front", why);
+  checkStruct(bottom_camera.isValid(&why), "cameras.bottom", why);
+  checkStruct(front_camera_model.isValid(&why), "cameras.front", why);
+  checkStruct(bottom_camera_model.isValid(&why), "cameras.bottom", why);
+  check(front_camera_lens_in_body_m.norm() < 1.0, "cameras.front.lens_in_body_m",
+        "must lie within 1 m of B");
+  check(wind.steady_mps.norm() <= 20.0, "wind.steady_mps", "must be at most 20 m/s");
+  check(wind.gust_rate_per_s >= 0.0 && wind.gust_rate_per_s <= 10.0, "faults.gusts.rate_per_s",
+        "must lie in [0, 10] per second");
+  check(wind.gust_speed_mps >= 0.0 && wind.gust_speed_mps <= 20.0, "faults.gusts.speed_mps",
+        "must lie in [0, 20] m/s");
+  check(wind.gust_duration_s > 0.0 && wind.gust_duration_s <= 60.0, "faults.gusts.duration_s",
+        "must lie in (0, 60] s");
+  check(faults.frame_drop_probability >= 0.0 && faults.frame_drop_probability <= 1.0,
+        "faults.frame_drop_probability", "must lie in [0, 1]");
+  check(faults.latency_s >= 0.0 && faults.latency_s <= 2.0, "faults.latency_s",
+        "must lie in [0, 2] s");
+  for (size_t i = 0; i < faults.distractor_lights.size(); ++i) {
+    check(faults.distractor_lights[i].radius_m > 0.0 && faults.distractor_lights[i].radius_m <= 1.0,
+          "faults.distractor_lights[" + std::to_string(i) + "].radius_m", "must lie in (0, 1] m");
+  }
+  SceneParams scene = sceneParams();
+  if (!scene.isValid(&why))
+    checkStruct(false, "render", why);
+}
+
+SceneParams Scenario::sceneParams() const {
+  SceneParams scene = render;
+  scene.pad = pad;
+  scene.floor_height_m = deck.floor_height_m;
+  scene.deck_surface_size_m = deck.model == DeckModelType::kShip
+                                  ? Eigen::Vector2d(deck.ship.deck_length_m, deck.ship.deck_width_m)
+                                  : Eigen::Vector2d::Zero();
+  return scene;
+}
+
+namespace {
+
+void emitVector(YAML::Emitter* out, const char* key, const Eigen::VectorXd& v) {
+  *out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < v.size(); ++i)
+    *out << v[i];
+  *out << YAML::EndSeq;
+}
+
+void emitSinusoids(YAML::Emitter* out, const char* key, const char* amplitude_key,
+                   const std::vector<Sinusoid>& terms) {
+  *out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  for (const Sinusoid& t : terms) {
+    *out << YAML::Flow << YAML::BeginMap << YAML::Key << amplitude_key << YAML::Value << t.amplitude
+         << YAML::Key << "period_s" << YAML::Value << t.period_s << YAML::Key << "phase_rad"
+         << YAML::Value << t.phase_rad << YAML::EndMap;
+  }
+  *out << YAML::EndSeq;
+}
+
+template <typename T>
+void emit(YAML::Emitter* out, const char* key, const T& value) {
+  *out << YAML::Key << key << YAML::Value << value;
+}
+
+void emitEffects(YAML::Emitter* out, const ImageEffects& e) {
+  emit(out, "noise_std", e.noise_std);
+  emit(out, "blur_sigma_px", e.blur_sigma_px);
+  emit(out, "exposure_gain", e.exposure_gain);
+}
+
+}  // namespace
+
+std::string scenarioToYaml(const Scenario& s) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  emit(&out, "seed", s.seed);
+  emit(&out, "physics_rate_hz", s.physics_rate_hz);
+  emit(&out, "camera_rate_hz", s.camera_rate_hz);
+  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+  emitVector(&out, "position_m", s.initial.position_m);
+  emitVector(&out, "position_spread_m", s.initial.position_spread_m);
+  emit(&out, "yaw_rad", s.initial.yaw_rad);
+  emit(&out, "yaw_spread_rad", s.initial.yaw_spread_rad);
+  emit(&out, "flying", s.initial.flying);
+  out << YAML::EndMap;
+  out << YAML::Key << "deck" << YAML::Value << YAML::BeginMap;
+  emit(&out, "model", deckModelName(s.deck.model));
+  emitVector(&out, "position_m", s.deck.position_m);
+  emit(&out, "pad_angle_rad", s.deck.pad_angle_rad);
+  emit(&out, "floor_height_m", s.deck.floor_height_m);
+  out << YAML::Key << "emulator" << YAML::Value << YAML::BeginMap;
+  emit(&out, "plate_size_m", s.deck.emulator.plate_size_m);
+  emit(&out, "triangle_side_m", s.deck.emulator.triangle_side_m);
+  emit(&out, "arm_length_m", s.deck.emulator.arm_length_m);
+  emit(&out, "joint_offset_m", s.deck.emulator.joint_offset_m);
+  emit(&out, "mean_height_m", s.deck.emulator.mean_height_m);
+  emitSinusoids(
+      &out, "servos", "amplitude_m",
+      std::vector<Sinusoid>(s.deck.emulator.servos.begin(), s.deck.emulator.servos.end()));
+  out << YAML::EndMap;
+  out << YAML::Key << "ship" << YAML::Value << YAML::BeginMap;
+  emitSinusoids(&out, "heave", "amplitude_m", s.deck.ship.heave);
+  emitSinusoids(&out, "roll", "amplitude_rad", s.deck.ship.roll);
+  emitSinusoids(&out, "pitch", "amplitude_rad", s.deck.ship.pitch);
+  emit(&out, "forward_speed_mps", s.deck.ship.forward_speed_mps);
+  emit(&out, "deck_length_m", s.deck.ship.deck_length_m);
+  emit(&out, "deck_width_m", s.deck.ship.deck_width_m);
+  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "pad" << YAML::Value << YAML::BeginMap;
+  emit(&out, "plate_size_m", s.pad.plate_size_m);
+  emit(&out, "h_length_m", s.pad.h_length_m);
+  emit(&out, "h_width_m", s.pad.h_width_m);
+  emit(&out, "h_bar_width_m", s.pad.h_bar_width_m);
+  emit(&out, "h_crossbar_height_m", s.pad.h_crossbar_height_m);
+  emit(&out, "led_offset_m", s.pad.led_offset_m);
+  emit(&out, "led_radius_m", s.pad.led_radius_m);
+  out << YAML::EndMap;
+  const DroneParams& d = s.drone;
+  out << YAML::Key << "drone" << YAML::Value << YAML::BeginMap;
+  emit(&out, "mass_kg", d.mass_kg);
+  emitVector(&out, "body_size_m", d.body_size_m);
+  emit(&out, "lens_above_bottom_m", d.lens_above_bottom_m);
+  emit(&out, "attitude_time_constant_s", d.attitude_time_constant_s);
+  emit(&out, "yaw_rate_time_constant_s", d.yaw_rate_time_constant_s);
+  emit(&out, "vertical_speed_time_constant_s", d.vertical_speed_time_constant_s);
+  emit(&out, "max_tilt_rad", d.max_tilt_rad);
+  emit(&out, "max_yaw_rate_radps", d.max_yaw_rate_radps);
+  emit(&out, "max_vertical_speed_mps", d.max_vertical_speed_mps);
+  emit(&out, "max_vertical_accel_mps2", d.max_vertical_accel_mps2);
+  emit(&out, "max_thrust_to_weight", d.max_thrust_to_weight);
+  emit(&out, "horizontal_drag_n_s_per_m", d.horizontal_drag_n_s_per_m);
+  emit(&out, "vertical_drag_n_s_per_m", d.vertical_drag_n_s_per_m);
+  emit(&out, "takeoff_height_m", d.takeoff_height_m);
+  emit(&out, "takeoff_speed_mps", d.takeoff_speed_mps);
+  emit(&out, "land_speed_mps", d.land_speed_mps);
+  emit(&out, "command_timeout_s", d.command_timeout_s);
+  emit(&out, "friction", d.friction);
+  emit(&out, "restitution", d.restitution);
+  out << YAML::EndMap;
+  out << YAML::Key << "cameras" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "front" << YAML::Value << YAML::BeginMap;
+  emitEffects(&out, s.front_camera);
+  emit(&out, "axis_depression_rad", s.front_camera_model.axis_depression_rad);
+  emit(&out, "fov_u_rad", s.front_camera_model.fov_u_rad);
+  emit(&out, "fov_v_rad", s.front_camera_model.fov_v_rad);
+  emitVector(&out, "lens_in_body_m", s.front_camera_lens_in_body_m);
+  out << YAML::EndMap;
+  out << YAML::Key << "bottom" << YAML::Value << YAML::BeginMap;
+  emitEffects(&out, s.bottom_camera);
+  emit(&out, "k_over_f", s.bottom_camera_model.k_over_f);
+  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
+  emit(&out, "rate_hz", s.imu.rate_hz);
+  emit(&out, "roll_pitch_noise_std_rad", s.imu.roll_pitch_noise_std_rad);
+  emit(&out, "yaw_noise_std_rad", s.imu.yaw_noise_std_rad);
+  emit(&out, "yaw_drift_flying_radps", s.imu.yaw_drift_flying_radps);
+  emit(&out, "yaw_drift_ground_radps", s.imu.yaw_drift_ground_radps);
+  emit(&out, "gyro_noise_std_radps", s.imu.gyro_noise_std_radps);
+  emit(&out, "accel_noise_std_mps2", s.imu.accel_noise_std_mps2);
+  out << YAML::EndMap;
+  out << YAML::Key << "sonar" << YAML::Value << YAML::BeginMap;
+  emit(&out, "rate_hz", s.sonar.rate_hz);
+  emit(&out, "noise_std_m", s.sonar.noise_std_m);
+  emit(&out, "min_range_m", s.sonar.min_range_m);
+  emit(&out, "max_range_m", s.sonar.max_range_m);
+  emit(&out, "field_of_view_rad", s.sonar.field_of_view_rad);
+  out << YAML::EndMap;
+  out << YAML::Key << "wind" << YAML::Value << YAML::BeginMap;
+  emitVector(&out, "steady_mps", s.wind.steady_mps);
+  out << YAML::EndMap;
+  out << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
+  emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
+  emit(&out, "latency_s", s.faults.latency_s);
+  emit(&out, "sonar_outlier_probability", s.sonar.outlier_probability);
+  out << YAML::Key << "gusts" << YAML::Value << YAML::BeginMap;
+  emit(&out, "rate_per_s", s.wind.gust_rate_per_s);
+  emit(&out, "speed_mps", s.wind.gust_speed_mps);
+  emit(&out, "duration_s", s.wind.gust_duration_s);
+  out << YAML::EndMap;
+  out << YAML::Key << "distractor_lights" << YAML::Value << YAML::BeginSeq;
+  for (const RedLight& light : s.faults.distractor_lights) {
+    out << YAML::Flow << YAML::BeginMap;
+    emitVector(&out, "position_m", light.position_m);
+    emit(&out, "radius_m", light.radius_m);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap;
+  emit(&out, "background", s.render.background == Background::kFloor ? "floor" : "sea");
+  emit(&out, "pad_texture_pixels_per_m", s.render.pad_texture_pixels_per_m);
+  emit(&out, "floor_texture_pixels_per_m", s.render.floor_texture_pixels_per_m);
+  emit(&out, "floor_extent_m", s.render.floor_extent_m);
+  emit(&out, "led_core_min_radius_px", s.render.led_core_min_radius_px);
+  emit(&out, "led_glow_sigma_px", s.render.led_glow_sigma_px);
+  emit(&out, "led_glow_strength", s.render.led_glow_strength);
+  emit(&out, "texture_seed", s.render.texture_seed);
+  out << YAML::EndMap << YAML::EndMap;
+  return out.c_str();
+}
+
+Scenario parseScenario(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw ScenarioError(std::string("scenario: not valid YAML: ") + error.what());
+  }
+  Scenario scenario;
+  parseInto(root, &scenario);
+  scenario.validate();
+  return scenario;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream file(path);
+  if (!file)
+    throw ScenarioError("scenario file '" + path + "' cannot be read");
+  std::stringstream text;
+  text << file.rdbuf();
+  try {
+    return parseScenario(text.str());
+  } catch (const ScenarioError& error) {
+    throw ScenarioError(path + ": " + error.what());
+  }
+}
+
+}  // namespace deck_sim

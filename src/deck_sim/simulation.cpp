@@ -1,0 +1,202 @@
+#include "deck_sim/simulation.h"
+
+#include <cmath>
+
+namespace deck_sim {
+
+namespace {
+
+// One generator per subsystem, all from the scenario's seed.
+std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), id};
+  return std::mt19937_64(seq);
+}
+
+int divider(double physics_hz, double rate_hz) {
+  return static_cast<int>(std::lround(physics_hz / rate_hz));
+}
+
+double uniform(std::mt19937_64* rng, double half_width) {
+  if (half_width <= 0.0)
+    return 0.0;
+  return std::uniform_real_distribution<double>(-half_width, half_width)(*rng);
+}
+
+}  // namespace
+
+void SensorOutputs::clear() {
+  imu.clear();
+  sonar.clear();
+  frames.clear();
+  truth.clear();
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario),
+      rng_initial_(stream(scenario.seed, 0)),
+      rng_imu_(stream(scenario.seed, 1)),
+      rng_sonar_(stream(scenario.seed, 2)),
+      rng_front_(stream(scenario.seed, 3)),
+      rng_bottom_(stream(scenario.seed, 4)),
+      rng_faults_(stream(scenario.seed, 5)),
+      rng_wind_(stream(scenario.seed, 6)) {
+  scenario_.validate();
+  physics_step_s_ = 1.0 / scenario_.physics_rate_hz;
+  camera_divider_ = divider(scenario_.physics_rate_hz, scenario_.camera_rate_hz);
+  imu_divider_ = divider(scenario_.physics_rate_hz, scenario_.imu.rate_hz);
+  sonar_divider_ = divider(scenario_.physics_rate_hz, scenario_.sonar.rate_hz);
+  latency_steps_ = std::llround(scenario_.faults.latency_s * scenario_.physics_rate_hz);
+
+  const InitialConditions& init = scenario_.initial;
+  start_.position_m = init.position_m;
+  for (int i = 0; i < 3; ++i)
+    start_.position_m[i] += uniform(&rng_initial_, init.position_spread_m[i]);
+  start_.yaw_rad =
+      deck_landing::geometry::wrapAngle(init.yaw_rad + uniform(&rng_initial_, init.yaw_spread_rad));
+  start_.flying = init.flying;
+
+  const DeckConfig& d = scenario_.deck;
+  switch (d.model) {
+    case DeckModelType::kStationary:
+      deck_ = std::make_shared<StationaryDeck>(d.position_m, d.pad_angle_rad);
+      break;
+    case DeckModelType::kEmulator:
+      deck_ = std::make_shared<EmulatorDeck>(d.emulator, d.position_m, d.pad_angle_rad);
+      break;
+    case DeckModelType::kShip:
+      deck_ = std::make_shared<ShipDeck>(d.ship, d.position_m, d.pad_angle_rad);
+      break;
+  }
+  WorldParams world;
+  world.floor_height_m = d.floor_height_m;
+  world.deck_size_m = d.model == DeckModelType::kShip
+                          ? Eigen::Vector2d(d.ship.deck_length_m, d.ship.deck_width_m)
+                          : Eigen::Vector2d(scenario_.pad.plate_size_m, scenario_.pad.plate_size_m);
+  world_ = std::make_unique<World>(world, scenario_.drone, deck_, start_);
+  imu_ = std::make_unique<ImuModel>(scenario_.imu, world.gravity_mps2, &rng_imu_);
+  sonar_ = std::make_unique<SonarModel>(scenario_.sonar, &rng_sonar_);
+  textures_ = std::make_shared<SceneTextures>(scenario_.sceneParams());
+  front_renderer_ = std::make_unique<CameraRenderer>(
+      textures_, scenario_.front_camera_model.width_px, scenario_.front_camera_model.height_px,
+      scenario_.seed * 2 + 1);
+  bottom_renderer_ = std::make_unique<CameraRenderer>(
+      textures_, scenario_.bottom_camera_model.width_px, scenario_.bottom_camera_model.height_px,
+      scenario_.seed * 2 + 2);
+  for (int i = 0; i < kPoolSize; ++i) {
+    front_pool_.emplace_back(scenario_.front_camera_model.height_px,
+                             scenario_.front_camera_model.width_px, CV_8UC3);
+    bottom_pool_.emplace_back(scenario_.bottom_camera_model.height_px,
+                              scenario_.bottom_camera_model.width_px, CV_8UC3);
+  }
+}
+
+CommandResult Simulation::command(const AttitudeSetpoint& setpoint) {
+  const CommandResult result = world_->setCommand(setpoint);
+  if (result == CommandResult::kRejected)
+    ++counters_.commands_rejected;
+  if (result == CommandResult::kClamped)
+    ++counters_.commands_clamped;
+  return result;
+}
+
+CameraView Simulation::frontView() const {
+  return frontCameraView(scenario_.front_camera_model, world_->droneState().pose,
+                         scenario_.front_camera_lens_in_body_m);
+}
+
+CameraView Simulation::bottomView() const {
+  return bottomCameraView(scenario_.bottom_camera_model, world_->droneState().pose);
+}
+
+void Simulation::updateWind() {
+  const WindConfig& w = scenario_.wind;
+  const double t = timeS();
+  Eigen::Vector3d gust = Eigen::Vector3d::Zero();
+  if (w.gust_rate_per_s > 0.0) {
+    if (gust_start_s_ >= 0.0 && t - gust_start_s_ >= w.gust_duration_s)
+      gust_start_s_ = -1.0;
+    if (gust_start_s_ < 0.0 && std::bernoulli_distribution(
+                                   std::min(1.0, w.gust_rate_per_s * physics_step_s_))(rng_wind_)) {
+      gust_start_s_ = t;
+      const double heading = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng_wind_);
+      gust_direction_ = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+      ++counters_.gusts;
+    }
+    if (gust_start_s_ >= 0.0) {
+      const double s = std::sin(M_PI * (t - gust_start_s_) / w.gust_duration_s);
+      gust = gust_direction_ * (w.gust_speed_mps * s * s);
+    }
+  }
+  wind_mps_ = w.steady_mps + gust;
+  world_->setWind(wind_mps_);
+}
+
+void Simulation::captureFrame(Camera camera, SensorOutputs* out) {
+  const bool front = camera == Camera::kFront;
+  std::uint64_t& sequence = front ? front_sequence_ : bottom_sequence_;
+  ++sequence;
+  if (scenario_.faults.frame_drop_probability > 0.0 &&
+      std::bernoulli_distribution(scenario_.faults.frame_drop_probability)(rng_faults_)) {
+    ++counters_.frames_dropped;
+    return;
+  }
+  std::vector<cv::Mat>& pool = front ? front_pool_ : bottom_pool_;
+  int& slot = front ? front_slot_ : bottom_slot_;
+  cv::Mat& buffer = pool[slot];
+  slot = (slot + 1) % kPoolSize;
+  // A buffer still held by a consumer (or a delayed frame) is left to it; render into a new one.
+  if (buffer.u && buffer.u->refcount > 1)
+    buffer = cv::Mat();
+  const CameraView view = front ? frontView() : bottomView();
+  CameraRenderer& renderer = front ? *front_renderer_ : *bottom_renderer_;
+  renderer.render(view, world_->deckState().pose, scenario_.faults.distractor_lights,
+                  front ? scenario_.front_camera : scenario_.bottom_camera,
+                  front ? &rng_front_ : &rng_bottom_, &buffer);
+  ++counters_.frames_rendered;
+  CameraFrame frame;
+  frame.camera = camera;
+  frame.stamp_s = timeS();
+  frame.sequence = sequence;
+  frame.image = buffer;
+  if (latency_steps_ == 0) {
+    out->frames.push_back(frame);
+  } else {
+    pending_.push_back({step_ + latency_steps_, frame});
+  }
+}
+
+void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
+  for (std::int64_t i = 0; i < steps; ++i) {
+    updateWind();
+    world_->step(physics_step_s_);
+    ++step_;
+    ++counters_.physics_steps;
+    const double t = timeS();
+    if (step_ % imu_divider_ == 0) {
+      const DroneState truth = world_->droneState();
+      out->imu.push_back(imu_->sample(truth, world_->rotorsOn(), t));
+      TruthSample sample;
+      sample.stamp_s = t;
+      sample.drone = truth;
+      sample.deck = world_->deckState();
+      sample.mode = world_->mode();
+      out->truth.push_back(sample);
+    }
+    if (step_ % sonar_divider_ == 0)
+      out->sonar.push_back(sonar_->sample(*world_, t));
+    if (step_ % camera_divider_ == 0) {
+      captureFrame(Camera::kFront, out);
+      captureFrame(Camera::kBottom, out);
+    }
+    while (!pending_.empty() && pending_.front().release_step <= step_) {
+      out->frames.push_back(pending_.front().frame);
+      pending_.pop_front();
+    }
+  }
+}
+
+void Simulation::advance(double duration_s, SensorOutputs* out) {
+  advanceSteps(std::llround(duration_s / physics_step_s_), out);
+}
+
+}  // namespace deck_sim

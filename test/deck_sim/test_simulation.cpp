@@ -1,0 +1,211 @@
+// The Simulation: every sensor at its rate, frames delayed and dropped by the faults, the initial
+// draw within its ranges, and determinism (the same scenario and seed give bit-identical sensor
+// streams; another seed does not).
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "deck_sim/simulation.h"
+
+using namespace deck_sim;
+
+namespace {
+
+const std::string kDir = DECK_SIM_SCENARIO_DIR;
+
+// A recording of every output of a run, copied (frames included).
+struct Recording {
+  std::vector<ImuSample> imu;
+  std::vector<SonarSample> sonar;
+  std::vector<TruthSample> truth;
+  std::vector<std::pair<double, cv::Mat>> frames;
+};
+
+// Takes off, flies a fixed command pattern, lands: a run that exercises everything.
+Recording run(const Scenario& scenario, double duration_s) {
+  Simulation sim(scenario);
+  Recording rec;
+  SensorOutputs out;
+  sim.takeoff();
+  const int periods = static_cast<int>(duration_s / sim.cameraPeriodS());
+  for (int k = 0; k < periods; ++k) {
+    AttitudeSetpoint cmd;
+    cmd.pitch_rad = 0.05 * std::sin(0.3 * k);
+    cmd.roll_rad = 0.04 * std::cos(0.2 * k);
+    cmd.yaw_rate_radps = 0.2;
+    cmd.vertical_speed_mps = k < 60 ? 0.3 : -0.3;
+    sim.command(cmd);
+    out.clear();
+    sim.advanceSteps(sim.stepsPerCameraFrame(), &out);
+    rec.imu.insert(rec.imu.end(), out.imu.begin(), out.imu.end());
+    rec.sonar.insert(rec.sonar.end(), out.sonar.begin(), out.sonar.end());
+    rec.truth.insert(rec.truth.end(), out.truth.begin(), out.truth.end());
+    for (const CameraFrame& f : out.frames)
+      rec.frames.emplace_back(f.stamp_s, f.image.clone());
+  }
+  return rec;
+}
+
+Scenario noisyScenario() {
+  Scenario s = loadScenario(kDir + "/landing_moving.yaml");
+  s.faults.frame_drop_probability = 0.2;
+  s.sonar.outlier_probability = 0.1;
+  s.wind.gust_rate_per_s = 0.5;
+  s.faults.distractor_lights.push_back({Eigen::Vector3d(0.5, -0.5, -0.15), 0.02});
+  return s;
+}
+
+}  // namespace
+
+TEST(Simulation, EverySensorAtItsRate) {
+  Scenario s = loadScenario(kDir + "/hover_stationary.yaml");
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(2.0, &out);
+  EXPECT_DOUBLE_EQ(sim.timeS(), 2.0);
+  EXPECT_EQ(out.imu.size(), 200u);
+  EXPECT_EQ(out.truth.size(), 200u);
+  EXPECT_EQ(out.sonar.size(), 50u);
+  ASSERT_EQ(out.frames.size(), 80u);  // 20 Hz from each camera
+  int front = 0;
+  for (size_t i = 0; i < out.frames.size(); ++i) {
+    const CameraFrame& f = out.frames[i];
+    EXPECT_NEAR(f.stamp_s, 0.05 * (i / 2 + 1), 1e-12);
+    EXPECT_EQ(f.image.cols, 640);
+    EXPECT_EQ(f.image.rows, 360);
+    EXPECT_EQ(f.image.type(), CV_8UC3);
+    if (f.camera == Camera::kFront)
+      ++front;
+  }
+  EXPECT_EQ(front, 40);
+  EXPECT_NEAR(out.imu.back().stamp_s, 2.0, 1e-12);
+  EXPECT_NEAR(out.sonar.front().stamp_s, 0.04, 1e-12);
+  // Hovering 1 m above the H: the sonar sees the deck about 1 m below.
+  EXPECT_EQ(out.sonar.back().surface, Surface::kDeck);
+  EXPECT_NEAR(out.sonar.back().range_m, 1.0, 0.03);
+}
+
+TEST(Simulation, InitialDrawsStayInTheirRanges) {
+  Scenario s = loadScenario(kDir + "/approach.yaml");
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    s.seed = seed;
+    Simulation sim(s);
+    const Eigen::Vector3d p = sim.start().position_m;
+    EXPECT_LE(std::fabs(p.x() - 0.0), 0.9);
+    EXPECT_LE(std::fabs(p.y() + 2.0), 0.3);
+    EXPECT_EQ(sim.flightMode(), FlightMode::kLanded);
+    // On the floor, at the drawn place.
+    const DroneState d = sim.droneTruth();
+    EXPECT_NEAR(d.pose.translation().x(), p.x(), 1e-5);
+    EXPECT_NEAR(d.pose.translation().z(), s.deck.floor_height_m + s.drone.lens_above_bottom_m,
+                2e-3);
+    EXPECT_NEAR(d.attitude.yaw_rad, sim.start().yaw_rad, 1e-5);
+  }
+  s.seed = 1;
+  const double yaw1 = Simulation(s).start().yaw_rad;
+  s.seed = 2;
+  EXPECT_NE(Simulation(s).start().yaw_rad, yaw1);
+}
+
+TEST(Simulation, SameSeedGivesBitIdenticalSensorStreams) {
+  const Scenario s = noisyScenario();
+  const Recording a = run(s, 6.0), b = run(s, 6.0);
+  ASSERT_EQ(a.imu.size(), b.imu.size());
+  ASSERT_EQ(a.sonar.size(), b.sonar.size());
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  ASSERT_GT(a.frames.size(), 100u);
+  ASSERT_LT(a.frames.size(), 240u);  // some were dropped
+  for (size_t i = 0; i < a.imu.size(); ++i) {
+    ASSERT_EQ(a.imu[i].attitude.roll_rad, b.imu[i].attitude.roll_rad) << i;
+    ASSERT_EQ(a.imu[i].attitude.yaw_rad, b.imu[i].attitude.yaw_rad) << i;
+    ASSERT_EQ(a.imu[i].linear_acceleration_mps2, b.imu[i].linear_acceleration_mps2) << i;
+    ASSERT_EQ(a.imu[i].angular_velocity_radps, b.imu[i].angular_velocity_radps) << i;
+    ASSERT_EQ(a.truth[i].drone.pose.matrix(), b.truth[i].drone.pose.matrix()) << i;
+  }
+  bool any_outlier = false;
+  for (size_t i = 0; i < a.sonar.size(); ++i) {
+    ASSERT_EQ(std::memcmp(&a.sonar[i].range_m, &b.sonar[i].range_m, sizeof(double)), 0) << i;
+    any_outlier = any_outlier || a.sonar[i].outlier;
+  }
+  EXPECT_TRUE(any_outlier);
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    ASSERT_EQ(a.frames[i].first, b.frames[i].first);
+    ASSERT_EQ(cv::norm(a.frames[i].second, b.frames[i].second, cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  // A different seed changes the streams.
+  Scenario other = s;
+  other.seed = s.seed + 1;
+  const Recording c = run(other, 2.0);
+  bool differs = false;
+  for (size_t i = 0; i < c.imu.size() && !differs; ++i)
+    differs = c.imu[i].attitude.roll_rad != a.imu[i].attitude.roll_rad;
+  EXPECT_TRUE(differs);
+}
+
+TEST(Simulation, LatencyDelaysFramesAndKeepsTheirCaptureStamp) {
+  Scenario s;
+  s.faults.latency_s = 0.12;
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(0.05 + 0.12 - 0.0025, &out);
+  EXPECT_TRUE(out.frames.empty());
+  sim.advance(0.0025, &out);
+  ASSERT_EQ(out.frames.size(), 2u);
+  EXPECT_NEAR(out.frames[0].stamp_s, 0.05, 1e-12);
+  // Delayed frames keep their pixels although newer frames were rendered meanwhile.
+  out.clear();
+  sim.advance(1.0, &out);
+  EXPECT_EQ(out.frames.size(), 40u);
+  for (size_t i = 2; i < out.frames.size(); ++i) {
+    EXPECT_NE(out.frames[i].image.data, out.frames[i - 2].image.data);
+  }
+}
+
+TEST(Simulation, FrameDropsAreCountedAndLeaveGapsInTheSequence) {
+  Scenario s;
+  s.faults.frame_drop_probability = 0.5;
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(10.0, &out);
+  const SimulationCounters& c = sim.counters();
+  EXPECT_EQ(c.frames_rendered + c.frames_dropped, 400u);
+  EXPECT_GT(c.frames_dropped, 150u);
+  EXPECT_LT(c.frames_dropped, 250u);
+  EXPECT_EQ(out.frames.size(), c.frames_rendered);
+}
+
+TEST(Simulation, NonFiniteCommandsAreCountedAndTheDroneHovers) {
+  Simulation sim(loadScenario(kDir + "/hover_stationary.yaml"));
+  SensorOutputs out;
+  AttitudeSetpoint bad;
+  bad.pitch_rad = NAN;
+  for (int i = 0; i < 40; ++i) {
+    EXPECT_EQ(sim.command(bad), CommandResult::kRejected);
+    sim.advanceSteps(sim.stepsPerCameraFrame(), &out);
+  }
+  EXPECT_EQ(sim.counters().commands_rejected, 40u);
+  EXPECT_NEAR(sim.droneTruth().pose.translation().z(), 1.0, 0.02);
+  AttitudeSetpoint big;
+  big.roll_rad = 2.0;
+  EXPECT_EQ(sim.command(big), CommandResult::kClamped);
+  EXPECT_EQ(sim.counters().commands_clamped, 1u);
+}
+
+TEST(Simulation, GustsPushTheDrone) {
+  Scenario s = loadScenario(kDir + "/hover_stationary.yaml");
+  s.wind.gust_rate_per_s = 2.0;
+  s.wind.gust_speed_mps = 3.0;
+  Simulation sim(s);
+  SensorOutputs out;
+  double max_wind = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    sim.advanceSteps(sim.stepsPerCameraFrame(), &out);
+    max_wind = std::max(max_wind, sim.windMps().norm());
+  }
+  EXPECT_GE(sim.counters().gusts, 3u);  // 2 s each, one at a time: about 4 in 10 s
+  EXPECT_GT(max_wind, 2.0);
+  EXPECT_LE(max_wind, 3.0 + 1e-9);
+  EXPECT_GT((sim.droneTruth().pose.translation() - sim.start().position_m).head<2>().norm(), 0.1);
+}
