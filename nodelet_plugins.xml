@@ -6,4 +6,9 @@
       <description>Broadcasts the estimated tf N -> L -> B from deck_landing/StateEstimate.</description>
     </class>
   </library>
+  <library path="lib/libdeck_sim_simulator">
+    <class name="deck_landing/Simulator" type="deck_sim::SimulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Bullet drone-and-deck simulator: cameras, IMU, sonar, ground truth, tf and /clock.</description>
+    </class>
+  </library>
 </class_libraries>

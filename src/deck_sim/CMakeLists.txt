@@ -30,3 +30,26 @@ add_executable(render_samples tools/render_samples.cpp)
 target_link_libraries(render_samples deck_sim_core)
 deck_landing_warnings(render_samples)
 install(TARGETS render_samples RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The ROS wrapper and the deck_landing/Simulator nodelet; simulator_node loads it standalone.
+deck_landing_ros_library(deck_sim_simulator simulator_ros.cpp simulator_nodelet.cpp)
+target_include_directories(deck_sim_simulator SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_simulator deck_sim_core)
+
+add_executable(simulator_node simulator_node.cpp)
+target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(simulator_node ${catkin_LIBRARIES})
+deck_landing_warnings(simulator_node)
+install(TARGETS simulator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_simulator_node
+    ${PROJECT_SOURCE_DIR}/test/deck_sim/simulator.test
+    ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulator_node.cpp)
+  if(TARGET test_simulator_node)
+    target_include_directories(test_simulator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_simulator)
+    target_link_libraries(test_simulator_node ${catkin_LIBRARIES})
+  endif()
+endif()

@@ -1,0 +1,16 @@
+# Parameters of the deck_landing/Simulator nodelet (private: ~name). What a trial simulates (deck
+# motion, drone, noise, faults, seed) is the scenario file; config/scenarios/reference.yaml lists
+# every scenario key with its default and unit.
+scenario: ""                 # path of the scenario YAML; "" for the built-in defaults (sim.launch sets it)
+seed: -1                     # overrides the scenario's seed when >= 0 [-]
+mode: lockstep               # lockstep: one control period per answered tick; paced: real time x factor
+real_time_factor: 1.0        # paced mode: simulated seconds per wall second [-]
+lockstep_timeout_s: 1.0      # lockstep: step on after this much wall time without an answering cmd [s]
+duration_s: 0.0              # stop stepping after this much simulated time; 0 runs forever [s]
+inertial_frame: N            # ground truth and tf parent
+body_truth_frame: B_truth    # the drone's true body frame (child of N)
+body_frame: B                # the (estimated) body frame the cameras, IMU and sonar hang off
+deck_frame: deck             # the H centre on the deck (child of N)
+front_camera_frame: front_camera_optical
+bottom_camera_frame: bottom_camera_optical
+sonar_frame: sonar           # x along z_B (sensor_msgs/Range measures along x)

@@ -1,0 +1,81 @@
+// ROS wrapper of deck_sim::Simulation: owns the simulated clock (/clock), publishes the sensors,
+// ground truth and tf, and takes ardrone_autonomy-like commands. See README_parts/sim.md.
+//
+// Modes: lockstep (default) advances one control period (one camera frame) only after a `cmd`
+// answering the last sensor tick has arrived (header.stamp >= the tick's stamp), or after
+// ~lockstep_timeout_s of wall time, or at once when nobody publishes `cmd`; paced runs at
+// ~real_time_factor.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <std_msgs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "deck_landing/AttitudeCommand.h"
+#include "deck_sim/simulation.h"
+
+namespace deck_sim {
+
+class SimulatorRos {
+ public:
+  /// Reads ~parameters (config/sim.yaml) and the scenario; throws std::invalid_argument naming a
+  /// bad parameter or scenario key. Starts the simulation thread.
+  SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~SimulatorRos();
+  SimulatorRos(const SimulatorRos&) = delete;
+  SimulatorRos& operator=(const SimulatorRos&) = delete;
+
+ private:
+  void loop();
+  void publish(const SensorOutputs& out, double now_s);
+  void publishStatic();
+  void onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg);
+  void onTakeoff(const std_msgs::Empty::ConstPtr&);
+  void onLand(const std_msgs::Empty::ConstPtr&);
+  void onReset(const std_msgs::Empty::ConstPtr&);
+
+  ros::NodeHandle nh_, private_nh_;
+  std::unique_ptr<Simulation> sim_;
+  std::mutex sim_mutex_;  // guards sim_ between the loop and the callbacks
+
+  // Parameters.
+  bool lockstep_ = true;
+  double real_time_factor_ = 1.0;
+  double lockstep_timeout_s_ = 1.0;
+  double duration_s_ = 0.0;
+  std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
+  std::string front_optical_frame_, bottom_optical_frame_, sonar_frame_;
+
+  // Lockstep hand-shake.
+  std::mutex tick_mutex_;
+  std::condition_variable tick_cv_;
+  double last_tick_s_ = -1.0;
+  bool answered_ = true;
+  std::uint64_t lockstep_timeouts_ = 0;
+
+  std::uint64_t rejected_commands_ = 0;
+  std::uint64_t clamped_commands_ = 0;
+
+  image_transport::ImageTransport it_;
+  image_transport::CameraPublisher front_pub_, bottom_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_;
+  ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  int chunk_steps_ = 1;
+
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace deck_sim

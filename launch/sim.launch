@@ -1,0 +1,30 @@
+<!-- The Bullet drone-and-deck simulator (deck_landing/Simulator) in a nodelet manager. It owns the
+     simulated clock: every node of the run uses /use_sim_time.
+     roslaunch deck_landing sim.launch scenario:=$(rospack find deck_landing)/config/scenarios/hover_moving.yaml
+     roslaunch deck_landing sim.launch rviz:=true mode:=paced rate:=1.0 -->
+<launch>
+  <arg name="scenario" default="$(find deck_landing)/config/scenarios/hover_stationary.yaml"/>
+  <arg name="seed" default="-1"/>                 <!-- >= 0 overrides the scenario's seed -->
+  <arg name="rviz" default="false"/>
+  <arg name="mode" default="lockstep"/>           <!-- lockstep | paced -->
+  <arg name="rate" default="1.0"/>                <!-- paced mode's real-time factor -->
+  <arg name="duration" default="0.0"/>            <!-- simulated seconds to run; 0 forever -->
+  <arg name="lockstep_timeout" default="1.0"/>    <!-- wall seconds to wait for an answering cmd -->
+  <arg name="manager" default="deck_landing_manager"/>
+  <arg name="start_manager" default="true"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+        output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="simulator" args="load deck_landing/Simulator $(arg manager)"
+        output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/sim.yaml"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="real_time_factor" value="$(arg rate)"/>
+    <param name="duration_s" value="$(arg duration)"/>
+    <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
+</launch>

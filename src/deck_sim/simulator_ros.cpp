@@ -1,0 +1,419 @@
+#include "deck_sim/ros/simulator.h"
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
+#include <sensor_msgs/image_encodings.h>
+#include <std_msgs/String.h>
+#include <std_msgs/UInt64.h>
+
+#include "deck_landing/ros/message_checks.h"
+
+namespace deck_sim {
+
+namespace {
+
+std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::string& fallback) {
+  const std::string value = nh.param(name, fallback);
+  if (value.empty())
+    throw std::invalid_argument("parameter ~" + name + " must not be empty");
+  return value;
+}
+
+ros::Time stamp(double t_s) {
+  return ros::Time(t_s);
+}
+
+geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
+  geometry_msgs::Quaternion m;
+  m.w = q.w();
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  return m;
+}
+
+geometry_msgs::Transform toTransform(const Eigen::Isometry3d& pose) {
+  geometry_msgs::Transform t;
+  t.translation.x = pose.translation().x();
+  t.translation.y = pose.translation().y();
+  t.translation.z = pose.translation().z();
+  t.rotation = toMsg(Eigen::Quaterniond(pose.linear()));
+  return t;
+}
+
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& pose) {
+  geometry_msgs::Pose p;
+  p.position.x = pose.translation().x();
+  p.position.y = pose.translation().y();
+  p.position.z = pose.translation().z();
+  p.orientation = toMsg(Eigen::Quaterniond(pose.linear()));
+  return p;
+}
+
+sensor_msgs::CameraInfo cameraInfo(const CameraView& view, const std::string& frame) {
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = frame;
+  info.width = view.width_px;
+  info.height = view.height_px;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      info.K[3 * r + c] = view.intrinsics(r, c);
+      info.P[4 * r + c] = view.intrinsics(r, c);
+    }
+  }
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return info;
+}
+
+}  // namespace
+
+SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), private_nh_(private_nh), it_(nh) {
+  // The scenario, and the seed that overrides its own when >= 0.
+  const std::string scenario_path = private_nh_.param<std::string>("scenario", "");
+  Scenario scenario;
+  if (!scenario_path.empty()) {
+    scenario = loadScenario(scenario_path);  // ScenarioError (std::invalid_argument) names the key
+  }
+  int seed = private_nh_.param("seed", -1);
+  if (seed >= 0)
+    scenario.seed = static_cast<std::uint64_t>(seed);
+
+  const std::string mode = private_nh_.param<std::string>("mode", "lockstep");
+  if (mode != "lockstep" && mode != "paced")
+    throw std::invalid_argument("parameter ~mode must be 'lockstep' or 'paced', not '" + mode +
+                                "'");
+  lockstep_ = mode == "lockstep";
+  real_time_factor_ = private_nh_.param("real_time_factor", 1.0);
+  if (!std::isfinite(real_time_factor_) || real_time_factor_ <= 0.0 || real_time_factor_ > 1000.0)
+    throw std::invalid_argument("parameter ~real_time_factor must lie in (0, 1000]");
+  lockstep_timeout_s_ = private_nh_.param("lockstep_timeout_s", 1.0);
+  if (!std::isfinite(lockstep_timeout_s_) || lockstep_timeout_s_ <= 0.0)
+    throw std::invalid_argument("parameter ~lockstep_timeout_s must be positive [s]");
+  duration_s_ = private_nh_.param("duration_s", 0.0);
+  if (!std::isfinite(duration_s_) || duration_s_ < 0.0)
+    throw std::invalid_argument("parameter ~duration_s must not be negative (0: run forever) [s]");
+  inertial_frame_ = frameParam(private_nh_, "inertial_frame", "N");
+  body_truth_frame_ = frameParam(private_nh_, "body_truth_frame", "B_truth");
+  body_frame_ = frameParam(private_nh_, "body_frame", "B");
+  deck_frame_ = frameParam(private_nh_, "deck_frame", "deck");
+  front_optical_frame_ = frameParam(private_nh_, "front_camera_frame", "front_camera_optical");
+  bottom_optical_frame_ = frameParam(private_nh_, "bottom_camera_frame", "bottom_camera_optical");
+  sonar_frame_ = frameParam(private_nh_, "sonar_frame", "sonar");
+
+  sim_ = std::make_unique<Simulation>(scenario);
+  const int dividers[] = {
+      sim_->stepsPerCameraFrame(),
+      static_cast<int>(std::lround(scenario.physics_rate_hz / scenario.imu.rate_hz)),
+      static_cast<int>(std::lround(scenario.physics_rate_hz / scenario.sonar.rate_hz))};
+  chunk_steps_ = std::gcd(std::gcd(dividers[0], dividers[1]), dividers[2]);
+  ROS_INFO(
+      "simulator: scenario '%s', seed %llu, deck %s, %s mode%s; drone starts at (%.2f, %.2f, %.2f) "
+      "m, "
+      "yaw %.3f rad, %s",
+      scenario_path.empty() ? "<defaults>" : scenario_path.c_str(),
+      static_cast<unsigned long long>(scenario.seed), deckModelName(scenario.deck.model),
+      mode.c_str(), lockstep_ ? "" : (" x" + std::to_string(real_time_factor_)).c_str(),
+      sim_->start().position_m.x(), sim_->start().position_m.y(), sim_->start().position_m.z(),
+      sim_->start().yaw_rad, sim_->start().flying ? "flying" : "landed");
+  ROS_DEBUG_STREAM("simulator: scenario in effect:\n" << scenarioToYaml(scenario));
+
+  front_pub_ = it_.advertiseCamera("front_camera/image_raw", 2);
+  bottom_pub_ = it_.advertiseCamera("bottom_camera/image_raw", 2);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
+  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 20);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/drone", 50);
+  deck_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("ground_truth/deck", 50);
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
+  mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
+  cmd_sub_ =
+      nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
+  takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
+  land_sub_ = nh_.subscribe("land", 5, &SimulatorRos::onLand, this);
+  reset_sub_ = nh_.subscribe("reset", 5, &SimulatorRos::onReset, this);
+  publishStatic();
+  std_msgs::UInt64 zero;
+  rejected_pub_.publish(zero);
+
+  thread_ = std::thread(&SimulatorRos::loop, this);
+}
+
+SimulatorRos::~SimulatorRos() {
+  stop_ = true;
+  tick_cv_.notify_all();
+  if (thread_.joinable())
+    thread_.join();
+}
+
+void SimulatorRos::publishStatic() {
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  const CameraView front =
+      frontCameraView(sim_->scenario().front_camera_model, Eigen::Isometry3d::Identity(),
+                      sim_->scenario().front_camera_lens_in_body_m);
+  const CameraView bottom =
+      bottomCameraView(sim_->scenario().bottom_camera_model, Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d sonar = Eigen::Isometry3d::Identity();
+  // sensor_msgs/Range measures along x of its frame: the sonar's x is z_B.
+  sonar.linear() = Eigen::AngleAxisd(-M_PI_2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const std::pair<std::string, Eigen::Isometry3d> children[] = {
+      {front_optical_frame_, front.optical_in_n},
+      {bottom_optical_frame_, bottom.optical_in_n},
+      {sonar_frame_, sonar}};
+  for (const auto& child : children) {
+    geometry_msgs::TransformStamped t;
+    t.header.frame_id = body_frame_;
+    t.child_frame_id = child.first;
+    t.transform = toTransform(child.second);
+    transforms.push_back(t);
+  }
+  static_tf_.sendTransform(transforms);
+}
+
+void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg) {
+  AttitudeSetpoint sp;
+  sp.roll_rad = msg->roll;
+  sp.pitch_rad = msg->pitch;
+  sp.yaw_rate_radps = msg->yaw_rate;
+  sp.vertical_speed_mps = msg->vertical_speed;
+  CommandResult result;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    result = sim_->command(sp);
+  }
+  if (result == CommandResult::kRejected) {
+    ++rejected_commands_;
+    std_msgs::UInt64 count;
+    count.data = rejected_commands_;
+    rejected_pub_.publish(count);
+    ROS_WARN_THROTTLE(
+        1.0,
+        "simulator: ignored a command with a NaN or inf channel (%llu so far); the drone "
+        "keeps the last valid command and hovers when it ages",
+        static_cast<unsigned long long>(rejected_commands_));
+  } else if (result == CommandResult::kClamped) {
+    ++clamped_commands_;
+    ROS_WARN_THROTTLE(
+        1.0,
+        "simulator: command (roll %.3f, pitch %.3f, yaw rate %.3f, vz %.3f) clamped to the "
+        "drone's limits (%llu so far)",
+        msg->roll, msg->pitch, msg->yaw_rate, msg->vertical_speed,
+        static_cast<unsigned long long>(clamped_commands_));
+  }
+  // Lockstep: a command (valid or not) stamped at or after the last tick answers it.
+  {
+    std::lock_guard<std::mutex> lock(tick_mutex_);
+    if (msg->header.stamp.isZero() || msg->header.stamp.toSec() >= last_tick_s_ - 1e-9)
+      answered_ = true;
+  }
+  tick_cv_.notify_all();
+}
+
+void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  if (!sim_->takeoff()) {
+    ROS_WARN("simulator: takeoff ignored in mode '%s'", flightModeName(sim_->flightMode()));
+  } else {
+    ROS_INFO("simulator: takeoff");
+  }
+}
+
+void SimulatorRos::onLand(const std_msgs::Empty::ConstPtr&) {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  if (!sim_->land()) {
+    ROS_WARN("simulator: land ignored in mode '%s'", flightModeName(sim_->flightMode()));
+  } else {
+    ROS_INFO("simulator: land");
+  }
+}
+
+void SimulatorRos::onReset(const std_msgs::Empty::ConstPtr&) {
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  sim_->toggleEmergency();
+  ROS_WARN("simulator: reset -> %s", flightModeName(sim_->flightMode()));
+}
+
+void SimulatorRos::loop() {
+  SensorOutputs out;
+  const ros::WallTime wall_start = ros::WallTime::now();
+  double sim_start_s = 0.0;
+  FlightMode last_mode = FlightMode::kEmergency;
+  bool announced_done = false;
+  while (!stop_ && ros::ok()) {
+    double now_s;
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      now_s = sim_->timeS();
+    }
+    if (duration_s_ > 0.0 && now_s >= duration_s_ - 1e-9) {
+      if (!announced_done)
+        ROS_INFO("simulator: reached ~duration_s = %.1f s of simulated time", duration_s_);
+      announced_done = true;
+      ros::WallDuration(0.05).sleep();
+      continue;
+    }
+    if (lockstep_) {
+      // Wait for the answer to the last tick, unless nobody commands the drone.
+      std::unique_lock<std::mutex> lock(tick_mutex_);
+      if (!answered_ && cmd_sub_.getNumPublishers() > 0) {
+        const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
+                                           [this] { return answered_ || stop_; });
+        if (!got) {
+          ++lockstep_timeouts_;
+          ROS_WARN_THROTTLE(
+              5.0,
+              "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
+              "stepping on (%llu timeouts)",
+              last_tick_s_, lockstep_timeout_s_,
+              static_cast<unsigned long long>(lockstep_timeouts_));
+        }
+      }
+    } else {
+      // Paced: simulated time runs at real_time_factor times the wall clock.
+      const double due_wall = (now_s - sim_start_s) / real_time_factor_;
+      const double ahead = due_wall - (ros::WallTime::now() - wall_start).toSec();
+      if (ahead > 0.0)
+        ros::WallDuration(ahead).sleep();
+    }
+    if (stop_)
+      break;
+
+    out.clear();
+    bool tick = false;
+    FlightMode mode;
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      sim_->advanceSteps(chunk_steps_, &out);
+      now_s = sim_->timeS();
+      tick = sim_->stepIndex() % sim_->stepsPerCameraFrame() == 0;
+      mode = sim_->flightMode();
+    }
+    if (tick) {
+      std::lock_guard<std::mutex> lock(tick_mutex_);
+      last_tick_s_ = now_s;
+      answered_ = false;
+    }
+    publish(out, now_s);
+    if (mode != last_mode) {
+      std_msgs::String name;
+      name.data = flightModeName(mode);
+      mode_pub_.publish(name);
+      last_mode = mode;
+    }
+  }
+}
+
+void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
+  // The clock first, so that a node receiving a message stamped now_s already has that time.
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp(now_s);
+  clock_pub_.publish(clock);
+
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  for (const TruthSample& truth : out.truth) {
+    nav_msgs::Odometry odom;
+    odom.header.stamp = stamp(truth.stamp_s);
+    odom.header.frame_id = inertial_frame_;
+    odom.child_frame_id = body_truth_frame_;
+    odom.pose.pose = toPose(truth.drone.pose);
+    // nav_msgs/Odometry's twist is in the child frame.
+    const Eigen::Vector3d v_body = truth.drone.pose.linear().transpose() * truth.drone.velocity_mps;
+    odom.twist.twist.linear.x = v_body.x();
+    odom.twist.twist.linear.y = v_body.y();
+    odom.twist.twist.linear.z = v_body.z();
+    odom.twist.twist.angular.x = truth.drone.angular_velocity_body_radps.x();
+    odom.twist.twist.angular.y = truth.drone.angular_velocity_body_radps.y();
+    odom.twist.twist.angular.z = truth.drone.angular_velocity_body_radps.z();
+    odom_pub_.publish(odom);
+
+    geometry_msgs::PoseStamped deck;
+    deck.header = odom.header;
+    deck.pose = toPose(truth.deck.pose);
+    deck_pub_.publish(deck);
+
+    geometry_msgs::TransformStamped t;
+    t.header = odom.header;
+    t.child_frame_id = body_truth_frame_;
+    t.transform = toTransform(truth.drone.pose);
+    transforms.push_back(t);
+    t.child_frame_id = deck_frame_;
+    t.transform = toTransform(truth.deck.pose);
+    transforms.push_back(t);
+  }
+  if (!transforms.empty())
+    tf_.sendTransform(transforms);
+
+  const Scenario& scenario = sim_->scenario();
+  for (const ImuSample& s : out.imu) {
+    sensor_msgs::Imu imu;
+    imu.header.stamp = stamp(s.stamp_s);
+    imu.header.frame_id = body_frame_;
+    imu.orientation = toMsg(s.orientation_body_to_inertial);
+    const double rp = std::max(1e-6, std::pow(scenario.imu.roll_pitch_noise_std_rad, 2));
+    imu.orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, std::pow(0.1, 2)};  // the yaw drifts
+    imu.angular_velocity.x = s.angular_velocity_radps.x();
+    imu.angular_velocity.y = s.angular_velocity_radps.y();
+    imu.angular_velocity.z = s.angular_velocity_radps.z();
+    const double g2 = std::max(1e-8, std::pow(scenario.imu.gyro_noise_std_radps, 2));
+    imu.angular_velocity_covariance = {g2, 0, 0, 0, g2, 0, 0, 0, g2};
+    imu.linear_acceleration.x = s.linear_acceleration_mps2.x();
+    imu.linear_acceleration.y = s.linear_acceleration_mps2.y();
+    imu.linear_acceleration.z = s.linear_acceleration_mps2.z();
+    const double a2 = std::max(1e-6, std::pow(scenario.imu.accel_noise_std_mps2, 2));
+    imu.linear_acceleration_covariance = {a2, 0, 0, 0, a2, 0, 0, 0, a2};
+    imu_pub_.publish(imu);
+  }
+  for (const SonarSample& s : out.sonar) {
+    sensor_msgs::Range range;
+    range.header.stamp = stamp(s.stamp_s);
+    range.header.frame_id = sonar_frame_;
+    range.radiation_type = sensor_msgs::Range::ULTRASOUND;
+    range.field_of_view = scenario.sonar.field_of_view_rad;
+    range.min_range = scenario.sonar.min_range_m;
+    range.max_range = scenario.sonar.max_range_m;
+    range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
+    sonar_pub_.publish(range);
+  }
+  for (const CameraFrame& f : out.frames) {
+    const bool front = f.camera == Camera::kFront;
+    image_transport::CameraPublisher& pub = front ? front_pub_ : bottom_pub_;
+    if (pub.getNumSubscribers() == 0)
+      continue;
+    sensor_msgs::ImagePtr image = boost::make_shared<sensor_msgs::Image>();
+    image->header.stamp = stamp(f.stamp_s);
+    image->header.seq = static_cast<std::uint32_t>(f.sequence);
+    image->header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
+    image->height = f.image.rows;
+    image->width = f.image.cols;
+    image->encoding = sensor_msgs::image_encodings::BGR8;
+    image->is_bigendian = 0;
+    image->step = static_cast<std::uint32_t>(f.image.cols * 3);
+    image->data.resize(static_cast<size_t>(image->step) * image->height);
+    for (int r = 0; r < f.image.rows; ++r) {
+      std::copy(f.image.ptr<uchar>(r), f.image.ptr<uchar>(r) + image->step,
+                image->data.data() + r * image->step);
+    }
+    const CameraView view =
+        front ? frontCameraView(scenario.front_camera_model, Eigen::Isometry3d::Identity())
+              : bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity());
+    sensor_msgs::CameraInfoPtr info =
+        boost::make_shared<sensor_msgs::CameraInfo>(cameraInfo(view, image->header.frame_id));
+    info->header = image->header;
+    pub.publish(image, info);
+  }
+}
+
+}  // namespace deck_sim

@@ -1,0 +1,234 @@
+// rostest: the simulator started from launch/sim.launch publishes every topic at its rate in sim
+// time, steps in lockstep with the commands, and answers cmd, takeoff and land.
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+#include <std_msgs/UInt64.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "deck_landing/AttitudeCommand.h"
+
+namespace {
+
+// Spins until `done` holds or `timeout_s` of wall time passed.
+template <typename Done>
+bool waitFor(Done done, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    if (done())
+      return true;
+    ros::WallDuration(0.002).sleep();
+  }
+  return done();
+}
+
+// Subscribes to everything; answers each bottom-camera frame with `command` (lockstep).
+class Harness {
+ public:
+  Harness() {
+    cmd_pub_ = nh_.advertise<deck_landing::AttitudeCommand>("cmd", 10);
+    takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1, true);
+    land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1, true);
+    subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
+        "front_camera/image_raw", 100, [this](const sensor_msgs::Image::ConstPtr& m) {
+          record("front_image", m->header.stamp);
+          image_ok_ = image_ok_ && m->width == 640 && m->height == 360 && m->encoding == "bgr8" &&
+                      m->header.frame_id == "front_camera_optical";
+        }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
+        "bottom_camera/image_raw", 100, [this](const sensor_msgs::Image::ConstPtr& m) {
+          record("bottom_image", m->header.stamp);
+          if (answering_) {
+            deck_landing::AttitudeCommand c = command;
+            c.header.stamp = m->header.stamp;
+            cmd_pub_.publish(c);
+          }
+        }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
+        "front_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          record("front_info", m->header.stamp);
+          front_fx_ = m->K[0];
+        }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
+        "bottom_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          record("bottom_info", m->header.stamp);
+          bottom_fx_ = m->K[0];
+        }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::Imu>(
+        "imu", 1000,
+        [this](const sensor_msgs::Imu::ConstPtr& m) { record("imu", m->header.stamp); }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::Range>(
+        "sonar", 1000, [this](const sensor_msgs::Range::ConstPtr& m) {
+          record("sonar", m->header.stamp);
+          range_ = m->range;
+        }));
+    subs_.push_back(nh_.subscribe<nav_msgs::Odometry>(
+        "ground_truth/drone", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
+          record("drone", m->header.stamp);
+          odom_ = *m;
+        }));
+    subs_.push_back(nh_.subscribe<geometry_msgs::PoseStamped>(
+        "ground_truth/deck", 1000, [this](const geometry_msgs::PoseStamped::ConstPtr& m) {
+          record("deck", m->header.stamp);
+        }));
+    subs_.push_back(nh_.subscribe<rosgraph_msgs::Clock>(
+        "/clock", 1000, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
+          clock_monotonic_ = clock_monotonic_ && m->clock >= clock_;
+          clock_ = m->clock;
+        }));
+    subs_.push_back(nh_.subscribe<std_msgs::String>(
+        "simulator/flight_mode", 10,
+        [this](const std_msgs::String::ConstPtr& m) { mode_ = m->data; }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
+        "simulator/rejected_commands", 10,
+        [this](const std_msgs::UInt64::ConstPtr& m) { rejected_ = m->data; }));
+  }
+
+  void record(const std::string& topic, const ros::Time& stamp) {
+    stamps_[topic].push_back(stamp.toSec());
+  }
+
+  // Rate [Hz] of `topic` over the stamps after `from_s`.
+  double rate(const std::string& topic, double from_s) const {
+    std::vector<double> s;
+    for (double t : stamps_.at(topic))
+      if (t >= from_s)
+        s.push_back(t);
+    if (s.size() < 2)
+      return 0.0;
+    return (s.size() - 1) / (s.back() - s.front());
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher cmd_pub_, takeoff_pub_, land_pub_;
+  std::vector<ros::Subscriber> subs_;
+  std::map<std::string, std::vector<double>> stamps_;
+  deck_landing::AttitudeCommand command;
+  bool answering_ = true;
+  bool image_ok_ = true;
+  bool clock_monotonic_ = true;
+  ros::Time clock_;
+  nav_msgs::Odometry odom_;
+  std::string mode_;
+  std::uint64_t rejected_ = 0;
+  double front_fx_ = 0, bottom_fx_ = 0;
+  float range_ = 0;
+};
+
+Harness* harness = nullptr;
+
+double simNow() {
+  return harness->clock_.toSec();
+}
+
+}  // namespace
+
+TEST(Simulator, PublishesEveryTopicAtItsRateInSimTime) {
+  Harness& h = *harness;
+  ASSERT_TRUE(waitFor([&] { return simNow() > 0.5 && h.stamps_.count("bottom_image"); }, 20.0))
+      << "no clock or images";
+  const double from = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > from + 3.0; }, 30.0))
+      << "sim time stuck at " << simNow();
+  EXPECT_TRUE(h.clock_monotonic_);
+  const std::map<std::string, double> expected = {
+      {"front_image", 20.0}, {"bottom_image", 20.0}, {"front_info", 20.0}, {"bottom_info", 20.0},
+      {"imu", 100.0},        {"sonar", 25.0},        {"drone", 100.0},     {"deck", 100.0}};
+  for (const auto& e : expected) {
+    ASSERT_TRUE(h.stamps_.count(e.first)) << e.first << " never arrived";
+    EXPECT_NEAR(h.rate(e.first, from), e.second, 0.03 * e.second) << e.first;
+  }
+  EXPECT_TRUE(h.image_ok_);
+  EXPECT_NEAR(h.bottom_fx_, 1.0 / 0.00146, 1e-6);
+  EXPECT_NEAR(h.front_fx_, 320.0 / std::tan(M_PI / 6.0), 1e-6);
+  // Landed at the paper's start: on the floor, 15 cm below the deck; the sonar sees the floor.
+  EXPECT_NEAR(h.odom_.pose.pose.position.x, 0.9, 0.01);
+  EXPECT_NEAR(h.odom_.pose.pose.position.y, -2.0, 0.01);
+  EXPECT_EQ(h.odom_.child_frame_id, "B_truth");
+  EXPECT_EQ(h.odom_.header.frame_id, "N");
+  EXPECT_TRUE(std::isinf(h.range_) && h.range_ < 0);  // 1 cm: below the sonar's minimum
+
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  EXPECT_TRUE(waitFor(
+      [&] {
+        return buffer.canTransform("N", "B_truth", ros::Time(0)) &&
+               buffer.canTransform("N", "deck", ros::Time(0)) &&
+               buffer.canTransform("B", "front_camera_optical", ros::Time(0)) &&
+               buffer.canTransform("B", "bottom_camera_optical", ros::Time(0)) &&
+               buffer.canTransform("B", "sonar", ros::Time(0));
+      },
+      10.0));
+}
+
+TEST(Simulator, LockstepWaitsForTheAnswer) {
+  Harness& h = *harness;
+  ASSERT_TRUE(waitFor([&] { return simNow() > 0.2; }, 20.0));
+  h.answering_ = false;
+  ros::WallDuration(0.3).sleep();  // let the answers in flight land
+  ros::spinOnce();
+  const double frozen = simNow();
+  // No answer: within the 3 s timeout the clock stays at the last tick (one chunk of slack).
+  waitFor([] { return false; }, 1.0);
+  EXPECT_LE(simNow() - frozen, 0.051) << "the simulation ran ahead without answers";
+  h.answering_ = true;
+  deck_landing::AttitudeCommand c;
+  c.header.stamp = h.clock_;
+  h.cmd_pub_.publish(c);
+  EXPECT_TRUE(waitFor([&] { return simNow() > frozen + 0.5; }, 10.0));
+}
+
+TEST(Simulator, AnswersTakeoffCommandAndLand) {
+  Harness& h = *harness;
+  ASSERT_TRUE(waitFor([&] { return !h.mode_.empty(); }, 20.0));
+  EXPECT_EQ(h.mode_, "landed");
+  h.takeoff_pub_.publish(std_msgs::Empty());
+  // Climbs from -0.14 m to the takeoff height (0.8 m above the floor) and hovers.
+  ASSERT_TRUE(
+      waitFor([&] { return h.mode_ == "flying" && h.odom_.pose.pose.position.z > 0.5; }, 30.0))
+      << "mode " << h.mode_ << ", z " << h.odom_.pose.pose.position.z;
+
+  // Nose down (negative pitch): forward along x_B.
+  h.command.pitch = -0.1;
+  const double t0 = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > t0 + 1.5; }, 20.0));
+  EXPECT_GT(h.odom_.twist.twist.linear.x, 0.3);  // in B_truth
+  EXPECT_NEAR(h.odom_.twist.twist.linear.y, 0.0, 0.05);
+
+  // A NaN command is ignored and counted.
+  const std::uint64_t before = h.rejected_;
+  h.command.pitch = std::nan("");
+  ASSERT_TRUE(waitFor([&] { return h.rejected_ > before; }, 10.0));
+  h.command.pitch = 0.0;
+
+  h.land_pub_.publish(std_msgs::Empty());
+  ASSERT_TRUE(waitFor([&] { return h.mode_ == "landed"; }, 30.0)) << "mode " << h.mode_;
+  const double t1 = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > t1 + 0.5; }, 10.0));
+  EXPECT_TRUE(std::isfinite(h.odom_.pose.pose.position.z));
+  EXPECT_LT(h.odom_.pose.pose.position.z, 0.0);  // back on the floor (or the deck edge)
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_simulator");
+  ros::NodeHandle nh;
+  Harness h;
+  harness = &h;
+  return RUN_ALL_TESTS();
+}
