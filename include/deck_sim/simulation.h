@@ -103,6 +103,13 @@ class Simulation {
   /// The current wind, steady plus gust, in N [m/s].
   const Eigen::Vector3d& windMps() const { return wind_mps_; }
 
+  /// A disabled camera renders nothing (its frames are neither drawn nor emitted; its sequence
+  /// numbers and frame-drop draws go on, so the other streams do not change). For lazy publishing.
+  void setCameraEnabled(Camera camera, bool enabled);
+  bool cameraEnabled(Camera camera) const {
+    return camera == Camera::kFront ? front_enabled_ : bottom_enabled_;
+  }
+
   /// The camera views for the drone's current pose (for tests and tools).
   CameraView frontView() const;
   CameraView bottomView() const;
@@ -130,6 +137,7 @@ class Simulation {
   static constexpr int kPoolSize = 4;
   std::vector<cv::Mat> front_pool_, bottom_pool_;
   int front_slot_ = 0, bottom_slot_ = 0;
+  bool front_enabled_ = true, bottom_enabled_ = true;
   std::uint64_t front_sequence_ = 0, bottom_sequence_ = 0;
   struct Pending {
     std::int64_t release_step;

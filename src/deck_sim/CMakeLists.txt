@@ -53,3 +53,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_simulator_node ${catkin_LIBRARIES})
   endif()
 endif()
+
+add_executable(bench_sim bench/bench_sim.cpp)
+target_link_libraries(bench_sim deck_sim_core)
+deck_landing_warnings(bench_sim)
+install(TARGETS bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

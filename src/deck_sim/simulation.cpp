@@ -99,6 +99,10 @@ CommandResult Simulation::command(const AttitudeSetpoint& setpoint) {
   return result;
 }
 
+void Simulation::setCameraEnabled(Camera camera, bool enabled) {
+  (camera == Camera::kFront ? front_enabled_ : bottom_enabled_) = enabled;
+}
+
 CameraView Simulation::frontView() const {
   return frontCameraView(scenario_.front_camera_model, world_->droneState().pose,
                          scenario_.front_camera_lens_in_body_m);
@@ -140,6 +144,8 @@ void Simulation::captureFrame(Camera camera, SensorOutputs* out) {
     ++counters_.frames_dropped;
     return;
   }
+  if (!(front ? front_enabled_ : bottom_enabled_))
+    return;
   std::vector<cv::Mat>& pool = front ? front_pool_ : bottom_pool_;
   int& slot = front ? front_slot_ : bottom_slot_;
   cv::Mat& buffer = pool[slot];

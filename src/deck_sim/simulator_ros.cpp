@@ -296,6 +296,9 @@ void SimulatorRos::loop() {
     FlightMode mode;
     {
       std::lock_guard<std::mutex> lock(sim_mutex_);
+      // Lazy cameras: a frame nobody subscribes to is not rendered.
+      sim_->setCameraEnabled(Camera::kFront, front_pub_.getNumSubscribers() > 0);
+      sim_->setCameraEnabled(Camera::kBottom, bottom_pub_.getNumSubscribers() > 0);
       sim_->advanceSteps(chunk_steps_, &out);
       now_s = sim_->timeS();
       tick = sim_->stepIndex() % sim_->stepsPerCameraFrame() == 0;

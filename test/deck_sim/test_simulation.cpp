@@ -209,3 +209,30 @@ TEST(Simulation, GustsPushTheDrone) {
   EXPECT_LE(max_wind, 3.0 + 1e-9);
   EXPECT_GT((sim.droneTruth().pose.translation() - sim.start().position_m).head<2>().norm(), 0.1);
 }
+
+TEST(Simulation, DisabledCamerasRenderNothingAndLeaveTheOtherStreamsAlone) {
+  const Scenario s = noisyScenario();
+  Simulation all(s), bottom_only(s);
+  bottom_only.setCameraEnabled(Camera::kFront, false);
+  SensorOutputs a, b;
+  all.advance(2.0, &a);
+  bottom_only.advance(2.0, &b);
+  size_t front_frames = 0;
+  std::vector<const CameraFrame*> bottom_a;
+  for (const CameraFrame& f : a.frames) {
+    if (f.camera == Camera::kFront)
+      ++front_frames;
+    if (f.camera == Camera::kBottom)
+      bottom_a.push_back(&f);
+  }
+  EXPECT_GT(front_frames, 0u);
+  ASSERT_EQ(b.frames.size(), bottom_a.size());
+  for (size_t i = 0; i < b.frames.size(); ++i) {
+    EXPECT_EQ(b.frames[i].camera, Camera::kBottom);
+    EXPECT_EQ(b.frames[i].sequence, bottom_a[i]->sequence);
+    EXPECT_EQ(cv::norm(b.frames[i].image, bottom_a[i]->image, cv::NORM_INF), 0.0);
+  }
+  ASSERT_EQ(a.imu.size(), b.imu.size());
+  EXPECT_EQ(a.imu.back().attitude.roll_rad, b.imu.back().attitude.roll_rad);
+  EXPECT_LT(bottom_only.counters().frames_rendered, all.counters().frames_rendered);
+}

@@ -1,0 +1,123 @@
+// Benchmarks of the simulator core, one JSON object per line on stdout:
+//   sim_rtf           simulated seconds per wall second: lockstep (one control period per call,
+//                     as the nodelet does), both cameras at 20 Hz, physics at 400 Hz, no consumers,
+//                     one core (cv::setNumThreads(1)). Baseline: the same run with the cameras'
+//                     rendering left out (physics, IMU, sonar, ground truth only).
+//   render_ms_front   median milliseconds per 640x360 frame of the front camera over a moving deck.
+//   render_ms_bottom  the same for the bottom camera.
+//                     Baseline: a bare cv::warpPerspective of the pad texture into a 640x360 frame.
+//
+//   bench_sim [simulated_seconds]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "deck_sim/renderer.h"
+#include "deck_sim/simulation.h"
+
+using namespace deck_sim;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+void print(const char* figure, double value, const char* unit, const char* baseline,
+           double baseline_value, const char* goal) {
+  std::printf(
+      "{\"figure\": \"%s\", \"value\": %.4g, \"unit\": \"%s\", \"baseline\": \"%s\", "
+      "\"baseline_value\": %.4g, "
+      "\"ratio\": %.4g, \"goal\": \"%s\"}\n",
+      figure, value, unit, baseline, baseline_value, value / baseline_value, goal);
+  std::fflush(stdout);
+}
+
+// Simulated seconds per wall second of a hovering flight over the moving deck, one control period
+// (one camera frame) per call as in lockstep. `drop_all_frames` leaves the rendering out.
+double realTimeFactor(double simulated_s, bool drop_all_frames) {
+  Scenario scenario;
+  scenario.deck.model = DeckModelType::kEmulator;
+  scenario.initial.position_m = Eigen::Vector3d(0.1, -0.1, 1.0);
+  scenario.initial.flying = true;
+  if (drop_all_frames)
+    scenario.faults.frame_drop_probability = 1.0;  // dropped before rendering
+  Simulation sim(scenario);
+  SensorOutputs out;
+  AttitudeSetpoint cmd;
+  std::int64_t k = 0;
+  const Clock::time_point start = Clock::now();
+  while (sim.timeS() < simulated_s) {
+    cmd.pitch_rad = 0.02 * std::sin(0.1 * static_cast<double>(k++));
+    sim.command(cmd);
+    out.clear();
+    sim.advanceSteps(sim.stepsPerCameraFrame(), &out);
+  }
+  return sim.timeS() / seconds(Clock::now() - start);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double simulated_s = argc > 1 ? std::atof(argv[1]) : 20.0;
+  cv::setNumThreads(1);
+
+  const double baseline_rtf = realTimeFactor(simulated_s, true);
+  const double rtf = realTimeFactor(simulated_s, false);
+  print("sim_rtf", rtf, "sim s / wall s", "physics, IMU, sonar, ground truth without rendering",
+        baseline_rtf, ">= 200");
+
+  // Rendering: frames of a drone circling the moving deck.
+  Scenario scenario;
+  auto textures = std::make_shared<SceneTextures>(scenario.sceneParams());
+  CameraRenderer front(textures, 640, 360, 1), bottom(textures, 640, 360, 2);
+  const EmulatorDeck deck(scenario.deck.emulator, Eigen::Vector3d::Zero(), 0.0);
+  std::mt19937_64 rng(1);
+  cv::Mat image(360, 640, CV_8UC3), baseline_image(360, 640, CV_8UC3);
+  std::vector<double> front_ms, bottom_ms, warp_ms;
+  const int frames = 400;
+  for (int i = 0; i < frames; ++i) {
+    const double t = 0.05 * i;
+    deck_landing::geometry::EulerAngles a;
+    a.roll_rad = 0.05 * std::sin(0.7 * t);
+    a.pitch_rad = 0.05 * std::cos(0.5 * t);
+    a.yaw_rad = 0.3 * t;
+    Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+    body.linear() = bodyToInertial(a);
+    body.translation() = Eigen::Vector3d(0.3 * std::sin(0.2 * t), -0.8 + 0.3 * std::cos(0.2 * t),
+                                         1.0 + 0.5 * std::sin(0.1 * t));
+    const Eigen::Isometry3d deck_pose = deck.poseAt(t);
+    const CameraView front_view = frontCameraView(scenario.front_camera_model, body);
+    const CameraView bottom_view = bottomCameraView(scenario.bottom_camera_model, body);
+    Clock::time_point s = Clock::now();
+    front.render(front_view, deck_pose, {}, scenario.front_camera, &rng, &image);
+    front_ms.push_back(1e3 * seconds(Clock::now() - s));
+    s = Clock::now();
+    bottom.render(bottom_view, deck_pose, {}, scenario.bottom_camera, &rng, &image);
+    bottom_ms.push_back(1e3 * seconds(Clock::now() - s));
+    // The baseline: one bare warp of the same texture into a whole frame.
+    const cv::Matx33d h(0.5, 0.1, 10.0, -0.05, 0.45, 5.0, 1e-5, 2e-5, 1.0);
+    s = Clock::now();
+    cv::warpPerspective(textures->pad(), baseline_image, h, baseline_image.size(), cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT);
+    warp_ms.push_back(1e3 * seconds(Clock::now() - s));
+  }
+  const double warp = median(warp_ms);
+  print("render_ms_front", median(front_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
+  print("render_ms_bottom", median(bottom_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
+  return 0;
+}
