@@ -58,3 +58,7 @@ add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim deck_sim_core)
 deck_landing_warnings(bench_sim)
 install(TARGETS bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING AND TARGET test_simulator_node)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_paced.test DEPENDENCIES test_simulator_node)
+endif()

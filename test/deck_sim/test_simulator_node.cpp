@@ -224,6 +224,20 @@ TEST(Simulator, AnswersTakeoffCommandAndLand) {
   EXPECT_LT(h.odom_.pose.pose.position.z, 0.0);  // back on the floor (or the deck edge)
 }
 
+// Run by paced.test only (see its --gtest_filter): simulated time follows the real-time factor.
+TEST(SimulatorPaced, SimulatedTimeRunsAtTheRealTimeFactor) {
+  Harness& h = *harness;
+  double factor = 0.0;
+  ASSERT_TRUE(ros::param::get("~expected_real_time_factor", factor));
+  h.answering_ = false;  // paced mode does not wait for commands
+  ASSERT_TRUE(waitFor([&] { return simNow() > 0.2; }, 20.0));
+  const double sim0 = simNow();
+  const ros::WallTime wall0 = ros::WallTime::now();
+  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 3.0 * factor; }, 20.0));
+  const double measured = (simNow() - sim0) / (ros::WallTime::now() - wall0).toSec();
+  EXPECT_NEAR(measured, factor, 0.25 * factor);
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_simulator");

@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   const ShipDeck ship(ship_params, Eigen::Vector3d::Zero(), 0.0);
   effects = ImageEffects();
   ship_renderer.render(
-      frontCameraView(front, bodyPose(Eigen::Vector3d(1.5, -2.5, 3.0), 0.0, -0.05, -0.5)),
+      frontCameraView(front, bodyPose(Eigen::Vector3d(0.2, -0.9, 3.0), 0.0, 0.0, -0.2)),
       ship.poseAt(2.0), {}, effects, &rng, &image);
   save("front_ship_at_sea");
   return written == 6 ? 0 : 1;
