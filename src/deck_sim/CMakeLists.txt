@@ -1,0 +1,64 @@
+# deck_sim: the Bullet drone-and-deck simulator. A ROS-free core (deck motion, drone dynamics,
+# sensors, renderer, scenarios) and the deck_landing/Simulator nodelet around it.
+deck_landing_core_library(deck_sim_core
+  deck_motion.cpp
+  world.cpp
+  sensors.cpp
+  renderer.cpp
+  scenario.cpp
+  simulation.cpp)
+target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
+  ${OpenCV_LIBS} yaml-cpp)
+install(TARGETS deck_sim_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+deck_landing_core_gtest(test_deck_sim_core
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_deck_motion.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
+if(TARGET test_deck_sim_core)
+  target_link_libraries(test_deck_sim_core deck_sim_core)
+  target_compile_definitions(test_deck_sim_core PRIVATE
+    DECK_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
+endif()
+
+add_executable(render_samples tools/render_samples.cpp)
+target_link_libraries(render_samples deck_sim_core)
+deck_landing_warnings(render_samples)
+install(TARGETS render_samples RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The ROS wrapper and the deck_landing/Simulator nodelet; simulator_node loads it standalone.
+deck_landing_ros_library(deck_sim_simulator simulator_ros.cpp simulator_nodelet.cpp)
+target_include_directories(deck_sim_simulator SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_simulator deck_sim_core)
+
+add_executable(simulator_node simulator_node.cpp)
+target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(simulator_node ${catkin_LIBRARIES})
+deck_landing_warnings(simulator_node)
+install(TARGETS simulator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_simulator_node
+    ${PROJECT_SOURCE_DIR}/test/deck_sim/simulator.test
+    ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulator_node.cpp)
+  if(TARGET test_simulator_node)
+    target_include_directories(test_simulator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_simulator)
+    target_link_libraries(test_simulator_node ${catkin_LIBRARIES})
+  endif()
+endif()
+
+add_executable(bench_sim bench/bench_sim.cpp)
+target_link_libraries(bench_sim deck_sim_core)
+deck_landing_warnings(bench_sim)
+install(TARGETS bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING AND TARGET test_simulator_node)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_paced.test DEPENDENCIES test_simulator_node)
+endif()
