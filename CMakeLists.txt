@@ -84,6 +84,7 @@ endif()
 add_subdirectory(src/deck_landing/geometry)
 add_subdirectory(src/deck_landing/pad)
 add_subdirectory(src/deck_landing/tf)
+add_subdirectory(src/deck_landing/vision)
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

@@ -1,0 +1,69 @@
+// Test support: seeded scene generators shared by the vision tests and the benchmark.
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "pad_renderer.h"
+
+namespace deck_landing {
+namespace vision_test {
+
+/// The three lighting levels of the accuracy tests (dim, nominal, bright) [gain].
+constexpr double kLightingGains[3] = {0.45, 1.0, 1.35};
+
+/// A bottom-camera scene: drone 0.3-2 m above the pad, pad tilted up to 20 degrees about any
+/// horizontal axis, any yaw, the H somewhere in the image, lighting level `index % 3`, noise and
+/// blur. The H may be partly out of view: check GroundTruth::h_in_view.
+inline Scene randomBottomScene(std::mt19937_64& rng, int index) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.camera = Camera::kBottom;
+  scene.seed = rng();
+  const double altitude_m = 0.3 + 1.7 * unit(rng);
+  scene.drone.roll_rad = (unit(rng) - 0.5) * 0.06;
+  scene.drone.pitch_rad = (unit(rng) - 0.5) * 0.06;
+  scene.drone.yaw_rad = (unit(rng) - 0.5) * 2.0 * M_PI;
+  // Offset in B, within most of the field of view, then into L by the yaw.
+  const double forward = (unit(rng) - 0.5) * 2.0 * 0.2 * altitude_m;
+  const double right = (unit(rng) - 0.5) * 2.0 * 0.38 * altitude_m;
+  const double c = std::cos(scene.drone.yaw_rad), s = std::sin(scene.drone.yaw_rad);
+  scene.pad_centre_in_local_m =
+      Eigen::Vector3d(c * forward - s * right, s * forward + c * right, altitude_m);
+  scene.pad_yaw_rad = (unit(rng) - 0.5) * 2.0 * M_PI;
+  scene.pad_tilt_rad = unit(rng) * 20.0 * M_PI / 180.0;
+  scene.pad_tilt_azimuth_rad = unit(rng) * 2.0 * M_PI;
+  scene.gain = kLightingGains[index % 3];
+  scene.blur_sigma_px = unit(rng) * 1.0;
+  scene.noise_sigma = 3.0;
+  return scene;
+}
+
+/// A front-camera scene: the pad 1-5 m from the lens (`range_m`), in view, any pad yaw, tilt up to
+/// 10 degrees, small drone roll and pitch, lighting level `index % 3`, noise and blur.
+inline Scene randomFrontScene(std::mt19937_64& rng, int index, double range_m) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.camera = Camera::kFront;
+  scene.seed = rng();
+  scene.drone.roll_rad = (unit(rng) - 0.5) * 0.06;
+  scene.drone.pitch_rad = (unit(rng) - 0.5) * 0.06;
+  scene.drone.yaw_rad = (unit(rng) - 0.5) * 2.0 * M_PI;
+  // Depression below the horizon within the camera's 45-105 degree span, bearing within +-11 deg.
+  const double depression = (50.0 + 50.0 * unit(rng)) * M_PI / 180.0;
+  const double bearing = scene.drone.yaw_rad + (unit(rng) - 0.5) * 2.0 * 11.0 * M_PI / 180.0;
+  const double horizontal = range_m * std::cos(depression);
+  scene.pad_centre_in_local_m =
+      Eigen::Vector3d(horizontal * std::cos(bearing), horizontal * std::sin(bearing),
+                      range_m * std::sin(depression));
+  scene.pad_yaw_rad = (unit(rng) - 0.5) * 2.0 * M_PI;
+  scene.pad_tilt_rad = unit(rng) * 10.0 * M_PI / 180.0;
+  scene.pad_tilt_azimuth_rad = unit(rng) * 2.0 * M_PI;
+  scene.gain = kLightingGains[index % 3];
+  scene.blur_sigma_px = unit(rng) * 0.8;
+  scene.noise_sigma = 3.0;
+  return scene;
+}
+
+}  // namespace vision_test
+}  // namespace deck_landing
