@@ -151,7 +151,11 @@ GroundTruth PadRenderer::render(const Scene& scene, cv::Mat* image) const {
     homography(scene, &local_to_optical, &pad_to_local);
     const double focal_px =
         scene.camera == Camera::kBottom ? bottom_.focalLengthPx() : front_.focalLengthUPx();
-    for (const Eigen::Vector2d& led : pad_.ledCentres()) {
+    const auto leds = pad_.ledCentres();
+    for (int i = 0; i < 4; ++i) {
+      if (!scene.leds_lit[i])
+        continue;
+      const Eigen::Vector2d& led = leds[i];
       const Eigen::Vector3d in_local =
           scene.pad_centre_in_local_m + pad_to_local * Eigen::Vector3d(led.x(), led.y(), 0.0);
       const double depth_m = (local_to_optical * in_local).z();

@@ -34,7 +34,8 @@ struct Scene {
   double blur_sigma_px = 0.0;         ///< Gaussian blur; 0 disables it [px]
   double noise_sigma = 0.0;           ///< Gaussian sensor noise [gray levels]
   double min_led_radius_px = 1.5;     ///< an LED's glow is never smaller than this [px]
-  std::uint64_t seed = 1;             ///< background and noise
+  std::array<bool, 4> leds_lit{{true, true, true, true}};  ///< in LandingPad::ledCentres() order
+  std::uint64_t seed = 1;                                  ///< background and noise
   /// Reflective extras (clutter, tags): drawn after the plate and before the lighting gain; gets
   /// the pad-to-image homography (pad metres -> pixels).
   std::function<void(cv::Mat* image, const cv::Matx33d& pad_to_image)> extras;

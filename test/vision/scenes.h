@@ -67,3 +67,38 @@ inline Scene randomFrontScene(std::mt19937_64& rng, int index, double range_m) {
 
 }  // namespace vision_test
 }  // namespace deck_landing
+
+namespace deck_landing {
+namespace vision_test {
+
+/// Adds `count` red lights (discs of 1.5-5 px radius, as bright as the LEDs) at random places in
+/// the image, at least `clearance_px` from every LED so that they stay separate blobs.
+inline void addRedLights(Scene* scene, int count, std::mt19937_64& rng,
+                         double clearance_px = 25.0) {
+  const std::uint64_t seed = rng();
+  const pad::LandingPad pad;
+  scene->lights = [seed, count, clearance_px, pad](cv::Mat* image,
+                                                   const cv::Matx33d& pad_to_image) {
+    std::mt19937_64 draw(seed);
+    std::uniform_real_distribution<double> u(0.0, 640.0), v(0.0, 360.0), radius(1.5, 5.0);
+    int placed = 0;
+    for (int attempt = 0; placed < count && attempt < 1000; ++attempt) {
+      const cv::Point2d at(u(draw), v(draw));
+      bool clear = true;
+      for (const Eigen::Vector2d& led : pad.ledCentres())
+        clear = clear && cv::norm(padToPixel(pad_to_image, led.x(), led.y()) - at) > clearance_px;
+      if (!clear)
+        continue;
+      const double r = radius(draw);
+      std::vector<cv::Point2d> disc;
+      for (int k = 0; k < 32; ++k)
+        disc.emplace_back(at.x + r * std::cos(2.0 * M_PI * k / 32),
+                          at.y + r * std::sin(2.0 * M_PI * k / 32));
+      fillPixelPolygon(image, disc, cv::Scalar(40, 40, 250));
+      ++placed;
+    }
+  };
+}
+
+}  // namespace vision_test
+}  // namespace deck_landing

@@ -21,3 +21,8 @@ if(TARGET test_h_sign_detector)
   target_compile_definitions(test_h_sign_detector PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+deck_landing_core_gtest(test_led_detector ${PROJECT_SOURCE_DIR}/test/vision/test_led_detector.cpp)
+if(TARGET test_led_detector)
+  target_link_libraries(test_led_detector deck_landing_vision deck_landing_vision_render)
+endif()

@@ -1,1 +1,317 @@
+#include "deck_landing/vision/led_detector.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace deck_landing {
+namespace vision {
+
+namespace {
+bool fail(std::string* why, const char* text) {
+  if (why)
+    *why = text;
+  return false;
+}
+
+double cross(const cv::Point2d& a, const cv::Point2d& b) {
+  return a.x * b.y - a.y * b.x;
+}
+
+// Intersection of the lines a0-a1 and b0-b1; false when they are (nearly) parallel.
+bool intersect(const cv::Point2d& a0, const cv::Point2d& a1, const cv::Point2d& b0,
+               const cv::Point2d& b1, cv::Point2d* at) {
+  const cv::Point2d da = a1 - a0, db = b1 - b0;
+  const double denominator = cross(da, db);
+  if (std::abs(denominator) < 1e-9)
+    return false;
+  *at = a0 + da * (cross(b0 - a0, db) / denominator);
+  return true;
+}
+}  // namespace
+
+bool LedDetectorParams::isValid(std::string* why) const {
+  if (mode != LedMode::kPaper && mode != LedMode::kPattern)
+    return fail(why, "mode must be paper (0) or pattern (1)");
+  if (red_min < 0 || red_min > 254)
+    return fail(why, "red_min must be in [0, 254]");
+  if (green_max < 1 || green_max > 255)
+    return fail(why, "green_max must be in [1, 255]");
+  if (blue_max < 1 || blue_max > 255)
+    return fail(why, "blue_max must be in [1, 255]");
+  if (!std::isfinite(min_blob_area_px) || min_blob_area_px < 0.0)
+    return fail(why, "min_blob_area_px must be finite and not negative");
+  if (!std::isfinite(max_blob_area_px) || max_blob_area_px < min_blob_area_px)
+    return fail(why, "max_blob_area_px must be finite and not below min_blob_area_px");
+  if (max_blobs < 4 || max_blobs > 30)
+    return fail(why, "max_blobs must be in [4, 30]");
+  if (!(max_reprojection_error_px > 0.0) || !std::isfinite(max_reprojection_error_px))
+    return fail(why, "max_reprojection_error_px must be finite and positive");
+  if (!(max_blob_area_ratio >= 1.0) || !std::isfinite(max_blob_area_ratio))
+    return fail(why, "max_blob_area_ratio must be finite and at least 1");
+  if (!(max_blob_size_fraction > 0.0 && max_blob_size_fraction <= 1.0))
+    return fail(why, "max_blob_size_fraction must be in (0, 1]");
+  if (!(min_range_m > 0.0) || !std::isfinite(min_range_m))
+    return fail(why, "min_range_m must be finite and positive");
+  if (!(max_range_m > min_range_m) || !std::isfinite(max_range_m))
+    return fail(why, "max_range_m must be finite and above min_range_m");
+  return true;
+}
+
+LedDetector::LedDetector(const LedDetectorParams& params, const geometry::FrontCameraModel& camera,
+                         const pad::LandingPad& pad)
+    : camera_(camera), pad_(pad) {
+  std::string why;
+  if (!camera_.isValid(&why))
+    throw std::invalid_argument("LedDetector: camera: " + why);
+  if (!pad_.isValid(&why))
+    throw std::invalid_argument("LedDetector: pad: " + why);
+  setParams(params);
+  const Eigen::Matrix3d k = camera_.intrinsicMatrix();
+  camera_matrix_ =
+      cv::Matx33d(k(0, 0), k(0, 1), k(0, 2), k(1, 0), k(1, 1), k(1, 2), k(2, 0), k(2, 1), k(2, 2));
+  object_points_.resize(4);
+  image_points_.resize(4);
+  const auto leds = pad_.ledCentres();
+  for (int i = 0; i < 4; ++i)
+    leds_m_[i] = cv::Point2f(static_cast<float>(leds[i].x()), static_cast<float>(leds[i].y()));
+}
+
+void LedDetector::setParams(const LedDetectorParams& params) {
+  std::string why;
+  if (!params.isValid(&why))
+    throw std::invalid_argument("LedDetector: " + why);
+  params_ = params;
+}
+
+bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
+  if (image.empty() || image.type() != CV_8UC3)
+    throw std::invalid_argument("LedDetector::detect: need a non-empty 8-bit BGR image");
+  result->mode = params_.mode;
+  result->found = false;
+  result->pattern_matched = false;
+  result->u_px = result->v_px = result->score = result->range_m = 0.0;
+  result->blobs.clear();
+
+  // The paper's rule, R > red_min, G < green_max, B < blue_max (inRange bounds are inclusive).
+  cv::inRange(image, cv::Scalar(0, 0, params_.red_min + 1),
+              cv::Scalar(params_.blue_max - 1, params_.green_max - 1, 255), mask_);
+  findBlobs();
+  if (params_.mode == LedMode::kPaper) {
+    detectPaper(result);
+  } else {
+    detectPattern(result);
+  }
+  return result->found;
+}
+
+void LedDetector::findBlobs() {
+  blobs_.clear();
+  const int count = cv::connectedComponentsWithStats(mask_, labels_, stats_, centroids_, 8, CV_32S);
+  for (int label = 1; label < count; ++label) {
+    const double area = stats_.at<int>(label, cv::CC_STAT_AREA);
+    if (area < params_.min_blob_area_px || area > params_.max_blob_area_px)
+      continue;
+    blobs_.push_back(
+        {cv::Point2d(centroids_.at<double>(label, 0), centroids_.at<double>(label, 1)), area});
+  }
+  std::sort(blobs_.begin(), blobs_.end(),
+            [](const Blob& a, const Blob& b) { return a.area > b.area; });
+}
+
+void LedDetector::detectPaper(LedResult* result) {
+  // Sec. 4.2: the platform is the centroid of every red pixel.
+  const cv::Moments moments = cv::moments(mask_, true);
+  result->score = moments.m00 / (static_cast<double>(mask_.rows) * mask_.cols);
+  for (const Blob& blob : blobs_)
+    result->blobs.push_back({blob.centre.x, blob.centre.y, blob.area});
+  if (moments.m00 < std::max(1.0, params_.min_blob_area_px))
+    return;
+  result->found = true;
+  result->u_px = moments.m10 / moments.m00;
+  result->v_px = moments.m01 / moments.m00;
+}
+
+double LedDetector::groupError(const cv::Point2d (&corners)[4], const double (&areas)[4],
+                               int* shift, double* range_m) const {
+  // Plausible as LEDs: similar sizes, small against the rectangle.
+  const double largest = *std::max_element(areas, areas + 4);
+  const double smallest = *std::min_element(areas, areas + 4);
+  if (largest > params_.max_blob_area_ratio * smallest)
+    return -1.0;
+  double shortest = 1e18;
+  for (int i = 0; i < 4; ++i)
+    shortest = std::min(shortest, cv::norm(corners[(i + 1) % 4] - corners[i]));
+  if (2.0 * std::sqrt(largest / M_PI) > params_.max_blob_size_fraction * shortest)
+    return -1.0;
+
+  // Pinhole test: the pose of the LED rectangle that best explains the four blobs (IPPE, exact for
+  // a planar target) must reproject them to within max_reprojection_error_px. Of the eight corner
+  // assignments, rotations by a half turn are the same test; a mirrored order is a
+  // rectangle seen from behind.
+  double best = -1.0;
+  for (int i = 0; i < 4; ++i)
+    image_points_[i] = cv::Point2f(corners[i]);
+  for (int s = 0; s < 4; ++s) {
+    // s = 0, 1: image corner i is LED (i + s) % 4; s = 2, 3: LED (s - i) % 4 (mirrored order).
+    for (int i = 0; i < 4; ++i) {
+      const cv::Point2f& led = leds_m_[s < 2 ? (i + s) % 4 : (s - i + 4) % 4];
+      object_points_[i] = cv::Point3f(led.x, led.y, 0.0f);
+    }
+    if (!cv::solvePnP(object_points_, image_points_, camera_matrix_, cv::noArray(), rvec_, tvec_,
+                      false, cv::SOLVEPNP_IPPE))
+      continue;
+    // A mirrored order fits a rectangle seen from behind: the lens must be above the plate, on the
+    // side opposite the pad's z axis (x cross y points down into the plate).
+    cv::Matx33d rotation;
+    cv::Rodrigues(rvec_, rotation);
+    const cv::Vec3d t(tvec_.at<double>(0), tvec_.at<double>(1), tvec_.at<double>(2));
+    if (rotation(0, 2) * t[0] + rotation(1, 2) * t[1] + rotation(2, 2) * t[2] <= 0.0)
+      continue;
+    const double range = cv::norm(tvec_);
+    if (!std::isfinite(range) || range < params_.min_range_m || range > params_.max_range_m)
+      continue;
+    cv::projectPoints(object_points_, rvec_, tvec_, camera_matrix_, cv::noArray(), projected_);
+    double error = 0.0;
+    for (int i = 0; i < 4; ++i)
+      error = std::max(error, cv::norm(projected_[i] - image_points_[i]));
+    if (best < 0.0 || error < best) {
+      best = error;
+      *shift = s;
+      *range_m = range;
+    }
+  }
+  return best;
+}
+
+void LedDetector::detectPattern(LedResult* result) {
+  const int n = std::min(static_cast<int>(blobs_.size()), params_.max_blobs);
+  if (n == 0)
+    return;
+  if (n < 4) {
+    // Partial fall-back: with two or three corners of the rectangle the farthest pair is most
+    // likely a diagonal, whose midpoint is the centre; with one, the blob itself.
+    cv::Point2d a = blobs_[0].centre, b = blobs_[0].centre;
+    double farthest = -1.0;
+    for (int i = 0; i < n; ++i) {
+      result->blobs.push_back({blobs_[i].centre.x, blobs_[i].centre.y, blobs_[i].area});
+      for (int j = i + 1; j < n; ++j) {
+        const double d = cv::norm(blobs_[i].centre - blobs_[j].centre);
+        if (d > farthest) {
+          farthest = d;
+          a = blobs_[i].centre;
+          b = blobs_[j].centre;
+        }
+      }
+    }
+    result->found = true;
+    result->u_px = 0.5 * (a.x + b.x);
+    result->v_px = 0.5 * (a.y + b.y);
+    result->score = 1.0;
+    return;
+  }
+
+  double best_error = params_.max_reprojection_error_px;
+  int best[4] = {-1, -1, -1, -1};
+  int best_shift = 0;
+  double best_range = 0.0;
+  cv::Point2d corners[4];
+  double areas[4];
+  int order[4];
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      for (int c = b + 1; c < n; ++c) {
+        for (int d = c + 1; d < n; ++d) {
+          const int group[4] = {a, b, c, d};
+          // Cyclic order around the group's mean, then a strictly convex quadrilateral.
+          cv::Point2d mean(0.0, 0.0);
+          for (int i : group)
+            mean += blobs_[i].centre * 0.25;
+          double angles[4];
+          int index[4] = {0, 1, 2, 3};
+          for (int i = 0; i < 4; ++i) {
+            const cv::Point2d r = blobs_[group[i]].centre - mean;
+            angles[i] = std::atan2(r.y, r.x);
+          }
+          std::sort(index, index + 4, [&](int x, int y) { return angles[x] < angles[y]; });
+          for (int i = 0; i < 4; ++i)
+            order[i] = group[index[i]];
+          bool convex = true;
+          for (int i = 0; i < 4 && convex; ++i) {
+            const cv::Point2d& p0 = blobs_[order[i]].centre;
+            const cv::Point2d& p1 = blobs_[order[(i + 1) % 4]].centre;
+            const cv::Point2d& p2 = blobs_[order[(i + 2) % 4]].centre;
+            convex = cross(p1 - p0, p2 - p1) > 0.0;
+          }
+          if (!convex)
+            continue;
+          for (int i = 0; i < 4; ++i) {
+            corners[i] = blobs_[order[i]].centre;
+            areas[i] = blobs_[order[i]].area;
+          }
+          int shift = 0;
+          double range = 0.0;
+          const double error = groupError(corners, areas, &shift, &range);
+          if (error >= 0.0 && error < best_error) {
+            best_error = error;
+            std::copy(order, order + 4, best);
+            best_shift = shift;
+            best_range = range;
+          }
+        }
+      }
+    }
+  }
+  if (best[0] < 0) {
+    // Four or more red blobs but no group fits: nothing to trust. Report the blobs seen.
+    for (int i = 0; i < n; ++i)
+      result->blobs.push_back({blobs_[i].centre.x, blobs_[i].centre.y, blobs_[i].area});
+    return;
+  }
+  // The diagonals of a rectangle meet at its centre, and a homography keeps incidence.
+  cv::Point2d centre;
+  if (!intersect(blobs_[best[0]].centre, blobs_[best[2]].centre, blobs_[best[1]].centre,
+                 blobs_[best[3]].centre, &centre))
+    return;
+  result->found = true;
+  result->pattern_matched = true;
+  result->u_px = centre.x;
+  result->v_px = centre.y;
+  result->score = best_error / params_.max_reprojection_error_px;
+  result->range_m = best_range;
+  // In LandingPad::ledCentres() order: LED j is image corner (j - shift) mod 4, or (shift - j)
+  // mod 4 for a mirrored order.
+  for (int j = 0; j < 4; ++j) {
+    const int corner = best_shift < 2 ? (j - best_shift + 4) % 4 : (best_shift - j + 4) % 4;
+    const Blob& blob = blobs_[best[corner]];
+    result->blobs.push_back({blob.centre.x, blob.centre.y, blob.area});
+  }
+}
+
+void LedDetector::drawResult(const LedResult& result, cv::Mat* canvas) {
+  if (canvas == nullptr || canvas->empty())
+    return;
+  for (const LedBlobResult& blob : result.blobs) {
+    const double radius = std::max(3.0, std::sqrt(blob.area_px2 / M_PI) + 2.0);
+    cv::circle(*canvas, cv::Point2d(blob.u_px, blob.v_px), static_cast<int>(radius),
+               cv::Scalar(0, 255, 255), 1);
+  }
+  if (result.pattern_matched && result.blobs.size() == 4) {
+    for (int i = 0; i < 4; ++i) {
+      cv::line(*canvas, cv::Point2d(result.blobs[i].u_px, result.blobs[i].v_px),
+               cv::Point2d(result.blobs[(i + 1) % 4].u_px, result.blobs[(i + 1) % 4].v_px),
+               cv::Scalar(0, 255, 0), 1);
+    }
+  }
+  if (result.found) {
+    cv::drawMarker(*canvas, cv::Point2d(result.u_px, result.v_px),
+                   result.pattern_matched ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 165, 255),
+                   cv::MARKER_CROSS, 12, 2);
+  }
+}
+
+}  // namespace vision
+}  // namespace deck_landing

@@ -1,0 +1,124 @@
+// The red-LED detector of the approach stage (paper Sec. 4.2): finds the pad's four red LEDs in a
+// front-camera frame and reports the platform's pixel (u, v).
+//
+// Paper mode: a pixel is red when R > 150, G < 80 and B < 80, and the platform is the centroid of
+// all red pixels (any other red light in view pulls it away: the paper's stated limitation).
+// Pattern mode (default): the red pixels' connected components are the blobs; of every group of
+// four, the one whose plane-induced homography from the pad's LED rectangle
+// (LandingPad::ledCentres()) under a pinhole camera with the front camera's intrinsics explains it
+// best wins: the best pose of the rectangle (IPPE) reprojects the four blobs to within a pixel or
+// two, at a plausible distance, and the blobs are small against the rectangle's sides. The platform
+// is the intersection of the group's diagonals, the exact image of the rectangle's centre. With
+// fewer than four blobs the detector says so and falls back to a partial estimate.
+//
+// ROS-free: OpenCV, Eigen and std only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "deck_landing/geometry/front_camera.h"
+#include "deck_landing/pad/landing_pad.h"
+
+namespace deck_landing {
+namespace vision {
+
+enum class LedMode {
+  kPaper = 0,    ///< centroid of all red pixels (msg/LedDetection.msg MODE_PAPER)
+  kPattern = 1,  ///< the four-blob group that fits the pad's LED rectangle (MODE_PATTERN)
+};
+
+struct LedDetectorParams {
+  LedMode mode = LedMode::kPattern;
+  int red_min = 150;                       ///< a red pixel has R above this [0-255]
+  int green_max = 80;                      ///< and G below this [0-255]
+  int blue_max = 80;                       ///< and B below this [0-255]
+  double min_blob_area_px = 1.0;           ///< smaller red components are noise [px^2]
+  double max_blob_area_px = 5000.0;        ///< larger red components are not an LED [px^2]
+  int max_blobs = 10;                      ///< pattern mode: only the largest blobs are grouped [-]
+  double max_reprojection_error_px = 1.0;  ///< pattern mode: largest residual of the four blobs
+                                           ///< against the best rectangle pose (score 1) [px]
+  double max_blob_area_ratio = 8.0;     ///< pattern mode: largest over smallest blob of a group [-]
+  double max_blob_size_fraction = 0.6;  ///< pattern mode: blob diameter over shortest side [-]
+  double min_range_m = 0.3;             ///< pattern mode: nearest plausible pad distance [m]
+  double max_range_m = 15.0;            ///< pattern mode: farthest plausible pad distance [m]
+
+  /// True when every field is in range; otherwise false and `why` names the field.
+  bool isValid(std::string* why = nullptr) const;
+};
+
+struct LedBlobResult {
+  double u_px = 0.0;      ///< blob centre, column [px]
+  double v_px = 0.0;      ///< blob centre, row [px]
+  double area_px2 = 0.0;  ///< blob area [px^2]
+};
+
+/// What one frame gave; fields as msg/LedDetection.msg.
+struct LedResult {
+  LedMode mode = LedMode::kPattern;
+  bool found = false;                ///< (u, v) is an estimate of the platform
+  double u_px = 0.0;                 ///< platform, column [px]
+  double v_px = 0.0;                 ///< platform, row [px]
+  std::vector<LedBlobResult> blobs;  ///< pattern: the blobs used (in pad LED order when matched);
+                                     ///< paper: the red regions
+  bool pattern_matched = false;      ///< four blobs fit the LED rectangle
+  double score = 0.0;                ///< pattern: reprojection error over max_reprojection_error_px
+                                     ///< [0, 1], 1 for a partial fall-back;
+                                     ///< paper: fraction of the image that is red [0, 1]
+  double range_m = 0.0;  ///< pattern, matched: distance from the lens to the pad centre [m]
+};
+
+class LedDetector {
+ public:
+  /// Throws std::invalid_argument naming a bad field of `params`, `camera` or `pad`.
+  explicit LedDetector(const LedDetectorParams& params = {},
+                       const geometry::FrontCameraModel& camera = {},
+                       const pad::LandingPad& pad = {});
+
+  /// Replaces the parameters; throws std::invalid_argument naming a bad field (old ones kept).
+  void setParams(const LedDetectorParams& params);
+  const LedDetectorParams& params() const { return params_; }
+
+  /// Detects the LEDs in the CV_8UC3 BGR `image`. Returns result->found. Throws
+  /// std::invalid_argument for an empty image or another type. Reuses internal buffers.
+  bool detect(const cv::Mat& image, LedResult* result);
+
+  /// The last frame's red mask (255 = red) for debug displays.
+  const cv::Mat& redMask() const { return mask_; }
+
+  /// Draws `result` (blobs, the matched quadrilateral, the platform) onto the BGR `canvas`.
+  static void drawResult(const LedResult& result, cv::Mat* canvas);
+
+ private:
+  struct Blob {
+    cv::Point2d centre;
+    double area = 0.0;
+  };
+  void findBlobs();
+  void detectPaper(LedResult* result);
+  void detectPattern(LedResult* result);
+  /// Shape error of four blobs in cyclic order against the LED rectangle (pinhole test); a
+  /// negative value when the group is implausible. `shift` < 2 maps image corner i to LED
+  /// (i + shift) % 4, `shift` >= 2 to LED (shift - i) % 4.
+  double groupError(const cv::Point2d (&corners)[4], const double (&areas)[4], int* shift,
+                    double* range_m) const;
+
+  LedDetectorParams params_;
+  geometry::FrontCameraModel camera_;
+  pad::LandingPad pad_;
+  cv::Matx33d camera_matrix_;
+  cv::Point2f leds_m_[4];  // LandingPad::ledCentres() [m]
+
+  // Per-frame buffers, kept so that a frame allocates nothing once sizes settle.
+  cv::Mat mask_, labels_, stats_, centroids_;
+  std::vector<Blob> blobs_;
+  // Mutable scratch of the const pinhole test.
+  mutable std::vector<cv::Point3f> object_points_;
+  mutable std::vector<cv::Point2f> image_points_, projected_;
+  mutable cv::Mat rvec_, tvec_;
+};
+
+}  // namespace vision
+}  // namespace deck_landing
