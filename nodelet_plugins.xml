@@ -6,4 +6,14 @@
       <description>Broadcasts the estimated tf N -> L -> B from deck_landing/StateEstimate.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_vision_nodelets">
+    <class name="deck_landing/HSignDetector" type="deck_landing::HSignDetectorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Finds the pad's 'H' in bottom_camera/image_raw; publishes h_detection.</description>
+    </class>
+    <class name="deck_landing/LedDetector" type="deck_landing::LedDetectorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Finds the pad's red LEDs in front_camera/image_raw; publishes led_detection.</description>
+    </class>
+  </library>
 </class_libraries>

@@ -26,3 +26,27 @@ deck_landing_core_gtest(test_led_detector ${PROJECT_SOURCE_DIR}/test/vision/test
 if(TARGET test_led_detector)
   target_link_libraries(test_led_detector deck_landing_vision deck_landing_vision_render)
 endif()
+
+# ROS wrappers and their nodelet shells (one library, exported in nodelet_plugins.xml).
+find_package(roslib REQUIRED)
+deck_landing_ros_library(deck_landing_vision_nodelets
+  ros_image.cpp
+  h_sign_detector_ros.cpp
+  led_detector_ros.cpp
+  detector_nodelets.cpp)
+target_include_directories(deck_landing_vision_nodelets SYSTEM PUBLIC ${roslib_INCLUDE_DIRS})
+target_link_libraries(deck_landing_vision_nodelets deck_landing_vision ${roslib_LIBRARIES}
+  ${OpenCV_LIBS})
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_vision_nodelets
+    ${PROJECT_SOURCE_DIR}/test/vision/vision_nodelets.test
+    ${PROJECT_SOURCE_DIR}/test/vision/test_vision_nodelets.cpp)
+  if(TARGET test_vision_nodelets)
+    target_include_directories(test_vision_nodelets PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_vision_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_vision_nodelets ${PROJECT_NAME}_generate_messages_cpp
+      deck_landing_vision_nodelets)
+    target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_render)
+  endif()
+endif()

@@ -1,0 +1,298 @@
+// rostest: the HSignDetector and LedDetector nodelets on synthetic frames (test/vision/
+// pad_renderer.h). Good frames give detections at the true pixel; bad frames (wrong encodings,
+// empty, odd sizes, 4K, short data) give a detection that is not found and a counted warning;
+// dynamic_reconfigure retunes a threshold live; an unreadable reference image fails the load.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <dynamic_reconfigure/Reconfigure.h>
+#include <gtest/gtest.h>
+#include <nodelet/NodeletList.h>
+#include <nodelet/NodeletLoad.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/UInt64.h>
+#include <opencv2/imgproc.hpp>
+
+#include "deck_landing/HSignDetection.h"
+#include "deck_landing/LedDetection.h"
+#include "pad_renderer.h"
+#include "scenes.h"
+
+namespace vt = deck_landing::vision_test;
+
+namespace {
+
+// Calls `step` every 20 ms until `done` returns true or `timeout_s` of wall time has passed.
+template <typename Step, typename Done>
+bool waitFor(Step step, Done done, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    step();
+    ros::spinOnce();
+    if (done())
+      return true;
+    ros::WallDuration(0.02).sleep();
+  }
+  return done();
+}
+
+sensor_msgs::Image toMsg(const cv::Mat& bgr, std::uint32_t seq) {
+  sensor_msgs::Image msg;
+  msg.header.stamp = ros::Time(1000, seq);
+  msg.header.frame_id = "camera_optical";
+  msg.height = bgr.rows;
+  msg.width = bgr.cols;
+  msg.encoding = "bgr8";
+  msg.step = bgr.cols * 3;
+  msg.data.assign(bgr.data, bgr.data + bgr.total() * 3);
+  return msg;
+}
+
+// The bad frames of issue 4, each with a unique stamp.
+std::vector<std::pair<std::string, sensor_msgs::Image>> badImages(const cv::Mat& good,
+                                                                  std::uint32_t first_seq) {
+  std::vector<std::pair<std::string, sensor_msgs::Image>> bad;
+  std::uint32_t seq = first_seq;
+  auto next = [&](const std::string& name, sensor_msgs::Image msg) {
+    msg.header.stamp = ros::Time(1000, seq++);
+    bad.emplace_back(name, msg);
+  };
+  sensor_msgs::Image m = toMsg(good, 0);
+  m.encoding = "mono8";
+  m.step = m.width;
+  m.data.resize(m.step * m.height);
+  next("mono8", m);
+  m = toMsg(good, 0);
+  m.encoding = "rgba8";
+  m.step = m.width * 4;
+  m.data.resize(m.step * m.height);
+  next("rgba8", m);
+  m = toMsg(good, 0);
+  m.encoding = "mono16";
+  m.step = m.width * 2;
+  m.data.resize(m.step * m.height);
+  next("mono16", m);
+  m = toMsg(good, 0);
+  m.encoding = "bgr16";
+  m.step = m.width * 6;
+  m.data.resize(m.step * m.height);
+  next("bgr16", m);
+  m = sensor_msgs::Image();
+  m.encoding = "bgr8";
+  next("empty", m);
+  m = toMsg(good, 0);
+  m.width = 0;
+  next("zero width", m);
+  m = toMsg(cv::Mat(361, 641, CV_8UC3, cv::Scalar(200, 200, 200)), 0);
+  next("641x361", m);
+  m = toMsg(cv::Mat(2160, 3840, CV_8UC3, cv::Scalar(200, 200, 200)), 0);
+  next("4K", m);
+  m = toMsg(good, 0);
+  m.data.resize(m.data.size() / 2);
+  next("short data", m);
+  m = toMsg(good, 0);
+  m.step = 100;  // shorter than a row
+  next("short step", m);
+  return bad;
+}
+
+template <typename Detection>
+struct Listener {
+  std::map<std::uint32_t, Detection> by_nsec;  // detections by their stamp's nsec (our seq)
+  std::uint64_t bad_images = 0;
+  void onDetection(const typename Detection::ConstPtr& d) { by_nsec[d->header.stamp.nsec] = *d; }
+  void onBad(const std_msgs::UInt64::ConstPtr& c) { bad_images = c->data; }
+};
+
+class VisionNodelets : public testing::Test {
+ protected:
+  void SetUp() override {
+    h_sub_ =
+        nh_.subscribe("h_detection", 50, &Listener<deck_landing::HSignDetection>::onDetection, &h_);
+    led_sub_ = nh_.subscribe("led_detection", 50,
+                             &Listener<deck_landing::LedDetection>::onDetection, &led_);
+    h_bad_sub_ = nh_.subscribe("h_sign_detector/bad_images", 5,
+                               &Listener<deck_landing::HSignDetection>::onBad, &h_);
+    led_bad_sub_ = nh_.subscribe("led_detector/bad_images", 5,
+                                 &Listener<deck_landing::LedDetection>::onBad, &led_);
+    bottom_pub_ = nh_.advertise<sensor_msgs::Image>("bottom_camera/image_raw", 5);
+    front_pub_ = nh_.advertise<sensor_msgs::Image>("front_camera/image_raw", 5);
+    ASSERT_TRUE(waitFor([] {},
+                        [&] {
+                          return bottom_pub_.getNumSubscribers() > 0 &&
+                                 front_pub_.getNumSubscribers() > 0 &&
+                                 h_sub_.getNumPublishers() > 0 && led_sub_.getNumPublishers() > 0;
+                        },
+                        20.0));
+  }
+
+  // Publishes `msg` on `pub` until a detection with its stamp arrives.
+  template <typename Detection>
+  bool roundTrip(ros::Publisher& pub, const sensor_msgs::Image& msg, Listener<Detection>* listener,
+                 Detection* out) {
+    const std::uint32_t key = msg.header.stamp.nsec;
+    const bool ok =
+        waitFor([&] { pub.publish(msg); }, [&] { return listener->by_nsec.count(key) > 0; }, 10.0);
+    if (ok)
+      *out = listener->by_nsec[key];
+    return ok;
+  }
+
+  ros::NodeHandle nh_;
+  Listener<deck_landing::HSignDetection> h_;
+  Listener<deck_landing::LedDetection> led_;
+  ros::Subscriber h_sub_, led_sub_, h_bad_sub_, led_bad_sub_;
+  ros::Publisher bottom_pub_, front_pub_;
+};
+
+cv::Mat bottomFrame(vt::GroundTruth* truth) {
+  vt::PadRenderer renderer;
+  vt::Scene scene;
+  scene.pad_centre_in_local_m = Eigen::Vector3d(0.05, -0.1, 1.2);
+  scene.pad_yaw_rad = 0.7;
+  scene.pad_tilt_rad = 0.15;
+  scene.noise_sigma = 2.0;
+  cv::Mat image;
+  *truth = renderer.render(scene, &image);
+  return image;
+}
+
+cv::Mat frontFrame(vt::GroundTruth* truth) {
+  vt::PadRenderer renderer;
+  vt::Scene scene;
+  scene.camera = vt::Camera::kFront;
+  scene.pad_centre_in_local_m = Eigen::Vector3d(1.0, 0.1, 1.8);
+  scene.pad_yaw_rad = -0.4;
+  scene.noise_sigma = 2.0;
+  std::mt19937_64 rng(9);
+  vt::addRedLights(&scene, 2, rng);  // pattern mode must ignore them
+  cv::Mat image;
+  *truth = renderer.render(scene, &image);
+  return image;
+}
+
+}  // namespace
+
+TEST_F(VisionNodelets, GoodFramesAreDetected) {
+  vt::GroundTruth h_truth, led_truth;
+  const cv::Mat bottom = bottomFrame(&h_truth);
+  ASSERT_TRUE(h_truth.h_in_view);
+  deck_landing::HSignDetection h;
+  ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 1), &h_, &h));
+  EXPECT_TRUE(h.found);
+  EXPECT_NEAR(h.u, h_truth.h_centre_px.x(), 1.0);
+  EXPECT_NEAR(h.v, h_truth.h_centre_px.y(), 1.0);
+  EXPECT_NEAR(std::remainder(h.angle - h_truth.h_angle_rad, M_PI), 0.0, 0.02);
+  EXPECT_EQ(h.header.frame_id, "camera_optical");
+
+  const cv::Mat front = frontFrame(&led_truth);
+  ASSERT_TRUE(led_truth.leds_in_view);
+  deck_landing::LedDetection led;
+  ASSERT_TRUE(roundTrip(front_pub_, toMsg(front, 2), &led_, &led));
+  EXPECT_TRUE(led.found);
+  EXPECT_TRUE(led.pattern_matched);
+  EXPECT_EQ(led.mode, deck_landing::LedDetection::MODE_PATTERN);
+  EXPECT_EQ(led.blobs.size(), 4u);
+  EXPECT_NEAR(led.u, led_truth.h_centre_px.x(), 1.0);
+  EXPECT_NEAR(led.v, led_truth.h_centre_px.y(), 1.0);
+
+  // rgb8 is accepted too (converted).
+  sensor_msgs::Image rgb = toMsg(front, 3);
+  rgb.encoding = "rgb8";
+  cv::Mat view(front.rows, front.cols, CV_8UC3, rgb.data.data());
+  cv::cvtColor(front, view, cv::COLOR_BGR2RGB);
+  ASSERT_TRUE(roundTrip(front_pub_, rgb, &led_, &led));
+  EXPECT_TRUE(led.pattern_matched);
+}
+
+TEST_F(VisionNodelets, BadFramesAreCountedAndNeverFound) {
+  vt::GroundTruth truth;
+  const cv::Mat bottom = bottomFrame(&truth);
+  const auto bad = badImages(bottom, 100);
+  for (const auto& [name, msg] : bad) {
+    deck_landing::HSignDetection h;
+    ASSERT_TRUE(roundTrip(bottom_pub_, msg, &h_, &h)) << name;
+    EXPECT_FALSE(h.found) << name;
+    sensor_msgs::Image front = msg;
+    front.header.stamp.nsec += 1000;
+    deck_landing::LedDetection led;
+    ASSERT_TRUE(roundTrip(front_pub_, front, &led_, &led)) << name;
+    EXPECT_FALSE(led.found) << name;
+  }
+  // Each bad frame counted (a frame may have been published more than once by roundTrip).
+  EXPECT_TRUE(waitFor(
+      [] {}, [&] { return h_.bad_images >= bad.size() && led_.bad_images >= bad.size(); }, 5.0))
+      << h_.bad_images << " " << led_.bad_images;
+  // And the detectors still work.
+  deck_landing::HSignDetection h;
+  ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 200), &h_, &h));
+  EXPECT_TRUE(h.found);
+}
+
+TEST_F(VisionNodelets, ThresholdsAreLiveTunable) {
+  vt::GroundTruth truth;
+  const cv::Mat bottom = bottomFrame(&truth);
+  auto setMatchThreshold = [&](double value) {
+    dynamic_reconfigure::Reconfigure srv;
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = "match_threshold";
+    p.value = value;
+    srv.request.config.doubles.push_back(p);
+    return ros::service::call("h_sign_detector/set_parameters", srv);
+  };
+  ASSERT_TRUE(ros::service::waitForService("h_sign_detector/set_parameters", 10000));
+  // A threshold no real contour meets: nothing is found.
+  ASSERT_TRUE(setMatchThreshold(0.0001));
+  deck_landing::HSignDetection h;
+  ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 300), &h_, &h));
+  EXPECT_FALSE(h.found);
+  ASSERT_TRUE(setMatchThreshold(0.5));
+  ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 301), &h_, &h));
+  EXPECT_TRUE(h.found);
+}
+
+TEST_F(VisionNodelets, DebugImageWhileSubscribed) {
+  vt::GroundTruth truth;
+  const cv::Mat bottom = bottomFrame(&truth);
+  int debug_images = 0;
+  ros::Subscriber debug = nh_.subscribe<sensor_msgs::Image>(
+      "h_detection/debug_image", 5, [&](const sensor_msgs::Image::ConstPtr& image) {
+        EXPECT_EQ(image->encoding, "bgr8");
+        EXPECT_EQ(image->width, 640u);
+        ++debug_images;
+      });
+  std::uint32_t seq = 400;
+  EXPECT_TRUE(waitFor([&] { bottom_pub_.publish(toMsg(bottom, seq++)); },
+                      [&] { return debug_images > 0; }, 10.0));
+}
+
+TEST(VisionNodeletLoad, UnreadableReferenceFailsTheLoad) {
+  ros::NodeHandle nh;
+  ros::param::set("/bad_h_sign_detector/reference_image", "/nonexistent/h_reference.png");
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", 10000));
+  nodelet::NodeletLoad load;
+  load.request.name = "/bad_h_sign_detector";
+  load.request.type = "deck_landing/HSignDetector";
+  // The nodelet's constructor throws: the manager answers with a failure (roscpp turns the
+  // exception into a failed call) or success = false, and keeps running the others.
+  const bool answered = ros::service::call("/manager/load_nodelet", load);
+  EXPECT_FALSE(answered && load.response.success);
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& names = list.response.nodelets;
+  EXPECT_NE(std::find(names.begin(), names.end(), "/h_sign_detector"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "/bad_h_sign_detector"), names.end());
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "vision_nodelets_tester");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
