@@ -50,3 +50,19 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_render)
   endif()
 endif()
+
+# Command-line tool: a detector on image files, one JSON line per image.
+add_executable(detect_image detect_image.cpp)
+target_link_libraries(detect_image deck_landing_vision ${OpenCV_LIBS})
+target_compile_definitions(detect_image PRIVATE
+  DECK_LANDING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  DECK_LANDING_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/data")
+deck_landing_warnings(detect_image)
+install(TARGETS detect_image RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+deck_landing_core_gtest(test_detect_image ${PROJECT_SOURCE_DIR}/test/vision/test_detect_image.cpp)
+if(TARGET test_detect_image)
+  target_link_libraries(test_detect_image deck_landing_vision_render)
+  target_compile_definitions(test_detect_image PRIVATE DETECT_IMAGE_PATH="$<TARGET_FILE:detect_image>")
+  add_dependencies(test_detect_image detect_image)
+endif()

@@ -1,0 +1,169 @@
+// detect_image: runs the H or the LED detector on image files and prints one JSON line per image:
+//   {"file": "...", "found": true, "u": 320.1, "v": 180.4, "angle": 0.12, "score": 0.05,
+//    "time_ms": 0.8}
+// Usage: detect_image --detector h|led [--reference H.png] [--mode pattern|paper] FILE_OR_DIR...
+// A directory contributes its image files (png, jpg, jpeg, bmp, ppm, pgm, tif, tiff), sorted.
+// Exit status: 0 when every image was read, 1 when one could not be, 2 for a usage error.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "deck_landing/vision/h_sign_detector.h"
+#include "deck_landing/vision/led_detector.h"
+
+namespace fs = std::filesystem;
+namespace dv = deck_landing::vision;
+
+namespace {
+void usage() {
+  std::fprintf(stderr,
+               "usage: detect_image --detector h|led [--reference H_IMAGE] [--mode pattern|paper] "
+               "FILE_OR_DIR...\n"
+               "  prints one JSON line per image: file, found, u, v, angle, score, time_ms\n");
+}
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value))
+    return "null";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f", value);
+  return text;
+}
+
+bool isImageFile(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm", ".tif", ".tiff"})
+    if (ext == known)
+      return true;
+  return false;
+}
+
+std::string defaultReference() {
+  for (const char* dir : {DECK_LANDING_SOURCE_DATA_DIR, DECK_LANDING_INSTALL_DATA_DIR}) {
+    const fs::path candidate = fs::path(dir) / "h_reference.png";
+    if (fs::exists(candidate))
+      return candidate.string();
+  }
+  return (fs::path(DECK_LANDING_INSTALL_DATA_DIR) / "h_reference.png").string();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string detector_name, reference = defaultReference(), mode = "pattern";
+  std::vector<std::string> inputs;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if ((arg == "--detector" || arg == "--reference" || arg == "--mode") && i + 1 < argc) {
+      (arg == "--detector" ? detector_name : arg == "--reference" ? reference : mode) = argv[++i];
+    } else if (arg == "-h" || arg == "--help") {
+      usage();
+      return 0;
+    } else if (!arg.empty() && arg[0] == '-') {
+      std::fprintf(stderr, "detect_image: unknown option '%s'\n", arg.c_str());
+      usage();
+      return 2;
+    } else {
+      inputs.push_back(arg);
+    }
+  }
+  if ((detector_name != "h" && detector_name != "led") || inputs.empty() ||
+      (mode != "pattern" && mode != "paper")) {
+    usage();
+    return 2;
+  }
+
+  std::unique_ptr<dv::HSignDetector> h_detector;
+  std::unique_ptr<dv::LedDetector> led_detector;
+  try {
+    if (detector_name == "h") {
+      h_detector = std::make_unique<dv::HSignDetector>(reference);
+    } else {
+      dv::LedDetectorParams params;
+      params.mode = mode == "paper" ? dv::LedMode::kPaper : dv::LedMode::kPattern;
+      led_detector = std::make_unique<dv::LedDetector>(params);
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "detect_image: %s\n", error.what());
+    return 2;
+  }
+
+  std::vector<std::string> files;
+  for (const std::string& input : inputs) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<std::string> found;
+      for (const fs::directory_entry& entry : fs::directory_iterator(input, error))
+        if (entry.is_regular_file() && isImageFile(entry.path()))
+          found.push_back(entry.path().string());
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      files.push_back(input);
+    }
+  }
+
+  int status = 0;
+  dv::HSignResult h_result;
+  dv::LedResult led_result;
+  for (const std::string& file : files) {
+    const cv::Mat image = cv::imread(file, cv::IMREAD_COLOR);
+    if (image.empty()) {
+      std::printf("{\"file\": %s, \"found\": false, \"error\": \"cannot read the image\"}\n",
+                  jsonString(file).c_str());
+      status = 1;
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    bool found = false;
+    double u = 0.0, v = 0.0, angle = NAN, score = 0.0;
+    if (h_detector) {
+      found = h_detector->detect(image, &h_result);
+      u = h_result.u_px;
+      v = h_result.v_px;
+      angle = h_result.angle_rad;
+      score = h_result.match_score;
+    } else {
+      found = led_detector->detect(image, &led_result);
+      u = led_result.u_px;
+      v = led_result.v_px;
+      score = led_result.score;
+    }
+    const double time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "{\"file\": %s, \"found\": %s, \"u\": %s, \"v\": %s, \"angle\": %s, \"score\": %s, "
+        "\"time_ms\": %s}\n",
+        jsonString(file).c_str(), found ? "true" : "false", found ? jsonNumber(u).c_str() : "null",
+        found ? jsonNumber(v).c_str() : "null", found ? jsonNumber(angle).c_str() : "null",
+        found ? jsonNumber(score).c_str() : "null", jsonNumber(time_ms).c_str());
+  }
+  std::fflush(stdout);
+  return status;
+}
