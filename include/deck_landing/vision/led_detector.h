@@ -3,8 +3,8 @@
 //
 // Paper mode: a pixel is red when R > 150, G < 80 and B < 80, and the platform is the centroid of
 // all red pixels (any other red light in view pulls it away: the paper's stated limitation).
-// Pattern mode (default): the red pixels' connected components are the blobs; of every group of
-// four, the one whose plane-induced homography from the pad's LED rectangle
+// Pattern mode (default): the red regions (outer contours of the red mask) are the blobs; of every
+// group of four, the one whose plane-induced homography from the pad's LED rectangle
 // (LandingPad::ledCentres()) under a pinhole camera with the front camera's intrinsics explains it
 // best wins: the best pose of the rectangle (IPPE) reprojects the four blobs to within a pixel or
 // two, at a plausible distance, and the blobs are small against the rectangle's sides. The platform
@@ -112,7 +112,8 @@ class LedDetector {
   cv::Point2f leds_m_[4];  // LandingPad::ledCentres() [m]
 
   // Per-frame buffers, kept so that a frame allocates nothing once sizes settle.
-  cv::Mat mask_, labels_, stats_, centroids_;
+  cv::Mat mask_;
+  std::vector<std::vector<cv::Point>> contours_;
   std::vector<Blob> blobs_;
   // Mutable scratch of the const pinhole test.
   mutable std::vector<cv::Point3f> object_points_;

@@ -66,3 +66,20 @@ if(TARGET test_detect_image)
   target_compile_definitions(test_detect_image PRIVATE DETECT_IMAGE_PATH="$<TARGET_FILE:detect_image>")
   add_dependencies(test_detect_image detect_image)
 endif()
+
+# bench_vision: detector times against AprilTag and ArUco on the same frames (not a test).
+find_package(OpenCV 4 QUIET COMPONENTS core imgproc aruco)
+find_library(APRILTAG_LIBRARY apriltag)
+find_library(APRILTAG_UTILS_LIBRARY apriltag-utils)  # image_u8_* of the tag bitmaps
+find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h)
+if(OpenCV_aruco_FOUND AND APRILTAG_LIBRARY AND APRILTAG_UTILS_LIBRARY AND APRILTAG_INCLUDE_DIR)
+  add_executable(bench_vision bench_vision.cpp)
+  target_include_directories(bench_vision SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(bench_vision deck_landing_vision deck_landing_vision_render
+    ${APRILTAG_LIBRARY} ${APRILTAG_UTILS_LIBRARY} ${OpenCV_LIBS})
+  target_compile_definitions(bench_vision PRIVATE DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  deck_landing_warnings(bench_vision)
+  install(TARGETS bench_vision RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(WARNING "bench_vision not built: needs libapriltag-dev and libopencv-contrib-dev (aruco)")
+endif()

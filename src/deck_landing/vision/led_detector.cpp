@@ -109,14 +109,16 @@ bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
 }
 
 void LedDetector::findBlobs() {
+  // Outer contours of the red regions, then each region's pixel moments inside its bounding box:
+  // on a mostly empty mask this is several times faster than labelling every pixel.
   blobs_.clear();
-  const int count = cv::connectedComponentsWithStats(mask_, labels_, stats_, centroids_, 8, CV_32S);
-  for (int label = 1; label < count; ++label) {
-    const double area = stats_.at<int>(label, cv::CC_STAT_AREA);
-    if (area < params_.min_blob_area_px || area > params_.max_blob_area_px)
+  cv::findContours(mask_, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  for (const std::vector<cv::Point>& contour : contours_) {
+    const cv::Rect box = cv::boundingRect(contour);
+    const cv::Moments m = cv::moments(mask_(box), true);
+    if (m.m00 < params_.min_blob_area_px || m.m00 > params_.max_blob_area_px || m.m00 <= 0.0)
       continue;
-    blobs_.push_back(
-        {cv::Point2d(centroids_.at<double>(label, 0), centroids_.at<double>(label, 1)), area});
+    blobs_.push_back({cv::Point2d(box.x + m.m10 / m.m00, box.y + m.m01 / m.m00), m.m00});
   }
   std::sort(blobs_.begin(), blobs_.end(),
             [](const Blob& a, const Blob& b) { return a.area > b.area; });

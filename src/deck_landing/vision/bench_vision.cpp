@@ -1,0 +1,183 @@
+// bench_vision: per-frame times of the H and LED detectors on 640x360 frames with known content
+// (test/vision/pad_renderer.h), one thread, and on the same bottom-camera frames (a tag36h11 tag
+// drawn on the plate beside the H) the times of AprilTag (libapriltag, tag36h11, default settings)
+// and OpenCV ArUco (DICT_APRILTAG_36h11). Prints one JSON object per line (see the brief's schema).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "deck_landing/vision/h_sign_detector.h"
+#include "deck_landing/vision/led_detector.h"
+#include "pad_renderer.h"
+#include "scenes.h"
+
+namespace dv = deck_landing::vision;
+namespace vt = deck_landing::vision_test;
+
+namespace {
+constexpr int kFrames = 60;
+constexpr int kRepeats = 5;
+constexpr double kTagSideM = 0.125;            // the tag bitmap with its white ring [m]
+const Eigen::Vector2d kTagCentreM(0.0, 0.17);  // on the plate beside the H, pad (x, y) [m]
+
+double median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+template <typename F>
+double timeMs(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void printFigure(const std::string& figure, double value, const std::string& unit,
+                 const std::string& baseline, double baseline_value, const std::string& goal) {
+  std::printf(
+      "{\"figure\": \"%s\", \"value\": %.4f, \"unit\": \"%s\", \"baseline\": \"%s\", "
+      "\"baseline_value\": %.4f, \"ratio\": %.4f, \"goal\": \"%s\"}\n",
+      figure.c_str(), value, unit.c_str(), baseline.c_str(), baseline_value,
+      baseline_value > 0.0 ? value / baseline_value : 0.0, goal.c_str());
+}
+
+// The tag36h11 bitmap of `id` from the library's own family, as plate ink on plate white.
+cv::Mat tagBitmap(apriltag_family_t* family, int id) {
+  image_u8_t* bitmap = apriltag_to_image(family, id);
+  cv::Mat tag(bitmap->height, bitmap->width, CV_8UC1);
+  for (int r = 0; r < bitmap->height; ++r)
+    for (int c = 0; c < bitmap->width; ++c)
+      tag.at<uchar>(r, c) = bitmap->buf[r * bitmap->stride + c] ? 230 : 25;
+  image_u8_destroy(bitmap);
+  cv::Mat bgr;
+  cv::cvtColor(tag, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+// Tag pixel (column, row) -> pad (x, y): columns along pad +y, rows along pad -x.
+cv::Matx33d tagToPad(int size_px) {
+  const double s = kTagSideM / size_px, half = 0.5 * (size_px - 1);
+  return cv::Matx33d(0.0, -s, kTagCentreM.x() + half * s, s, 0.0, kTagCentreM.y() - half * s, 0.0,
+                     0.0, 1.0);
+}
+}  // namespace
+
+int main() {
+  cv::setNumThreads(1);
+  apriltag_family_t* family = tag36h11_create();
+  apriltag_detector_t* apriltag = apriltag_detector_create();  // default settings
+  apriltag_detector_add_family(apriltag, family);
+  const cv::Mat tag = tagBitmap(family, 0);
+  const cv::Matx33d tag_to_pad = tagToPad(tag.cols);
+
+  // Bottom-camera frames: H and tag both in view.
+  vt::PadRenderer renderer;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<cv::Mat> bottom;
+  while (static_cast<int>(bottom.size()) < kFrames) {
+    vt::Scene scene = vt::randomBottomScene(rng, static_cast<int>(bottom.size()));
+    scene.pad_centre_in_local_m.z() = 0.7 + 0.8 * unit(rng);
+    scene.extras = [&](cv::Mat* image, const cv::Matx33d& pad_to_image) {
+      cv::warpPerspective(tag, *image, pad_to_image * tag_to_pad, image->size(), cv::INTER_LINEAR,
+                          cv::BORDER_TRANSPARENT);
+    };
+    const vt::GroundTruth truth = renderer.project(scene);
+    bool tag_in_view = truth.valid;
+    for (double sx : {-0.5, 0.5})
+      for (double sy : {-0.5, 0.5}) {
+        const cv::Point2d p = vt::padToPixel(truth.pad_to_image, kTagCentreM.x() + sx * kTagSideM,
+                                             kTagCentreM.y() + sy * kTagSideM);
+        tag_in_view = tag_in_view && p.x > 2 && p.y > 2 && p.x < 637 && p.y < 357;
+      }
+    if (!truth.h_in_view || !tag_in_view)
+      continue;
+    cv::Mat image;
+    renderer.render(scene, &image);
+    bottom.push_back(image);
+  }
+  // Front-camera frames 1-5 m from the pad.
+  std::vector<cv::Mat> front;
+  while (static_cast<int>(front.size()) < kFrames) {
+    vt::Scene scene =
+        vt::randomFrontScene(rng, static_cast<int>(front.size()), 1.0 + 4.0 * unit(rng));
+    if (!renderer.project(scene).leds_in_view)
+      continue;
+    cv::Mat image;
+    renderer.render(scene, &image);
+    front.push_back(image);
+  }
+
+  dv::HSignDetector h_detector(std::string(DECK_LANDING_DATA_DIR) + "/h_reference.png");
+  dv::LedDetector led_detector;
+  const cv::Ptr<cv::aruco::Dictionary> dictionary =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
+  const cv::Ptr<cv::aruco::DetectorParameters> aruco_params =
+      cv::aruco::DetectorParameters::create();
+
+  std::vector<double> h_ms, apriltag_ms, aruco_ms, led_ms, gray_ms;
+  int h_found = 0, apriltag_found = 0, aruco_found = 0, led_found = 0;
+  dv::HSignResult h_result;
+  dv::LedResult led_result;
+  cv::Mat gray;
+  std::vector<std::vector<cv::Point2f>> aruco_corners;
+  std::vector<int> aruco_ids;
+  for (int repeat = 0; repeat < kRepeats; ++repeat) {
+    for (const cv::Mat& frame : bottom) {
+      bool found = false;
+      h_ms.push_back(timeMs([&] { found = h_detector.detect(frame, &h_result); }));
+      h_found += found && repeat == 0;
+      int tags = 0;
+      apriltag_ms.push_back(timeMs([&] {
+        cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+        image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step), gray.data};
+        zarray_t* detections = apriltag_detector_detect(apriltag, &image);
+        tags = zarray_size(detections);
+        apriltag_detections_destroy(detections);
+      }));
+      apriltag_found += tags > 0 && repeat == 0;
+      aruco_ms.push_back(timeMs([&] {
+        cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+        cv::aruco::detectMarkers(gray, dictionary, aruco_corners, aruco_ids, aruco_params);
+      }));
+      aruco_found += !aruco_ids.empty() && repeat == 0;
+      gray_ms.push_back(timeMs([&] { cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY); }));
+    }
+    for (const cv::Mat& frame : front) {
+      bool found = false;
+      led_ms.push_back(timeMs([&] { found = led_detector.detect(frame, &led_result); }));
+      led_found += found && led_result.pattern_matched && repeat == 0;
+    }
+  }
+  apriltag_detector_destroy(apriltag);
+  tag36h11_destroy(family);
+
+  const double h = median(h_ms), at = median(apriltag_ms), ar = median(aruco_ms);
+  const double led = median(led_ms), g = median(gray_ms);
+  const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
+  const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
+  printFigure("h_detect_ms", h, "ms", at_name, at, "<= 1");
+  printFigure("h_vs_apriltag", h / at, "ratio", at_name, 1.0, "<= 0.3");
+  printFigure("h_vs_aruco", h / ar, "ratio", ar_name, 1.0, "-");
+  printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
+  printFigure("aruco_detect_ms", ar, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
+  printFigure("led_detect_ms", led, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "<= 0.5");
+  printFigure("bench_h_found_fraction", static_cast<double>(h_found) / kFrames, "fraction",
+              "apriltag found fraction", static_cast<double>(apriltag_found) / kFrames, "-");
+  printFigure("bench_aruco_found_fraction", static_cast<double>(aruco_found) / kFrames, "fraction",
+              "apriltag found fraction", static_cast<double>(apriltag_found) / kFrames, "-");
+  printFigure("bench_led_matched_fraction", static_cast<double>(led_found) / kFrames, "fraction",
+              "-", 0.0, "-");
+  return 0;
+}
