@@ -60,8 +60,10 @@ cv::Mat tagBitmap(apriltag_family_t* family, int id) {
     for (int c = 0; c < bitmap->width; ++c)
       tag.at<uchar>(r, c) = bitmap->buf[r * bitmap->stride + c] ? 230 : 25;
   image_u8_destroy(bitmap);
-  cv::Mat bgr;
-  cv::cvtColor(tag, bgr, cv::COLOR_GRAY2BGR);
+  // 20 pixels a cell, so that warping it with bilinear interpolation keeps the cells sharp.
+  cv::Mat large, bgr;
+  cv::resize(tag, large, cv::Size(), 20.0, 20.0, cv::INTER_NEAREST);
+  cv::cvtColor(large, bgr, cv::COLOR_GRAY2BGR);
   return bgr;
 }
 
