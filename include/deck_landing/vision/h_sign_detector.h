@@ -2,15 +2,18 @@
 // a bottom-camera frame and reports its centre (u, v) and its axis angle gamma.
 //
 // Per frame, as the paper: gray -> binarise (fixed threshold as the paper; Otsu by default so that
-// lighting changes do not break it) -> de-noise (morphological opening) -> findContours -> drop
-// contours too small to be the H -> matchShapes against the reference H (threshold 0.5; the
-// smallest score wins) -> minAreaRect. Two cheap checks reject H-like clutter before the shape
-// match: the candidate must not touch the image border (a cut H has a wrong centre) and must have
-// no holes. Then the H's 12 corners are refined to sub-pixel and a homography from the pad's H
-// outline to the image gives the centre and the axis: under a 20 degree tilt the perspective moves
-// the rectangle's centre by several pixels from the true H centre, and a homography is exact for a
-// planar pad. A candidate whose corners do not fit an H by a homography is not an H (letters,
-// rectangles).
+// lighting changes do not break it) -> de-noise (opening, closing) -> findContours -> drop contours
+// too small to be the H -> matchShapes against the reference H (threshold 0.5; the smallest score
+// wins) -> minAreaRect. Cheap additions reject H-like clutter and make the result exact:
+//   - a candidate touching the image border is cut (its centre would be wrong) and is skipped;
+//   - each candidate is re-extracted at its own Otsu level, where only ink and plate are seen (the
+//     frame's level also splits plate from background and may fatten the H), and must have no
+//     hole (A, B, D, O, ...);
+//   - its 12 corners (lines fitted to the edges at sub-pixel gray-level crossings, intersected) must
+//     map onto the pad's H outline by a homography that keeps every corner convex or reflex as in
+//     the H, with a small residual (E, X, +, T, ... fail);
+//   - (u, v) is the image of the H centre under that homography and gamma the direction of the
+//     image of the H's axis: under a 20 degree tilt the rectangle's centre is several pixels off.
 //
 // ROS-free: OpenCV, Eigen and std only.
 #pragma once
