@@ -359,15 +359,33 @@ bool HSignDetector::fitHomography(const cv::Mat& gray, const std::vector<cv::Poi
         cv::Point2f(static_cast<float>(a[2] + t * a[0]), static_cast<float>(a[3] + t * a[1]));
   }
 
-  // Which vertex is outline corner 0: try every start and both directions with the four outer
-  // corners, keep the assignment whose homography best places all twelve.
+  // Which vertex is outline corner 0: the H's two longest edges are its outer bar edges (outline
+  // edges 0 and 6, 2.4 times longer than any other), so outline edge 0 is one of the two longest
+  // polygon edges, run either way. Of these four assignments keep the one whose homography from
+  // the four outer corners best places all twelve.
+  int longest[2] = {-1, -1};
+  double longest_length[2] = {-1.0, -1.0};
+  for (int k = 0; k < kCorners; ++k) {
+    const double length = cv::norm(corners_[(k + 1) % kCorners] - corners_[k]);
+    if (length > longest_length[0]) {
+      longest[1] = longest[0];
+      longest_length[1] = longest_length[0];
+      longest[0] = k;
+      longest_length[0] = length;
+    } else if (length > longest_length[1]) {
+      longest[1] = k;
+      longest_length[1] = length;
+    }
+  }
   cv::Point2f pad_quad[4], image_quad[4];
   for (int j = 0; j < 4; ++j)
     pad_quad[j] = outline_m_[kOuterCorners[j]];
   double best_error = 1e18;
   int best_start = 0, best_step = 1;
-  for (int step : {1, -1}) {
-    for (int start = 0; start < kCorners; ++start) {
+  for (int edge : longest) {
+    for (int step : {1, -1}) {
+      // Forward, outline vertex 0 is the edge's first vertex; backward, its second.
+      const int start = step > 0 ? edge : (edge + 1) % kCorners;
       for (int j = 0; j < 4; ++j)
         image_quad[j] =
             corners_[((start + step * kOuterCorners[j]) % kCorners + kCorners) % kCorners];
