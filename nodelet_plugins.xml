@@ -11,4 +11,14 @@
       <description>Bullet drone-and-deck simulator: cameras, IMU, sonar, ground truth, tf and /clock.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_vision_nodelets">
+    <class name="deck_landing/HSignDetector" type="deck_landing::HSignDetectorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Finds the pad's 'H' in bottom_camera/image_raw; publishes h_detection.</description>
+    </class>
+    <class name="deck_landing/LedDetector" type="deck_landing::LedDetectorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Finds the pad's red LEDs in front_camera/image_raw; publishes led_detection.</description>
+    </class>
+  </library>
 </class_libraries>
