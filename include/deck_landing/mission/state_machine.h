@@ -1,0 +1,202 @@
+// The mission state machine (paper Figs. 14 and 20, plus the failure paths the paper leaves out).
+//
+//   idle --start--> takeoff --airborne--> climb --at search altitude--> search --LEDs found-->
+//   approach --l < 0 (controller) or H found--> hover --settled over the H--> land
+//   --committed, touched down--> landed
+//
+// Failure paths:
+// - approach: LEDs lost for leds_lost_timeout_s -> search again ("leds_lost").
+// - hover / land: H lost for h_lost_timeout_s above the commit height -> go-around: climb to the
+//   hover altitude with zero roll and pitch, back to hover once the H is seen there
+//   ("h_reacquired"); not seen within reacquire_timeout_s at that altitude -> search again
+//   ("h_not_reacquired"). More than max_go_arounds go-arounds -> aborted ("go_around_limit"),
+//   with the safe end chosen by `safe_end`: kHover holds zero attitude and zero vertical speed
+//   where it is; kLandInPlace descends with zero attitude and calls land once at or below the
+//   commit height.
+// - land: at or below the commit height the H is expected to leave the image: its loss, the
+//   landing controller's request, or the height itself commits ("land_committed"): the
+//   platform's land function is called (repeated every land_repeat_s) until touchdown.
+//   The mission never calls land above the commit height unless the H is in view (the landing
+//   controller may ask earlier while it sees the H), and never on a stale estimate.
+// - the estimate older than stale_timeout_s (0.2 s) in flight -> the hover command (zero attitude,
+//   zero vertical speed) whatever the phase; transitions that need the altitude wait.
+// - takeoff not airborne within takeoff_timeout_s, or the LEDs not found within
+//   search_timeout_s (> 0) -> aborted.
+// - requests: start (idle only), abort (in flight -> aborted, hover where it is), reset (any
+//   phase -> idle, counters cleared).
+//
+// Inputs are plain structs with timestamps; time is passed in (seconds on any one clock).
+//
+// ROS-free: std only.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "deck_landing/control/attitude_setpoint.h"
+#include "deck_landing/control/pid.h"
+
+namespace deck_landing {
+namespace mission {
+
+/// The phases; the values are msg/MissionStatus.msg's PHASE_* constants.
+enum class Phase : std::uint8_t {
+  kIdle = 0,
+  kTakeoff = 1,
+  kClimb = 2,
+  kSearch = 3,
+  kApproach = 4,
+  kHover = 5,
+  kLand = 6,
+  kGoAround = 7,
+  kLanded = 8,
+  kAborted = 9,
+};
+
+/// "idle", "takeoff", ..., as in MissionStatus.phase_name.
+const char* phaseName(Phase phase);
+
+/// Which command the mission applies at a step.
+enum class CommandSource : std::uint8_t {
+  kMission = 0,   ///< MissionOutput::command (hold, climb, search, go-around, ...)
+  kApproach = 1,  ///< the approach controller
+  kLanding = 2,   ///< the landing controller, with MissionOutput::descend
+};
+
+enum class SafeEnd : std::uint8_t {
+  kHover = 0,        ///< hold where it is (zero attitude, zero vertical speed)
+  kLandInPlace = 1,  ///< descend with zero attitude, call land at or below the commit height
+};
+
+struct MissionParams {
+  double search_altitude_m = 2.0;       ///< climb to and search at [m] (Sec. 4.4.2)
+  double hover_altitude_m = 1.0;        ///< c of the planner, go-around target [m]
+  double commit_height_m = 0.26;        ///< at or below: the H may leave the image, land [m]
+  double altitude_tolerance_m = 0.1;    ///< "at" an altitude within this [m]
+  double takeoff_altitude_m = 0.3;      ///< airborne above this [m]
+  double takeoff_timeout_s = 10.0;      ///< not airborne by then -> aborted [s], > 0
+  double search_yaw_rate_radps = 0.35;  ///< yaw in place while searching, positive right [rad/s]
+  double search_timeout_s = 0.0;        ///< LEDs not found by then -> aborted [s] (0: never)
+  double leds_lost_timeout_s = 0.5;     ///< approach: LEDs unseen this long -> search [s]
+  double h_lost_timeout_s = 0.5;        ///< hover/land: H unseen this long -> go-around [s]
+  double hover_tolerance_m = 0.1;       ///< settled: horizontal offset to the H below this [m]
+  double hover_settle_s = 2.0;          ///< settled this long -> land [s]
+  double reacquire_timeout_s =
+      3.0;                 ///< go-around: H unseen this long at hover altitude -> search [s]
+  int max_go_arounds = 3;  ///< go-arounds allowed in one mission, >= 0
+  SafeEnd safe_end = SafeEnd::kHover;    ///< after too many go-arounds
+  double land_in_place_speed_mps = 0.3;  ///< safe end kLandInPlace descent speed [m/s], > 0
+  double stale_timeout_s = 0.2;          ///< estimate older than this -> hover command [s]
+  double detection_timeout_s = 0.3;      ///< a detection older than this does not count [s]
+  double takeoff_repeat_s = 1.0;         ///< re-send takeoff this often until airborne [s]
+  double land_repeat_s = 1.0;            ///< re-send land this often until touchdown [s]
+  double touchdown_height_m = 0.08;      ///< after land: at or below this is touched down [m]
+  double touchdown_timeout_s = 5.0;      ///< after land: touched down by then at the latest [s]
+  control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
+                                                                  ///< hold: error [m] -> [m/s]
+
+  /// True when every field is valid; otherwise false and `why` names the field as the ROS
+  /// parameter is named, e.g. "hover_altitude_m", "altitude_hold_kp".
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// What the mission needs of the latest state estimate.
+struct EstimateSample {
+  double stamp_s = -std::numeric_limits<double>::infinity();  ///< time it refers to [s]
+  bool altitude_valid = false;
+  double altitude_m = 0.0;           ///< z_l: height above the surface below [m]
+  bool approach_valid = false;       ///< the approach stage's heading and distance are estimated
+  bool position_valid = false;       ///< x_l, y_l are estimated
+  double horizontal_offset_m = 0.0;  ///< hypot(x_l, y_l): the H's horizontal distance [m]
+};
+
+/// The latest detection of one detector.
+struct DetectionSample {
+  double stamp_s = -std::numeric_limits<double>::infinity();  ///< the image's time [s]
+  bool found = false;
+};
+
+struct MissionInput {
+  double time_s = 0.0;             ///< now [s]
+  EstimateSample estimate;         ///< the latest estimate (its stamp tells its age)
+  DetectionSample leds;            ///< the latest LED detection
+  DetectionSample h;               ///< the latest H detection
+  bool approach_finished = false;  ///< the approach controller's last step reported l < 0
+  bool land_requested = false;     ///< the landing controller's last step asked for land
+};
+
+struct MissionOutput {
+  Phase phase = Phase::kIdle;
+  std::string reason;            ///< why the last transition (or commit) happened
+  bool changed = false;          ///< phase or reason changed at this step or by a request since
+  double time_in_phase_s = 0.0;  ///< [s]
+  unsigned go_arounds = 0;       ///< in this mission
+
+  CommandSource source = CommandSource::kMission;
+  bool reset_controller = false;      ///< the source's controller must be reset before this step
+  bool descend = false;               ///< landing controller: false hover (z_d = c), true land
+  double hover_altitude_m = 1.0;      ///< c, for the landing controller [m]
+  double commit_height_m = 0.26;      ///< for the landing controller [m]
+  control::AttitudeSetpoint command;  ///< the command when source == kMission
+
+  bool send_takeoff = false;    ///< call the platform's takeoff now
+  bool send_land = false;       ///< call the platform's land now
+  bool estimate_stale = false;  ///< in flight with a stale estimate: the hover command applies
+};
+
+class MissionStateMachine {
+ public:
+  /// Throws std::invalid_argument naming the field when `params` is not valid.
+  explicit MissionStateMachine(const MissionParams& params = MissionParams());
+
+  const MissionParams& params() const { return params_; }
+
+  /// Starts a mission from idle; false (and `why`) in any other phase.
+  bool requestStart(double time_s, std::string* why = nullptr);
+  /// Aborts a mission in flight (-> aborted, hover where it is); false (and `why`) when idle,
+  /// landed or already aborted.
+  bool requestAbort(double time_s, std::string* why = nullptr);
+  /// Back to idle from any phase, counters cleared.
+  void requestReset(double time_s);
+
+  /// One step: transitions, then the command to apply.
+  MissionOutput step(const MissionInput& input);
+
+  Phase phase() const { return phase_; }
+  const std::string& reason() const { return reason_; }
+  unsigned goArounds() const { return go_arounds_; }
+
+ private:
+  void enter(Phase phase, const std::string& reason, double time_s);
+  void transition(const MissionInput& in, bool estimate_fresh);
+  bool fresh(const DetectionSample& sample, double time_s) const;
+  double unseenFor(double last_seen_s, double time_s) const;
+  void goAroundOrSafeEnd(double time_s);
+  double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
+  bool inFlight() const;
+
+  MissionParams params_;
+  control::Pid altitude_hold_;
+
+  Phase phase_ = Phase::kIdle;
+  std::string reason_ = "initial";
+  double phase_entry_s_ = 0.0;
+  bool changed_ = true;
+  bool reset_controller_ = false;
+  unsigned go_arounds_ = 0;
+  bool safe_end_active_ = false;
+
+  double last_step_s_ = std::numeric_limits<double>::quiet_NaN();
+  double last_leds_seen_s_ = -std::numeric_limits<double>::infinity();
+  double last_h_seen_s_ = -std::numeric_limits<double>::infinity();
+  double settled_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  double at_altitude_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  double last_takeoff_sent_s_ = -std::numeric_limits<double>::infinity();
+  double last_land_sent_s_ = -std::numeric_limits<double>::infinity();
+  bool committed_ = false;
+  double committed_s_ = 0.0;
+};
+
+}  // namespace mission
+}  // namespace deck_landing

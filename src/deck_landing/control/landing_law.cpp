@@ -1,0 +1,120 @@
+#include "deck_landing/control/landing_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "deck_landing/geometry/frames.h"
+
+namespace deck_landing {
+namespace control {
+
+namespace {
+bool fail(std::string* why, const std::string& text) {
+  if (why)
+    *why = text;
+  return false;
+}
+
+bool validGains(const PidGains& gains, const std::string& prefix, std::string* why) {
+  std::string field;
+  if (!gains.isValid(&field))
+    return fail(why, prefix + "_" + field);
+  return true;
+}
+}  // namespace
+
+bool LandingParams::isValid(std::string* why) const {
+  if (!validGains(x, "x", why))
+    return false;
+  if (!validGains(y, "y", why))
+    return false;
+  if (!validGains(yaw, "yaw", why))
+    return false;
+  if (!validGains(altitude, "altitude", why))
+    return false;
+  if (!std::isfinite(descent_rate_mps) || descent_rate_mps <= 0.0) {
+    return fail(why, "descent_rate_mps must be a finite number > 0");
+  }
+  if (!std::isfinite(deck_heading_rad))
+    return fail(why, "deck_heading_rad must be finite");
+  return true;
+}
+
+LandingLaw::LandingLaw(const LandingParams& params) {
+  setParams(params);
+}
+
+void LandingLaw::setParams(const LandingParams& params) {
+  std::string why;
+  if (!params.isValid(&why))
+    throw std::invalid_argument("landing law: " + why);
+  params_ = params;
+  x_pid_.setGains(params.x);
+  y_pid_.setGains(params.y);
+  yaw_pid_.setGains(params.yaw);
+  altitude_pid_.setGains(params.altitude);
+}
+
+void LandingLaw::reset() {
+  x_pid_.reset();
+  y_pid_.reset();
+  yaw_pid_.reset();
+  altitude_pid_.reset();
+  descending_ = false;
+  descend_start_s_ = 0.0;
+}
+
+LandingOutput LandingLaw::update(const LandingInput& in) {
+  LandingOutput out;
+  const double dt = (std::isfinite(in.dt_s) && in.dt_s > 0.0) ? in.dt_s : 0.0;
+  const double hover_altitude =
+      (std::isfinite(in.hover_altitude_m) && in.hover_altitude_m > 0.0) ? in.hover_altitude_m : 1.0;
+
+  // Altitude planner (Sec. 5.3): z_d = c, or c - q t from the first descending step.
+  if (in.descend && std::isfinite(in.time_s)) {
+    if (!descending_) {
+      descending_ = true;
+      descend_start_s_ = in.time_s;
+    }
+    const double t = std::max(in.time_s - descend_start_s_, 0.0);
+    out.altitude_setpoint_m = std::max(hover_altitude - params_.descent_rate_mps * t, 0.0);
+  } else {
+    descending_ = false;
+    out.altitude_setpoint_m = hover_altitude;
+  }
+
+  const bool altitude_ok = in.altitude_valid && std::isfinite(in.altitude_m);
+  if (altitude_ok) {
+    out.command.vertical_speed_mps =
+        altitude_pid_.update(out.altitude_setpoint_m - in.altitude_m, dt);
+    out.land_requested =
+        descending_ && std::isfinite(in.commit_height_m) && in.altitude_m <= in.commit_height_m;
+  } else {
+    altitude_pid_.reset();
+  }
+
+  const bool horizontal_ok = in.position_valid && in.yaw_valid && std::isfinite(in.x_l_m) &&
+                             std::isfinite(in.y_l_m) && std::isfinite(in.yaw_rad);
+  if (!horizontal_ok) {
+    x_pid_.reset();
+    y_pid_.reset();
+    yaw_pid_.reset();
+    return out;
+  }
+
+  // L -> B with the yaw alone: the position to hold is horizontal.
+  const double c = std::cos(in.yaw_rad);
+  const double s = std::sin(in.yaw_rad);
+  out.x_b_m = c * in.x_l_m + s * in.y_l_m;
+  out.y_b_m = -s * in.x_l_m + c * in.y_l_m;
+  out.gamma_rad = geometry::wrapHalfTurn(in.yaw_rad - params_.deck_heading_rad);  // Eq. 24
+
+  out.command.pitch_rad = x_pid_.update(-out.x_b_m, dt);
+  out.command.roll_rad = -y_pid_.update(-out.y_b_m, dt);
+  out.command.yaw_rate_radps = yaw_pid_.update(-out.gamma_rad, dt);
+  return out;
+}
+
+}  // namespace control
+}  // namespace deck_landing

@@ -1,0 +1,397 @@
+#include "deck_landing/mission/state_machine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace deck_landing {
+namespace mission {
+
+namespace {
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+const double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+bool fail(std::string* why, const std::string& text) {
+  if (why)
+    *why = text;
+  return false;
+}
+
+CommandSource controllerOf(Phase phase) {
+  switch (phase) {
+    case Phase::kApproach:
+      return CommandSource::kApproach;
+    case Phase::kHover:
+    case Phase::kLand:
+      return CommandSource::kLanding;
+    default:
+      return CommandSource::kMission;
+  }
+}
+}  // namespace
+
+const char* phaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kIdle:
+      return "idle";
+    case Phase::kTakeoff:
+      return "takeoff";
+    case Phase::kClimb:
+      return "climb";
+    case Phase::kSearch:
+      return "search";
+    case Phase::kApproach:
+      return "approach";
+    case Phase::kHover:
+      return "hover";
+    case Phase::kLand:
+      return "land";
+    case Phase::kGoAround:
+      return "go_around";
+    case Phase::kLanded:
+      return "landed";
+    case Phase::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+bool MissionParams::isValid(std::string* why) const {
+  const struct {
+    const char* name;
+    double value;
+  } positive[] = {{"search_altitude_m", search_altitude_m},
+                  {"hover_altitude_m", hover_altitude_m},
+                  {"commit_height_m", commit_height_m},
+                  {"altitude_tolerance_m", altitude_tolerance_m},
+                  {"takeoff_altitude_m", takeoff_altitude_m},
+                  {"takeoff_timeout_s", takeoff_timeout_s},
+                  {"leds_lost_timeout_s", leds_lost_timeout_s},
+                  {"h_lost_timeout_s", h_lost_timeout_s},
+                  {"hover_tolerance_m", hover_tolerance_m},
+                  {"reacquire_timeout_s", reacquire_timeout_s},
+                  {"land_in_place_speed_mps", land_in_place_speed_mps},
+                  {"stale_timeout_s", stale_timeout_s},
+                  {"detection_timeout_s", detection_timeout_s},
+                  {"takeoff_repeat_s", takeoff_repeat_s},
+                  {"land_repeat_s", land_repeat_s},
+                  {"touchdown_height_m", touchdown_height_m},
+                  {"touchdown_timeout_s", touchdown_timeout_s}};
+  for (const auto& field : positive) {
+    if (!std::isfinite(field.value) || field.value <= 0.0) {
+      return fail(why, std::string(field.name) + " must be a finite number > 0");
+    }
+  }
+  const struct {
+    const char* name;
+    double value;
+  } non_negative[] = {{"search_timeout_s", search_timeout_s}, {"hover_settle_s", hover_settle_s}};
+  for (const auto& field : non_negative) {
+    if (!std::isfinite(field.value) || field.value < 0.0) {
+      return fail(why, std::string(field.name) + " must be a finite number >= 0");
+    }
+  }
+  if (!std::isfinite(search_yaw_rate_radps) || search_yaw_rate_radps == 0.0) {
+    return fail(why, "search_yaw_rate_radps must be a finite number other than 0");
+  }
+  if (max_go_arounds < 0)
+    return fail(why, "max_go_arounds must be >= 0");
+  if (commit_height_m >= hover_altitude_m) {
+    return fail(why, "commit_height_m must be below hover_altitude_m");
+  }
+  if (touchdown_height_m >= commit_height_m) {
+    return fail(why, "touchdown_height_m must be below commit_height_m");
+  }
+  if (takeoff_altitude_m >= search_altitude_m) {
+    return fail(why, "takeoff_altitude_m must be below search_altitude_m");
+  }
+  std::string field;
+  if (!altitude_hold.isValid(&field))
+    return fail(why, "altitude_hold_" + field);
+  return true;
+}
+
+MissionStateMachine::MissionStateMachine(const MissionParams& params) : params_(params) {
+  std::string why;
+  if (!params.isValid(&why))
+    throw std::invalid_argument("mission: " + why);
+  altitude_hold_.setGains(params.altitude_hold);
+}
+
+bool MissionStateMachine::inFlight() const {
+  return phase_ != Phase::kIdle && phase_ != Phase::kLanded;
+}
+
+void MissionStateMachine::enter(Phase phase, const std::string& reason, double time_s) {
+  if (controllerOf(phase) != controllerOf(phase_) || phase == Phase::kApproach) {
+    reset_controller_ = true;
+  }
+  phase_ = phase;
+  reason_ = reason;
+  phase_entry_s_ = time_s;
+  changed_ = true;
+  altitude_hold_.reset();
+  settled_since_s_ = kUnset;
+  at_altitude_since_s_ = kUnset;
+  committed_ = false;
+  safe_end_active_ = false;
+  last_takeoff_sent_s_ = kNever;
+  last_land_sent_s_ = kNever;
+}
+
+bool MissionStateMachine::requestStart(double time_s, std::string* why) {
+  if (phase_ != Phase::kIdle) {
+    return fail(why, std::string("a mission is already under way (phase ") + phaseName(phase_) +
+                         "); reset it first");
+  }
+  go_arounds_ = 0;
+  enter(Phase::kTakeoff, "start_requested", time_s);
+  return true;
+}
+
+bool MissionStateMachine::requestAbort(double time_s, std::string* why) {
+  if (phase_ == Phase::kIdle || phase_ == Phase::kLanded || phase_ == Phase::kAborted) {
+    return fail(why,
+                std::string("no mission in flight to abort (phase ") + phaseName(phase_) + ")");
+  }
+  enter(Phase::kAborted, "abort_requested", time_s);
+  return true;
+}
+
+void MissionStateMachine::requestReset(double time_s) {
+  enter(Phase::kIdle, "reset_requested", time_s);
+  go_arounds_ = 0;
+  last_leds_seen_s_ = kNever;
+  last_h_seen_s_ = kNever;
+}
+
+bool MissionStateMachine::fresh(const DetectionSample& sample, double time_s) const {
+  return sample.found && std::isfinite(sample.stamp_s) &&
+         time_s - sample.stamp_s <= params_.detection_timeout_s;
+}
+
+double MissionStateMachine::unseenFor(double last_seen_s, double time_s) const {
+  // A target not seen since the phase began counts from the phase's start.
+  return time_s - std::max(last_seen_s, phase_entry_s_);
+}
+
+void MissionStateMachine::goAroundOrSafeEnd(double time_s) {
+  if (go_arounds_ >= static_cast<unsigned>(params_.max_go_arounds)) {
+    enter(Phase::kAborted, "go_around_limit", time_s);
+    safe_end_active_ = true;
+    return;
+  }
+  ++go_arounds_;
+  enter(Phase::kGoAround, "h_lost", time_s);
+}
+
+void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh) {
+  const double t = in.time_s;
+  const bool altitude_ok =
+      estimate_fresh && in.estimate.altitude_valid && std::isfinite(in.estimate.altitude_m);
+  const double altitude = in.estimate.altitude_m;
+  const bool below_commit = altitude_ok && altitude <= params_.commit_height_m;
+  const double time_in_phase = t - phase_entry_s_;
+  const bool h_fresh = fresh(in.h, t);
+
+  auto commit = [&](const std::string& reason) {
+    committed_ = true;
+    committed_s_ = t;
+    reason_ = reason;
+    changed_ = true;
+  };
+
+  switch (phase_) {
+    case Phase::kIdle:
+    case Phase::kLanded:
+      break;
+    case Phase::kTakeoff:
+      if (altitude_ok && altitude >= params_.takeoff_altitude_m) {
+        enter(Phase::kClimb, "airborne", t);
+      } else if (time_in_phase > params_.takeoff_timeout_s) {
+        enter(Phase::kAborted, "takeoff_timeout", t);
+      }
+      break;
+    case Phase::kClimb:
+      if (altitude_ok && altitude >= params_.search_altitude_m - params_.altitude_tolerance_m) {
+        enter(Phase::kSearch, "search_altitude_reached", t);
+      }
+      break;
+    case Phase::kSearch:
+      if (fresh(in.leds, t) && estimate_fresh && in.estimate.approach_valid) {
+        enter(Phase::kApproach, "leds_found", t);
+      } else if (params_.search_timeout_s > 0.0 && time_in_phase > params_.search_timeout_s) {
+        enter(Phase::kAborted, "search_timeout", t);
+      }
+      break;
+    case Phase::kApproach:
+      if (in.approach_finished) {
+        enter(Phase::kHover, "switch_to_bottom_camera", t);
+      } else if (h_fresh && estimate_fresh && in.estimate.position_valid) {
+        enter(Phase::kHover, "h_found", t);
+      } else if (unseenFor(last_leds_seen_s_, t) > params_.leds_lost_timeout_s) {
+        enter(Phase::kSearch, "leds_lost", t);
+      }
+      break;
+    case Phase::kHover: {
+      if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
+        if (below_commit) {
+          enter(Phase::kLand, "h_lost_below_commit_height", t);
+          commit("h_lost_below_commit_height");
+        } else {
+          goAroundOrSafeEnd(t);
+        }
+        break;
+      }
+      const bool settled = h_fresh && estimate_fresh && in.estimate.position_valid &&
+                           std::isfinite(in.estimate.horizontal_offset_m) &&
+                           in.estimate.horizontal_offset_m <= params_.hover_tolerance_m;
+      if (!settled) {
+        settled_since_s_ = kUnset;
+      } else {
+        if (std::isnan(settled_since_s_))
+          settled_since_s_ = t;
+        if (t - settled_since_s_ >= params_.hover_settle_s)
+          enter(Phase::kLand, "hover_settled", t);
+      }
+      break;
+    }
+    case Phase::kLand:
+      if (!committed_) {
+        if (below_commit) {
+          commit("land_committed");
+        } else if (in.land_requested && h_fresh && estimate_fresh) {
+          commit("land_requested");
+        } else if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
+          goAroundOrSafeEnd(t);  // never land blind above the commit height
+        }
+      } else if (altitude_ok && altitude <= params_.touchdown_height_m) {
+        enter(Phase::kLanded, "touchdown", t);
+      } else if (t - committed_s_ >= params_.touchdown_timeout_s) {
+        enter(Phase::kLanded, "touchdown_timeout", t);
+      }
+      break;
+    case Phase::kGoAround: {
+      const bool at_altitude =
+          altitude_ok && altitude >= params_.hover_altitude_m - params_.altitude_tolerance_m;
+      if (at_altitude && h_fresh) {
+        enter(Phase::kHover, "h_reacquired", t);
+        break;
+      }
+      if (at_altitude && std::isnan(at_altitude_since_s_))
+        at_altitude_since_s_ = t;
+      if (!std::isnan(at_altitude_since_s_) &&
+          t - at_altitude_since_s_ >= params_.reacquire_timeout_s) {
+        enter(Phase::kSearch, "h_not_reacquired", t);
+      }
+      break;
+    }
+    case Phase::kAborted:
+      if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace && !committed_ &&
+          below_commit) {
+        commit("land_in_place_committed");
+      }
+      break;
+  }
+}
+
+double MissionStateMachine::altitudeHold(double target_m, const MissionInput& in,
+                                         bool estimate_fresh) {
+  if (!estimate_fresh || !in.estimate.altitude_valid || !std::isfinite(in.estimate.altitude_m)) {
+    altitude_hold_.reset();
+    return 0.0;
+  }
+  const double dt = std::isnan(last_step_s_) ? 0.0 : in.time_s - last_step_s_;
+  return altitude_hold_.update(target_m - in.estimate.altitude_m, dt);
+}
+
+MissionOutput MissionStateMachine::step(const MissionInput& in) {
+  const double t = in.time_s;
+  if (fresh(in.leds, t))
+    last_leds_seen_s_ = std::max(last_leds_seen_s_, in.leds.stamp_s);
+  if (fresh(in.h, t))
+    last_h_seen_s_ = std::max(last_h_seen_s_, in.h.stamp_s);
+  const bool estimate_fresh =
+      std::isfinite(in.estimate.stamp_s) && t - in.estimate.stamp_s <= params_.stale_timeout_s;
+
+  transition(in, estimate_fresh);
+
+  MissionOutput out;
+  out.hover_altitude_m = params_.hover_altitude_m;
+  out.commit_height_m = params_.commit_height_m;
+  auto sendLand = [&] {
+    if (t - last_land_sent_s_ >= params_.land_repeat_s) {
+      out.send_land = true;
+      last_land_sent_s_ = t;
+    }
+  };
+
+  switch (phase_) {
+    case Phase::kIdle:
+    case Phase::kLanded:
+      break;
+    case Phase::kTakeoff:
+      if (t - last_takeoff_sent_s_ >= params_.takeoff_repeat_s) {
+        out.send_takeoff = true;
+        last_takeoff_sent_s_ = t;
+      }
+      break;
+    case Phase::kClimb:
+      out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
+      break;
+    case Phase::kSearch:
+      out.command.yaw_rate_radps = params_.search_yaw_rate_radps;
+      out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
+      break;
+    case Phase::kApproach:
+      out.source = CommandSource::kApproach;
+      break;
+    case Phase::kHover:
+      out.source = CommandSource::kLanding;
+      break;
+    case Phase::kLand:
+      if (committed_) {
+        sendLand();
+      } else {
+        out.source = CommandSource::kLanding;
+        out.descend = true;
+      }
+      break;
+    case Phase::kGoAround:
+      out.command.vertical_speed_mps = altitudeHold(params_.hover_altitude_m, in, estimate_fresh);
+      break;
+    case Phase::kAborted:
+      if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace) {
+        if (committed_) {
+          sendLand();
+        } else {
+          out.command.vertical_speed_mps = -params_.land_in_place_speed_mps;
+        }
+      }
+      break;
+  }
+
+  if (inFlight() && !estimate_fresh) {
+    // Stale estimate: the hover command, whatever the phase (a committed land still repeats).
+    out.estimate_stale = true;
+    out.source = CommandSource::kMission;
+    out.descend = false;
+    out.command = control::AttitudeSetpoint();
+  }
+  if (out.source != CommandSource::kMission) {
+    out.reset_controller = reset_controller_;
+    reset_controller_ = false;
+  }
+
+  out.phase = phase_;
+  out.reason = reason_;
+  out.changed = changed_;
+  changed_ = false;
+  out.time_in_phase_s = t - phase_entry_s_;
+  out.go_arounds = go_arounds_;
+  last_step_s_ = t;
+  return out;
+}
+
+}  // namespace mission
+}  // namespace deck_landing

@@ -1,0 +1,547 @@
+// The mission state machine, driven by scripted inputs at 20 Hz: every transition of the nominal
+// mission, each failure path (LEDs lost, H lost -> go-around, go-around limit with both safe
+// ends, stale estimate, takeoff and search timeouts), the requests and the parameters.
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "deck_landing/mission/state_machine.h"
+
+namespace dm = deck_landing::mission;
+using dm::Phase;
+
+namespace {
+
+constexpr double kDt = 0.05;
+
+// A scripted world: what the estimator and the detectors report, stamped with the current time
+// while they are live.
+class Script {
+ public:
+  explicit Script(const dm::MissionParams& params = dm::MissionParams()) : machine(params) {}
+
+  dm::MissionStateMachine machine;
+  double t = 100.0;
+  bool estimate_live = true;
+  double altitude_m = 0.0;
+  bool approach_valid = false;
+  bool position_valid = false;
+  double offset_m = 0.0;
+  bool leds_visible = false;
+  bool h_visible = false;
+  bool approach_finished = false;
+  bool land_requested = false;
+  dm::MissionOutput last;
+  int takeoffs_sent = 0;
+  int lands_sent = 0;
+
+  dm::MissionOutput step() {
+    t += kDt;
+    if (estimate_live) {
+      input_.estimate.stamp_s = t;
+      input_.estimate.altitude_valid = true;
+      input_.estimate.altitude_m = altitude_m;
+      input_.estimate.approach_valid = approach_valid;
+      input_.estimate.position_valid = position_valid;
+      input_.estimate.horizontal_offset_m = offset_m;
+    }
+    input_.time_s = t;
+    input_.leds = {t, leds_visible};  // the detectors publish every frame, found or not
+    input_.h = {t, h_visible};
+    input_.approach_finished = approach_finished;
+    input_.land_requested = land_requested;
+    last = machine.step(input_);
+    takeoffs_sent += last.send_takeoff;
+    lands_sent += last.send_land;
+    return last;
+  }
+
+  /// Steps until `done` or `timeout_s` of script time; true when done.
+  bool runUntil(const std::function<bool()>& done, double timeout_s) {
+    const double end = t + timeout_s;
+    while (t < end) {
+      step();
+      if (done())
+        return true;
+    }
+    return false;
+  }
+  bool runUntilPhase(Phase phase, double timeout_s) {
+    return runUntil([&] { return last.phase == phase; }, timeout_s);
+  }
+  /// Steps for `duration_s`, checking `check` at each step.
+  void runFor(
+      double duration_s, const std::function<void()>& check = [] {}) {
+    const double end = t + duration_s - 1e-9;
+    while (t < end) {
+      step();
+      check();
+    }
+  }
+
+  void toSearch() {
+    ASSERT_TRUE(machine.requestStart(t));
+    step();
+    altitude_m = 0.6;
+    ASSERT_TRUE(runUntilPhase(Phase::kClimb, 1.0));
+    altitude_m = 2.0;
+    ASSERT_TRUE(runUntilPhase(Phase::kSearch, 1.0));
+  }
+  void toApproach() {
+    toSearch();
+    leds_visible = approach_valid = true;
+    ASSERT_TRUE(runUntilPhase(Phase::kApproach, 1.0));
+  }
+  void toHover() {
+    toApproach();
+    altitude_m = 1.0;
+    approach_finished = true;
+    ASSERT_TRUE(runUntilPhase(Phase::kHover, 1.0));
+    approach_finished = false;
+    approach_valid = false;
+    leds_visible = false;
+    h_visible = position_valid = true;
+    offset_m = 0.05;
+  }
+  void toLand() {
+    toHover();
+    ASSERT_TRUE(runUntilPhase(Phase::kLand, 3.0));
+  }
+
+ private:
+  dm::MissionInput input_;
+};
+
+dm::MissionParams params() {
+  return dm::MissionParams();
+}
+
+}  // namespace
+
+TEST(MissionStateMachine, StartsIdleAndOnlyStartsFromIdle) {
+  Script s;
+  EXPECT_EQ(s.step().phase, Phase::kIdle);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_FALSE(s.last.send_takeoff);
+  std::string why;
+  EXPECT_FALSE(s.machine.requestAbort(s.t, &why));
+  EXPECT_NE(why.find("idle"), std::string::npos) << why;
+  EXPECT_TRUE(s.machine.requestStart(s.t));
+  EXPECT_EQ(s.step().phase, Phase::kTakeoff);
+  EXPECT_TRUE(s.last.changed);
+  EXPECT_EQ(s.last.reason, "start_requested");
+  EXPECT_FALSE(s.machine.requestStart(s.t, &why));
+  EXPECT_NE(why.find("takeoff"), std::string::npos) << why;
+  EXPECT_FALSE(s.step().changed);
+}
+
+TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
+  Script s;
+  ASSERT_TRUE(s.machine.requestStart(s.t));
+  s.runFor(2.5);  // on the ground: takeoff at 0, 1 and 2 s
+  EXPECT_EQ(s.last.phase, Phase::kTakeoff);
+  EXPECT_EQ(s.takeoffs_sent, 3);
+  s.altitude_m = 0.5;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kClimb);
+  EXPECT_EQ(s.last.reason, "airborne");
+  s.altitude_m = 1.0;
+  s.step();
+  EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);  // climbing toward 2 m
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  s.altitude_m = 1.85;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kClimb);
+  s.altitude_m = 1.95;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kSearch);
+  EXPECT_EQ(s.last.reason, "search_altitude_reached");
+  EXPECT_EQ(s.takeoffs_sent, 3);
+}
+
+TEST(MissionStateMachine, TakeoffTimesOut) {
+  Script s;
+  ASSERT_TRUE(s.machine.requestStart(s.t));
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, 11.0));
+  EXPECT_EQ(s.last.reason, "takeoff_timeout");
+}
+
+TEST(MissionStateMachine, SearchYawsInPlaceUntilTheLedsAreFound) {
+  Script s;
+  s.toSearch();
+  s.runFor(3.0, [&] {
+    EXPECT_EQ(s.last.phase, Phase::kSearch);
+    EXPECT_DOUBLE_EQ(s.last.command.yaw_rate_radps, params().search_yaw_rate_radps);
+    EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+    EXPECT_EQ(s.last.command.roll_rad, 0.0);
+  });
+  s.altitude_m = 1.8;
+  s.step();
+  EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);  // holds 2 m
+  // LEDs seen but no approach estimate yet: keep searching.
+  s.leds_visible = true;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kSearch);
+  s.approach_valid = true;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kApproach);
+  EXPECT_EQ(s.last.reason, "leds_found");
+  EXPECT_EQ(s.last.source, dm::CommandSource::kApproach);
+  EXPECT_TRUE(s.last.reset_controller);
+  s.step();
+  EXPECT_FALSE(s.last.reset_controller);
+}
+
+TEST(MissionStateMachine, SearchTimesOutWhenAsked) {
+  dm::MissionParams p;
+  p.search_timeout_s = 5.0;
+  Script s(p);
+  s.toSearch();
+  s.runFor(4.9);
+  EXPECT_EQ(s.last.phase, Phase::kSearch);
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, 0.5));
+  EXPECT_EQ(s.last.reason, "search_timeout");
+}
+
+TEST(MissionStateMachine, LedsLostDuringApproachSearchesAgain) {
+  Script s;
+  s.toApproach();
+  s.runFor(1.0);
+  s.leds_visible = false;
+  s.runFor(0.45, [&] { EXPECT_EQ(s.last.phase, Phase::kApproach); });
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 0.2));
+  EXPECT_EQ(s.last.reason, "leds_lost");
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_DOUBLE_EQ(s.last.command.yaw_rate_radps, params().search_yaw_rate_radps);
+  // Found again: a fresh approach, controller reset.
+  s.leds_visible = true;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kApproach);
+  EXPECT_TRUE(s.last.reset_controller);
+}
+
+TEST(MissionStateMachine, ApproachHandsOverWhenTheControllerSaysLBelowZero) {
+  Script s;
+  s.toApproach();
+  s.approach_finished = true;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kHover);
+  EXPECT_EQ(s.last.reason, "switch_to_bottom_camera");
+  EXPECT_EQ(s.last.source, dm::CommandSource::kLanding);
+  EXPECT_FALSE(s.last.descend);
+  EXPECT_TRUE(s.last.reset_controller);
+  EXPECT_DOUBLE_EQ(s.last.hover_altitude_m, params().hover_altitude_m);
+}
+
+TEST(MissionStateMachine, ApproachHandsOverWhenTheHIsSeen) {
+  Script s;
+  s.toApproach();
+  s.h_visible = true;  // seen, but not yet estimated
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kApproach);
+  s.position_valid = true;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kHover);
+  EXPECT_EQ(s.last.reason, "h_found");
+}
+
+TEST(MissionStateMachine, HoverLandsOnceSettledOverTheH) {
+  Script s;
+  s.toHover();
+  s.runFor(1.5, [&] { EXPECT_EQ(s.last.phase, Phase::kHover); });
+  s.offset_m = 0.2;  // drifted off: the settle timer starts again
+  s.step();
+  s.offset_m = 0.05;
+  s.runFor(1.9, [&] { EXPECT_EQ(s.last.phase, Phase::kHover); });
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLand, 0.2));
+  EXPECT_EQ(s.last.reason, "hover_settled");
+  EXPECT_EQ(s.last.source, dm::CommandSource::kLanding);
+  EXPECT_TRUE(s.last.descend);
+  EXPECT_FALSE(s.last.reset_controller);  // same controller: no bump between hover and land
+}
+
+TEST(MissionStateMachine, LandCommitsAtTheCommitHeightAndLands) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.5;
+  s.runFor(1.0, [&] {
+    EXPECT_EQ(s.last.phase, Phase::kLand);
+    EXPECT_FALSE(s.last.send_land);
+  });
+  s.altitude_m = 0.25;
+  s.h_visible = false;  // the H no longer fits the image
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kLand);
+  EXPECT_EQ(s.last.reason, "land_committed");
+  EXPECT_TRUE(s.last.changed);
+  EXPECT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_EQ(s.last.command.vertical_speed_mps, 0.0);
+  s.runFor(1.05);  // land repeated until touchdown; no go-around although the H is gone
+  EXPECT_EQ(s.lands_sent, 2);
+  EXPECT_EQ(s.last.phase, Phase::kLand);
+  s.altitude_m = 0.05;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kLanded);
+  EXPECT_EQ(s.last.reason, "touchdown");
+  EXPECT_EQ(s.last.go_arounds, 0u);
+  s.runFor(2.0);
+  EXPECT_EQ(s.lands_sent, 2);
+}
+
+TEST(MissionStateMachine, LandedByTimeoutWhenTheAltitudeNeverReadsTouchdown) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.2;
+  s.step();
+  ASSERT_EQ(s.last.reason, "land_committed");
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLanded, params().touchdown_timeout_s + 0.1));
+  EXPECT_EQ(s.last.reason, "touchdown_timeout");
+}
+
+TEST(MissionStateMachine, TheLandingControllerMayCommitWhileItSeesTheH) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.35;
+  s.land_requested = true;
+  s.step();
+  EXPECT_EQ(s.last.reason, "land_requested");
+  EXPECT_TRUE(s.last.send_land);
+}
+
+TEST(MissionStateMachine, NeverLandsBlindAboveTheCommitHeight) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.6;
+  s.h_visible = false;
+  s.land_requested = true;  // even if a controller asks
+  s.runFor(0.45, [&] {
+    EXPECT_EQ(s.last.phase, Phase::kLand);
+    EXPECT_FALSE(s.last.send_land);
+  });
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 0.2));
+  EXPECT_EQ(s.lands_sent, 0);
+  EXPECT_EQ(s.last.reason, "h_lost");
+  EXPECT_EQ(s.last.go_arounds, 1u);
+  // Go-around: level, climbing back to the hover altitude.
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_EQ(s.last.command.roll_rad, 0.0);
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  s.step();
+  EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);
+}
+
+TEST(MissionStateMachine, GoAroundReacquiresTheHAtHoverAltitude) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.6;
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 1.0));
+  s.h_visible = true;  // seen again on the way up: not yet at the hover altitude
+  s.altitude_m = 0.7;
+  s.runFor(0.5, [&] { EXPECT_EQ(s.last.phase, Phase::kGoAround); });
+  s.altitude_m = 0.95;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kHover);
+  EXPECT_EQ(s.last.reason, "h_reacquired");
+  EXPECT_TRUE(s.last.reset_controller);
+  // And lands this time.
+  s.altitude_m = 1.0;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLand, 3.0));
+  s.altitude_m = 0.2;
+  s.step();
+  EXPECT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.last.go_arounds, 1u);
+}
+
+TEST(MissionStateMachine, HoverLosingTheHGoesAroundToo) {
+  Script s;
+  s.toHover();
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 0.6));
+  EXPECT_EQ(s.last.reason, "h_lost");
+}
+
+TEST(MissionStateMachine, HLostBelowTheCommitHeightWhileHoveringLands) {
+  Script s;
+  s.toHover();
+  s.altitude_m = 0.2;  // the deck heaved up under the hovering drone
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLand, 0.6));
+  EXPECT_EQ(s.last.reason, "h_lost_below_commit_height");
+  EXPECT_TRUE(s.last.send_land);
+}
+
+TEST(MissionStateMachine, GoAroundWithoutTheHSearchesAgain) {
+  Script s;
+  s.toHover();
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 1.0));
+  s.altitude_m = 1.0;
+  s.runFor(2.9, [&] { EXPECT_EQ(s.last.phase, Phase::kGoAround); });
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 0.2));
+  EXPECT_EQ(s.last.reason, "h_not_reacquired");
+  EXPECT_EQ(s.last.go_arounds, 1u);
+}
+
+TEST(MissionStateMachine, TooManyGoAroundsEndInAHover) {
+  dm::MissionParams p;
+  p.max_go_arounds = 2;
+  p.safe_end = dm::SafeEnd::kHover;
+  Script s(p);
+  s.toHover();
+  for (unsigned round = 1; round <= 2; ++round) {
+    s.h_visible = false;
+    ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 1.0));
+    EXPECT_EQ(s.last.go_arounds, round);
+    s.h_visible = true;
+    ASSERT_TRUE(s.runUntilPhase(Phase::kHover, 1.0));
+  }
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, 1.0));
+  EXPECT_EQ(s.last.reason, "go_around_limit");
+  EXPECT_EQ(s.last.go_arounds, 2u);
+  s.runFor(3.0, [&] {
+    EXPECT_EQ(s.last.phase, Phase::kAborted);
+    EXPECT_EQ(s.last.command.vertical_speed_mps, 0.0);
+    EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+    EXPECT_FALSE(s.last.send_land);
+  });
+}
+
+TEST(MissionStateMachine, TooManyGoAroundsCanLandInPlaceBelowTheCommitHeightOnly) {
+  dm::MissionParams p;
+  p.max_go_arounds = 0;
+  p.safe_end = dm::SafeEnd::kLandInPlace;
+  Script s(p);
+  s.toHover();
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, 1.0));
+  EXPECT_EQ(s.last.reason, "go_around_limit");
+  s.runFor(1.0, [&] {
+    EXPECT_DOUBLE_EQ(s.last.command.vertical_speed_mps, -p.land_in_place_speed_mps);
+    EXPECT_FALSE(s.last.send_land);
+  });
+  s.altitude_m = 0.2;
+  s.step();
+  EXPECT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.last.reason, "land_in_place_committed");
+  EXPECT_EQ(s.last.phase, Phase::kAborted);
+}
+
+TEST(MissionStateMachine, StaleEstimateGivesTheHoverCommand) {
+  Script s;
+  s.toApproach();
+  s.step();
+  ASSERT_EQ(s.last.source, dm::CommandSource::kApproach);
+  s.estimate_live = false;
+  s.runFor(0.2, [&] { EXPECT_FALSE(s.last.estimate_stale); });
+  s.step();  // 0.25 s old
+  EXPECT_TRUE(s.last.estimate_stale);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  EXPECT_EQ(s.last.command.yaw_rate_radps, 0.0);
+  EXPECT_EQ(s.last.command.vertical_speed_mps, 0.0);
+  EXPECT_EQ(s.last.phase, Phase::kApproach);  // the phase stays
+  s.estimate_live = true;
+  s.step();
+  EXPECT_FALSE(s.last.estimate_stale);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kApproach);
+}
+
+TEST(MissionStateMachine, StaleEstimateNeverCommitsNorClimbsOnOldAltitude) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.2;       // the last estimate would say "below the commit height"...
+  s.estimate_live = false;  // ...but it is never delivered fresh
+  s.runFor(0.4, [&] { EXPECT_FALSE(s.last.send_land); });
+  EXPECT_TRUE(s.last.estimate_stale);
+  // Stale in the climb: no transition on an old altitude.
+  Script c;
+  ASSERT_TRUE(c.machine.requestStart(c.t));
+  c.altitude_m = 0.6;
+  ASSERT_TRUE(c.runUntilPhase(Phase::kClimb, 1.0));
+  c.estimate_live = false;
+  c.altitude_m = 2.0;
+  c.runFor(1.0, [&] { EXPECT_EQ(c.last.phase, Phase::kClimb); });
+}
+
+TEST(MissionStateMachine, AbortAndReset) {
+  Script s;
+  s.toApproach();
+  ASSERT_TRUE(s.machine.requestAbort(s.t));
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kAborted);
+  EXPECT_EQ(s.last.reason, "abort_requested");
+  EXPECT_TRUE(s.last.changed);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  EXPECT_EQ(s.last.command.vertical_speed_mps, 0.0);
+  std::string why;
+  EXPECT_FALSE(s.machine.requestAbort(s.t, &why));
+  EXPECT_FALSE(s.machine.requestStart(s.t, &why));  // reset first
+  s.machine.requestReset(s.t);
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kIdle);
+  EXPECT_EQ(s.last.reason, "reset_requested");
+  // Restarted in the air (reset after an abort): airborne already, straight to the climb.
+  EXPECT_TRUE(s.machine.requestStart(s.t));
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kClimb);
+  EXPECT_EQ(s.last.reason, "airborne");
+  // From the ground, the takeoff is called.
+  s.machine.requestReset(s.t);
+  s.altitude_m = 0.0;
+  s.step();
+  EXPECT_TRUE(s.machine.requestStart(s.t));
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kTakeoff);
+  EXPECT_TRUE(s.last.send_takeoff);
+}
+
+TEST(MissionStateMachine, ResetClearsTheGoAroundCount) {
+  Script s;
+  s.toHover();
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 1.0));
+  EXPECT_EQ(s.last.go_arounds, 1u);
+  s.machine.requestReset(s.t);
+  EXPECT_EQ(s.step().go_arounds, 0u);
+}
+
+TEST(MissionStateMachine, PhaseValuesAndNamesMatchMissionStatus) {
+  EXPECT_EQ(static_cast<int>(Phase::kIdle), 0);
+  EXPECT_EQ(static_cast<int>(Phase::kGoAround), 7);
+  EXPECT_EQ(static_cast<int>(Phase::kAborted), 9);
+  EXPECT_STREQ(dm::phaseName(Phase::kApproach), "approach");
+  EXPECT_STREQ(dm::phaseName(Phase::kGoAround), "go_around");
+}
+
+TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {
+  std::string why;
+  EXPECT_TRUE(params().isValid(&why)) << why;
+  dm::MissionParams p;
+  p.hover_altitude_m = -1.0;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("hover_altitude_m", 0), 0u) << why;
+  p = params();
+  p.commit_height_m = 1.5;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("commit_height_m", 0), 0u) << why;
+  p = params();
+  p.max_go_arounds = -1;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("max_go_arounds", 0), 0u) << why;
+  p = params();
+  p.altitude_hold.kp = -0.5;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("altitude_hold_kp", 0), 0u) << why;
+  p = params();
+  p.stale_timeout_s = std::nan("");
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("stale_timeout_s", 0), 0u) << why;
+  EXPECT_THROW(dm::MissionStateMachine{p}, std::invalid_argument);
+}
