@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs sensor_msgs geometry_msgs nav_msgs visualization_msgs nodelet pluginlib
+  roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs visualization_msgs nodelet pluginlib
   tf2 tf2_ros tf2_eigen tf2_geometry_msgs image_transport cv_bridge dynamic_reconfigure
   message_generation)
 find_package(Eigen3 REQUIRED)
@@ -26,8 +26,8 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry deck_landing_pad
-  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
+  LIBRARIES deck_landing_geometry deck_landing_pad deck_landing_control
+  CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
 
@@ -84,6 +84,8 @@ endif()
 add_subdirectory(src/deck_landing/geometry)
 add_subdirectory(src/deck_landing/pad)
 add_subdirectory(src/deck_landing/tf)
+add_subdirectory(src/deck_landing/control)
+add_subdirectory(src/deck_landing/mission)
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

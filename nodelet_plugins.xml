@@ -6,4 +6,11 @@
       <description>Broadcasts the estimated tf N -> L -> B from deck_landing/StateEstimate.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_mission">
+    <class name="deck_landing/Mission" type="deck_landing::MissionNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>The mission state machine: takeoff, search, approach, hover, land, with the
+        go-around and hold failure paths; loads the approach and landing controller plugins.</description>
+    </class>
+  </library>
 </class_libraries>

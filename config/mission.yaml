@@ -1,0 +1,36 @@
+# deck_landing/Mission: the mission state machine (see README_parts/control.md). Load
+# config/controllers.yaml into the same private namespace for the controllers' parameters.
+approach_controller: deck_landing/PidApproachController  # plugin for the approach stage
+landing_controller: deck_landing/PidLandingController    # plugin for hovering and landing
+auto_start: false              # start at the first state estimate (else call ~start)
+status_rate_hz: 10.0           # mission_status also at this rate [Hz]
+watchdog_rate_hz: 20.0         # stale-estimate check and hover command rate [Hz]
+
+search_altitude_m: 2.0         # climb to and search at [m] (Sec. 4.4.2)
+hover_altitude_m: 1.0          # c of the altitude planner, and the go-around target [m]
+commit_height_m: 0.26          # at or below, the H leaves the image: call land [m] (Fig. 29)
+altitude_tolerance_m: 0.1      # "at" an altitude within this [m]
+takeoff_altitude_m: 0.3        # airborne above this [m]
+takeoff_timeout_s: 10.0        # not airborne by then: aborted [s]
+search_yaw_rate_radps: 0.35    # yaw in place while searching, positive turns right [rad/s]
+search_timeout_s: 0.0          # LEDs not found by then: aborted [s]; 0 searches forever
+leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [s]
+h_lost_timeout_s: 0.5          # hover/land: H unseen this long above the commit height: go-around [s]
+hover_tolerance_m: 0.1         # settled over the H within this horizontal offset [m]
+hover_settle_s: 2.0            # settled this long: land [s]
+reacquire_timeout_s: 3.0       # go-around: H unseen this long at hover altitude: search again [s]
+max_go_arounds: 3              # go-arounds allowed per mission [count]
+safe_end: hover                # after too many go-arounds: "hover" where it is, or "land" in place
+land_in_place_speed_mps: 0.3   # safe_end land: descent speed until the commit height [m/s]
+stale_timeout_s: 0.2           # estimate older than this: hover command [s]
+detection_timeout_s: 0.3       # a detection older than this does not count [s]
+takeoff_repeat_s: 1.0          # re-send takeoff this often until airborne [s]
+land_repeat_s: 1.0             # re-send land this often until touchdown [s]
+touchdown_height_m: 0.08       # after land: at or below this is touched down [m]
+touchdown_timeout_s: 5.0       # after land: landed by then at the latest [s]
+altitude_hold_kp: 1.0          # the mission's own altitude hold (climb, search, go-around): [m/s per m]
+altitude_hold_ki: 0.0          # [m/s per m s]
+altitude_hold_kd: 0.1          # [m/s per m/s]
+altitude_hold_output_limit: 0.7  # |vertical speed| [m/s]
+altitude_hold_integral_limit: 0.0  # [m/s]
+altitude_hold_derivative_filter_s: 0.1  # [s]

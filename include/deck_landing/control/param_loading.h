@@ -1,0 +1,72 @@
+// Reading parameters for the controllers and the mission: a present key must be a number; a
+// missing key keeps the core's documented default. Either way the value in effect is logged
+// (debug).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include <ros/ros.h>
+
+#include "deck_landing/control/pid.h"
+
+namespace deck_landing {
+namespace control_params {
+
+/// `*value` from `nh`/`key` when present; throws std::invalid_argument naming the parameter
+/// when it is present but not a number.
+inline void load(const ros::NodeHandle& nh, const std::string& key, double* value) {
+  XmlRpc::XmlRpcValue raw;
+  if (nh.getParam(key, raw)) {
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      *value = static_cast<double>(raw);
+    } else if (raw.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      *value = static_cast<int>(raw);
+    } else {
+      throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be a number");
+    }
+  }
+  ROS_DEBUG("%s = %g", nh.resolveName(key).c_str(), *value);
+}
+
+/// The six keys `<prefix>_kp`, `_ki`, `_kd`, `_output_limit`, `_integral_limit`,
+/// `_derivative_filter_s`.
+inline void loadGains(const ros::NodeHandle& nh, const std::string& prefix,
+                      control::PidGains* gains) {
+  load(nh, prefix + "_kp", &gains->kp);
+  load(nh, prefix + "_ki", &gains->ki);
+  load(nh, prefix + "_kd", &gains->kd);
+  load(nh, prefix + "_output_limit", &gains->output_limit);
+  load(nh, prefix + "_integral_limit", &gains->integral_limit);
+  load(nh, prefix + "_derivative_filter_s", &gains->derivative_filter_s);
+}
+
+/// Throws std::invalid_argument "parameter <ns>/<why>" when `params` is not valid; the core's
+/// `why` starts with the parameter's name.
+template <typename Params>
+void validate(const ros::NodeHandle& nh, const Params& params) {
+  std::string why;
+  if (!params.isValid(&why)) {
+    throw std::invalid_argument("parameter " + nh.getNamespace() + "/" + why);
+  }
+}
+
+}  // namespace control_params
+}  // namespace deck_landing
+
+// A dynamic_reconfigure config's fields are named as the parameters: <prefix>_kp, ... These two
+// macros turn six of them into PidGains and back.
+#define DECK_LANDING_GAINS_FROM_CONFIG(config, prefix)                                        \
+  control::PidGains {                                                                         \
+    config.prefix##_kp, config.prefix##_ki, config.prefix##_kd, config.prefix##_output_limit, \
+        config.prefix##_integral_limit, config.prefix##_derivative_filter_s                   \
+  }
+#define DECK_LANDING_GAINS_TO_CONFIG(gains, config, prefix)          \
+  do {                                                               \
+    config.prefix##_kp = gains.kp;                                   \
+    config.prefix##_ki = gains.ki;                                   \
+    config.prefix##_kd = gains.kd;                                   \
+    config.prefix##_output_limit = gains.output_limit;               \
+    config.prefix##_integral_limit = gains.integral_limit;           \
+    config.prefix##_derivative_filter_s = gains.derivative_filter_s; \
+  } while (false)

@@ -1,0 +1,109 @@
+// ROS wrapper of the mission state machine (deck_landing/Mission nodelet): loads the approach and
+// the landing controller plugins by name, feeds the state machine with the estimate and the
+// detections, and publishes the command, the takeoff and land calls and the mission status.
+//
+// Topics (relative, in nh): subscribes state_estimate, led_detection, h_detection; publishes cmd
+// (one per state estimate, plus the hover command at watchdog_rate_hz while the estimate is
+// stale), takeoff, land (std_msgs/Empty), mission_status (on every change and at
+// status_rate_hz). Private: ~rejected_estimates (std_msgs/UInt64, latched), services ~start,
+// ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml; the controllers' under
+// ~approach/ and ~landing/ (config/controllers.yaml).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <pluginlib/class_loader.hpp>
+
+#include "deck_landing/HSignDetection.h"
+#include "deck_landing/LedDetection.h"
+#include "deck_landing/MissionStatus.h"
+#include "deck_landing/StateEstimate.h"
+#include "deck_landing/control/flight_controller.h"
+#include "deck_landing/mission/state_machine.h"
+
+namespace deck_landing {
+
+/// Loads the mission's parameters from `private_nh` (see config/mission.yaml). Throws
+/// std::invalid_argument naming a bad parameter.
+mission::MissionParams loadMissionParams(const ros::NodeHandle& private_nh);
+
+class Mission {
+ public:
+  /// Reads the parameters, loads and initialises both controllers, subscribes and advertises.
+  /// Throws std::invalid_argument naming a bad parameter or an unknown controller name.
+  Mission(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+  Mission(const Mission&) = delete;
+  Mission& operator=(const Mission&) = delete;
+
+  /// Estimates rejected so far because a field was NaN or inf.
+  std::uint64_t rejectedCount() const { return rejected_count_; }
+  mission::Phase phase() const { return machine_.phase(); }
+
+ private:
+  pluginlib::UniquePtr<FlightController> loadController(const std::string& type_param,
+                                                        const std::string& default_type,
+                                                        const std::string& name, std::string* type);
+  void onEstimate(const StateEstimate::ConstPtr& estimate);
+  void onLeds(const LedDetection::ConstPtr& detection);
+  void onH(const HSignDetection::ConstPtr& detection);
+  void onWatchdog(const ros::TimerEvent& event);
+  void onStatusTimer(const ros::TimerEvent& event);
+  bool onStart(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  bool onAbort(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  bool onReset(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+
+  /// One step of the state machine at `now`; publishes the command when `publish_cmd` or the
+  /// estimate is stale, stamped `cmd_stamp`.
+  void step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp);
+  mission::MissionInput makeInput(const ros::Time& now) const;
+  void publishStatus(const ros::Time& now);
+  void publishHover(const ros::Time& stamp);
+  bool estimateStale(const ros::Time& now) const;
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
+  // Declared before the controllers: the loader must outlive the instances it made.
+  pluginlib::ClassLoader<FlightController> loader_;
+  std::string approach_type_;
+  std::string landing_type_;
+  pluginlib::UniquePtr<FlightController> approach_;
+  pluginlib::UniquePtr<FlightController> landing_;
+  mission::MissionStateMachine machine_;
+
+  bool auto_start_ = false;
+  bool has_estimate_ = false;
+  StateEstimate estimate_;
+  ros::Time estimate_stamp_;
+  mission::DetectionSample leds_;
+  double led_u_px_ = 0.0;
+  mission::DetectionSample h_;
+
+  mission::CommandSource last_source_ = mission::CommandSource::kMission;
+  ros::Time last_control_stamp_;
+  bool approach_finished_ = false;
+  bool land_requested_ = false;
+
+  mission::MissionOutput last_output_;
+  ros::Time last_step_time_;
+  std::uint64_t rejected_count_ = 0;
+
+  ros::Subscriber estimate_sub_;
+  ros::Subscriber leds_sub_;
+  ros::Subscriber h_sub_;
+  ros::Publisher cmd_pub_;
+  ros::Publisher takeoff_pub_;
+  ros::Publisher land_pub_;
+  ros::Publisher status_pub_;
+  ros::Publisher rejected_pub_;
+  ros::ServiceServer start_srv_;
+  ros::ServiceServer abort_srv_;
+  ros::ServiceServer reset_srv_;
+  ros::Timer watchdog_timer_;
+  ros::Timer status_timer_;
+};
+
+}  // namespace deck_landing

@@ -1,0 +1,342 @@
+#include "deck_landing/mission/mission.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <std_msgs/Empty.h>
+#include <std_msgs/UInt64.h>
+
+#include "deck_landing/AttitudeCommand.h"
+#include "deck_landing/control/param_loading.h"
+#include "deck_landing/ros/message_checks.h"
+
+namespace deck_landing {
+
+namespace {
+constexpr const char* kDefaultApproach = "deck_landing/PidApproachController";
+constexpr const char* kDefaultLanding = "deck_landing/PidLandingController";
+
+double positiveParam(const ros::NodeHandle& nh, const std::string& key, double fallback) {
+  double value = fallback;
+  control_params::load(nh, key, &value);
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be a number > 0");
+  }
+  return value;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::ostringstream out;
+  for (size_t i = 0; i < items.size(); ++i)
+    out << (i ? ", " : "") << items[i];
+  return out.str();
+}
+
+ros::Time stampOr(const ros::Time& stamp, const ros::Time& fallback) {
+  return stamp.isZero() ? fallback : stamp;
+}
+}  // namespace
+
+mission::MissionParams loadMissionParams(const ros::NodeHandle& nh) {
+  mission::MissionParams p;
+  const struct {
+    const char* key;
+    double* field;
+  } doubles[] = {{"search_altitude_m", &p.search_altitude_m},
+                 {"hover_altitude_m", &p.hover_altitude_m},
+                 {"commit_height_m", &p.commit_height_m},
+                 {"altitude_tolerance_m", &p.altitude_tolerance_m},
+                 {"takeoff_altitude_m", &p.takeoff_altitude_m},
+                 {"takeoff_timeout_s", &p.takeoff_timeout_s},
+                 {"search_yaw_rate_radps", &p.search_yaw_rate_radps},
+                 {"search_timeout_s", &p.search_timeout_s},
+                 {"leds_lost_timeout_s", &p.leds_lost_timeout_s},
+                 {"h_lost_timeout_s", &p.h_lost_timeout_s},
+                 {"hover_tolerance_m", &p.hover_tolerance_m},
+                 {"hover_settle_s", &p.hover_settle_s},
+                 {"reacquire_timeout_s", &p.reacquire_timeout_s},
+                 {"land_in_place_speed_mps", &p.land_in_place_speed_mps},
+                 {"stale_timeout_s", &p.stale_timeout_s},
+                 {"detection_timeout_s", &p.detection_timeout_s},
+                 {"takeoff_repeat_s", &p.takeoff_repeat_s},
+                 {"land_repeat_s", &p.land_repeat_s},
+                 {"touchdown_height_m", &p.touchdown_height_m},
+                 {"touchdown_timeout_s", &p.touchdown_timeout_s}};
+  for (const auto& entry : doubles)
+    control_params::load(nh, entry.key, entry.field);
+  control_params::loadGains(nh, "altitude_hold", &p.altitude_hold);
+
+  XmlRpc::XmlRpcValue raw;
+  if (nh.getParam("max_go_arounds", raw)) {
+    if (raw.getType() != XmlRpc::XmlRpcValue::TypeInt) {
+      throw std::invalid_argument("parameter " + nh.resolveName("max_go_arounds") +
+                                  " must be an integer");
+    }
+    p.max_go_arounds = static_cast<int>(raw);
+  }
+  const std::string safe_end = nh.param<std::string>("safe_end", "hover");
+  if (safe_end == "hover") {
+    p.safe_end = mission::SafeEnd::kHover;
+  } else if (safe_end == "land") {
+    p.safe_end = mission::SafeEnd::kLandInPlace;
+  } else {
+    throw std::invalid_argument("parameter " + nh.resolveName("safe_end") +
+                                " must be \"hover\" or \"land\", not \"" + safe_end + "\"");
+  }
+  control_params::validate(nh, p);
+  return p;
+}
+
+Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh),
+      private_nh_(private_nh),
+      loader_("deck_landing", "deck_landing::FlightController"),
+      machine_(loadMissionParams(private_nh)) {
+  approach_ = loadController("approach_controller", kDefaultApproach, "approach", &approach_type_);
+  landing_ = loadController("landing_controller", kDefaultLanding, "landing", &landing_type_);
+  auto_start_ = private_nh_.param("auto_start", false);
+  const double status_rate_hz = positiveParam(private_nh_, "status_rate_hz", 10.0);
+  const double watchdog_rate_hz = positiveParam(private_nh_, "watchdog_rate_hz", 20.0);
+  const mission::MissionParams& p = machine_.params();
+  ROS_INFO(
+      "mission: approach %s, landing %s; search at %.2f m, hover at %.2f m, commit at "
+      "%.2f m, %d go-around(s) then %s; auto_start %s",
+      approach_type_.c_str(), landing_type_.c_str(), p.search_altitude_m, p.hover_altitude_m,
+      p.commit_height_m, p.max_go_arounds,
+      p.safe_end == mission::SafeEnd::kHover ? "hover" : "land in place",
+      auto_start_ ? "on" : "off");
+
+  cmd_pub_ = nh_.advertise<AttitudeCommand>("cmd", 10);
+  takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1);
+  land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
+  status_pub_ = nh_.advertise<MissionStatus>("mission_status", 10, true);
+  rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
+  start_srv_ = private_nh_.advertiseService("start", &Mission::onStart, this);
+  abort_srv_ = private_nh_.advertiseService("abort", &Mission::onAbort, this);
+  reset_srv_ = private_nh_.advertiseService("reset", &Mission::onReset, this);
+  estimate_sub_ = nh_.subscribe("state_estimate", 10, &Mission::onEstimate, this);
+  leds_sub_ = nh_.subscribe("led_detection", 10, &Mission::onLeds, this);
+  h_sub_ = nh_.subscribe("h_detection", 10, &Mission::onH, this);
+  watchdog_timer_ =
+      nh_.createTimer(ros::Duration(1.0 / watchdog_rate_hz), &Mission::onWatchdog, this);
+  status_timer_ =
+      nh_.createTimer(ros::Duration(1.0 / status_rate_hz), &Mission::onStatusTimer, this);
+  last_step_time_ = ros::Time::now();
+  publishStatus(last_step_time_);
+}
+
+pluginlib::UniquePtr<FlightController> Mission::loadController(const std::string& type_param,
+                                                               const std::string& default_type,
+                                                               const std::string& name,
+                                                               std::string* type) {
+  *type = private_nh_.param(type_param, default_type);
+  pluginlib::UniquePtr<FlightController> controller;
+  try {
+    controller = loader_.createUniqueInstance(*type);
+  } catch (const pluginlib::PluginlibException& error) {
+    throw std::invalid_argument(
+        "parameter " + private_nh_.resolveName(type_param) + ": cannot load the controller '" +
+        *type + "' (declared: " + join(loader_.getDeclaredClasses()) + "): " + error.what());
+  }
+  controller->initialize(name, private_nh_);
+  return controller;
+}
+
+bool Mission::estimateStale(const ros::Time& now) const {
+  return !has_estimate_ || (now - estimate_stamp_).toSec() > machine_.params().stale_timeout_s;
+}
+
+void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
+  const ros::Time now = ros::Time::now();
+  const ros::Time stamp = stampOr(estimate->header.stamp, now);
+  if (!ros_checks::allFinite(*estimate)) {
+    ++rejected_count_;
+    std_msgs::UInt64 count;
+    count.data = rejected_count_;
+    rejected_pub_.publish(count);
+    ROS_WARN_THROTTLE(1.0,
+                      "mission: a state estimate with a NaN or inf field: hover command "
+                      "(%lu so far)",
+                      static_cast<unsigned long>(rejected_count_));
+    publishHover(stamp);
+    return;
+  }
+  estimate_ = *estimate;
+  estimate_stamp_ = stamp;
+  has_estimate_ = true;
+  if (auto_start_ && machine_.phase() == mission::Phase::kIdle) {
+    auto_start_ = false;  // once: a reset mission waits for ~start
+    machine_.requestStart(now.toSec());
+  }
+  step(now, true, stamp);
+}
+
+void Mission::onLeds(const LedDetection::ConstPtr& detection) {
+  leds_.stamp_s = stampOr(detection->header.stamp, ros::Time::now()).toSec();
+  leds_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
+  if (leds_.found)
+    led_u_px_ = detection->u;
+}
+
+void Mission::onH(const HSignDetection::ConstPtr& detection) {
+  h_.stamp_s = stampOr(detection->header.stamp, ros::Time::now()).toSec();
+  h_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
+}
+
+void Mission::onWatchdog(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  const mission::Phase phase = machine_.phase();
+  if (phase == mission::Phase::kIdle || phase == mission::Phase::kLanded)
+    return;
+  // Estimates drive the mission; without them the watchdog steps it (hover command, timeouts).
+  if (estimateStale(now))
+    step(now, false, now);
+}
+
+void Mission::onStatusTimer(const ros::TimerEvent&) {
+  publishStatus(ros::Time::now());
+}
+
+mission::MissionInput Mission::makeInput(const ros::Time& now) const {
+  mission::MissionInput in;
+  in.time_s = now.toSec();
+  if (has_estimate_) {
+    in.estimate.stamp_s = estimate_stamp_.toSec();
+    in.estimate.altitude_valid = estimate_.altitude_valid;
+    in.estimate.altitude_m = estimate_.z_l;
+    in.estimate.approach_valid = estimate_.approach_valid;
+    in.estimate.position_valid = estimate_.position_valid;
+    in.estimate.horizontal_offset_m = std::hypot(estimate_.x_l, estimate_.y_l);
+  }
+  in.leds = leds_;
+  in.h = h_;
+  in.approach_finished = approach_finished_;
+  in.land_requested = land_requested_;
+  return in;
+}
+
+void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp) {
+  const mission::MissionOutput out = machine_.step(makeInput(now));
+  last_step_time_ = now;
+  if (out.send_takeoff)
+    takeoff_pub_.publish(std_msgs::Empty());
+  if (out.send_land)
+    land_pub_.publish(std_msgs::Empty());
+
+  AttitudeCommand cmd;
+  if (out.source == mission::CommandSource::kMission) {
+    cmd.header.stamp = cmd_stamp;
+    cmd.header.frame_id = "B";
+    cmd.roll = out.command.roll_rad;
+    cmd.pitch = out.command.pitch_rad;
+    cmd.yaw_rate = out.command.yaw_rate_radps;
+    cmd.vertical_speed = out.command.vertical_speed_mps;
+  } else {
+    FlightController& controller =
+        out.source == mission::CommandSource::kApproach ? *approach_ : *landing_;
+    ros::Duration dt(0.0);
+    if (out.reset_controller || out.source != last_source_) {
+      // Engaged afresh (or resumed after a hover command): no stale integral, no dt across a gap.
+      controller.reset();
+    } else if (cmd_stamp > last_control_stamp_) {
+      dt = cmd_stamp - last_control_stamp_;
+    }
+    ControlTarget target;
+    target.descend = out.descend;
+    target.hover_altitude_m = out.hover_altitude_m;
+    target.commit_height_m = out.commit_height_m;
+    target.leds_found =
+        leds_.found && now.toSec() - leds_.stamp_s <= machine_.params().detection_timeout_s;
+    target.led_u_px = led_u_px_;
+    cmd = controller.update(cmd_stamp, dt, estimate_, target);
+    last_control_stamp_ = cmd_stamp;
+    const bool finished = controller.status().finished;
+    approach_finished_ = out.source == mission::CommandSource::kApproach && finished;
+    land_requested_ = out.source == mission::CommandSource::kLanding && finished;
+  }
+  last_source_ = out.source;
+  if (out.source == mission::CommandSource::kMission) {
+    approach_finished_ = false;
+    land_requested_ = false;
+  }
+  if (out.estimate_stale) {
+    ROS_WARN_THROTTLE(1.0, "mission: state estimate stale (older than %.2f s): hover command",
+                      machine_.params().stale_timeout_s);
+  }
+  if (publish_cmd || out.estimate_stale)
+    cmd_pub_.publish(cmd);
+
+  if (out.changed) {
+    ROS_INFO("mission: %s (%s), go-arounds %u", mission::phaseName(out.phase), out.reason.c_str(),
+             out.go_arounds);
+  }
+  last_output_ = out;
+  if (out.changed)
+    publishStatus(now);
+}
+
+void Mission::publishHover(const ros::Time& stamp) {
+  AttitudeCommand cmd;  // zero attitude and vertical speed: the inner loops hold
+  cmd.header.stamp = stamp;
+  cmd.header.frame_id = "B";
+  cmd_pub_.publish(cmd);
+}
+
+void Mission::publishStatus(const ros::Time& now) {
+  MissionStatus status;
+  status.header.stamp = now;
+  status.phase = static_cast<std::uint8_t>(machine_.phase());
+  status.phase_name = mission::phaseName(machine_.phase());
+  status.time_in_phase =
+      last_output_.phase == machine_.phase()
+          ? last_output_.time_in_phase_s + std::max((now - last_step_time_).toSec(), 0.0)
+          : 0.0;
+  switch (last_output_.source) {
+    case mission::CommandSource::kApproach:
+      status.active_controller = approach_type_;
+      break;
+    case mission::CommandSource::kLanding:
+      status.active_controller = landing_type_;
+      break;
+    default:
+      break;
+  }
+  if (last_output_.phase != machine_.phase())
+    status.active_controller.clear();
+  status.reason = machine_.reason();
+  status.go_arounds = machine_.goArounds();
+  status_pub_.publish(status);
+}
+
+bool Mission::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  const ros::Time now = ros::Time::now();
+  std::string why;
+  response.success = machine_.requestStart(now.toSec(), &why);
+  response.message = response.success ? "mission started" : why;
+  step(now, false, now);
+  return true;
+}
+
+bool Mission::onAbort(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  const ros::Time now = ros::Time::now();
+  std::string why;
+  response.success = machine_.requestAbort(now.toSec(), &why);
+  response.message = response.success ? "mission aborted: hovering" : why;
+  step(now, false, now);
+  return true;
+}
+
+bool Mission::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+  const ros::Time now = ros::Time::now();
+  machine_.requestReset(now.toSec());
+  approach_->reset();
+  landing_->reset();
+  approach_finished_ = land_requested_ = false;
+  response.success = true;
+  response.message = "mission reset: idle";
+  step(now, false, now);
+  return true;
+}
+
+}  // namespace deck_landing
