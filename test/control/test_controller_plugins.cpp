@@ -1,6 +1,7 @@
 // rostest: deck_landing/PidApproachController and deck_landing/PidLandingController loaded through
 // pluginlib as deck_landing::FlightController, with their parameters from the parameter server.
 #include <cmath>
+#include <map>
 #include <string>
 
 #include <dynamic_reconfigure/Reconfigure.h>
@@ -8,7 +9,11 @@
 #include <ros/ros.h>
 #include <pluginlib/class_loader.hpp>
 
+#include "deck_landing/PidApproachControllerConfig.h"
+#include "deck_landing/PidLandingControllerConfig.h"
+#include "deck_landing/control/approach_law.h"
 #include "deck_landing/control/flight_controller.h"
+#include "deck_landing/control/landing_law.h"
 
 using deck_landing::AttitudeCommand;
 using deck_landing::ControlTarget;
@@ -63,7 +68,31 @@ std::string invalidArgumentOf(const std::string& type, const std::string& name) 
   return "";
 }
 
+// The .cfg's defaults, by name, against the core's: the same set of names and values.
+template <typename Config, typename Params>
+void expectSameDefaults(Params defaults) {
+  dynamic_reconfigure::Config message;
+  Config::__getDefault__().__toMessage__(message);
+  std::map<std::string, double> cfg;
+  for (const auto& p : message.doubles)
+    cfg[p.name] = p.value;
+  std::size_t visited = 0;
+  deck_landing::control::visitFields(defaults, [&](const std::string& name, double& value) {
+    ++visited;
+    ASSERT_TRUE(cfg.count(name)) << name << " is not in the .cfg";
+    EXPECT_NEAR(cfg[name], value, 1e-9) << name;
+  });
+  EXPECT_EQ(visited, cfg.size());
+}
+
 }  // namespace
+
+TEST(ControllerPlugins, ReconfigureDefaultsAreTheLawsDefaults) {
+  expectSameDefaults<deck_landing::PidApproachControllerConfig>(
+      deck_landing::control::ApproachParams());
+  expectSameDefaults<deck_landing::PidLandingControllerConfig>(
+      deck_landing::control::LandingParams());
+}
 
 TEST(ControllerPlugins, BothNamesResolveAndAnUnknownOneFails) {
   EXPECT_TRUE(loader().isClassAvailable(kApproach));
@@ -117,6 +146,7 @@ TEST(ControllerPlugins, LandingControllerHoldsOverTheHAndRequestsLand) {
   cmd = controller->update(t0 + ros::Duration(2.0), kDt, landingEstimate(0, 0, 1.0), target);
   cmd = controller->update(t0 + ros::Duration(4.0), kDt, landingEstimate(0, 0, 1.0), target);
   EXPECT_LT(cmd.vertical_speed, 0.0);  // the planner's z_d has moved below 1 m
+  EXPECT_NEAR(controller->status().altitude_setpoint_m, 1.0 - 0.15 * 2.0, 1e-6);
   controller->update(t0 + ros::Duration(4.05), kDt, landingEstimate(0, 0, 0.2), target);
   EXPECT_TRUE(controller->status().finished);
 }

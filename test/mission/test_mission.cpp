@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include <geometry_msgs/PointStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/Empty.h>
@@ -47,6 +48,9 @@ class World {
     rejected_sub_ = nh_.subscribe<std_msgs::UInt64>(
         "mission/rejected_estimates", 10,
         [this](const std_msgs::UInt64::ConstPtr& m) { rejected = m->data; });
+    setpoint_sub_ = nh_.subscribe<geometry_msgs::PointStamped>(
+        "mission/altitude_setpoint", 10,
+        [this](const geometry_msgs::PointStamped::ConstPtr& m) { setpoint = *m; });
     estimate.altitude_valid = true;
     estimate.attitude_valid = true;
   }
@@ -112,11 +116,12 @@ class World {
   MissionStatus status;
   int cmds = 0, statuses = 0, takeoffs = 0, lands = 0, estimates = 0;
   std::uint64_t rejected = 0;
+  geometry_msgs::PointStamped setpoint;
 
  private:
   ros::NodeHandle nh_;
   ros::Publisher estimate_pub_, leds_pub_, h_pub_;
-  ros::Subscriber cmd_sub_, status_sub_, takeoff_sub_, land_sub_, rejected_sub_;
+  ros::Subscriber cmd_sub_, status_sub_, takeoff_sub_, land_sub_, rejected_sub_, setpoint_sub_;
 };
 
 bool isHover(const AttitudeCommand& c) {
@@ -150,6 +155,7 @@ TEST(Mission, FliesAWholeScriptedMission) {
   ASSERT_TRUE(w.untilPhase(MissionStatus::PHASE_CLIMB, 5.0));
   EXPECT_EQ(w.status.reason, "airborne");
   ASSERT_TRUE(w.until([&] { return w.cmd.vertical_speed > 0.1; }, 5.0));
+  ASSERT_TRUE(w.until([&] { return w.setpoint.point.z == 2.0; }, 5.0));  // the search altitude
 
   // At 2 m: search, yawing right in place.
   w.estimate.z_l = 2.0;
@@ -211,6 +217,10 @@ TEST(Mission, FliesAWholeScriptedMission) {
   ASSERT_TRUE(w.untilPhase(MissionStatus::PHASE_LAND, 5.0));
   EXPECT_EQ(w.status.reason, "hover_settled");
   ASSERT_TRUE(w.until([&] { return w.cmd.vertical_speed < -0.05; }, 5.0));
+  // The planner's reference z_d = c - q t, published for plots.
+  ASSERT_TRUE(w.until([&] { return w.setpoint.point.z > 0.0 && w.setpoint.point.z < 0.95; }, 5.0))
+      << w.setpoint.point.z;
+  EXPECT_EQ(w.setpoint.header.frame_id, "L");
   EXPECT_EQ(w.lands, 0);  // never above the commit height
 
   // Below the commit height: land is called, then touchdown.

@@ -151,6 +151,7 @@ TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
   s.altitude_m = 1.0;
   s.step();
   EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);  // climbing toward 2 m
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.0);
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);
   s.altitude_m = 1.85;
   s.step();
@@ -190,6 +191,7 @@ TEST(MissionStateMachine, SearchYawsInPlaceUntilTheLedsAreFound) {
   EXPECT_EQ(s.last.phase, Phase::kApproach);
   EXPECT_EQ(s.last.reason, "leds_found");
   EXPECT_EQ(s.last.source, dm::CommandSource::kApproach);
+  EXPECT_TRUE(std::isnan(s.last.altitude_target_m));  // the controller's own
   EXPECT_TRUE(s.last.reset_controller);
   s.step();
   EXPECT_FALSE(s.last.reset_controller);
@@ -332,6 +334,7 @@ TEST(MissionStateMachine, NeverLandsBlindAboveTheCommitHeight) {
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);
   s.step();
   EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, params().hover_altitude_m);
 }
 
 TEST(MissionStateMachine, GoAroundReacquiresTheHAtHoverAltitude) {

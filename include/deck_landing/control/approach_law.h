@@ -43,6 +43,9 @@ struct ApproachParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
+/// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, approach).
+void visitFields(ApproachParams& params, const FieldVisitor& visit);
+
 struct ApproachInput {
   double dt_s = 0.0;            ///< since the last step [s] (<= 0: first step, no I or D)
   bool approach_valid = false;  ///< heading and distance below are estimated

@@ -46,6 +46,9 @@ struct ControllerStatus {
   /// descending at or below the commit height (call the platform's land function).
   bool finished = false;
   std::string detail;  ///< a short word for logs, e.g. "aligning", "descending"
+  /// The altitude set-point (height above the surface below) of the last update [m]; NaN when
+  /// the controller has none. The mission republishes it for plots (Figs. 23 and 29).
+  double altitude_setpoint_m = std::nan("");
 };
 
 class FlightController {

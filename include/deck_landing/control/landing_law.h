@@ -42,6 +42,9 @@ struct LandingParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
+/// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, landing).
+void visitFields(LandingParams& params, const FieldVisitor& visit);
+
 struct LandingInput {
   double time_s = 0.0;            ///< time of this step [s] (the planner's clock)
   double dt_s = 0.0;              ///< since the last step [s] (<= 0: first step, no I or D)

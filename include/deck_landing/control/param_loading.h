@@ -29,18 +29,6 @@ inline void load(const ros::NodeHandle& nh, const std::string& key, double* valu
   ROS_DEBUG("%s = %g", nh.resolveName(key).c_str(), *value);
 }
 
-/// The six keys `<prefix>_kp`, `_ki`, `_kd`, `_output_limit`, `_integral_limit`,
-/// `_derivative_filter_s`.
-inline void loadGains(const ros::NodeHandle& nh, const std::string& prefix,
-                      control::PidGains* gains) {
-  load(nh, prefix + "_kp", &gains->kp);
-  load(nh, prefix + "_ki", &gains->ki);
-  load(nh, prefix + "_kd", &gains->kd);
-  load(nh, prefix + "_output_limit", &gains->output_limit);
-  load(nh, prefix + "_integral_limit", &gains->integral_limit);
-  load(nh, prefix + "_derivative_filter_s", &gains->derivative_filter_s);
-}
-
 /// Throws std::invalid_argument "parameter <ns>/<why>" when `params` is not valid; the core's
 /// `why` starts with the parameter's name.
 template <typename Params>

@@ -27,6 +27,7 @@
 // ROS-free: std only.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace deck_landing {
@@ -83,6 +84,13 @@ class Pid {
   double last_output_ = 0.0;
   bool saturated_ = false;
 };
+
+/// Called with each numeric parameter's name (as the ROS parameter is named) and its field.
+using FieldVisitor = std::function<void(const std::string& name, double& value)>;
+
+/// Visits the six fields of `gains` as "<prefix>_kp", "_ki", "_kd", "_output_limit",
+/// "_integral_limit", "_derivative_filter_s".
+void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor& visit);
 
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);

@@ -5,7 +5,9 @@
 // Topics (relative, in nh): subscribes state_estimate, led_detection, h_detection; publishes cmd
 // (one per state estimate, plus the hover command at watchdog_rate_hz while the estimate is
 // stale), takeoff, land (std_msgs/Empty), mission_status (on every change and at
-// status_rate_hz). Private: ~rejected_estimates (std_msgs/UInt64, latched), services ~start,
+// status_rate_hz). Private: ~rejected_estimates (std_msgs/UInt64, latched), ~altitude_setpoint
+// (geometry_msgs/PointStamped in L: the reference (0, 0, z_d) of the estimate's (x_l, y_l, z_l),
+// published with each command that has an altitude set-point), services ~start,
 // ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml; the controllers' under
 // ~approach/ and ~landing/ (config/controllers.yaml).
 #pragma once
@@ -99,6 +101,7 @@ class Mission {
   ros::Publisher land_pub_;
   ros::Publisher status_pub_;
   ros::Publisher rejected_pub_;
+  ros::Publisher setpoint_pub_;
   ros::ServiceServer start_srv_;
   ros::ServiceServer abort_srv_;
   ros::ServiceServer reset_srv_;

@@ -101,6 +101,10 @@ struct MissionParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
+/// Visits every floating-point field of `params` by its ROS parameter name (config/mission.yaml);
+/// max_go_arounds and safe_end are not numbers of this kind and are left out.
+void visitFields(MissionParams& params, const control::FieldVisitor& visit);
+
 /// What the mission needs of the latest state estimate.
 struct EstimateSample {
   double stamp_s = -std::numeric_limits<double>::infinity();  ///< time it refers to [s]
@@ -139,6 +143,8 @@ struct MissionOutput {
   double hover_altitude_m = 1.0;      ///< c, for the landing controller [m]
   double commit_height_m = 0.26;      ///< for the landing controller [m]
   control::AttitudeSetpoint command;  ///< the command when source == kMission
+  /// The altitude the mission's own command holds [m] (climb, search, go-around); NaN otherwise.
+  double altitude_target_m = std::numeric_limits<double>::quiet_NaN();
 
   bool send_takeoff = false;    ///< call the platform's takeoff now
   bool send_land = false;       ///< call the platform's land now

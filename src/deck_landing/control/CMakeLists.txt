@@ -18,9 +18,12 @@ target_link_libraries(deck_landing_controller_plugins deck_landing_control)
 deck_landing_core_gtest(test_control
   ${PROJECT_SOURCE_DIR}/test/control/test_pid.cpp
   ${PROJECT_SOURCE_DIR}/test/control/test_approach_law.cpp
-  ${PROJECT_SOURCE_DIR}/test/control/test_landing_law.cpp)
+  ${PROJECT_SOURCE_DIR}/test/control/test_landing_law.cpp
+  ${PROJECT_SOURCE_DIR}/test/control/test_controllers_config.cpp)
 if(TARGET test_control)
-  target_link_libraries(test_control deck_landing_control)
+  target_link_libraries(test_control deck_landing_control yaml-cpp)
+  target_compile_definitions(test_control PRIVATE
+    DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -32,6 +35,6 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_controller_plugins_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_controller_plugins_node ${PROJECT_NAME}_generate_messages_cpp
       ${PROJECT_NAME}_gencfg deck_landing_controller_plugins)
-    target_link_libraries(test_controller_plugins_node ${catkin_LIBRARIES})
+    target_link_libraries(test_controller_plugins_node ${catkin_LIBRARIES} deck_landing_control)
   endif()
 endif()

@@ -51,6 +51,17 @@ bool ApproachParams::isValid(std::string* why) const {
   return true;
 }
 
+void visitFields(ApproachParams& p, const FieldVisitor& visit) {
+  visitFields(p.heading, "heading", visit);
+  visitFields(p.distance, "distance", visit);
+  visitFields(p.altitude, "altitude", visit);
+  visit("align_threshold_rad", p.align_threshold_rad);
+  visit("align_hysteresis_rad", p.align_hysteresis_rad);
+  visit("descend_u_px", p.descend_u_px);
+  visit("descent_rate_mps", p.descent_rate_mps);
+  visit("min_altitude_m", p.min_altitude_m);
+}
+
 ApproachLaw::ApproachLaw(const ApproachParams& params) {
   setParams(params);
 }

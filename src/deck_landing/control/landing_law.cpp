@@ -41,6 +41,15 @@ bool LandingParams::isValid(std::string* why) const {
   return true;
 }
 
+void visitFields(LandingParams& p, const FieldVisitor& visit) {
+  visitFields(p.x, "x", visit);
+  visitFields(p.y, "y", visit);
+  visitFields(p.yaw, "yaw", visit);
+  visitFields(p.altitude, "altitude", visit);
+  visit("descent_rate_mps", p.descent_rate_mps);
+  visit("deck_heading_rad", p.deck_heading_rad);
+}
+
 LandingLaw::LandingLaw(const LandingParams& params) {
   setParams(params);
 }

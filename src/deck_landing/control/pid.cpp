@@ -35,6 +35,15 @@ bool PidGains::isValid(std::string* why) const {
   return true;
 }
 
+void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor& visit) {
+  visit(prefix + "_kp", gains.kp);
+  visit(prefix + "_ki", gains.ki);
+  visit(prefix + "_kd", gains.kd);
+  visit(prefix + "_output_limit", gains.output_limit);
+  visit(prefix + "_integral_limit", gains.integral_limit);
+  visit(prefix + "_derivative_filter_s", gains.derivative_filter_s);
+}
+
 double clampSymmetric(double value, double limit) {
   return std::clamp(value, -limit, limit);
 }

@@ -1,5 +1,6 @@
 #include "deck_landing/control/pid_approach_controller.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <pluginlib/class_list_macros.hpp>
@@ -44,14 +45,8 @@ control::ApproachParams PidApproachController::params() const {
 void PidApproachController::onInitialize() {
   ros::NodeHandle& nh = nodeHandle();
   control::ApproachParams p;
-  control_params::loadGains(nh, "heading", &p.heading);
-  control_params::loadGains(nh, "distance", &p.distance);
-  control_params::loadGains(nh, "altitude", &p.altitude);
-  control_params::load(nh, "align_threshold_rad", &p.align_threshold_rad);
-  control_params::load(nh, "align_hysteresis_rad", &p.align_hysteresis_rad);
-  control_params::load(nh, "descend_u_px", &p.descend_u_px);
-  control_params::load(nh, "descent_rate_mps", &p.descent_rate_mps);
-  control_params::load(nh, "min_altitude_m", &p.min_altitude_m);
+  control::visitFields(
+      p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
   control_params::validate(nh, p);  // before the server, which would clamp silently
   law_.setParams(p);
   ROS_INFO(
@@ -108,6 +103,7 @@ AttitudeCommand PidApproachController::computeCommand(const ros::Time&, const ro
     out = law_.update(in);
   }
   status_.finished = out.switch_to_bottom_camera;
+  status_.altitude_setpoint_m = in.altitude_valid ? out.altitude_setpoint_m : std::nan("");
   status_.detail = !in.approach_valid            ? "no_estimate"
                    : out.switch_to_bottom_camera ? "switch"
                    : !out.aligned                ? "aligning"

@@ -40,12 +40,8 @@ control::LandingParams PidLandingController::params() const {
 void PidLandingController::onInitialize() {
   ros::NodeHandle& nh = nodeHandle();
   control::LandingParams p;
-  control_params::loadGains(nh, "x", &p.x);
-  control_params::loadGains(nh, "y", &p.y);
-  control_params::loadGains(nh, "yaw", &p.yaw);
-  control_params::loadGains(nh, "altitude", &p.altitude);
-  control_params::load(nh, "descent_rate_mps", &p.descent_rate_mps);
-  control_params::load(nh, "deck_heading_rad", &p.deck_heading_rad);
+  control::visitFields(
+      p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
   control_params::validate(nh, p);  // before the server, which would clamp silently
   law_.setParams(p);
   ROS_INFO(
@@ -105,6 +101,7 @@ AttitudeCommand PidLandingController::computeCommand(const ros::Time& time, cons
     out = law_.update(in);
   }
   status_.finished = out.land_requested;
+  status_.altitude_setpoint_m = out.altitude_setpoint_m;
   status_.detail = out.land_requested   ? "commit"
                    : !in.position_valid ? "no_position"
                    : in.descend         ? "descending"

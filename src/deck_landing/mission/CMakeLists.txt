@@ -12,9 +12,12 @@ deck_landing_ros_library(deck_landing_mission
 target_link_libraries(deck_landing_mission deck_landing_mission_core)
 
 deck_landing_core_gtest(test_mission_core
-  ${PROJECT_SOURCE_DIR}/test/mission/test_state_machine.cpp)
+  ${PROJECT_SOURCE_DIR}/test/mission/test_state_machine.cpp
+  ${PROJECT_SOURCE_DIR}/test/mission/test_mission_config.cpp)
 if(TARGET test_mission_core)
-  target_link_libraries(test_mission_core deck_landing_mission_core)
+  target_link_libraries(test_mission_core deck_landing_mission_core yaml-cpp)
+  target_compile_definitions(test_mission_core PRIVATE
+    DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 endif()
 
 if(CATKIN_ENABLE_TESTING)

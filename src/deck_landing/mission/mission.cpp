@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <geometry_msgs/PointStamped.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/UInt64.h>
 
@@ -40,32 +41,8 @@ ros::Time stampOr(const ros::Time& stamp, const ros::Time& fallback) {
 
 mission::MissionParams loadMissionParams(const ros::NodeHandle& nh) {
   mission::MissionParams p;
-  const struct {
-    const char* key;
-    double* field;
-  } doubles[] = {{"search_altitude_m", &p.search_altitude_m},
-                 {"hover_altitude_m", &p.hover_altitude_m},
-                 {"commit_height_m", &p.commit_height_m},
-                 {"altitude_tolerance_m", &p.altitude_tolerance_m},
-                 {"takeoff_altitude_m", &p.takeoff_altitude_m},
-                 {"takeoff_timeout_s", &p.takeoff_timeout_s},
-                 {"search_yaw_rate_radps", &p.search_yaw_rate_radps},
-                 {"search_timeout_s", &p.search_timeout_s},
-                 {"leds_lost_timeout_s", &p.leds_lost_timeout_s},
-                 {"h_lost_timeout_s", &p.h_lost_timeout_s},
-                 {"hover_tolerance_m", &p.hover_tolerance_m},
-                 {"hover_settle_s", &p.hover_settle_s},
-                 {"reacquire_timeout_s", &p.reacquire_timeout_s},
-                 {"land_in_place_speed_mps", &p.land_in_place_speed_mps},
-                 {"stale_timeout_s", &p.stale_timeout_s},
-                 {"detection_timeout_s", &p.detection_timeout_s},
-                 {"takeoff_repeat_s", &p.takeoff_repeat_s},
-                 {"land_repeat_s", &p.land_repeat_s},
-                 {"touchdown_height_m", &p.touchdown_height_m},
-                 {"touchdown_timeout_s", &p.touchdown_timeout_s}};
-  for (const auto& entry : doubles)
-    control_params::load(nh, entry.key, entry.field);
-  control_params::loadGains(nh, "altitude_hold", &p.altitude_hold);
+  mission::visitFields(
+      p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
 
   XmlRpc::XmlRpcValue raw;
   if (nh.getParam("max_go_arounds", raw)) {
@@ -112,6 +89,7 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
   status_pub_ = nh_.advertise<MissionStatus>("mission_status", 10, true);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
+  setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 10);
   start_srv_ = private_nh_.advertiseService("start", &Mission::onStart, this);
   abort_srv_ = private_nh_.advertiseService("abort", &Mission::onAbort, this);
   reset_srv_ = private_nh_.advertiseService("reset", &Mission::onReset, this);
@@ -225,6 +203,7 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
     land_pub_.publish(std_msgs::Empty());
 
   AttitudeCommand cmd;
+  double altitude_setpoint_m = out.altitude_target_m;
   if (out.source == mission::CommandSource::kMission) {
     cmd.header.stamp = cmd_stamp;
     cmd.header.frame_id = "B";
@@ -252,6 +231,7 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
     cmd = controller.update(cmd_stamp, dt, estimate_, target);
     last_control_stamp_ = cmd_stamp;
     const bool finished = controller.status().finished;
+    altitude_setpoint_m = controller.status().altitude_setpoint_m;
     approach_finished_ = out.source == mission::CommandSource::kApproach && finished;
     land_requested_ = out.source == mission::CommandSource::kLanding && finished;
   }
@@ -266,6 +246,13 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
   }
   if (publish_cmd || out.estimate_stale)
     cmd_pub_.publish(cmd);
+  if (publish_cmd && std::isfinite(altitude_setpoint_m) && setpoint_pub_.getNumSubscribers() > 0) {
+    geometry_msgs::PointStamped setpoint;  // lazy: for plots of altitude against its reference
+    setpoint.header.stamp = cmd_stamp;
+    setpoint.header.frame_id = "L";
+    setpoint.point.z = altitude_setpoint_m;
+    setpoint_pub_.publish(setpoint);
+  }
 
   if (out.changed) {
     ROS_INFO("mission: %s (%s), go-arounds %u", mission::phaseName(out.phase), out.reason.c_str(),

@@ -111,6 +111,30 @@ bool MissionParams::isValid(std::string* why) const {
   return true;
 }
 
+void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
+  visit("search_altitude_m", p.search_altitude_m);
+  visit("hover_altitude_m", p.hover_altitude_m);
+  visit("commit_height_m", p.commit_height_m);
+  visit("altitude_tolerance_m", p.altitude_tolerance_m);
+  visit("takeoff_altitude_m", p.takeoff_altitude_m);
+  visit("takeoff_timeout_s", p.takeoff_timeout_s);
+  visit("search_yaw_rate_radps", p.search_yaw_rate_radps);
+  visit("search_timeout_s", p.search_timeout_s);
+  visit("leds_lost_timeout_s", p.leds_lost_timeout_s);
+  visit("h_lost_timeout_s", p.h_lost_timeout_s);
+  visit("hover_tolerance_m", p.hover_tolerance_m);
+  visit("hover_settle_s", p.hover_settle_s);
+  visit("reacquire_timeout_s", p.reacquire_timeout_s);
+  visit("land_in_place_speed_mps", p.land_in_place_speed_mps);
+  visit("stale_timeout_s", p.stale_timeout_s);
+  visit("detection_timeout_s", p.detection_timeout_s);
+  visit("takeoff_repeat_s", p.takeoff_repeat_s);
+  visit("land_repeat_s", p.land_repeat_s);
+  visit("touchdown_height_m", p.touchdown_height_m);
+  visit("touchdown_timeout_s", p.touchdown_timeout_s);
+  control::visitFields(p.altitude_hold, "altitude_hold", visit);
+}
+
 MissionStateMachine::MissionStateMachine(const MissionParams& params) : params_(params) {
   std::string why;
   if (!params.isValid(&why))
@@ -338,10 +362,12 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
       break;
     case Phase::kClimb:
       out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
+      out.altitude_target_m = params_.search_altitude_m;
       break;
     case Phase::kSearch:
       out.command.yaw_rate_radps = params_.search_yaw_rate_radps;
       out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
+      out.altitude_target_m = params_.search_altitude_m;
       break;
     case Phase::kApproach:
       out.source = CommandSource::kApproach;
@@ -359,6 +385,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
       break;
     case Phase::kGoAround:
       out.command.vertical_speed_mps = altitudeHold(params_.hover_altitude_m, in, estimate_fresh);
+      out.altitude_target_m = params_.hover_altitude_m;
       break;
     case Phase::kAborted:
       if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace) {
@@ -377,6 +404,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
     out.source = CommandSource::kMission;
     out.descend = false;
     out.command = control::AttitudeSetpoint();
+    out.altitude_target_m = std::numeric_limits<double>::quiet_NaN();
   }
   if (out.source != CommandSource::kMission) {
     out.reset_controller = reset_controller_;
