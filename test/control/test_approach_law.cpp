@@ -65,13 +65,19 @@ TEST(ApproachLaw, AlignmentHasHysteresisBelowFiveDegrees) {
   EXPECT_FALSE(law.update(input(4.5 * kDeg, 2.0)).aligned);
 }
 
-TEST(ApproachLaw, NeverPitchesBackwardAndReportsTheSwitch) {
-  dc::ApproachLaw law;
-  const dc::ApproachOutput ahead = law.update(input(0.0, 0.3));
+TEST(ApproachLaw, KeepsAMinimumForwardPitchAndReportsTheSwitch) {
+  dc::ApproachParams params;
+  params.min_forward_pitch_rad = 0.03;
+  dc::ApproachLaw law(params);
+  const dc::ApproachOutput ahead = law.update(input(0.0, 0.05));
   EXPECT_FALSE(ahead.switch_to_bottom_camera);
+  EXPECT_DOUBLE_EQ(ahead.command.pitch_rad, -0.03);  // close: the P term alone would nearly stop
+  // Closing fast: the derivative brakes, but never below the minimum, never backward.
+  const dc::ApproachOutput braking = law.update(input(0.0, 0.01));
+  EXPECT_DOUBLE_EQ(braking.command.pitch_rad, -0.03);
   const dc::ApproachOutput behind = law.update(input(0.0, -0.1));
   EXPECT_TRUE(behind.switch_to_bottom_camera);
-  EXPECT_LE(behind.command.pitch_rad, 0.0);
+  EXPECT_LT(behind.command.pitch_rad, 0.0);
 }
 
 TEST(ApproachLaw, OutputsAreSaturated) {
@@ -185,6 +191,10 @@ TEST(ApproachLaw, ParametersAreValidatedByTheirNames) {
   p.align_hysteresis_rad = p.align_threshold_rad;
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("align_hysteresis_rad", 0), 0u) << why;
+  p = dc::ApproachParams();
+  p.min_forward_pitch_rad = 1.0;  // above the distance PID's limit
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("min_forward_pitch_rad", 0), 0u) << why;
   p = dc::ApproachParams();
   p.min_altitude_m = -1.0;
   EXPECT_FALSE(p.isValid(&why));

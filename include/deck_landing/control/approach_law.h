@@ -4,9 +4,11 @@
 // - Heading: a PID (Eqs. 20-23) drives the approach heading psi to 0 through the yaw rate. psi is
 //   positive when the platform is left of x_B, so the error -psi gives a negative (left) yaw rate.
 // - Forward: only while the heading is small (|psi| < align_threshold_rad, 5 degrees), a PID on
-//   the horizontal distance l (desired 0) pitches the nose down (negative pitch, toward +x_B); it
-//   never pitches backward. Otherwise the pitch is 0 (hold) while the heading is corrected. To
-//   start pitching again |psi| must fall below align_threshold_rad - align_hysteresis_rad.
+//   the horizontal distance l (desired 0) pitches the nose down (negative pitch, toward +x_B), at
+//   least min_forward_pitch_rad so that the drone does not stall short of the platform but passes
+//   over it (l < 0 is the goal, not l = 0); it never pitches backward. Otherwise the pitch is 0
+//   (hold) while the heading is corrected. To start pitching again |psi| must fall below
+//   align_threshold_rad - align_hysteresis_rad.
 // - Altitude: a PID tracks an altitude set-point that starts at the altitude of the first step
 //   and ramps down at descent_rate_mps while the LED centroid's column u is beyond descend_u_px
 //   (the platform nears the image border that it leaves through as it passes below), never below
@@ -34,6 +36,8 @@ struct ApproachParams {
   double align_threshold_rad =
       0.0872664626;  ///< pitch forward only while |psi| below [rad] (5 deg)
   double align_hysteresis_rad = 0.0174532925;  ///< re-align below threshold - this [rad] (1 deg)
+  double min_forward_pitch_rad = 0.02;         ///< |pitch| at least this while aligned [rad], below
+                                               ///< distance_output_limit
   double descend_u_px = 400.0;  ///< descend while the LED centroid's u is above this [px] (Fig. 24)
   double descent_rate_mps = 0.3;  ///< ramp rate of the altitude set-point while descending [m/s]
   double min_altitude_m = 1.0;    ///< the set-point never goes below this [m]

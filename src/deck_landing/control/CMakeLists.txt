@@ -19,7 +19,8 @@ deck_landing_core_gtest(test_control
   ${PROJECT_SOURCE_DIR}/test/control/test_pid.cpp
   ${PROJECT_SOURCE_DIR}/test/control/test_approach_law.cpp
   ${PROJECT_SOURCE_DIR}/test/control/test_landing_law.cpp
-  ${PROJECT_SOURCE_DIR}/test/control/test_controllers_config.cpp)
+  ${PROJECT_SOURCE_DIR}/test/control/test_controllers_config.cpp
+  ${PROJECT_SOURCE_DIR}/test/control/test_toy_closed_loop.cpp)
 if(TARGET test_control)
   target_link_libraries(test_control deck_landing_control yaml-cpp)
   target_compile_definitions(test_control PRIVATE

@@ -40,6 +40,9 @@ bool ApproachParams::isValid(std::string* why) const {
   if (!finiteAtLeast(align_hysteresis_rad, 0.0) || align_hysteresis_rad >= align_threshold_rad) {
     return fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
   }
+  if (!finiteAtLeast(min_forward_pitch_rad, 0.0) || min_forward_pitch_rad > distance.output_limit) {
+    return fail(why, "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
+  }
   if (!finiteAtLeast(descend_u_px, 0.0))
     return fail(why, "descend_u_px must be a finite number >= 0");
   if (!finiteAtLeast(descent_rate_mps, 0.0)) {
@@ -57,6 +60,7 @@ void visitFields(ApproachParams& p, const FieldVisitor& visit) {
   visitFields(p.altitude, "altitude", visit);
   visit("align_threshold_rad", p.align_threshold_rad);
   visit("align_hysteresis_rad", p.align_hysteresis_rad);
+  visit("min_forward_pitch_rad", p.min_forward_pitch_rad);
   visit("descend_u_px", p.descend_u_px);
   visit("descent_rate_mps", p.descent_rate_mps);
   visit("min_altitude_m", p.min_altitude_m);
@@ -129,8 +133,10 @@ ApproachOutput ApproachLaw::update(const ApproachInput& in) {
   }
   out.aligned = aligned_;
   if (aligned_) {
-    // Error -l: a platform ahead gives a negative (nose-down, forward) pitch; never backward.
-    out.command.pitch_rad = std::min(distance_pid_.update(-in.distance_m, dt), 0.0);
+    // Error -l: a platform ahead gives a negative (nose-down, forward) pitch; never backward, and
+    // never so little that the drone stops short of l < 0.
+    out.command.pitch_rad =
+        std::min(distance_pid_.update(-in.distance_m, dt), -params_.min_forward_pitch_rad);
   } else {
     distance_pid_.reset();  // hold: no pitch while the heading is corrected
   }

@@ -17,6 +17,7 @@ control::ApproachParams fromConfig(const PidApproachControllerConfig& c) {
   p.altitude = DECK_LANDING_GAINS_FROM_CONFIG(c, altitude);
   p.align_threshold_rad = c.align_threshold_rad;
   p.align_hysteresis_rad = c.align_hysteresis_rad;
+  p.min_forward_pitch_rad = c.min_forward_pitch_rad;
   p.descend_u_px = c.descend_u_px;
   p.descent_rate_mps = c.descent_rate_mps;
   p.min_altitude_m = c.min_altitude_m;
@@ -30,6 +31,7 @@ PidApproachControllerConfig toConfig(const control::ApproachParams& p) {
   DECK_LANDING_GAINS_TO_CONFIG(p.altitude, c, altitude);
   c.align_threshold_rad = p.align_threshold_rad;
   c.align_hysteresis_rad = p.align_hysteresis_rad;
+  c.min_forward_pitch_rad = p.min_forward_pitch_rad;
   c.descend_u_px = p.descend_u_px;
   c.descent_rate_mps = p.descent_rate_mps;
   c.min_altitude_m = p.min_altitude_m;
