@@ -206,8 +206,12 @@ TEST(Mission, FliesAWholeScriptedMission) {
   w.estimate.stage = deck_landing::StateEstimate::STAGE_LANDING;
   w.h_found = true;
   w.estimate.position_valid = w.estimate.yaw_valid = true;
-  w.estimate.x_l = 0.3;  // the H ahead: forward
+  w.estimate.x_l = 3.0;  // the H far ahead: the landing controller's 0.2 rad, saturated to 0.1
   ASSERT_TRUE(w.until([&] { return w.cmd.pitch < -0.01; }, 5.0));
+  w.until([] { return false; }, 0.3);
+  EXPECT_DOUBLE_EQ(w.cmd.pitch, -0.1);
+  w.estimate.x_l = 0.3;  // the H ahead: forward
+  ASSERT_TRUE(w.until([&] { return w.cmd.pitch < -0.01 && w.cmd.pitch > -0.1; }, 5.0));
   ASSERT_TRUE(w.until(
       [&] { return w.status.active_controller == "deck_landing/PidLandingController"; }, 2.0));
   EXPECT_EQ(w.status.phase, MissionStatus::PHASE_HOVER);  // not settled 0.3 m off

@@ -515,6 +515,35 @@ TEST(MissionStateMachine, ResetClearsTheGoAroundCount) {
   EXPECT_EQ(s.step().go_arounds, 0u);
 }
 
+TEST(MissionStateMachine, ItsOwnCommandsRespectTheLimits) {
+  dm::MissionParams p;
+  p.search_yaw_rate_radps = -3.0;  // beyond max_yaw_rate_radps
+  p.limits.max_vertical_speed_mps = 0.2;
+  Script s(p);
+  s.toSearch();
+  s.altitude_m = 1.0;  // far below the search altitude: the altitude hold asks for 0.7 m/s
+  s.step();
+  EXPECT_DOUBLE_EQ(s.last.command.yaw_rate_radps, -p.limits.max_yaw_rate_radps);
+  EXPECT_DOUBLE_EQ(s.last.command.vertical_speed_mps, 0.2);
+}
+
+TEST(CommandLimits, SaturateClampsEachChannelAndZeroesNaN) {
+  deck_landing::control::CommandLimits limits;
+  limits.max_tilt_rad = 0.1;
+  limits.max_yaw_rate_radps = 0.5;
+  limits.max_vertical_speed_mps = 0.3;
+  deck_landing::control::AttitudeSetpoint c;
+  c.roll_rad = -0.4;
+  c.pitch_rad = 0.05;
+  c.yaw_rate_radps = std::nan("");
+  c.vertical_speed_mps = 2.0;
+  const auto out = deck_landing::control::saturate(c, limits);
+  EXPECT_DOUBLE_EQ(out.roll_rad, -0.1);
+  EXPECT_DOUBLE_EQ(out.pitch_rad, 0.05);
+  EXPECT_EQ(out.yaw_rate_radps, 0.0);
+  EXPECT_DOUBLE_EQ(out.vertical_speed_mps, 0.3);
+}
+
 TEST(MissionStateMachine, PhaseValuesAndNamesMatchMissionStatus) {
   EXPECT_EQ(static_cast<int>(Phase::kIdle), 0);
   EXPECT_EQ(static_cast<int>(Phase::kGoAround), 7);
@@ -542,6 +571,10 @@ TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {
   p.altitude_hold.kp = -0.5;
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("altitude_hold_kp", 0), 0u) << why;
+  p = params();
+  p.limits.max_tilt_rad = 0.0;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("max_tilt_rad", 0), 0u) << why;
   p = params();
   p.stale_timeout_s = std::nan("");
   EXPECT_FALSE(p.isValid(&why));

@@ -4,6 +4,7 @@
 // ROS-free: std only.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace deck_landing {
@@ -21,6 +22,26 @@ struct AttitudeSetpoint {
            std::isfinite(vertical_speed_mps);
   }
 };
+
+/// The platform's limits, applied to every command whatever law produced it.
+struct CommandLimits {
+  double max_tilt_rad = 0.35;           ///< |roll| and |pitch| [rad], > 0
+  double max_yaw_rate_radps = 1.5;      ///< |yaw rate| [rad/s], > 0
+  double max_vertical_speed_mps = 1.0;  ///< |vertical speed| [m/s], > 0
+};
+
+/// `command` with each channel clamped to `limits`; a non-finite channel becomes 0.
+inline AttitudeSetpoint saturate(const AttitudeSetpoint& command, const CommandLimits& limits) {
+  auto clamp = [](double value, double limit) {
+    return std::isfinite(value) ? std::clamp(value, -limit, limit) : 0.0;
+  };
+  AttitudeSetpoint out;
+  out.roll_rad = clamp(command.roll_rad, limits.max_tilt_rad);
+  out.pitch_rad = clamp(command.pitch_rad, limits.max_tilt_rad);
+  out.yaw_rate_radps = clamp(command.yaw_rate_radps, limits.max_yaw_rate_radps);
+  out.vertical_speed_mps = clamp(command.vertical_speed_mps, limits.max_vertical_speed_mps);
+  return out;
+}
 
 }  // namespace control
 }  // namespace deck_landing

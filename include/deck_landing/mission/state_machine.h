@@ -93,6 +93,7 @@ struct MissionParams {
   double land_repeat_s = 1.0;            ///< re-send land this often until touchdown [s]
   double touchdown_height_m = 0.08;      ///< after land: at or below this is touched down [m]
   double touchdown_timeout_s = 5.0;      ///< after land: touched down by then at the latest [s]
+  control::CommandLimits limits;         ///< every command sent is saturated to these
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
 

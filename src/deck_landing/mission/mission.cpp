@@ -229,6 +229,23 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
         leds_.found && now.toSec() - leds_.stamp_s <= machine_.params().detection_timeout_s;
     target.led_u_px = led_u_px_;
     cmd = controller.update(cmd_stamp, dt, estimate_, target);
+    // The platform's limits bound whatever the plugin asks for.
+    control::AttitudeSetpoint asked;
+    asked.roll_rad = cmd.roll;
+    asked.pitch_rad = cmd.pitch;
+    asked.yaw_rate_radps = cmd.yaw_rate;
+    asked.vertical_speed_mps = cmd.vertical_speed;
+    const control::AttitudeSetpoint bounded = control::saturate(asked, machine_.params().limits);
+    if (bounded.roll_rad != asked.roll_rad || bounded.pitch_rad != asked.pitch_rad ||
+        bounded.yaw_rate_radps != asked.yaw_rate_radps ||
+        bounded.vertical_speed_mps != asked.vertical_speed_mps) {
+      ROS_WARN_THROTTLE(5.0, "mission: the %s controller's command exceeded the limits; saturated",
+                        controller.name().c_str());
+    }
+    cmd.roll = bounded.roll_rad;
+    cmd.pitch = bounded.pitch_rad;
+    cmd.yaw_rate = bounded.yaw_rate_radps;
+    cmd.vertical_speed = bounded.vertical_speed_mps;
     last_control_stamp_ = cmd_stamp;
     const bool finished = controller.status().finished;
     altitude_setpoint_m = controller.status().altitude_setpoint_m;

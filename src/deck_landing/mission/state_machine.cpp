@@ -76,7 +76,10 @@ bool MissionParams::isValid(std::string* why) const {
                   {"takeoff_repeat_s", takeoff_repeat_s},
                   {"land_repeat_s", land_repeat_s},
                   {"touchdown_height_m", touchdown_height_m},
-                  {"touchdown_timeout_s", touchdown_timeout_s}};
+                  {"touchdown_timeout_s", touchdown_timeout_s},
+                  {"max_tilt_rad", limits.max_tilt_rad},
+                  {"max_yaw_rate_radps", limits.max_yaw_rate_radps},
+                  {"max_vertical_speed_mps", limits.max_vertical_speed_mps}};
   for (const auto& field : positive) {
     if (!std::isfinite(field.value) || field.value <= 0.0) {
       return fail(why, std::string(field.name) + " must be a finite number > 0");
@@ -132,6 +135,9 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("land_repeat_s", p.land_repeat_s);
   visit("touchdown_height_m", p.touchdown_height_m);
   visit("touchdown_timeout_s", p.touchdown_timeout_s);
+  visit("max_tilt_rad", p.limits.max_tilt_rad);
+  visit("max_yaw_rate_radps", p.limits.max_yaw_rate_radps);
+  visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
   control::visitFields(p.altitude_hold, "altitude_hold", visit);
 }
 
@@ -406,6 +412,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
     out.command = control::AttitudeSetpoint();
     out.altitude_target_m = std::numeric_limits<double>::quiet_NaN();
   }
+  out.command = control::saturate(out.command, params_.limits);
   if (out.source != CommandSource::kMission) {
     out.reset_controller = reset_controller_;
     reset_controller_ = false;
