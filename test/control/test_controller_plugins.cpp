@@ -2,6 +2,7 @@
 // pluginlib as deck_landing::FlightController, with their parameters from the parameter server.
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <dynamic_reconfigure/Reconfigure.h>
@@ -26,10 +27,11 @@ constexpr const char* kApproach = "deck_landing/PidApproachController";
 constexpr const char* kLanding = "deck_landing/PidLandingController";
 const ros::Duration kDt(0.05);
 
+// Made in main() and destroyed there, before ROS shuts down and the plugin library unloads.
+std::unique_ptr<pluginlib::ClassLoader<FlightController>> g_loader;
+
 pluginlib::ClassLoader<FlightController>& loader() {
-  static pluginlib::ClassLoader<FlightController> instance("deck_landing",
-                                                           "deck_landing::FlightController");
-  return instance;
+  return *g_loader;
 }
 
 pluginlib::UniquePtr<FlightController> make(const std::string& type, const std::string& name) {
@@ -225,7 +227,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::AsyncSpinner spinner(1);  // serves the reconfigure services while the tests call them
   spinner.start();
+  g_loader = std::make_unique<pluginlib::ClassLoader<FlightController>>(
+      "deck_landing", "deck_landing::FlightController");
   const int result = RUN_ALL_TESTS();
   spinner.stop();
+  g_loader.reset();
   return result;
 }
