@@ -21,4 +21,11 @@
       <description>Finds the pad's red LEDs in front_camera/image_raw; publishes led_detection.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_mission">
+    <class name="deck_landing/Mission" type="deck_landing::MissionNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>The mission state machine: takeoff, search, approach, hover, land, with the
+        go-around and hold failure paths; loads the approach and landing controller plugins.</description>
+    </class>
+  </library>
 </class_libraries>
