@@ -26,9 +26,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry deck_landing_pad deck_sim_core
-  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
-  LIBRARIES deck_landing_geometry deck_landing_pad deck_landing_control
+  LIBRARIES deck_landing_geometry deck_landing_pad deck_sim_core deck_landing_control
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
