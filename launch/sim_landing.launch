@@ -1,0 +1,57 @@
+<!-- The whole mission in the simulator: simulator, both detectors, estimator, frame broadcaster and
+     mission in one nodelet manager, so images pass between them by pointer.
+       roslaunch deck_landing sim_landing.launch                       # the paper's moving-deck run, rviz if a display exists
+       roslaunch deck_landing sim_landing.launch scenario:=$(rospack find deck_landing)/config/scenarios/landing_stationary.yaml seed:=3 rviz:=false
+     Arguments:
+       scenario  scenario YAML (config/scenarios/)       seed   >= 0 overrides the scenario's seed
+       rviz      start rviz (default: when DISPLAY is set) rate  real-time factor; 0 runs in lockstep as fast as it can
+       auto_start  start the mission at once (else: rosservice call /mission/start)
+       duration  simulated seconds the simulator runs (0: until stopped) -->
+<launch>
+  <arg name="scenario" default="$(find deck_landing)/config/scenarios/approach_paper_start.yaml"/>
+  <arg name="seed" default="-1"/>
+  <arg name="rviz" default="$(eval env('DISPLAY') != '')"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="auto_start" default="true"/>
+  <arg name="duration" default="0.0"/>
+  <arg name="lockstep_timeout" default="1.0"/>
+  <arg name="manager" default="deck_landing_manager"/>
+  <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
+
+  <include file="$(find deck_landing)/launch/sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rviz" value="false"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="rate" value="$(eval arg('rate') if float(arg('rate')) > 0.0 else 1.0)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+
+  <node pkg="nodelet" type="nodelet" name="h_sign_detector"
+        args="load deck_landing/HSignDetector $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/h_sign_detector.yaml"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="led_detector"
+        args="load deck_landing/LedDetector $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/led_detector.yaml"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="estimator"
+        args="load deck_landing/Estimator $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/estimator.yaml"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="frame_broadcaster"
+        args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/frame_broadcaster.yaml"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="mission"
+        args="load deck_landing/Mission $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/mission.yaml"/>
+    <rosparam command="load" file="$(find deck_landing)/config/controllers.yaml"/>
+    <param name="auto_start" value="$(arg auto_start)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find deck_landing)/rviz/deck_landing.rviz"/>
+</launch>
