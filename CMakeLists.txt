@@ -26,7 +26,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry deck_landing_pad
+  LIBRARIES deck_landing_geometry deck_landing_pad deck_landing_estimation
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
@@ -84,6 +84,7 @@ endif()
 add_subdirectory(src/deck_landing/geometry)
 add_subdirectory(src/deck_landing/pad)
 add_subdirectory(src/deck_landing/tf)
+add_subdirectory(src/deck_landing/estimation)
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

@@ -1,0 +1,663 @@
+#include "deck_landing/estimation/estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "deck_landing/geometry/frames.h"
+
+namespace deck_landing {
+namespace estimation {
+
+namespace {
+
+constexpr double kGravity = 9.80665;         // [m/s^2]
+constexpr double kUnknownVariance = 1e4;     // reported for a component never estimated
+constexpr double kAxisProbeLengthPx = 20.0;  // second point along the H's axis [px]
+constexpr double kImuExtrapolationS = 0.05;  // an image this far past the last IMU sample
+                                             // still takes that sample's attitude [s]
+constexpr double kImuHistoryMarginS = 0.5;   // kept beyond the horizon [s]
+
+bool fail(std::string* why, const std::string& text) {
+  if (why)
+    *why = text;
+  return false;
+}
+bool positiveFinite(double value) {
+  return std::isfinite(value) && value > 0.0;
+}
+bool nonNegativeFinite(double value) {
+  return std::isfinite(value) && value >= 0.0;
+}
+
+}  // namespace
+
+bool EstimatorParams::isValid(std::string* why) const {
+  std::string nested;
+  if (!front_camera.isValid(&nested))
+    return fail(why, "front_camera." + nested);
+  if (!bottom_camera.isValid(&nested))
+    return fail(why, "bottom_camera." + nested);
+  if (!approach.isValid(why) || !kf1.isValid(why) || !kf2.isValid(why))
+    return false;
+  if (!positiveFinite(led_pixel_sigma_px))
+    return fail(why, "led_pixel_sigma_px must be finite and positive");
+  if (!positiveFinite(h_pixel_sigma_px))
+    return fail(why, "h_pixel_sigma_px must be finite and positive");
+  if (!positiveFinite(h_angle_sigma_rad))
+    return fail(why, "h_angle_sigma_rad must be finite and positive");
+  if (!std::isfinite(h_height_variance_factor) || h_height_variance_factor < 1.0)
+    return fail(why, "h_height_variance_factor must be finite and at least 1");
+  if (!std::isfinite(pad_set_angle_rad))
+    return fail(why, "pad_set_angle_rad must be finite");
+  if (!positiveFinite(deck_half_size_m))
+    return fail(why, "deck_half_size_m must be finite and positive");
+  if (!std::isfinite(imu_yaw_offset_rad))
+    return fail(why, "imu_yaw_offset_rad must be finite");
+  if (!positiveFinite(max_yaw_sigma_rad))
+    return fail(why, "max_yaw_sigma_rad must be finite and positive");
+  if (!positiveFinite(horizon_s))
+    return fail(why, "horizon_s must be finite and positive");
+  if (!nonNegativeFinite(future_tolerance_s))
+    return fail(why, "future_tolerance_s must be finite and non-negative");
+  if (!nonNegativeFinite(clock_jump_tolerance_s))
+    return fail(why, "clock_jump_tolerance_s must be finite and non-negative");
+  if (!positiveFinite(imu_timeout_s))
+    return fail(why, "imu_timeout_s must be finite and positive");
+  if (!positiveFinite(sonar_timeout_s))
+    return fail(why, "sonar_timeout_s must be finite and positive");
+  if (!nonNegativeFinite(sonar_min_range_m))
+    return fail(why, "sonar_min_range_m must be finite and non-negative");
+  if (!std::isfinite(sonar_max_range_m) || sonar_max_range_m <= sonar_min_range_m)
+    return fail(why, "sonar_max_range_m must be finite and above sonar_min_range_m");
+  return true;
+}
+
+const char* inputSourceName(InputSource source) {
+  switch (source) {
+    case InputSource::kImu:
+      return "imu";
+    case InputSource::kSonar:
+      return "sonar";
+    case InputSource::kLed:
+      return "led_detection";
+    case InputSource::kH:
+      return "h_detection";
+    default:
+      return "unknown";
+  }
+}
+
+const char* rejectReasonName(RejectReason reason) {
+  switch (reason) {
+    case RejectReason::kNonFinite:
+      return "non_finite";
+    case RejectReason::kBadRange:
+      return "bad_range";
+    case RejectReason::kOutOfRange:
+      return "out_of_range";
+    case RejectReason::kFromFuture:
+      return "from_future";
+    case RejectReason::kTooOld:
+      return "too_old";
+    case RejectReason::kGated:
+      return "gated";
+    case RejectReason::kGeometry:
+      return "geometry";
+    case RejectReason::kNotReady:
+      return "not_ready";
+    default:
+      return "unknown";
+  }
+}
+
+std::uint64_t RejectionCounters::total(RejectReason reason) const {
+  std::uint64_t sum = 0;
+  for (const auto& row : counts_)
+    sum += row[static_cast<int>(reason)];
+  return sum;
+}
+
+std::uint64_t RejectionCounters::total(InputSource source) const {
+  std::uint64_t sum = 0;
+  for (std::uint64_t value : counts_[static_cast<int>(source)])
+    sum += value;
+  return sum;
+}
+
+std::uint64_t RejectionCounters::total() const {
+  std::uint64_t sum = 0;
+  for (const auto& row : counts_)
+    for (std::uint64_t value : row)
+      sum += value;
+  return sum;
+}
+
+// ------------------------------------------------------------------------------------------------
+Estimator::Estimator(const EstimatorParams& params) : params_(params) {
+  std::string why;
+  if (!params_.isValid(&why))
+    throw std::invalid_argument("estimator parameter " + why);
+  approach_ = ApproachFilter(params_.approach);
+  kf1_ = AttitudeAltitudeFilter(params_.kf1);
+  kf2_ = PositionYawFilter(params_.kf2);
+}
+
+void Estimator::reset() {
+  approach_.reset();
+  kf1_.reset();
+  kf2_.reset();
+  imu_history_.clear();
+  have_time_ = false;
+  filter_time_s_ = 0.0;
+  yaw_at_last_predict_ = 0.0;
+  drone_accel_.setZero();
+  has_drone_accel_ = false;
+  last_imu_s_ = last_sonar_s_ = -1e300;
+}
+
+bool Estimator::setFrontCamera(const geometry::FrontCameraModel& camera) {
+  if (!camera.isValid())
+    return false;
+  params_.front_camera = camera;
+  return true;
+}
+
+bool Estimator::setBottomCamera(const geometry::BottomCameraModel& camera) {
+  if (!camera.isValid())
+    return false;
+  params_.bottom_camera = camera;
+  return true;
+}
+
+bool Estimator::admit(InputSource source, double stamp_s, double now_s) {
+  if (!std::isfinite(stamp_s) || !std::isfinite(now_s)) {
+    rejections_.add(source, RejectReason::kNonFinite);
+    return false;
+  }
+  if (have_now_ && now_s < latest_now_s_ - params_.clock_jump_tolerance_s) {
+    // The clock went back (a simulator restart, a bag loop): what we know belongs to another time.
+    reset();
+    ++clock_resets_;
+    latest_now_s_ = now_s;
+  }
+  latest_now_s_ = have_now_ ? std::max(latest_now_s_, now_s) : now_s;
+  have_now_ = true;
+  if (stamp_s > now_s + params_.future_tolerance_s) {
+    rejections_.add(source, RejectReason::kFromFuture);
+    return false;
+  }
+  if (stamp_s < now_s - params_.horizon_s ||
+      (have_time_ && stamp_s < filter_time_s_ - params_.horizon_s)) {
+    rejections_.add(source, RejectReason::kTooOld);
+    return false;
+  }
+  return true;
+}
+
+double Estimator::latestImuYaw() const {
+  return imu_history_.empty() ? yaw_at_last_predict_ : imu_history_.back().yaw_unwrapped_rad;
+}
+
+void Estimator::predictTo(double time_s) {
+  if (!have_time_) {
+    have_time_ = true;
+    filter_time_s_ = time_s;
+    yaw_at_last_predict_ = latestImuYaw();
+    kf1_.predict(time_s);
+    approach_.predict(time_s, 0.0);
+    kf2_.predict(time_s, 0.0);
+    return;
+  }
+  if (!(time_s > filter_time_s_))
+    return;
+  const double yaw_change = latestImuYaw() - yaw_at_last_predict_;
+  yaw_at_last_predict_ = latestImuYaw();
+  kf1_.predict(time_s);
+  approach_.predict(time_s, yaw_change);
+  kf2_.predict(time_s, yaw_change, drone_accel_, has_drone_accel_);
+  filter_time_s_ = time_s;
+}
+
+bool Estimator::imuAt(double stamp_s, ImuRecord* record) const {
+  if (imu_history_.empty() || stamp_s < imu_history_.front().stamp_s)
+    return false;
+  if (stamp_s >= imu_history_.back().stamp_s) {
+    if (stamp_s - imu_history_.back().stamp_s > kImuExtrapolationS)
+      return false;
+    *record = imu_history_.back();
+    return true;
+  }
+  const auto after = std::upper_bound(imu_history_.begin(), imu_history_.end(), stamp_s,
+                                      [](double t, const ImuRecord& r) { return t < r.stamp_s; });
+  const ImuRecord& b = *after;
+  const ImuRecord& a = *(after - 1);
+  const double span = b.stamp_s - a.stamp_s;
+  const double w = span > 0.0 ? (stamp_s - a.stamp_s) / span : 0.0;
+  record->stamp_s = stamp_s;
+  record->roll_rad = a.roll_rad + w * geometry::wrapAngle(b.roll_rad - a.roll_rad);
+  record->pitch_rad = a.pitch_rad + w * (b.pitch_rad - a.pitch_rad);
+  record->yaw_unwrapped_rad = a.yaw_unwrapped_rad + w * (b.yaw_unwrapped_rad - a.yaw_unwrapped_rad);
+  return true;
+}
+
+void Estimator::attitudeAt(double stamp_s, double* roll, double* pitch,
+                           Eigen::Matrix2d* covariance) const {
+  ImuRecord record;
+  if (imuAt(stamp_s, &record)) {
+    // The IMU's own reading at the image's time: its noise, not the filter's lagged smoothing.
+    *roll = record.roll_rad;
+    *pitch = record.pitch_rad;
+    *covariance = Eigen::Matrix2d::Identity() * params_.kf1.attitude_sigma_rad *
+                  params_.kf1.attitude_sigma_rad;
+    return;
+  }
+  *roll = kf1_.roll();
+  *pitch = kf1_.pitch();
+  *covariance = kf1_.attitudeCovariance();
+}
+
+bool Estimator::overDeck(double time_s) const {
+  if (!kf2_.positionValid(time_s))
+    return false;
+  const auto& x = kf2_.state();
+  return std::hypot(x(PositionYawFilter::kX), x(PositionYawFilter::kY)) < params_.deck_half_size_m;
+}
+
+bool Estimator::addImu(const ImuSample& s, double now_s) {
+  const bool finite = std::isfinite(s.stamp_s) && std::isfinite(s.roll_rad) &&
+                      std::isfinite(s.pitch_rad) && std::isfinite(s.yaw_rad) &&
+                      (!s.has_rates || s.body_rates_radps.allFinite()) &&
+                      (!s.has_specific_force || s.specific_force_mps2.allFinite());
+  if (!finite) {
+    rejections_.add(InputSource::kImu, RejectReason::kNonFinite);
+    return false;
+  }
+  if (!admit(InputSource::kImu, s.stamp_s, now_s))
+    return false;
+  if (!imu_history_.empty() && s.stamp_s <= imu_history_.back().stamp_s) {
+    // Out of order (or repeated): the history must stay sorted.
+    rejections_.add(InputSource::kImu, RejectReason::kTooOld);
+    return false;
+  }
+  ImuRecord record{s.stamp_s, s.roll_rad, s.pitch_rad, s.yaw_rad};
+  if (imu_history_.empty()) {
+    if (!kf2_.hasYawPrior())
+      kf2_.setYawPrior(s.yaw_rad + params_.imu_yaw_offset_rad);
+    yaw_at_last_predict_ = s.yaw_rad;
+  } else {
+    const double previous = imu_history_.back().yaw_unwrapped_rad;
+    record.yaw_unwrapped_rad = previous + geometry::wrapAngle(s.yaw_rad - previous);
+  }
+  imu_history_.push_back(record);
+  while (imu_history_.size() > 2 &&
+         imu_history_.front().stamp_s < s.stamp_s - params_.horizon_s - kImuHistoryMarginS) {
+    imu_history_.pop_front();
+  }
+  // Predict with the inputs held since the previous sample, then take this sample's.
+  predictTo(s.stamp_s);
+  double up_accel = 0.0;
+  has_drone_accel_ = s.has_specific_force;
+  drone_accel_.setZero();
+  if (s.has_specific_force) {
+    geometry::EulerAngles attitude;
+    attitude.roll_rad = s.roll_rad;
+    attitude.pitch_rad = s.pitch_rad;
+    // The drone's kinematic acceleration a = C f_B + g (north-east-down) in its level frame (the
+    // yaw left out: KF2 applies its own); up is -z.
+    const Eigen::Vector3d accel_level =
+        geometry::rotationBodyToLocal(attitude) * s.specific_force_mps2 +
+        Eigen::Vector3d(0, 0, kGravity);
+    up_accel = -accel_level.z();
+    drone_accel_ = accel_level.head<2>();
+  }
+  kf1_.setImuInputs(s.body_rates_radps, s.has_rates, up_accel, s.has_specific_force);
+  kf1_.updateAttitude(s.roll_rad, s.pitch_rad);
+  last_imu_s_ = std::max(last_imu_s_, s.stamp_s);
+  checkFinite();
+  return true;
+}
+
+bool Estimator::addSonar(const SonarSample& s, double now_s) {
+  if (!std::isfinite(s.stamp_s) || !std::isfinite(s.range_m)) {
+    rejections_.add(InputSource::kSonar, RejectReason::kNonFinite);
+    return false;
+  }
+  if (!(s.range_m > 0.0)) {
+    rejections_.add(InputSource::kSonar, RejectReason::kBadRange);
+    return false;
+  }
+  double min_range = params_.sonar_min_range_m, max_range = params_.sonar_max_range_m;
+  if (std::isfinite(s.min_range_m) && std::isfinite(s.max_range_m) && s.min_range_m >= 0.0 &&
+      s.max_range_m > s.min_range_m) {
+    min_range = s.min_range_m;
+    max_range = s.max_range_m;
+  }
+  if (s.range_m < min_range || s.range_m > max_range) {
+    rejections_.add(InputSource::kSonar, RejectReason::kOutOfRange);
+    return false;
+  }
+  if (!admit(InputSource::kSonar, s.stamp_s, now_s))
+    return false;
+  predictTo(s.stamp_s);
+  const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
+  const UpdateResult result = kf1_.updateSonar(s.range_m, overDeck(filter_time_s_), lag);
+  checkFinite();
+  if (!result.accepted) {
+    rejections_.add(InputSource::kSonar, RejectReason::kGated);
+    return false;
+  }
+  last_sonar_s_ = std::max(last_sonar_s_, s.stamp_s);
+  return true;
+}
+
+bool Estimator::addLedDetection(const LedDetectionSample& s, double now_s) {
+  if (!std::isfinite(s.stamp_s) ||
+      (s.found && (!std::isfinite(s.u_px) || !std::isfinite(s.v_px)))) {
+    rejections_.add(InputSource::kLed, RejectReason::kNonFinite);
+    return false;
+  }
+  if (!admit(InputSource::kLed, s.stamp_s, now_s))
+    return false;
+  if (!s.found)
+    return false;
+  if (!kf1_.verticalInitialised()) {
+    rejections_.add(InputSource::kLed, RejectReason::kNotReady);
+    return false;
+  }
+  predictTo(s.stamp_s);
+  const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
+  double roll, pitch;
+  Eigen::Matrix2d attitude_cov;
+  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov);
+  const double altitude = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag;
+
+  // (u, v, roll, pitch, altitude) -> the platform's ground point (forward, right) in the level
+  // frame.
+  const geometry::FrontCameraModel& camera = params_.front_camera;
+  const ApproachModel model = params_.approach_model;
+  const auto ground_point = [&camera, model](const Eigen::Matrix<double, 5, 1>& in,
+                                             Eigen::Vector2d* out) {
+    geometry::ApproachGeometry g;
+    if (model == ApproachModel::kExact) {
+      if (!geometry::approachFromPixelExact(camera, in(0), in(1), in(2), in(3), in(4), &g))
+        return false;
+      // heading = -atan2(right, forward), distance = forward: right = forward tan(-heading).
+      if (std::fabs(g.distance_m) < 1e-9)
+        return false;
+      *out = Eigen::Vector2d(g.distance_m, g.distance_m * std::tan(-g.heading_rad));
+    } else {
+      if (!geometry::approachFromPixelPaper(camera, in(0), in(1), in(4), &g))
+        return false;
+      // Eq. 14's heading is the angle off the camera's axis line, ahead or behind.
+      *out = Eigen::Vector2d(g.distance_m, std::fabs(g.distance_m) * std::tan(-g.heading_rad));
+    }
+    return out->allFinite();
+  };
+  Eigen::Matrix<double, 5, 1> in, step;
+  in << s.u_px, s.v_px, roll, pitch, altitude;
+  step << 0.5, 0.5, 1e-4, 1e-4, 1e-4;
+  Eigen::Matrix<double, 5, 5> in_cov = Eigen::Matrix<double, 5, 5>::Zero();
+  in_cov(0, 0) = in_cov(1, 1) = params_.led_pixel_sigma_px * params_.led_pixel_sigma_px;
+  in_cov.block<2, 2>(2, 2) = attitude_cov;
+  in_cov(4, 4) = kf1_.heightAboveDeckVariance();
+  Eigen::Vector2d point;
+  Eigen::Matrix2d point_cov;
+  if (!propagateCovariance<5, 2>(ground_point, in, step, in_cov, &point, &point_cov)) {
+    rejections_.add(InputSource::kLed, RejectReason::kGeometry);
+    return false;
+  }
+  ImuRecord then;
+  const double yaw_change = imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
+  const UpdateResult result = approach_.update(point, point_cov, lag, yaw_change);
+  checkFinite();
+  if (!result.accepted) {
+    rejections_.add(InputSource::kLed, RejectReason::kGated);
+    return false;
+  }
+  return true;
+}
+
+PositionPrior Estimator::approachPrior() const {
+  const double yaw = kf2_.state()(PositionYawFilter::kYaw);
+  const double yaw_var = kf2_.covariance()(PositionYawFilter::kYaw, PositionYawFilter::kYaw);
+  const Eigen::Matrix2d rot = yawRotation(yaw);
+  Eigen::Matrix2d d_rot;
+  d_rot << -std::sin(yaw), -std::cos(yaw), std::cos(yaw), -std::sin(yaw);
+  const ApproachFilter::State& x = approach_.state();
+  PositionPrior prior;
+  prior.position_m = rot * x.head<2>();
+  prior.velocity_mps = rot * x.tail<2>();
+  Eigen::Matrix4d turn = Eigen::Matrix4d::Zero();
+  turn.topLeftCorner<2, 2>() = rot;
+  turn.bottomRightCorner<2, 2>() = rot;
+  prior.covariance = turn * approach_.covariance() * turn.transpose();
+  const Eigen::Vector2d d_position = d_rot * x.head<2>();
+  prior.covariance.topLeftCorner<2, 2>() += d_position * yaw_var * d_position.transpose();
+  return prior;
+}
+
+bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
+  if (!std::isfinite(s.stamp_s) || (s.found && (!std::isfinite(s.u_px) || !std::isfinite(s.v_px) ||
+                                                !std::isfinite(s.angle_rad)))) {
+    rejections_.add(InputSource::kH, RejectReason::kNonFinite);
+    return false;
+  }
+  if (!admit(InputSource::kH, s.stamp_s, now_s))
+    return false;
+  if (!s.found)
+    return false;
+  if (!kf1_.verticalInitialised() || !kf1_.attitudeInitialised()) {
+    rejections_.add(InputSource::kH, RejectReason::kNotReady);
+    return false;
+  }
+  predictTo(s.stamp_s);
+  const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
+  double roll, pitch;
+  Eigen::Matrix2d attitude_cov;
+  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov);
+  const double height = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag;
+
+  // (u, v, gamma, roll, pitch, z_l) -> the H centre and the angle of its axis in the level frame:
+  // Eqs. 25-27 with the yaw set to 0, for the centre and for a point along the H's axis, which
+  // leaves the image along (sin gamma, cos gamma) in (u, v).
+  const geometry::BottomCameraModel& camera = params_.bottom_camera;
+  const auto locate = [&camera](const Eigen::Matrix<double, 6, 1>& in, Eigen::Vector3d* out) {
+    geometry::EulerAngles level;
+    level.roll_rad = in(3);
+    level.pitch_rad = in(4);
+    geometry::PixelOnPlane centre, probe;
+    if (!geometry::locatePixel(camera, in(0), in(1), level, in(5), &centre))
+      return false;
+    if (!geometry::locatePixel(camera, in(0) + kAxisProbeLengthPx * std::sin(in(2)),
+                               in(1) + kAxisProbeLengthPx * std::cos(in(2)), level, in(5), &probe))
+      return false;
+    const Eigen::Vector3d axis = probe.in_local_m - centre.in_local_m;
+    *out = Eigen::Vector3d(centre.in_local_m.x(), centre.in_local_m.y(),
+                           std::atan2(axis.y(), axis.x()));
+    return true;
+  };
+  Eigen::Matrix<double, 6, 1> in, step;
+  in << s.u_px, s.v_px, s.angle_rad, roll, pitch, height;
+  step << 0.5, 0.5, 1e-3, 1e-4, 1e-4, 1e-4;
+  Eigen::Vector3d reference;
+  if (!locate(in, &reference)) {
+    rejections_.add(InputSource::kH, RejectReason::kGeometry);
+    return false;
+  }
+  // Keep the angle continuous around the reference so the differences do not see a wrap.
+  const auto located = [&](const Eigen::Matrix<double, 6, 1>& x, Eigen::Vector3d* out) {
+    if (!locate(x, out))
+      return false;
+    (*out)(2) = reference(2) + geometry::wrapAngle((*out)(2) - reference(2));
+    return true;
+  };
+  Eigen::Matrix<double, 6, 6> in_cov = Eigen::Matrix<double, 6, 6>::Zero();
+  in_cov(0, 0) = in_cov(1, 1) = params_.h_pixel_sigma_px * params_.h_pixel_sigma_px;
+  in_cov(2, 2) = params_.h_angle_sigma_rad * params_.h_angle_sigma_rad;
+  in_cov.block<2, 2>(3, 3) = attitude_cov;
+  // KF1's height error stays correlated over many frames, so it does not average out in KF2 as
+  // independent noise would: its share of the measurement covariance is inflated (a "consider"
+  // approximation of the joint filter).
+  in_cov(5, 5) = kf1_.heightAboveDeckVariance() * params_.h_height_variance_factor;
+  Eigen::Vector3d level_obs;
+  Eigen::Matrix3d level_cov;
+  if (!propagateCovariance<6, 3>(located, in, step, in_cov, &level_obs, &level_cov)) {
+    rejections_.add(InputSource::kH, RejectReason::kGeometry);
+    return false;
+  }
+  HObservation obs;
+  obs.point_level_m = level_obs.head<2>();
+  obs.axis_angle_level_rad = level_obs(2);
+  obs.covariance = level_cov;
+  obs.pad_set_angle_rad = params_.pad_set_angle_rad;
+  obs.lag_s = lag;
+  ImuRecord then;
+  obs.yaw_change_since_rad =
+      imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
+  PositionPrior prior;
+  const bool use_prior = !kf2_.positionValid(filter_time_s_) && approach_.valid(filter_time_s_);
+  if (use_prior)
+    prior = approachPrior();
+  const PositionYawFilter::HUpdate result = kf2_.update(obs, use_prior ? &prior : nullptr);
+  checkFinite();
+  if (!result.accepted) {
+    rejections_.add(InputSource::kH, RejectReason::kGated);
+    return false;
+  }
+  return true;
+}
+
+void Estimator::checkFinite() {
+  const bool finite = approach_.state().allFinite() && approach_.covariance().allFinite() &&
+                      kf1_.vertical().allFinite() && kf1_.verticalCovariance().allFinite() &&
+                      std::isfinite(kf1_.roll()) && std::isfinite(kf1_.pitch()) &&
+                      kf1_.attitudeCovariance().allFinite() && kf2_.state().allFinite() &&
+                      kf2_.covariance().allFinite();
+  if (!finite) {
+    ++numerical_resets_;
+    reset();
+  }
+}
+
+Estimate Estimator::estimate(double now_s) {
+  Estimate e;
+  if (!std::isfinite(now_s)) {
+    now_s = have_time_ ? filter_time_s_ : 0.0;
+  } else {
+    if (have_now_ && now_s < latest_now_s_ - params_.clock_jump_tolerance_s) {
+      reset();
+      ++clock_resets_;
+      latest_now_s_ = now_s;
+    }
+    latest_now_s_ = have_now_ ? std::max(latest_now_s_, now_s) : now_s;
+    have_now_ = true;
+    if (have_time_)
+      predictTo(now_s);
+    checkFinite();
+  }
+  e.stamp_s = now_s;
+  e.covariance.setZero();
+  e.covariance.diagonal().setConstant(kUnknownVariance);
+
+  e.attitude_valid = kf1_.attitudeInitialised() && now_s - last_imu_s_ <= params_.imu_timeout_s;
+  if (kf1_.attitudeInitialised()) {
+    e.roll_rad = kf1_.roll();
+    e.pitch_rad = kf1_.pitch();
+    e.covariance.block<2, 2>(3, 3) = kf1_.attitudeCovariance();
+  }
+  e.altitude_valid = kf1_.verticalInitialised() && now_s - last_sonar_s_ <= params_.sonar_timeout_s;
+  if (kf1_.verticalInitialised()) {
+    const auto& v = kf1_.vertical();
+    e.z_l_m = kf1_.heightAboveDeck();
+    e.vz_l_mps = kf1_.heightAboveDeckRate();
+    e.covariance(2, 2) = kf1_.heightAboveDeckVariance();
+    e.deck_heave_m = v(AttitudeAltitudeFilter::kHeave);
+    e.deck_heave_rate_mps = v(AttitudeAltitudeFilter::kHeaveRate);
+    e.drone_altitude_m = v(AttitudeAltitudeFilter::kAltitude);
+    e.drone_climb_rate_mps = v(AttitudeAltitudeFilter::kClimbRate);
+  }
+
+  const auto& x2 = kf2_.state();
+  const auto& p2 = kf2_.covariance();
+  using K2 = PositionYawFilter;
+  e.yaw_rad = geometry::wrapAngle(x2(K2::kYaw));
+  e.covariance(5, 5) = p2(K2::kYaw, K2::kYaw);
+  e.yaw_valid = kf2_.yawFixed() && std::sqrt(p2(K2::kYaw, K2::kYaw)) < params_.max_yaw_sigma_rad;
+
+  e.position_valid = kf2_.positionValid(now_s);
+  const bool leds = approach_.valid(now_s);
+  if (e.position_valid) {
+    e.stage = Estimate::Stage::kLanding;
+    e.x_l_m = x2(K2::kX);
+    e.y_l_m = x2(K2::kY);
+    e.vx_l_mps = x2(K2::kVx);
+    e.vy_l_mps = x2(K2::kVy);
+    e.covariance.block<2, 2>(0, 0) = p2.block<2, 2>(K2::kX, K2::kX);
+    e.covariance.block<2, 1>(0, 5) = p2.block<2, 1>(K2::kX, K2::kYaw);
+    e.covariance.block<1, 2>(5, 0) = p2.block<1, 2>(K2::kYaw, K2::kX);
+  } else if (leds) {
+    e.stage = Estimate::Stage::kApproach;
+    const PositionPrior prior = approachPrior();
+    e.x_l_m = prior.position_m.x();
+    e.y_l_m = prior.position_m.y();
+    e.vx_l_mps = prior.velocity_mps.x();
+    e.vy_l_mps = prior.velocity_mps.y();
+    e.covariance.block<2, 2>(0, 0) = prior.covariance.topLeftCorner<2, 2>();
+    const double yaw = x2(K2::kYaw);
+    Eigen::Matrix2d d_rot;
+    d_rot << -std::sin(yaw), -std::cos(yaw), std::cos(yaw), -std::sin(yaw);
+    const Eigen::Vector2d cross = d_rot * approach_.state().head<2>() * p2(K2::kYaw, K2::kYaw);
+    e.covariance.block<2, 1>(0, 5) = cross;
+    e.covariance.block<1, 2>(5, 0) = cross.transpose();
+  }
+
+  // Approach outputs: from the LEDs, or from KF2 once the H is seen, so that l and the heading stay
+  // continuous through the handover.
+  Eigen::Vector2d level = Eigen::Vector2d::Zero();
+  if (e.position_valid) {
+    level = yawRotation(-x2(K2::kYaw)) * Eigen::Vector2d(e.x_l_m, e.y_l_m);
+    e.approach_valid = true;
+  } else if (leds) {
+    level = approach_.state().head<2>();
+    e.approach_valid = true;
+  }
+  if (e.approach_valid) {
+    const double forward =
+        params_.approach_model == ApproachModel::kExact ? level.x() : std::fabs(level.x());
+    e.approach_heading_rad = -std::atan2(level.y(), forward);
+    e.approach_distance_m = level.x();
+  }
+
+  // Last line of defence: nothing non-finite leaves the estimator.
+  const double scalars[] = {e.x_l_m,
+                            e.y_l_m,
+                            e.z_l_m,
+                            e.vx_l_mps,
+                            e.vy_l_mps,
+                            e.vz_l_mps,
+                            e.roll_rad,
+                            e.pitch_rad,
+                            e.yaw_rad,
+                            e.approach_heading_rad,
+                            e.approach_distance_m,
+                            e.deck_heave_m,
+                            e.deck_heave_rate_mps,
+                            e.drone_altitude_m,
+                            e.drone_climb_rate_mps};
+  bool finite = e.covariance.allFinite();
+  for (double value : scalars)
+    finite = finite && std::isfinite(value);
+  if (!finite) {
+    ++numerical_resets_;
+    reset();
+    Estimate empty;
+    empty.stamp_s = now_s;
+    empty.covariance.diagonal().setConstant(kUnknownVariance);
+    return empty;
+  }
+  return e;
+}
+
+}  // namespace estimation
+}  // namespace deck_landing
