@@ -33,3 +33,9 @@ float64 approach_heading    # [rad] yaw of x_B relative to the line from the dro
                             # positive clockwise seen from above (platform to the left of x_B); Eq. 14
 float64 approach_distance   # l [m]: horizontal distance to the platform along x_B; negative when the
                             # platform is behind the front camera's axis (the switch condition); Eqs. 15-19
+
+# Deck heave (added by the estimator; the sonar sees the deck, so z_l moves with it). z_l + deck_heave
+# is the drone's own altitude above the deck's mean level, vz_l + deck_heave_rate its climb rate: a
+# hover controller can hold that without chasing the heave.
+float64 deck_heave          # [m] the deck surface under the drone above its mean level (up positive)
+float64 deck_heave_rate     # [m/s] its rate

@@ -98,13 +98,13 @@ class ApproachFilter {
 /// own altitude, which a hover controller can hold without chasing the heave.
 struct AttitudeAltitudeParams {
   double attitude_sigma_rad = 0.005;  ///< IMU roll/pitch measurement noise [rad]
-  double gyro_sigma_radps = 0.02;     ///< noise of the gyro rates used to predict [rad/s/sqrt(Hz)]
+  double gyro_sigma_radps = 0.002;    ///< noise of the gyro rates used to predict [rad/s/sqrt(Hz)]
   double attitude_rate_sigma_radps = 1.0;  ///< attitude random walk without gyro [rad/s/sqrt(Hz)]
   double sonar_sigma_m = 0.01;             ///< sonar noise (of the tilt-corrected height) [m]
   double sonar_gate_nis = 6.63;            ///< sonar innovation gate (chi-square 1 dof; 99%: 6.63)
   int sonar_reinit_after_gated = 5;        ///< gated sonar readings in a row that re-initialise a
-  double acceleration_sigma_mps2 =
-      0.3;  ///< noise of the IMU's vertical acceleration [m/s^2/sqrt(Hz)]
+  /// Noise of the IMU's vertical acceleration [m/s^2/sqrt(Hz)].
+  double acceleration_sigma_mps2 = 0.05;
   double acceleration_sigma_no_imu_mps2 = 1.5;  ///< the drone's white vertical acceleration when
                                                 ///< the IMU gives no acceleration [m/s^2/sqrt(Hz)]
   double accel_bias_sigma_mps2 = 0.1;           ///< std of the accelerometer bias at start [m/s^2]

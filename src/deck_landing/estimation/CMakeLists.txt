@@ -20,3 +20,22 @@ deck_landing_core_gtest(test_estimator
 if(TARGET test_estimator)
   target_link_libraries(test_estimator deck_landing_estimation)
 endif()
+
+# The ROS wrapper and its nodelet.
+deck_landing_ros_library(deck_landing_estimator
+  estimator_ros.cpp
+  estimator_nodelet.cpp)
+target_link_libraries(deck_landing_estimator deck_landing_estimation)
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_estimator_node
+    ${PROJECT_SOURCE_DIR}/test/estimation/estimator.test
+    ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator_node.cpp)
+  if(TARGET test_estimator_node)
+    target_include_directories(test_estimator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_estimator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_estimator_node ${PROJECT_NAME}_generate_messages_cpp
+      deck_landing_estimator deck_landing_frame_broadcaster)
+    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimation)
+  endif()
+endif()

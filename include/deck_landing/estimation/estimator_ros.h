@@ -1,0 +1,80 @@
+// ROS wrapper of the shared estimator (deck_landing::estimation::Estimator): subscribes to the IMU,
+// the sonar, both detections and both camera_infos, publishes deck_landing/StateEstimate on a timer
+// in ROS time (sim time under /clock). The tf N -> L -> B comes from the FrameBroadcaster nodelet
+// listening to the same state_estimate (see launch/estimator.launch).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
+#include <Eigen/Core>
+
+#include "deck_landing/HSignDetection.h"
+#include "deck_landing/LedDetection.h"
+#include "deck_landing/StateEstimate.h"
+#include "deck_landing/estimation/estimator.h"
+
+namespace deck_landing {
+
+/// The parameters of the wrapper itself (the estimator's are EstimatorParams).
+struct EstimatorRosParams {
+  double publish_rate_hz = 30.0;  ///< state_estimate rate, in ROS time [Hz]
+  std::string frame_id = "L";     ///< header.frame_id of state_estimate
+  /// How the IMU's orientation and vectors are expressed: world "enu" (REP-103) or "ned" (L);
+  /// body "flu" (REP-103 base_link) or "frd" (the paper's B).
+  std::string imu_world_frame = "enu";
+  std::string imu_body_frame = "flu";
+  bool use_camera_info = true;  ///< take the camera models from camera_info when it is valid
+};
+
+class EstimatorRos {
+ public:
+  /// Reads the parameters from `private_nh` (see config/estimator.yaml); throws
+  /// std::invalid_argument naming the parameter when one is bad.
+  EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+  EstimatorRos(const EstimatorRos&) = delete;
+  EstimatorRos& operator=(const EstimatorRos&) = delete;
+
+  /// Converts an IMU message to the core's sample (B relative to L, vectors in B). False when the
+  /// message has no orientation.
+  static bool toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
+                       estimation::ImuSample* sample);
+  /// The estimate as a message.
+  static StateEstimate toMessage(const estimation::Estimate& estimate, const std::string& frame_id);
+
+ private:
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void onSonar(const sensor_msgs::Range::ConstPtr& msg);
+  void onLed(const LedDetection::ConstPtr& msg);
+  void onH(const HSignDetection::ConstPtr& msg);
+  void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
+  void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
+  void onTimer(const ros::TimerEvent& event);
+  /// Warns (throttled) about the rejections since the last call and publishes the counters.
+  void reportRejections();
+
+  EstimatorRosParams params_;
+  std::mutex mutex_;  ///< the core is not thread-safe; nodelet callbacks may run in parallel
+  std::unique_ptr<estimation::Estimator> estimator_;
+  estimation::RejectionCounters reported_;
+  std::uint64_t reported_clock_resets_ = 0;
+  std::uint64_t imu_without_orientation_ = 0;
+  std::uint64_t non_finite_outputs_ = 0;
+  bool counters_published_ = false;
+  ros::WallTime last_report_;
+  bool front_info_applied_ = false;
+  bool bottom_info_applied_ = false;
+
+  ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
+  ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_;
+  ros::Timer timer_;
+};
+
+}  // namespace deck_landing

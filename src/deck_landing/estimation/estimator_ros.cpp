@@ -1,0 +1,429 @@
+#include "deck_landing/estimation/estimator_ros.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <std_msgs/UInt64.h>
+#include <std_msgs/UInt64MultiArray.h>
+#include <Eigen/Geometry>
+
+#include "deck_landing/geometry/frames.h"
+#include "deck_landing/ros/message_checks.h"
+
+namespace deck_landing {
+
+namespace est = estimation;
+
+namespace {
+
+template <typename T>
+void load(ros::NodeHandle& nh, const std::string& name, T* value) {
+  nh.param(name, *value, *value);
+}
+
+void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParams* r) {
+  std::string model = p->approach_model == est::ApproachModel::kExact ? "exact" : "paper";
+  load(pnh, "approach_model", &model);
+  if (model == "exact") {
+    p->approach_model = est::ApproachModel::kExact;
+  } else if (model == "paper") {
+    p->approach_model = est::ApproachModel::kPaper;
+  } else {
+    throw std::invalid_argument(
+        "estimator: parameter ~approach_model must be \"exact\" or \"paper\", not \"" + model +
+        "\"");
+  }
+  load(pnh, "led_pixel_sigma_px", &p->led_pixel_sigma_px);
+  load(pnh, "h_pixel_sigma_px", &p->h_pixel_sigma_px);
+  load(pnh, "h_angle_sigma_rad", &p->h_angle_sigma_rad);
+  load(pnh, "h_height_variance_factor", &p->h_height_variance_factor);
+  load(pnh, "pad_set_angle_rad", &p->pad_set_angle_rad);
+  load(pnh, "deck_half_size_m", &p->deck_half_size_m);
+  load(pnh, "imu_yaw_offset_rad", &p->imu_yaw_offset_rad);
+  load(pnh, "max_yaw_sigma_rad", &p->max_yaw_sigma_rad);
+  load(pnh, "horizon_s", &p->horizon_s);
+  load(pnh, "future_tolerance_s", &p->future_tolerance_s);
+  load(pnh, "clock_jump_tolerance_s", &p->clock_jump_tolerance_s);
+  load(pnh, "imu_timeout_s", &p->imu_timeout_s);
+  load(pnh, "sonar_timeout_s", &p->sonar_timeout_s);
+  load(pnh, "sonar_min_range_m", &p->sonar_min_range_m);
+  load(pnh, "sonar_max_range_m", &p->sonar_max_range_m);
+
+  load(pnh, "front_camera/width_px", &p->front_camera.width_px);
+  load(pnh, "front_camera/height_px", &p->front_camera.height_px);
+  load(pnh, "front_camera/axis_depression_rad", &p->front_camera.axis_depression_rad);
+  load(pnh, "front_camera/fov_u_rad", &p->front_camera.fov_u_rad);
+  load(pnh, "front_camera/fov_v_rad", &p->front_camera.fov_v_rad);
+  load(pnh, "front_camera/u0_px", &p->front_camera.u0_px);
+  load(pnh, "front_camera/v0_px", &p->front_camera.v0_px);
+  load(pnh, "bottom_camera/width_px", &p->bottom_camera.width_px);
+  load(pnh, "bottom_camera/height_px", &p->bottom_camera.height_px);
+  load(pnh, "bottom_camera/k_over_f", &p->bottom_camera.k_over_f);
+  load(pnh, "bottom_camera/u0_px", &p->bottom_camera.u0_px);
+  load(pnh, "bottom_camera/v0_px", &p->bottom_camera.v0_px);
+
+  load(pnh, "approach/acceleration_sigma_mps2", &p->approach.acceleration_sigma_mps2);
+  load(pnh, "approach/initial_velocity_sigma_mps", &p->approach.initial_velocity_sigma_mps);
+  load(pnh, "approach/lost_timeout_s", &p->approach.lost_timeout_s);
+  load(pnh, "approach/gate_nis", &p->approach.gate_nis);
+  load(pnh, "approach/reinit_after_gated", &p->approach.reinit_after_gated);
+
+  load(pnh, "kf1/attitude_sigma_rad", &p->kf1.attitude_sigma_rad);
+  load(pnh, "kf1/gyro_sigma_radps", &p->kf1.gyro_sigma_radps);
+  load(pnh, "kf1/attitude_rate_sigma_radps", &p->kf1.attitude_rate_sigma_radps);
+  load(pnh, "kf1/sonar_sigma_m", &p->kf1.sonar_sigma_m);
+  load(pnh, "kf1/sonar_gate_nis", &p->kf1.sonar_gate_nis);
+  load(pnh, "kf1/sonar_reinit_after_gated", &p->kf1.sonar_reinit_after_gated);
+  load(pnh, "kf1/acceleration_sigma_mps2", &p->kf1.acceleration_sigma_mps2);
+  load(pnh, "kf1/acceleration_sigma_no_imu_mps2", &p->kf1.acceleration_sigma_no_imu_mps2);
+  load(pnh, "kf1/accel_bias_sigma_mps2", &p->kf1.accel_bias_sigma_mps2);
+  load(pnh, "kf1/accel_bias_walk_mps2", &p->kf1.accel_bias_walk_mps2);
+  load(pnh, "kf1/heave_sigma_m", &p->kf1.heave_sigma_m);
+  load(pnh, "kf1/heave_period_s", &p->kf1.heave_period_s);
+  load(pnh, "kf1/heave_damping", &p->kf1.heave_damping);
+  load(pnh, "kf1/floor_offset_m", &p->kf1.floor_offset_m);
+  load(pnh, "kf1/initial_vertical_speed_sigma_mps", &p->kf1.initial_vertical_speed_sigma_mps);
+
+  load(pnh, "kf2/acceleration_sigma_mps2", &p->kf2.acceleration_sigma_mps2);
+  load(pnh, "kf2/acceleration_sigma_no_imu_mps2", &p->kf2.acceleration_sigma_no_imu_mps2);
+  load(pnh, "kf2/yaw_walk_rad2_per_s", &p->kf2.yaw_walk_rad2_per_s);
+  load(pnh, "kf2/initial_velocity_sigma_mps", &p->kf2.initial_velocity_sigma_mps);
+  load(pnh, "kf2/initial_yaw_sigma_rad", &p->kf2.initial_yaw_sigma_rad);
+  load(pnh, "kf2/lost_timeout_s", &p->kf2.lost_timeout_s);
+  load(pnh, "kf2/gate_nis", &p->kf2.gate_nis);
+  load(pnh, "kf2/reinit_after_gated", &p->kf2.reinit_after_gated);
+
+  load(pnh, "publish_rate_hz", &r->publish_rate_hz);
+  load(pnh, "frame_id", &r->frame_id);
+  load(pnh, "imu_world_frame", &r->imu_world_frame);
+  load(pnh, "imu_body_frame", &r->imu_body_frame);
+  load(pnh, "use_camera_info", &r->use_camera_info);
+
+  std::string why;
+  if (!p->isValid(&why)) {
+    // The core names fields "kf1.sonar_sigma_m"; the parameter is ~kf1/sonar_sigma_m.
+    const std::size_t space = why.find(' ');
+    std::string field = why.substr(0, space);
+    std::replace(field.begin(), field.end(), '.', '/');
+    throw std::invalid_argument("estimator: parameter ~" + field + why.substr(space));
+  }
+  if (!std::isfinite(r->publish_rate_hz) || r->publish_rate_hz < 20.0 ||
+      r->publish_rate_hz > 1000.0)
+    throw std::invalid_argument("estimator: parameter ~publish_rate_hz must lie in [20, 1000] Hz");
+  if (r->frame_id.empty())
+    throw std::invalid_argument("estimator: parameter ~frame_id must not be empty");
+  if (r->imu_world_frame != "enu" && r->imu_world_frame != "ned")
+    throw std::invalid_argument("estimator: parameter ~imu_world_frame must be \"enu\" or \"ned\"");
+  if (r->imu_body_frame != "flu" && r->imu_body_frame != "frd")
+    throw std::invalid_argument("estimator: parameter ~imu_body_frame must be \"flu\" or \"frd\"");
+}
+
+// Takes B vectors to the IMU's body frame (and back: it is its own inverse).
+Eigen::Matrix3d bodyToImuBody(const std::string& body_frame) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  if (body_frame == "flu")
+    m.diagonal() << 1.0, -1.0, -1.0;
+  return m;
+}
+
+}  // namespace
+
+bool EstimatorRos::toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
+                            est::ImuSample* sample) {
+  // REP-145: a covariance starting with -1 means the field is not provided.
+  if (msg.orientation_covariance[0] == -1.0)
+    return false;
+  sample->stamp_s = msg.header.stamp.toSec();
+  Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
+  q.normalize();  // a NaN stays NaN: the core rejects it
+  Eigen::Matrix3d world_to_local = Eigen::Matrix3d::Identity();
+  if (params.imu_world_frame == "enu")
+    world_to_local = geometry::rotationLocalToInertial().transpose();
+  const Eigen::Matrix3d b_to_imu = bodyToImuBody(params.imu_body_frame);
+  // C_B^L = C_W^L R_imu^W C_B^imu.
+  const Eigen::Matrix3d body_to_local = world_to_local * q.toRotationMatrix() * b_to_imu;
+  if (body_to_local.allFinite()) {
+    const geometry::EulerAngles angles = geometry::eulerAnglesFromRotation(body_to_local);
+    sample->roll_rad = angles.roll_rad;
+    sample->pitch_rad = angles.pitch_rad;
+    sample->yaw_rad = angles.yaw_rad;
+  } else {
+    sample->roll_rad = sample->pitch_rad = sample->yaw_rad = NAN;
+  }
+  const Eigen::Vector3d rates(msg.angular_velocity.x, msg.angular_velocity.y,
+                              msg.angular_velocity.z);
+  sample->has_rates = msg.angular_velocity_covariance[0] != -1.0;
+  sample->body_rates_radps = b_to_imu * rates;
+  const Eigen::Vector3d force(msg.linear_acceleration.x, msg.linear_acceleration.y,
+                              msg.linear_acceleration.z);
+  // An all-zero acceleration is a field left unfilled (a real accelerometer sees gravity).
+  sample->has_specific_force =
+      msg.linear_acceleration_covariance[0] != -1.0 && !(force.allFinite() && force.norm() < 1e-3);
+  sample->specific_force_mps2 = b_to_imu * force;
+  return true;
+}
+
+StateEstimate EstimatorRos::toMessage(const est::Estimate& e, const std::string& frame_id) {
+  StateEstimate msg;
+  msg.header.stamp.fromSec(std::max(0.0, e.stamp_s));
+  msg.header.frame_id = frame_id;
+  msg.stage = static_cast<std::uint8_t>(e.stage);
+  msg.x_l = e.x_l_m;
+  msg.y_l = e.y_l_m;
+  msg.z_l = e.z_l_m;
+  msg.vx_l = e.vx_l_mps;
+  msg.vy_l = e.vy_l_mps;
+  msg.vz_l = e.vz_l_mps;
+  msg.roll = e.roll_rad;
+  msg.pitch = e.pitch_rad;
+  msg.yaw = e.yaw_rad;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      msg.covariance[6 * i + j] = e.covariance(i, j);
+  msg.position_valid = e.position_valid;
+  msg.altitude_valid = e.altitude_valid;
+  msg.attitude_valid = e.attitude_valid;
+  msg.yaw_valid = e.yaw_valid;
+  msg.approach_valid = e.approach_valid;
+  msg.approach_heading = e.approach_heading_rad;
+  msg.approach_distance = e.approach_distance_m;
+  msg.deck_heave = e.deck_heave_m;
+  msg.deck_heave_rate = e.deck_heave_rate_mps;
+  return msg;
+}
+
+EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
+  est::EstimatorParams params;
+  loadParams(private_nh, &params, &params_);
+  estimator_ = std::make_unique<est::Estimator>(params);
+  ROS_INFO(
+      "estimator: %s approach geometry, H noise %.2f px / %.3f rad, sonar %.3f m, IMU "
+      "attitude %.4f rad, heave %.3f m over %.1f s, gates (approach %.2f, sonar %.2f, H %.2f), "
+      "horizon %.2f s, IMU frames %s/%s, %.0f Hz",
+      params.approach_model == est::ApproachModel::kExact ? "exact" : "paper (Eqs. 14-18)",
+      params.h_pixel_sigma_px, params.h_angle_sigma_rad, params.kf1.sonar_sigma_m,
+      params.kf1.attitude_sigma_rad, params.kf1.heave_sigma_m, params.kf1.heave_period_s,
+      params.approach.gate_nis, params.kf1.sonar_gate_nis, params.kf2.gate_nis, params.horizon_s,
+      params_.imu_world_frame.c_str(), params_.imu_body_frame.c_str(), params_.publish_rate_hz);
+
+  estimate_pub_ = nh.advertise<StateEstimate>("state_estimate", 10);
+  rejected_pub_ = private_nh.advertise<std_msgs::UInt64MultiArray>("rejected_inputs", 1, true);
+  clock_resets_pub_ = private_nh.advertise<std_msgs::UInt64>("clock_resets", 1, true);
+  reportRejections();  // latch the zeros so that the topics exist from the start
+
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  imu_sub_ = nh.subscribe("imu", 200, &EstimatorRos::onImu, this, hints);
+  sonar_sub_ = nh.subscribe("sonar", 20, &EstimatorRos::onSonar, this, hints);
+  led_sub_ = nh.subscribe("led_detection", 10, &EstimatorRos::onLed, this, hints);
+  h_sub_ = nh.subscribe("h_detection", 10, &EstimatorRos::onH, this, hints);
+  if (params_.use_camera_info) {
+    front_info_sub_ = nh.subscribe("front_camera/camera_info", 1, &EstimatorRos::onFrontInfo, this);
+    bottom_info_sub_ =
+        nh.subscribe("bottom_camera/camera_info", 1, &EstimatorRos::onBottomInfo, this);
+  }
+  // A timer in ROS time: under /clock it follows the simulator.
+  timer_ =
+      nh.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &EstimatorRos::onTimer, this);
+}
+
+void EstimatorRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  est::ImuSample sample;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!toSample(*msg, params_, &sample)) {
+    ++imu_without_orientation_;
+    ROS_WARN_THROTTLE(5.0,
+                      "estimator: IMU message without orientation (covariance[0] = -1) "
+                      "ignored (%lu so far)",
+                      static_cast<unsigned long>(imu_without_orientation_));
+    return;
+  }
+  estimator_->addImu(sample, ros::Time::now().toSec());
+}
+
+void EstimatorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
+  est::SonarSample sample;
+  sample.stamp_s = msg->header.stamp.toSec();
+  sample.range_m = msg->range;
+  sample.min_range_m = msg->min_range;
+  sample.max_range_m = msg->max_range;
+  std::lock_guard<std::mutex> lock(mutex_);
+  estimator_->addSonar(sample, ros::Time::now().toSec());
+}
+
+void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
+  est::LedDetectionSample sample;
+  sample.stamp_s = msg->header.stamp.toSec();
+  sample.found = msg->found;
+  sample.u_px = msg->u;
+  sample.v_px = msg->v;
+  std::lock_guard<std::mutex> lock(mutex_);
+  estimator_->addLedDetection(sample, ros::Time::now().toSec());
+}
+
+void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
+  est::HDetectionSample sample;
+  sample.stamp_s = msg->header.stamp.toSec();
+  sample.found = msg->found;
+  sample.u_px = msg->u;
+  sample.v_px = msg->v;
+  sample.angle_rad = msg->angle;
+  std::lock_guard<std::mutex> lock(mutex_);
+  estimator_->addHDetection(sample, ros::Time::now().toSec());
+}
+
+void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+  const double fx = msg->K[0], fy = msg->K[4];
+  std::lock_guard<std::mutex> lock(mutex_);
+  geometry::FrontCameraModel camera = estimator_->params().front_camera;
+  camera.width_px = static_cast<int>(msg->width);
+  camera.height_px = static_cast<int>(msg->height);
+  camera.fov_u_rad = 2.0 * std::atan(0.5 * msg->width / fx);
+  camera.fov_v_rad = 2.0 * std::atan(0.5 * msg->height / fy);
+  camera.u0_px = msg->K[2];
+  camera.v0_px = msg->K[5];
+  std::string why;
+  if (!(fx > 0.0) || !(fy > 0.0) || !camera.isValid(&why)) {
+    ROS_WARN_THROTTLE(30.0,
+                      "estimator: front camera_info not usable (%s); keeping the configured "
+                      "model",
+                      why.empty() ? "focal length not positive" : why.c_str());
+    return;
+  }
+  const geometry::FrontCameraModel& current = estimator_->params().front_camera;
+  if (front_info_applied_ && current.width_px == camera.width_px &&
+      current.height_px == camera.height_px && current.fov_u_rad == camera.fov_u_rad &&
+      current.fov_v_rad == camera.fov_v_rad && current.u0_px == camera.u0_px &&
+      current.v0_px == camera.v0_px) {
+    return;
+  }
+  estimator_->setFrontCamera(camera);
+  front_info_applied_ = true;
+  ROS_INFO(
+      "estimator: front camera from camera_info: %dx%d, fov %.1f x %.1f deg, centre (%.1f, %.1f)",
+      camera.width_px, camera.height_px, camera.fov_u_rad * 180.0 / M_PI,
+      camera.fov_v_rad * 180.0 / M_PI, camera.u0_px, camera.v0_px);
+}
+
+void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+  const double fx = msg->K[0], fy = msg->K[4];
+  geometry::BottomCameraModel camera;
+  camera.width_px = static_cast<int>(msg->width);
+  camera.height_px = static_cast<int>(msg->height);
+  camera.k_over_f = 1.0 / fx;
+  camera.u0_px = msg->K[2];
+  camera.v0_px = msg->K[5];
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string why;
+  if (!(fx > 0.0) || !camera.isValid(&why)) {
+    ROS_WARN_THROTTLE(30.0,
+                      "estimator: bottom camera_info not usable (%s); keeping the configured "
+                      "model",
+                      why.empty() ? "focal length not positive" : why.c_str());
+    return;
+  }
+  if (std::fabs(fx - fy) > 0.01 * fx) {
+    ROS_WARN_THROTTLE(60.0,
+                      "estimator: bottom camera fx %.1f != fy %.1f; the model (Eqs. 9-12) "
+                      "uses one k/f, from fx",
+                      fx, fy);
+  }
+  const geometry::BottomCameraModel& current = estimator_->params().bottom_camera;
+  if (bottom_info_applied_ && current.width_px == camera.width_px &&
+      current.height_px == camera.height_px && current.k_over_f == camera.k_over_f &&
+      current.u0_px == camera.u0_px && current.v0_px == camera.v0_px) {
+    return;
+  }
+  estimator_->setBottomCamera(camera);
+  bottom_info_applied_ = true;
+  ROS_INFO("estimator: bottom camera from camera_info: %dx%d, k/f %.5f, centre (%.1f, %.1f)",
+           camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
+}
+
+void EstimatorRos::onTimer(const ros::TimerEvent&) {
+  StateEstimate msg;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    msg = toMessage(estimator_->estimate(ros::Time::now().toSec()), params_.frame_id);
+  }
+  if (!ros_checks::allFinite(msg) || !std::isfinite(msg.deck_heave) ||
+      !std::isfinite(msg.deck_heave_rate)) {
+    // The core never returns one; this is the last guard of the promise.
+    ++non_finite_outputs_;
+    ROS_ERROR_THROTTLE(5.0, "estimator: dropped a non-finite estimate (%lu so far)",
+                       static_cast<unsigned long>(non_finite_outputs_));
+  } else {
+    estimate_pub_.publish(msg);
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_report_).toSec() >= 1.0) {
+    last_report_ = now;
+    reportRejections();
+  }
+}
+
+void EstimatorRos::reportRejections() {
+  est::RejectionCounters counts;
+  std::uint64_t clock_resets;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counts = estimator_->rejections();
+    clock_resets = estimator_->clockResets();
+  }
+  const int sources = static_cast<int>(est::InputSource::kCount);
+  const int reasons = static_cast<int>(est::RejectReason::kCount);
+  std::ostringstream news;
+  std::uint64_t new_total = 0;
+  std_msgs::UInt64MultiArray table;
+  table.layout.dim.resize(2);
+  std::ostringstream source_label, reason_label;
+  for (int s = 0; s < sources; ++s)
+    source_label << (s ? "," : "source:") << est::inputSourceName(static_cast<est::InputSource>(s));
+  for (int r = 0; r < reasons; ++r)
+    reason_label << (r ? "," : "reason:")
+                 << est::rejectReasonName(static_cast<est::RejectReason>(r));
+  table.layout.dim[0].label = source_label.str();
+  table.layout.dim[0].size = sources;
+  table.layout.dim[0].stride = sources * reasons;
+  table.layout.dim[1].label = reason_label.str();
+  table.layout.dim[1].size = reasons;
+  table.layout.dim[1].stride = reasons;
+  for (int s = 0; s < sources; ++s) {
+    for (int r = 0; r < reasons; ++r) {
+      const auto source = static_cast<est::InputSource>(s);
+      const auto reason = static_cast<est::RejectReason>(r);
+      const std::uint64_t now = counts.count(source, reason);
+      const std::uint64_t before = reported_.count(source, reason);
+      table.data.push_back(now);
+      if (now > before) {
+        news << (new_total ? ", " : "") << est::inputSourceName(source) << " "
+             << est::rejectReasonName(reason) << " " << (now - before);
+        new_total += now - before;
+      }
+    }
+  }
+  const bool first = !counters_published_;
+  counters_published_ = true;
+  if (new_total > 0) {
+    // Called at most once a second: a throttled summary of everything rejected since the last.
+    ROS_WARN("estimator: rejected %lu inputs in the last second (%s); %lu in all",
+             static_cast<unsigned long>(new_total), news.str().c_str(),
+             static_cast<unsigned long>(counts.total()));
+  }
+  if (new_total > 0 || first)
+    rejected_pub_.publish(table);
+  reported_ = counts;
+  if (clock_resets != reported_clock_resets_ || first) {
+    if (clock_resets != reported_clock_resets_) {
+      ROS_WARN("estimator: the clock went backward: filters reset (%lu resets so far)",
+               static_cast<unsigned long>(clock_resets));
+    }
+    std_msgs::UInt64 msg;
+    msg.data = clock_resets;
+    clock_resets_pub_.publish(msg);
+    reported_clock_resets_ = clock_resets;
+  }
+}
+
+}  // namespace deck_landing
