@@ -26,7 +26,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry deck_landing_pad deck_sim_core deck_landing_control
+  LIBRARIES deck_landing_geometry deck_landing_pad deck_sim_core deck_landing_control deck_landing_estimation
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
@@ -88,6 +88,7 @@ add_subdirectory(src/deck_sim)
 add_subdirectory(src/deck_landing/vision)
 add_subdirectory(src/deck_landing/control)
 add_subdirectory(src/deck_landing/mission)
+add_subdirectory(src/deck_landing/estimation)
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

@@ -28,4 +28,11 @@
         go-around and hold failure paths; loads the approach and landing controller plugins.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_estimator">
+    <class name="deck_landing/Estimator" type="deck_landing::EstimatorNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>The shared estimator (approach geometry, KF1, KF2): imu, sonar, led_detection,
+        h_detection and camera_info in, deck_landing/StateEstimate out.</description>
+    </class>
+  </library>
 </class_libraries>

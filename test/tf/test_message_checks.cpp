@@ -32,6 +32,8 @@ TEST(MessageChecks, EveryEstimateFieldIsChecked) {
       [](StateEstimate& e) -> double& { return e.yaw; },
       [](StateEstimate& e) -> double& { return e.approach_heading; },
       [](StateEstimate& e) -> double& { return e.approach_distance; },
+      [](StateEstimate& e) -> double& { return e.deck_heave; },
+      [](StateEstimate& e) -> double& { return e.deck_heave_rate; },
   };
   for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
                            -std::numeric_limits<double>::infinity()}) {

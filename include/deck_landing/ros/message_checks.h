@@ -22,7 +22,9 @@ inline bool allFinite(const StateEstimate& e) {
                             e.pitch,
                             e.yaw,
                             e.approach_heading,
-                            e.approach_distance};
+                            e.approach_distance,
+                            e.deck_heave,
+                            e.deck_heave_rate};
   for (double value : scalars) {
     if (!std::isfinite(value))
       return false;

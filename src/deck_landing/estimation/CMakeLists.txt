@@ -1,0 +1,41 @@
+# The shared estimator: ROS-free core (approach filter, KF1, KF2, Estimator), its ROS wrapper and
+# nodelet, and their tests.
+deck_landing_core_library(deck_landing_estimation
+  filters.cpp
+  estimator.cpp)
+target_link_libraries(deck_landing_estimation deck_landing_geometry)
+install(TARGETS deck_landing_estimation
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+deck_landing_core_gtest(test_estimation_filters
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_filters.cpp)
+if(TARGET test_estimation_filters)
+  target_link_libraries(test_estimation_filters deck_landing_estimation)
+endif()
+
+deck_landing_core_gtest(test_estimator
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator.cpp
+  ${PROJECT_SOURCE_DIR}/test/estimation/synthetic.cpp)
+if(TARGET test_estimator)
+  target_link_libraries(test_estimator deck_landing_estimation)
+endif()
+
+# The ROS wrapper and its nodelet.
+deck_landing_ros_library(deck_landing_estimator
+  estimator_ros.cpp
+  estimator_nodelet.cpp)
+target_link_libraries(deck_landing_estimator deck_landing_estimation)
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_estimator_node
+    ${PROJECT_SOURCE_DIR}/test/estimation/estimator.test
+    ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator_node.cpp)
+  if(TARGET test_estimator_node)
+    target_include_directories(test_estimator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_estimator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_estimator_node ${PROJECT_NAME}_generate_messages_cpp
+      deck_landing_estimator deck_landing_frame_broadcaster)
+    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimation)
+  endif()
+endif()
