@@ -102,7 +102,7 @@ wind:
   steady_mps: [0.0, 0.0, 0.0] # in N [m/s]
 
 faults:
-  frame_drop_probability: 0.0     # each camera frame lost with this probability [-]
+  frame_drop_probability: 0.0     # a tick's frames (both cameras together) lost with this probability [-]
   latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
   sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
   gusts:

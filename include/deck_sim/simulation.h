@@ -116,7 +116,7 @@ class Simulation {
 
  private:
   void updateWind();
-  void captureFrame(Camera camera, SensorOutputs* out);
+  void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
 
   Scenario scenario_;
   double physics_step_s_;

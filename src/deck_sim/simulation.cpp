@@ -135,12 +135,11 @@ void Simulation::updateWind() {
   world_->setWind(wind_mps_);
 }
 
-void Simulation::captureFrame(Camera camera, SensorOutputs* out) {
+void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
   const bool front = camera == Camera::kFront;
   std::uint64_t& sequence = front ? front_sequence_ : bottom_sequence_;
   ++sequence;
-  if (scenario_.faults.frame_drop_probability > 0.0 &&
-      std::bernoulli_distribution(scenario_.faults.frame_drop_probability)(rng_faults_)) {
+  if (dropped) {
     ++counters_.frames_dropped;
     return;
   }
@@ -191,8 +190,13 @@ void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
     if (step_ % sonar_divider_ == 0)
       out->sonar.push_back(sonar_->sample(*world_, t));
     if (step_ % camera_divider_ == 0) {
-      captureFrame(Camera::kFront, out);
-      captureFrame(Camera::kBottom, out);
+      // One drop decision for both cameras: the drone's video link loses a tick, so that a
+      // controller answering either camera in lockstep is never left waiting for a lost frame.
+      const bool dropped =
+          scenario_.faults.frame_drop_probability > 0.0 &&
+          std::bernoulli_distribution(scenario_.faults.frame_drop_probability)(rng_faults_);
+      captureFrame(Camera::kFront, dropped, out);
+      captureFrame(Camera::kBottom, dropped, out);
     }
     while (!pending_.empty() && pending_.front().release_step <= step_) {
       out->frames.push_back(pending_.front().frame);

@@ -1,5 +1,6 @@
 #include "deck_sim/ros/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -268,7 +269,11 @@ void SimulatorRos::loop() {
     if (lockstep_) {
       // Wait for the answer to the last tick, unless nobody commands the drone.
       std::unique_lock<std::mutex> lock(tick_mutex_);
-      if (!answered_ && cmd_sub_.getNumPublishers() > 0) {
+      // A controller that has just connected never saw the last tick: do not wait for it.
+      const bool commanded = cmd_sub_.getNumPublishers() > 0;
+      const bool just_connected = commanded && !was_commanded_;
+      was_commanded_ = commanded;
+      if (!answered_ && commanded && !just_connected) {
         const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
                                            [this] { return answered_ || stop_; });
         if (!got) {
@@ -292,7 +297,6 @@ void SimulatorRos::loop() {
       break;
 
     out.clear();
-    bool tick = false;
     FlightMode mode;
     {
       std::lock_guard<std::mutex> lock(sim_mutex_);
@@ -301,12 +305,17 @@ void SimulatorRos::loop() {
       sim_->setCameraEnabled(Camera::kBottom, bottom_pub_.getNumSubscribers() > 0);
       sim_->advanceSteps(chunk_steps_, &out);
       now_s = sim_->timeS();
-      tick = sim_->stepIndex() % sim_->stepsPerCameraFrame() == 0;
       mode = sim_->flightMode();
     }
-    if (tick) {
+    // The sensor tick a controller answers is a published camera frame, stamped with its capture
+    // time: with latency the frame comes out later than it was taken, and a dropped frame is no
+    // tick at all (nobody would answer it).
+    double newest_frame_s = -1.0;
+    for (const CameraFrame& f : out.frames)
+      newest_frame_s = std::max(newest_frame_s, f.stamp_s);
+    if (newest_frame_s >= 0.0) {
       std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = now_s;
+      last_tick_s_ = newest_frame_s;
       answered_ = false;
     }
     publish(out, now_s);

@@ -174,6 +174,11 @@ TEST(Simulation, FrameDropsAreCountedAndLeaveGapsInTheSequence) {
   EXPECT_GT(c.frames_dropped, 150u);
   EXPECT_LT(c.frames_dropped, 250u);
   EXPECT_EQ(out.frames.size(), c.frames_rendered);
+  // Both cameras lose the same ticks.
+  for (size_t i = 0; i + 1 < out.frames.size(); i += 2) {
+    EXPECT_EQ(out.frames[i].sequence, out.frames[i + 1].sequence);
+    EXPECT_NE(out.frames[i].camera, out.frames[i + 1].camera);
+  }
 }
 
 TEST(Simulation, NonFiniteCommandsAreCountedAndTheDroneHovers) {

@@ -224,6 +224,32 @@ TEST(Simulator, AnswersTakeoffCommandAndLand) {
   EXPECT_LT(h.odom_.pose.pose.position.z, 0.0);  // back on the floor (or the deck edge)
 }
 
+// Run by simulator_faults.test only: 120 ms latency and 20 % drops, answered by image stamp.
+TEST(SimulatorFaults, LatencyAndDropsDoNotStallTheLockstep) {
+  Harness& h = *harness;
+  double lag = 0.0;
+  int lag_samples = 0;
+  ros::Subscriber lag_sub = h.nh_.subscribe<sensor_msgs::Image>(
+      "bottom_camera/image_raw", 100, [&](const sensor_msgs::Image::ConstPtr& m) {
+        lag = std::max(lag, (h.clock_ - m->header.stamp).toSec());
+        ++lag_samples;
+      });
+  // In step: frames arrive and are answered.
+  ASSERT_TRUE(waitFor([&] { return lag_samples > 5; }, 20.0));
+  const double sim0 = simNow();
+  const ros::WallTime wall0 = ros::WallTime::now();
+  // With a 5 s timeout, a single stall on a dropped or delayed frame would take longer than this.
+  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 4.0; }, 4.5))
+      << "lockstep stalled at " << simNow();
+  EXPECT_LT((ros::WallTime::now() - wall0).toSec(), 4.5);
+  const double rate = h.rate("bottom_image", sim0);
+  EXPECT_GT(rate, 12.0);  // 20 Hz less the drops
+  EXPECT_LT(rate, 19.0);
+  ASSERT_GT(lag_samples, 50);
+  EXPECT_NEAR(lag, 0.12,
+              0.011);  // frames arrive 120 ms (and at most one 10 ms chunk) after capture
+}
+
 // Run by paced.test only (see its --gtest_filter): simulated time follows the real-time factor.
 TEST(SimulatorPaced, SimulatedTimeRunsAtTheRealTimeFactor) {
   Harness& h = *harness;

@@ -1,10 +1,11 @@
 // ROS wrapper of deck_sim::Simulation: owns the simulated clock (/clock), publishes the sensors,
 // ground truth and tf, and takes ardrone_autonomy-like commands. See README_parts/sim.md.
 //
-// Modes: lockstep (default) advances one control period (one camera frame) only after a `cmd`
-// answering the last sensor tick has arrived (header.stamp >= the tick's stamp), or after
-// ~lockstep_timeout_s of wall time, or at once when nobody publishes `cmd`; paced runs at
-// ~real_time_factor.
+// Modes: lockstep (default) stops after each published camera frame (the sensor tick) until a
+// `cmd` answering it has arrived (header.stamp >= the frame's capture stamp, or a zero stamp), or
+// ~lockstep_timeout_s of wall time has passed, and does not wait when nobody publishes `cmd`;
+// between ticks it runs as fast as it can, so one answered tick buys one control period (50 ms).
+// Paced mode runs at ~real_time_factor times the wall clock.
 #pragma once
 
 #include <atomic>
@@ -61,6 +62,7 @@ class SimulatorRos {
   std::condition_variable tick_cv_;
   double last_tick_s_ = -1.0;
   bool answered_ = true;
+  bool was_commanded_ = false;  // cmd had a publisher at the last tick
   std::uint64_t lockstep_timeouts_ = 0;
 
   std::uint64_t rejected_commands_ = 0;
