@@ -162,6 +162,7 @@ class World {
  private:
   void applyInnerLoops(double dt_s);
   void updateContact();
+  void holdAtRest();
   double heightAboveSurface() const;
 
   WorldParams world_params_;

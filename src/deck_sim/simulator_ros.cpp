@@ -277,6 +277,7 @@ void SimulatorRos::loop() {
         const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
                                            [this] { return answered_ || stop_; });
         if (!got) {
+          answered_ = true;  // give this tick up and step on to the next one
           ++lockstep_timeouts_;
           ROS_WARN_THROTTLE(
               5.0,

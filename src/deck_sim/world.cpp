@@ -45,6 +45,10 @@ Eigen::Isometry3d toEigen(const btTransform& t) {
 constexpr int kDroneGroup = 1 << 6;
 constexpr int kAllGroups = -1;
 
+// Below these speeds relative to the surface it touches, a drone with its rotors off rests.
+constexpr double kRestSpeedMps = 0.005;
+constexpr double kRestTurnRadps = 0.05;
+
 // A contact closer than this counts as touching [m].
 constexpr double kContactDistanceM = 0.003;
 
@@ -418,6 +422,25 @@ void World::step(double dt_s) {
   updateContact();
   if (mode_ == FlightMode::kLanding && contact_ != Surface::kNone) {
     mode_ = FlightMode::kLanded;  // ardrone's land: the rotors stop on touchdown
+  }
+  if (!rotorsOn() && contact_ != Surface::kNone)
+    holdAtRest();
+}
+
+void World::holdAtRest() {
+  // Bullet's friction leaves a resting body creeping at about 0.1 mm/s (and sleeping is off, since
+  // the deck moves): once the drone rests, it moves exactly with the surface under it.
+  btVector3 surface_v(0, 0, 0), surface_w(0, 0, 0);
+  if (contact_ == Surface::kDeck) {
+    surface_w = deck_body_->getAngularVelocity();
+    surface_v = deck_body_->getVelocityInLocalPoint(drone_body_->getWorldTransform().getOrigin() -
+                                                    deck_body_->getWorldTransform().getOrigin());
+  }
+  const btVector3 relative_v = drone_body_->getLinearVelocity() - surface_v;
+  const btVector3 relative_w = drone_body_->getAngularVelocity() - surface_w;
+  if (relative_v.length() < kRestSpeedMps && relative_w.length() < kRestTurnRadps) {
+    drone_body_->setLinearVelocity(surface_v);
+    drone_body_->setAngularVelocity(surface_w);
   }
 }
 

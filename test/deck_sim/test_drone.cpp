@@ -184,6 +184,10 @@ TEST(Drone, TakeoffClimbsAndLandStopsTheRotorsOnContact) {
   EXPECT_NEAR(world.droneState().pose.translation().z(),
               floor_z + DroneParams().lens_above_bottom_m, 2e-3);
   EXPECT_FALSE(world.land());
+  // Resting: no creep over a minute.
+  const Eigen::Vector3d rest = world.droneState().pose.translation();
+  wait(&world, 60.0);
+  EXPECT_LT((world.droneState().pose.translation() - rest).norm(), 1e-4);
   ASSERT_TRUE(world.takeoff());
   wait(&world, 4.0);
   EXPECT_EQ(world.mode(), FlightMode::kFlying);

@@ -87,10 +87,12 @@ class Harness {
           record("deck", m->header.stamp);
         }));
     subs_.push_back(nh_.subscribe<rosgraph_msgs::Clock>(
-        "/clock", 1000, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
+        "/clock", 1000,
+        [this](const rosgraph_msgs::Clock::ConstPtr& m) {
           clock_monotonic_ = clock_monotonic_ && m->clock >= clock_;
           clock_ = m->clock;
-        }));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     subs_.push_back(nh_.subscribe<std_msgs::String>(
         "simulator/flight_mode", 10,
         [this](const std_msgs::String::ConstPtr& m) { mode_ = m->data; }));
@@ -186,6 +188,11 @@ TEST(Simulator, LockstepWaitsForTheAnswer) {
   // No answer: within the 3 s timeout the clock stays at the last tick (one chunk of slack).
   waitFor([] { return false; }, 1.0);
   EXPECT_LE(simNow() - frozen, 0.051) << "the simulation ran ahead without answers";
+  // After the 3 s timeout it gives the tick up and steps on to the next (one period, not one
+  // chunk).
+  const double before_timeout = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > before_timeout + 0.04; }, 8.0));
+  EXPECT_GE(simNow() - before_timeout, 0.05 - 1e-6);
   h.answering_ = true;
   deck_landing::AttitudeCommand c;
   c.header.stamp = h.clock_;
@@ -227,27 +234,38 @@ TEST(Simulator, AnswersTakeoffCommandAndLand) {
 // Run by simulator_faults.test only: 120 ms latency and 20 % drops, answered by image stamp.
 TEST(SimulatorFaults, LatencyAndDropsDoNotStallTheLockstep) {
   Harness& h = *harness;
-  double lag = 0.0;
-  int lag_samples = 0;
-  ros::Subscriber lag_sub = h.nh_.subscribe<sensor_msgs::Image>(
-      "bottom_camera/image_raw", 100, [&](const sensor_msgs::Image::ConstPtr& m) {
-        lag = std::max(lag, (h.clock_ - m->header.stamp).toSec());
-        ++lag_samples;
-      });
-  // In step: frames arrive and are answered.
-  ASSERT_TRUE(waitFor([&] { return lag_samples > 5; }, 20.0));
+  // In step: frames arrive and are answered (a connection made while the simulation runs may cost
+  // a timeout or two first).
+  ASSERT_TRUE(waitFor(
+      [&] { return h.stamps_.count("bottom_image") && h.stamps_["bottom_image"].size() > 5; },
+      40.0));
   const double sim0 = simNow();
   const ros::WallTime wall0 = ros::WallTime::now();
-  // With a 5 s timeout, a single stall on a dropped or delayed frame would take longer than this.
-  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 4.0; }, 4.5))
+  // With a 2.5 s timeout, a single stall on a dropped or delayed frame would take longer than this.
+  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 2.0; }, 2.4))
       << "lockstep stalled at " << simNow();
-  EXPECT_LT((ros::WallTime::now() - wall0).toSec(), 4.5);
+  EXPECT_LT((ros::WallTime::now() - wall0).toSec(), 2.4);
   const double rate = h.rate("bottom_image", sim0);
   EXPECT_GT(rate, 12.0);  // 20 Hz less the drops
   EXPECT_LT(rate, 19.0);
-  ASSERT_GT(lag_samples, 50);
-  EXPECT_NEAR(lag, 0.12,
-              0.011);  // frames arrive 120 ms (and at most one 10 ms chunk) after capture
+
+  // The latency: answer by hand, once the clock has settled. The simulator waits for the answer
+  // at the step the frame came out, 120 ms after its capture.
+  h.answering_ = false;
+  ros::WallDuration(0.2).sleep();
+  ros::spinOnce();
+  for (int frame = 0; frame < 5; ++frame) {
+    const size_t seen = h.stamps_["bottom_image"].size();
+    deck_landing::AttitudeCommand answer;  // to the last frame, so that the next one comes
+    answer.header.stamp = ros::Time(h.stamps_["bottom_image"].back());
+    h.cmd_pub_.publish(answer);
+    ASSERT_TRUE(waitFor([&] { return h.stamps_["bottom_image"].size() > seen; }, 10.0));
+    const double stamp = h.stamps_["bottom_image"].back();
+    waitFor([&] { return simNow() >= stamp + 0.12 - 1e-6; }, 1.0);
+    waitFor([] { return false; }, 0.05);  // and stays there: the simulator waits for us
+    EXPECT_NEAR(simNow() - stamp, 0.12, 1e-6) << "frame stamped " << stamp;
+  }
+  h.answering_ = true;
 }
 
 // Run by paced.test only (see its --gtest_filter): simulated time follows the real-time factor.
