@@ -14,3 +14,4 @@ deck_frame: deck             # the H centre on the deck (child of N)
 front_camera_frame: front_camera_optical
 bottom_camera_frame: bottom_camera_optical
 sonar_frame: sonar           # x along z_B (sensor_msgs/Range measures along x)
+body_from_truth: false       # also publish tf B_truth -> B (identity): only when no estimator publishes B

@@ -10,6 +10,7 @@
   <arg name="rate" default="1.0"/>                <!-- paced mode's real-time factor -->
   <arg name="duration" default="0.0"/>            <!-- simulated seconds to run; 0 forever -->
   <arg name="lockstep_timeout" default="1.0"/>    <!-- wall seconds to wait for an answering cmd -->
+  <arg name="body_from_truth" default="$(arg rviz)"/>  <!-- tf B_truth -> B when no estimator runs -->
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="start_manager" default="true"/>
 
@@ -25,6 +26,7 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="duration_s" value="$(arg duration)"/>
     <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
+    <param name="body_from_truth" value="$(arg body_from_truth)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
 </launch>

@@ -114,6 +114,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   front_optical_frame_ = frameParam(private_nh_, "front_camera_frame", "front_camera_optical");
   bottom_optical_frame_ = frameParam(private_nh_, "bottom_camera_frame", "bottom_camera_optical");
   sonar_frame_ = frameParam(private_nh_, "sonar_frame", "sonar");
+  body_from_truth_ = private_nh_.param("body_from_truth", false);
 
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
@@ -365,6 +366,13 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     t.child_frame_id = deck_frame_;
     t.transform = toTransform(truth.deck.pose);
     transforms.push_back(t);
+    if (body_from_truth_) {
+      // Without an estimator: B is the truth, so the cameras hang off N in rviz.
+      t.header.frame_id = body_truth_frame_;
+      t.child_frame_id = body_frame_;
+      t.transform = toTransform(Eigen::Isometry3d::Identity());
+      transforms.push_back(t);
+    }
   }
   if (!transforms.empty())
     tf_.sendTransform(transforms);

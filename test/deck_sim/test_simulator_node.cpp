@@ -173,7 +173,9 @@ TEST(Simulator, PublishesEveryTopicAtItsRateInSimTime) {
                buffer.canTransform("N", "deck", ros::Time(0)) &&
                buffer.canTransform("B", "front_camera_optical", ros::Time(0)) &&
                buffer.canTransform("B", "bottom_camera_optical", ros::Time(0)) &&
-               buffer.canTransform("B", "sonar", ros::Time(0));
+               buffer.canTransform("B", "sonar", ros::Time(0)) &&
+               // body_from_truth: the cameras hang off N through B_truth
+               buffer.canTransform("N", "bottom_camera_optical", ros::Time(0));
       },
       10.0));
 }

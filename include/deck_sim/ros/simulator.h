@@ -54,6 +54,7 @@ class SimulatorRos {
   double real_time_factor_ = 1.0;
   double lockstep_timeout_s_ = 1.0;
   double duration_s_ = 0.0;
+  bool body_from_truth_ = false;
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
   std::string front_optical_frame_, bottom_optical_frame_, sonar_frame_;
 
