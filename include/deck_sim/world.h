@@ -69,7 +69,7 @@ struct AttitudeSetpoint {
 enum class CommandResult {
   kAccepted,   ///< within the limits, in effect
   kClamped,    ///< a channel was beyond its saturation and was clamped; in effect
-  kRejected,   ///< a channel was NaN or inf: ignored (the previous command ages into hover)
+  kRejected,   ///< a channel was NaN or inf: ignored, and the drone hovers (zero set-points)
   kNotFlying,  ///< valid, stored, but only acts while flying (like ardrone's cmd_vel)
 };
 

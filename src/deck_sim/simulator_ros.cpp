@@ -204,7 +204,7 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
     ROS_WARN_THROTTLE(
         1.0,
         "simulator: ignored a command with a NaN or inf channel (%llu so far); the drone "
-        "keeps the last valid command and hovers when it ages",
+        "hovers",
         static_cast<unsigned long long>(rejected_commands_));
   } else if (result == CommandResult::kClamped) {
     ++clamped_commands_;

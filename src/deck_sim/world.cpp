@@ -255,6 +255,9 @@ bool World::rotorsOn() const {
 CommandResult World::setCommand(const AttitudeSetpoint& sp) {
   if (!std::isfinite(sp.roll_rad) || !std::isfinite(sp.pitch_rad) ||
       !std::isfinite(sp.yaw_rate_radps) || !std::isfinite(sp.vertical_speed_mps)) {
+    // The safe answer to a broken controller: hover now rather than keep its last command.
+    command_ = AttitudeSetpoint();
+    command_time_s_ = time_s_;
     return CommandResult::kRejected;
   }
   const DroneParams& p = drone_params_;

@@ -161,16 +161,27 @@ TEST(Drone, WatchdogHoversHalfASecondAfterTheLastCommand) {
 TEST(Drone, NonFiniteCommandsAreRejected) {
   auto world = flyingAt(Eigen::Vector3d(0.0, 0.0, 1.0), 0.0);
   AttitudeSetpoint cmd;
+  cmd.pitch_rad = 0.15;
+  cmd.vertical_speed_mps = 0.3;
+  fly(world.get(), cmd, 0.5);
+  cmd = AttitudeSetpoint();
   cmd.vertical_speed_mps = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(world->setCommand(cmd), CommandResult::kRejected);
   cmd.vertical_speed_mps = 0.0;
   cmd.roll_rad = std::numeric_limits<double>::infinity();
   EXPECT_EQ(world->setCommand(cmd), CommandResult::kRejected);
-  wait(world.get(), 2.0);
+  const double rejected_at_z = world->droneState().pose.translation().z();
+  // Hovering at once (not after the 0.5 s watchdog): level within 0.4 s, climbing stopped.
+  wait(world.get(), 0.4);
+  EXPECT_FALSE(world->watchdogActive());
+  EXPECT_LT(std::fabs(world->droneState().attitude.pitch_rad), 0.15 * std::exp(-0.4 / 0.15) + 1e-3);
+  wait(world.get(), 1.6);
   const DroneState s = world->droneState();
   EXPECT_TRUE(s.pose.translation().allFinite());
-  EXPECT_NEAR(s.pose.translation().z(), 1.0, 0.01);
+  EXPECT_NEAR(s.pose.translation().z(), rejected_at_z, 0.1);  // less than the 0.3 m/s would give
+  EXPECT_NEAR(s.velocity_mps.z(), 0.0, 0.01);
   EXPECT_NEAR(s.attitude.roll_rad, 0.0, 1e-3);
+  EXPECT_NEAR(s.attitude.pitch_rad, 0.0, 1e-3);
 }
 
 TEST(Drone, TakeoffClimbsAndLandStopsTheRotorsOnContact) {
