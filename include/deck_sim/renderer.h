@@ -85,7 +85,10 @@ class SceneTextures {
   /// Throws std::invalid_argument naming a bad parameter.
   explicit SceneTextures(const SceneParams& params);
   const SceneParams& params() const { return params_; }
-  const cv::Mat& pad() const { return pad_; }      ///< bgr8, the plate seen from above
+  const cv::Mat& pad() const { return pad_levels_.front(); }  ///< bgr8, the plate seen from above
+  /// The pad texture and its pyramid (cv::pyrDown): level k's pixel (c, r) is level 0's (2^k c, 2^k
+  /// r).
+  const std::vector<cv::Mat>& padLevels() const { return pad_levels_; }
   const cv::Mat& floor() const { return floor_; }  ///< bgr8
   /// Texture pixel (column, row, 1) -> deck-plane point (x_deck, y_deck, 1) [m].
   const Eigen::Matrix3d& padTextureToDeck() const { return pad_to_deck_; }
@@ -94,7 +97,8 @@ class SceneTextures {
 
  private:
   SceneParams params_;
-  cv::Mat pad_, floor_;
+  std::vector<cv::Mat> pad_levels_;
+  cv::Mat floor_;
   Eigen::Matrix3d pad_to_deck_, floor_to_plane_;
 };
 
@@ -118,7 +122,8 @@ class CameraRenderer {
  private:
   void drawFloor(const CameraView& view, cv::Mat* out);
   void drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                      const Eigen::Vector2d& half_size_m, const cv::Mat* texture,
+                      const Eigen::Vector2d& half_size_m,
+                      const std::vector<cv::Mat>* texture_levels,
                       const Eigen::Matrix3d& texture_to_plane, const cv::Scalar& colour,
                       cv::Mat* out);
   void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,

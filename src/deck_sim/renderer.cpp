@@ -147,10 +147,11 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   const deck_landing::pad::LandingPad& pad = params_.pad;
   const double ppm = params_.pad_texture_pixels_per_m;
   const int side = std::max(8, static_cast<int>(std::lround(pad.plate_size_m * ppm)));
-  pad_.create(side, side, CV_8UC3);
-  pad_.setTo(cv::Scalar(236, 238, 240));
-  cv::subtract(pad_, greyGrain(&grain, pad_.size(), 8, 4.0), pad_);
-  cv::rectangle(pad_, cv::Rect(0, 0, side, side), cv::Scalar(170, 170, 170), 2);  // the plate's rim
+  cv::Mat plate(side, side, CV_8UC3);
+  plate.setTo(cv::Scalar(236, 238, 240));
+  cv::subtract(plate, greyGrain(&grain, plate.size(), 8, 4.0), plate);
+  cv::rectangle(plate, cv::Rect(0, 0, side, side), cv::Scalar(170, 170, 170),
+                2);  // the plate's rim
   const double c = 0.5 * (side - 1);
   auto toTexture = [&](const Eigen::Vector2d& p) {
     return cv::Point(static_cast<int>(std::lround((c + p.y() * ppm) * kShiftScale)),
@@ -159,12 +160,20 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   std::vector<cv::Point> outline;
   for (const Eigen::Vector2d& corner : pad.hOutline())
     outline.push_back(toTexture(corner));
-  cv::fillPoly(pad_, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(28, 28, 28),
+  cv::fillPoly(plate, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(28, 28, 28),
                cv::LINE_AA, kShiftBits);
   for (const Eigen::Vector2d& led : pad.ledCentres()) {
     cv::circle(
-        pad_, toTexture(led), static_cast<int>(std::lround(pad.led_radius_m * ppm * kShiftScale)),
+        plate, toTexture(led), static_cast<int>(std::lround(pad.led_radius_m * ppm * kShiftScale)),
         cv::Scalar(kLedCore[0], kLedCore[1], kLedCore[2]), cv::FILLED, cv::LINE_AA, kShiftBits);
+  }
+  // Mip levels: a distant plate is drawn from a texture of about its size on screen, filtered
+  // rather than aliased (the H keeps its shape for the detector) and cheaper to read.
+  pad_levels_.push_back(plate);
+  while (pad_levels_.back().cols > 16) {
+    cv::Mat down;
+    cv::pyrDown(pad_levels_.back(), down);
+    pad_levels_.push_back(down);
   }
   // Texture (column, row) -> deck (x, y): x_deck = y_pad = (column - c) / ppm, y_deck = x_pad =
   // (c - row) / ppm.
@@ -255,7 +264,8 @@ void CameraRenderer::drawFloor(const CameraView& view, cv::Mat* out) {
 }
 
 void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                                    const Eigen::Vector2d& half_size_m, const cv::Mat* texture,
+                                    const Eigen::Vector2d& half_size_m,
+                                    const std::vector<cv::Mat>* texture_levels,
                                     const Eigen::Matrix3d& texture_to_plane,
                                     const cv::Scalar& colour, cv::Mat* out) {
   const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
@@ -294,10 +304,27 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
                        image;
   if (roi.empty())
     return;
-  if (!texture) {
+  if (!texture_levels) {
     cv::fillConvexPoly(*out, polygon, colour, cv::LINE_AA, kShiftBits);
     return;
   }
+  // The mip level with about one texel per pixel: texels per pixel from the areas.
+  double area_px = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const cv::Point& a = polygon[i];
+    const cv::Point& b = polygon[(i + 1) % polygon.size()];
+    area_px += (static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y);
+  }
+  area_px = std::fabs(0.5 * area_px) / (kShiftScale * kShiftScale);
+  const cv::Mat& base = texture_levels->front();
+  const double texels_per_px =
+      std::sqrt(static_cast<double>(base.cols) * base.rows / std::max(area_px, 1.0));
+  const int level =
+      std::clamp(static_cast<int>(std::floor(std::log2(std::max(texels_per_px, 1.0)))), 0,
+                 static_cast<int>(texture_levels->size()) - 1);
+  const cv::Mat* texture = &(*texture_levels)[level];
+  Eigen::Matrix3d level_to_base = Eigen::Matrix3d::Identity();
+  level_to_base(0, 0) = level_to_base(1, 1) = std::ldexp(1.0, level);
   // H = K [r1 r2 t] (texture -> plane), shifted to the region of interest.
   Eigen::Matrix3d plane_to_camera;
   plane_to_camera.col(0) = plane_in_camera.linear().col(0);
@@ -306,7 +333,8 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
   Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
   shift(0, 2) = -roi.x;
   shift(1, 2) = -roi.y;
-  const cv::Matx33d h = toCv(shift * view.intrinsics * plane_to_camera * texture_to_plane);
+  const cv::Matx33d h =
+      toCv(shift * view.intrinsics * plane_to_camera * texture_to_plane * level_to_base);
   cv::Mat target = (*out)(roi);
   if (!was_clipped) {
     // The whole quad is in front: pixels outside it map outside the texture and stay untouched.
@@ -405,7 +433,7 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
                    nullptr, Eigen::Matrix3d::Identity(), cv::Scalar(92, 96, 98), out);
   }
   const double half_plate = 0.5 * sp.pad.plate_size_m;
-  drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate), &textures_->pad(),
+  drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate), &textures_->padLevels(),
                  textures_->padTextureToDeck(), cv::Scalar(), out);
   const Eigen::Vector3d normal = deck_pose.linear().col(2);
   for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
