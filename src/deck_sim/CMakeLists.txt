@@ -63,3 +63,8 @@ if(CATKIN_ENABLE_TESTING AND TARGET test_simulator_node)
   add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_paced.test DEPENDENCIES test_simulator_node)
   add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_faults.test DEPENDENCIES test_simulator_node)
 endif()
+
+add_executable(check_scenario tools/check_scenario.cpp)
+target_link_libraries(check_scenario deck_sim_core)
+deck_landing_warnings(check_scenario)
+install(TARGETS check_scenario RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

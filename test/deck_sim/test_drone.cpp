@@ -329,3 +329,41 @@ TEST(Imu, YawDriftsAtTheFlyingAndStandingRates) {
   // Hovering: the accelerometer reads the specific force, -g along z_B.
   EXPECT_NEAR(standing.linear_acceleration_mps2.z(), -9.81, 0.2);
 }
+
+TEST(Drone, RestsOnASailingShipDeck) {
+  ShipParams ship;
+  ship.forward_speed_mps = 1.5;
+  ship.heave = {{0.3, 8.0, 0.0}};
+  ship.roll = {{0.05, 9.0, 1.0}};
+  auto deck = std::make_shared<ShipDeck>(ship, Eigen::Vector3d::Zero(), 0.0);  // sailing north
+  WorldParams params;
+  params.floor_height_m = -3.0;
+  params.deck_size_m = Eigen::Vector2d(20.0, 10.0);
+  DroneStart start;
+  start.position_m = Eigen::Vector3d(0.5, 0.5, 0.0);
+  World world(params, DroneParams(), deck, start);
+  wait(&world, 1.0);
+  ASSERT_EQ(world.contact(), Surface::kDeck);
+  const Eigen::Vector3d on_deck =
+      world.deckState().pose.inverse() * world.droneState().pose.translation();
+  wait(&world, 10.0);
+  EXPECT_EQ(world.contact(), Surface::kDeck);
+  const Eigen::Vector3d later =
+      world.deckState().pose.inverse() * world.droneState().pose.translation();
+  EXPECT_LT((later - on_deck).norm(), 0.05);  // carried 15 m north with the deck
+  EXPECT_GT(world.droneState().pose.translation().y(), 15.0);
+}
+
+TEST(Drone, SteadyWindPushesAHoveringDroneDownwind) {
+  DroneStart start;
+  start.position_m = Eigen::Vector3d(0.0, -2.0, 1.0);
+  start.flying = true;
+  World world(WorldParams(), DroneParams(), stationary(), start);
+  world.setWind(Eigen::Vector3d(1.0, 0.0, 0.0));  // 1 m/s toward east
+  wait(&world, 8.0);
+  const DroneState s = world.droneState();
+  // Linear drag: the drone drifts at the wind's speed once the transient (m / c = 1.2 s) is over.
+  EXPECT_NEAR(s.velocity_mps.x(), 1.0, 0.02);
+  EXPECT_NEAR(s.velocity_mps.y(), 0.0, 0.01);
+  EXPECT_NEAR(s.pose.translation().z(), 1.0, 0.02);
+}
