@@ -258,3 +258,39 @@ TEST(Renderer, ReusesItsBuffersAndIsDeterministic) {
   cv::meanStdDev(a(cv::Rect(0, 0, 20, 20)), mean, stddev);
   EXPECT_GT(stddev[0], 0.5);
 }
+
+TEST(Renderer, FrontCameraFramesAgreeWithTheApproachGeometry) {
+  // End to end through the frames: the LED centroid of a rendered front frame, fed to the
+  // geometry header's exact approach model (Sec. 4.3), gives back the true heading and distance.
+  Fixture f;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> distance(0.6, 1.6), bearing(-M_PI, M_PI),
+      yaw_error(-0.2, 0.2), height(1.0, 2.0);
+  const deck_sim::StationaryDeck deck(Eigen::Vector3d::Zero(), 0.0);
+  cv::Mat image;
+  int checks = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const double b = bearing(rng), d = distance(rng), z = height(rng);
+    const Eigen::Vector3d position(d * std::sin(b), d * std::cos(b), z);
+    const double yaw = dg::wrapAngle(b + M_PI + yaw_error(rng));
+    const Eigen::Isometry3d body = bodyPose(position, 0.0, 0.0, yaw);
+    f.front_renderer->render(frontCameraView(f.front, body), deck.poseAt(0.0), {}, ImageEffects(),
+                             &rng, &image);
+    Eigen::Vector2d expected_uv;
+    if (!f.front.project(body.inverse() * Eigen::Vector3d::Zero(), &expected_uv) ||
+        !inside(expected_uv, 20))
+      continue;
+    Eigen::Vector2d centroid_uv;
+    ASSERT_TRUE(centroid(image, expected_uv, 40.0, isRed, &centroid_uv));
+    dg::ApproachGeometry g;
+    ASSERT_TRUE(
+        dg::approachFromPixelExact(f.front, centroid_uv.x(), centroid_uv.y(), 0.0, 0.0, z, &g));
+    // The truth: x_B and y_B projected on the ground, in (east, north).
+    const Eigen::Vector2d x_b(std::sin(yaw), std::cos(yaw)), y_b(std::cos(yaw), -std::sin(yaw));
+    const Eigen::Vector2d to_pad = -position.head<2>();
+    EXPECT_NEAR(g.distance_m, to_pad.dot(x_b), 0.01);
+    EXPECT_NEAR(g.heading_rad, -std::atan2(to_pad.dot(y_b), to_pad.dot(x_b)), 0.01);
+    ++checks;
+  }
+  EXPECT_GT(checks, 10);
+}
