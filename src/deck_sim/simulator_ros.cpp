@@ -142,6 +142,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
+  timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
   cmd_sub_ =
       nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
   takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
@@ -150,6 +151,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publishStatic();
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
+  timeouts_pub_.publish(zero);
 
   thread_ = std::thread(&SimulatorRos::loop, this);
 }
@@ -280,6 +282,9 @@ void SimulatorRos::loop() {
         if (!got) {
           answered_ = true;  // give this tick up and step on to the next one
           ++lockstep_timeouts_;
+          std_msgs::UInt64 count;
+          count.data = lockstep_timeouts_;
+          timeouts_pub_.publish(count);
           ROS_WARN_THROTTLE(
               5.0,
               "simulator: no command answered the tick at %.3f s within %.2f s (wall); "

@@ -97,6 +97,9 @@ class Harness {
         "simulator/flight_mode", 10,
         [this](const std_msgs::String::ConstPtr& m) { mode_ = m->data; }));
     subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
+        "simulator/lockstep_timeouts", 10,
+        [this](const std_msgs::UInt64::ConstPtr& m) { timeouts_ = m->data; }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
         "simulator/rejected_commands", 10,
         [this](const std_msgs::UInt64::ConstPtr& m) { rejected_ = m->data; }));
   }
@@ -128,6 +131,7 @@ class Harness {
   nav_msgs::Odometry odom_;
   std::string mode_;
   std::uint64_t rejected_ = 0;
+  std::uint64_t timeouts_ = 0;
   double front_fx_ = 0, bottom_fx_ = 0;
   float range_ = 0;
 };
@@ -242,11 +246,10 @@ TEST(SimulatorFaults, LatencyAndDropsDoNotStallTheLockstep) {
       [&] { return h.stamps_.count("bottom_image") && h.stamps_["bottom_image"].size() > 5; },
       40.0));
   const double sim0 = simNow();
-  const ros::WallTime wall0 = ros::WallTime::now();
-  // With a 2.5 s timeout, a single stall on a dropped or delayed frame would take longer than this.
-  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 2.0; }, 2.4))
-      << "lockstep stalled at " << simNow();
-  EXPECT_LT((ros::WallTime::now() - wall0).toSec(), 2.4);
+  const std::uint64_t timeouts0 = h.timeouts_;
+  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 3.0; }, 30.0)) << "stuck at " << simNow();
+  // Every delayed frame was answered in time and no dropped frame was waited for.
+  EXPECT_EQ(h.timeouts_, timeouts0);
   const double rate = h.rate("bottom_image", sim0);
   EXPECT_GT(rate, 12.0);  // 20 Hz less the drops
   EXPECT_LT(rate, 19.0);

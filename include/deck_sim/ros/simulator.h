@@ -71,7 +71,8 @@ class SimulatorRos {
 
   image_transport::ImageTransport it_;
   image_transport::CameraPublisher front_pub_, bottom_pub_;
-  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
+      timeouts_pub_;
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
