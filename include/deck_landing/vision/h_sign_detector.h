@@ -2,7 +2,7 @@
 // a bottom-camera frame and reports its centre (u, v) and its axis angle gamma.
 //
 // Per frame, as the paper: gray -> binarise (fixed threshold as the paper; Otsu by default so that
-// lighting changes do not break it) -> de-noise (opening, closing) -> findContours -> drop contours
+// lighting changes do not break it) -> de-noise (opening) -> findContours -> drop contours
 // too small to be the H -> matchShapes against the reference H (threshold 0.5; the smallest score
 // wins) -> minAreaRect. Cheap additions reject H-like clutter and make the result exact:
 //   - a candidate touching the image border is cut (its centre would be wrong) and is skipped;

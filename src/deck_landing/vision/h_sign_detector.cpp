@@ -37,6 +37,38 @@ double bilinear(const cv::Mat& gray, const cv::Point2f& p) {
          fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
+// Otsu's threshold of the pixels on a `stride` grid: the level maximising the between-class
+// variance of the histogram.
+double otsuLevel(const cv::Mat& gray, int stride) {
+  double histogram[256] = {0.0};
+  for (int r = 0; r < gray.rows; r += stride) {
+    const uchar* row = gray.ptr<uchar>(r);
+    for (int c = 0; c < gray.cols; c += stride)
+      histogram[row[c]] += 1.0;
+  }
+  double total = 0.0, sum = 0.0;
+  for (int level = 0; level < 256; ++level) {
+    total += histogram[level];
+    sum += level * histogram[level];
+  }
+  double below = 0.0, below_sum = 0.0, best_variance = -1.0;
+  int best_level = 0;
+  for (int level = 0; level < 256; ++level) {
+    below += histogram[level];
+    below_sum += level * histogram[level];
+    const double above = total - below;
+    if (below <= 0.0 || above <= 0.0)
+      continue;
+    const double mean_below = below_sum / below, mean_above = (sum - below_sum) / above;
+    const double variance = below * above * (mean_below - mean_above) * (mean_below - mean_above);
+    if (variance > best_variance) {
+      best_variance = variance;
+      best_level = level;
+    }
+  }
+  return best_level;  // pixels above this level are background, as cv::THRESH_OTSU
+}
+
 cv::Point2d apply(const cv::Matx33d& h, const cv::Point2f& p) {
   const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
   return {q[0] / q[2], q[1] / q[2]};
@@ -149,20 +181,21 @@ bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
       cv::threshold(gray, binary_, params_.fixed_threshold - 1, 255, cv::THRESH_BINARY_INV);
       break;
     case ThresholdMode::kOtsu:
-      cv::threshold(gray, binary_, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+      // Otsu's level from every second pixel of every second row: the same level within a gray
+      // step or so, at a fraction of OpenCV's full-frame histogram time.
+      cv::threshold(gray, binary_, otsuLevel(gray, 2), 255, cv::THRESH_BINARY_INV);
       break;
     case ThresholdMode::kAdaptive:
       cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY_INV,
                             params_.adaptive_block_px, params_.adaptive_offset);
       break;
   }
-  // De-noise: opening removes dark specks, closing fills bright specks inside the H.
-  if (params_.morph_kernel_px > 1) {
+  // De-noise: an opening removes dark specks. (Bright specks inside the H do not matter: each
+  // candidate is re-extracted below at its own level.)
+  if (params_.morph_kernel_px > 1)
     cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
-    cv::morphologyEx(binary_, binary_, cv::MORPH_CLOSE, kernel_);
-  }
   // Two levels: outer boundaries and their holes (the H has none).
-  cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
 
   const double max_area = params_.max_contour_area_fraction * image.cols * image.rows;
   const int margin = params_.border_margin_px;
@@ -183,6 +216,13 @@ bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
     const cv::Rect box = cv::boundingRect(contour);
     if (box.x <= margin || box.y <= margin || box.x + box.width >= image.cols - margin ||
         box.y + box.height >= image.rows - margin)
+      continue;
+    // A region with large holes (a tag, a letter O, a frame) cannot be the H: skip it before the
+    // finer look. The exact hole test is on the re-extracted contour.
+    double hole_area = 0.0;
+    for (int child = hierarchy_[i][2]; child >= 0; child = hierarchy_[child][0])
+      hole_area += cv::contourArea(contours_[child]);
+    if (hole_area > 0.1 * area)
       continue;
     // Re-extract the candidate at its own level, then compare it with the reference.
     std::vector<cv::Point>& refined = refined_[refined_count_];
