@@ -279,7 +279,11 @@ TEST(HSignDetector, NothingInBackgroundOnly) {
   int index = 0;
   EXPECT_EQ(detectionsIn(150, 11,
                          [&](std::mt19937_64& rng, cv::Mat* image) {
-                           renderer.render(clutterScene(rng, index++), image);
+                           vt::Scene scene = clutterScene(rng, index++);
+                           // Red lights too: they are mid-gray blobs to the H detector.
+                           if (index % 2 == 0)
+                             vt::addRedLights(&scene, 3, rng);
+                           renderer.render(scene, image);
                            return true;
                          }),
             0);
