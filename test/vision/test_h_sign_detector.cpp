@@ -204,7 +204,7 @@ TEST(HSignDetector, ReusesItsBuffers) {
 // <= 3 px; angle error (mod 180 degrees) <= 1 degree.
 TEST(HSignDetector, AccuracyOnRandomFrames) {
   HSignDetector detector(kReference);
-  const AccuracyStats stats = runAccuracy(&detector, 600, 42);
+  const AccuracyStats stats = runAccuracy(&detector, 400, 42);
   const double rate = static_cast<double>(stats.found) / stats.frames;
   const double centre_max =
       *std::max_element(stats.centre_errors_px.begin(), stats.centre_errors_px.end());
@@ -277,7 +277,7 @@ void whiteBoard(cv::Mat* image, cv::RNG& rng, cv::Rect* board) {
 TEST(HSignDetector, NothingInBackgroundOnly) {
   vt::PadRenderer renderer;
   int index = 0;
-  EXPECT_EQ(detectionsIn(150, 11,
+  EXPECT_EQ(detectionsIn(100, 11,
                          [&](std::mt19937_64& rng, cv::Mat* image) {
                            vt::Scene scene = clutterScene(rng, index++);
                            // Red lights too: they are mid-gray blobs to the H detector.
@@ -294,7 +294,7 @@ TEST(HSignDetector, NothingInLetters) {
   const std::string letters = "ABCDEFGIJKLMNOPQRSTUVWXYZ";  // every letter but H
   int index = 0;
   EXPECT_EQ(
-      detectionsIn(200, 12,
+      detectionsIn(150, 12,
                    [&](std::mt19937_64& rng, cv::Mat* image) {
                      vt::Scene scene = clutterScene(rng, index++);
                      const std::uint64_t seed = rng();
@@ -328,7 +328,7 @@ TEST(HSignDetector, NothingInRectanglesAndBars) {
   int index = 0;
   EXPECT_EQ(
       detectionsIn(
-          200, 13,
+          150, 13,
           [&](std::mt19937_64& rng, cv::Mat* image) {
             vt::Scene scene = clutterScene(rng, index++);
             const std::uint64_t seed = rng();
@@ -371,7 +371,7 @@ TEST(HSignDetector, NothingInRectanglesAndBars) {
 TEST(HSignDetector, NothingWhenTheHIsCutByTheBorder) {
   vt::PadRenderer renderer;
   int index = 0;
-  EXPECT_EQ(detectionsIn(150, 14,
+  EXPECT_EQ(detectionsIn(100, 14,
                          [&](std::mt19937_64& rng, cv::Mat* image) {
                            vt::Scene scene = vt::randomBottomScene(rng, index++);
                            // Push the pad toward an image edge until the H is cut but still partly

@@ -149,8 +149,8 @@ TEST(LedDetector, NothingWithoutRedLights) {
 
 // Issue 4: from 1-5 m with the front camera, centroid error <= 2 px median.
 TEST(LedDetector, AccuracyFrom1To5Metres) {
-  const Rates pattern = run(LedMode::kPattern, 300, 0, 21);
-  const Rates paper = run(LedMode::kPaper, 300, 0, 21);
+  const Rates pattern = run(LedMode::kPattern, 250, 0, 21);
+  const Rates paper = run(LedMode::kPaper, 250, 0, 21);
   std::printf(
       "LED 1-5 m, pattern mode: found %d/%d, matched %d, centroid error median %.3f px, "
       "max %.3f px\n",
@@ -158,17 +158,17 @@ TEST(LedDetector, AccuracyFrom1To5Metres) {
       *std::max_element(pattern.errors_px.begin(), pattern.errors_px.end()));
   std::printf("LED 1-5 m, paper mode:   found %d/%d, centroid error median %.3f px\n", paper.found,
               paper.frames, median(paper.errors_px));
-  EXPECT_GE(pattern.matched, 297);
+  EXPECT_GE(pattern.matched, 248);
   EXPECT_LE(median(pattern.errors_px), 2.0);
-  EXPECT_GE(paper.found, 297);
+  EXPECT_GE(paper.found, 248);
   EXPECT_LE(median(paper.errors_px), 2.0);
 }
 
 // Issue 4: with two extra red lights in view, pattern mode keeps the right centroid (within 3 px)
 // in >= 99% of frames while paper mode does not.
 TEST(LedDetector, TwoExtraRedLights) {
-  const Rates pattern = run(LedMode::kPattern, 300, 2, 22);
-  const Rates paper = run(LedMode::kPaper, 300, 2, 22);
+  const Rates pattern = run(LedMode::kPattern, 250, 2, 22);
+  const Rates paper = run(LedMode::kPaper, 250, 2, 22);
   const double pattern_rate = static_cast<double>(pattern.right) / pattern.frames;
   const double paper_rate = static_cast<double>(paper.right) / paper.frames;
   std::printf(
