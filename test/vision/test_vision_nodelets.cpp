@@ -15,6 +15,7 @@
 #include <nodelet/NodeletList.h>
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/UInt64.h>
 #include <opencv2/imgproc.hpp>
@@ -27,6 +28,18 @@
 namespace vt = deck_landing::vision_test;
 
 namespace {
+
+// Every /rosout message seen so far (the nodelets log there through the manager).
+std::vector<rosgraph_msgs::Log> g_log;
+void onLog(const rosgraph_msgs::Log::ConstPtr& log) {
+  g_log.push_back(*log);
+}
+bool logged(std::uint8_t level, const std::string& text) {
+  for (const rosgraph_msgs::Log& log : g_log)
+    if (log.level == level && log.msg.find(text) != std::string::npos)
+      return true;
+  return false;
+}
 
 // Calls `step` every 20 ms until `done` returns true or `timeout_s` of wall time has passed.
 template <typename Step, typename Done>
@@ -225,6 +238,9 @@ TEST_F(VisionNodelets, BadFramesAreCountedAndNeverFound) {
     ASSERT_TRUE(roundTrip(front_pub_, front, &led_, &led)) << name;
     EXPECT_FALSE(led.found) << name;
   }
+  // A warning says why.
+  EXPECT_TRUE(
+      waitFor([] {}, [] { return logged(rosgraph_msgs::Log::WARN, "ignored a bad image"); }, 5.0));
   // Each bad frame counted (a frame may have been published more than once by roundTrip).
   EXPECT_TRUE(waitFor(
       [] {}, [&] { return h_.bad_images >= bad.size() && led_.bad_images >= bad.size(); }, 5.0))
@@ -288,11 +304,20 @@ TEST(VisionNodeletLoad, UnreadableReferenceFailsTheLoad) {
   const auto& names = list.response.nodelets;
   EXPECT_NE(std::find(names.begin(), names.end(), "/h_sign_detector"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "/bad_h_sign_detector"), names.end());
+  // The start-up error names the parameter and the path.
+  EXPECT_TRUE(waitFor([] {},
+                      [] {
+                        return logged(rosgraph_msgs::Log::FATAL,
+                                      "~reference_image: HSignDetector: cannot read the reference "
+                                      "image '/nonexistent/h_reference.png'");
+                      },
+                      5.0));
 }
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "vision_nodelets_tester");
   ros::NodeHandle nh;
+  ros::Subscriber log_sub = nh.subscribe("/rosout", 200, onLog);
   return RUN_ALL_TESTS();
 }

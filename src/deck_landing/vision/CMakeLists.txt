@@ -83,3 +83,10 @@ if(OpenCV_aruco_FOUND AND APRILTAG_LIBRARY AND APRILTAG_UTILS_LIBRARY AND APRILT
 else()
   message(WARNING "bench_vision not built: needs libapriltag-dev and libopencv-contrib-dev (aruco)")
 endif()
+
+deck_landing_core_gtest(test_vision_config ${PROJECT_SOURCE_DIR}/test/vision/test_vision_config.cpp)
+if(TARGET test_vision_config)
+  target_link_libraries(test_vision_config deck_landing_vision yaml-cpp)
+  target_compile_definitions(test_vision_config PRIVATE
+    DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+endif()

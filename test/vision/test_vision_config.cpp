@@ -1,0 +1,62 @@
+// config/h_sign_detector.yaml and config/led_detector.yaml hold the detectors' defaults: every
+// detector key is present, valid, and equal to the parameter struct's default, so the documented
+// defaults cannot drift from the code.
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "deck_landing/vision/h_sign_detector.h"
+#include "deck_landing/vision/led_detector.h"
+
+namespace dv = deck_landing::vision;
+
+namespace {
+const std::string kConfig = DECK_LANDING_CONFIG_DIR;
+
+std::set<std::string> keys(const YAML::Node& node) {
+  std::set<std::string> names;
+  for (const auto& entry : node)
+    names.insert(entry.first.as<std::string>());
+  return names;
+}
+}  // namespace
+
+TEST(VisionConfig, HSignDetectorDefaults) {
+  const YAML::Node c = YAML::LoadFile(kConfig + "/h_sign_detector.yaml");
+  const dv::HSignDetectorParams d;
+  EXPECT_EQ(c["threshold_mode"].as<int>(), static_cast<int>(d.threshold_mode));
+  EXPECT_EQ(c["fixed_threshold"].as<int>(), d.fixed_threshold);
+  EXPECT_EQ(c["adaptive_block_px"].as<int>(), d.adaptive_block_px);
+  EXPECT_DOUBLE_EQ(c["adaptive_offset"].as<double>(), d.adaptive_offset);
+  EXPECT_EQ(c["morph_kernel_px"].as<int>(), d.morph_kernel_px);
+  EXPECT_DOUBLE_EQ(c["min_contour_area_px"].as<double>(), d.min_contour_area_px);
+  EXPECT_DOUBLE_EQ(c["max_contour_area_fraction"].as<double>(), d.max_contour_area_fraction);
+  EXPECT_DOUBLE_EQ(c["match_threshold"].as<double>(), d.match_threshold);
+  EXPECT_DOUBLE_EQ(c["max_corner_error_fraction"].as<double>(), d.max_corner_error_fraction);
+  EXPECT_EQ(c["border_margin_px"].as<int>(), d.border_margin_px);
+  EXPECT_EQ(c["image_width"].as<int>(), 640);
+  EXPECT_EQ(c["image_height"].as<int>(), 360);
+  EXPECT_EQ(keys(c).size(), 12u) << "a key without a check here";
+}
+
+TEST(VisionConfig, LedDetectorDefaults) {
+  const YAML::Node c = YAML::LoadFile(kConfig + "/led_detector.yaml");
+  const dv::LedDetectorParams d;
+  EXPECT_EQ(c["mode"].as<int>(), static_cast<int>(d.mode));
+  EXPECT_EQ(c["red_min"].as<int>(), d.red_min);
+  EXPECT_EQ(c["green_max"].as<int>(), d.green_max);
+  EXPECT_EQ(c["blue_max"].as<int>(), d.blue_max);
+  EXPECT_DOUBLE_EQ(c["min_blob_area_px"].as<double>(), d.min_blob_area_px);
+  EXPECT_DOUBLE_EQ(c["max_blob_area_px"].as<double>(), d.max_blob_area_px);
+  EXPECT_EQ(c["max_blobs"].as<int>(), d.max_blobs);
+  EXPECT_DOUBLE_EQ(c["max_reprojection_error_px"].as<double>(), d.max_reprojection_error_px);
+  EXPECT_DOUBLE_EQ(c["max_blob_area_ratio"].as<double>(), d.max_blob_area_ratio);
+  EXPECT_DOUBLE_EQ(c["max_blob_size_fraction"].as<double>(), d.max_blob_size_fraction);
+  EXPECT_DOUBLE_EQ(c["min_range_m"].as<double>(), d.min_range_m);
+  EXPECT_DOUBLE_EQ(c["max_range_m"].as<double>(), d.max_range_m);
+  EXPECT_EQ(c["image_width"].as<int>(), 640);
+  EXPECT_EQ(c["image_height"].as<int>(), 360);
+  EXPECT_EQ(keys(c).size(), 14u) << "a key without a check here";
+}
