@@ -395,3 +395,26 @@ TEST(HSignDetector, NothingWhenTheHIsCutByTheBorder) {
                          }),
             0);
 }
+
+// Eq. 24: psi = gamma + delta. With the drone level, gamma is the drone's yaw minus the pad's set
+// angle, up to the H's half-turn symmetry, independently of the renderer's ground truth.
+TEST(HSignDetector, AngleFollowsEquation24) {
+  vt::PadRenderer renderer;
+  HSignDetector detector(kReference);
+  HSignResult result;
+  cv::Mat image;
+  for (double yaw_deg : {-150.0, -60.0, 0.0, 35.0, 100.0}) {
+    for (double delta_deg : {0.0, 20.0, -75.0}) {
+      vt::Scene scene;
+      scene.drone.yaw_rad = yaw_deg * M_PI / 180.0;
+      scene.pad_yaw_rad = delta_deg * M_PI / 180.0;
+      scene.pad_centre_in_local_m = Eigen::Vector3d(0.0, 0.0, 0.8);
+      renderer.render(scene, &image);
+      ASSERT_TRUE(detector.detect(image, &result)) << yaw_deg << " " << delta_deg;
+      EXPECT_LT(angleErrorDeg(result.angle_rad, (yaw_deg - delta_deg) * M_PI / 180.0), 0.5)
+          << "yaw " << yaw_deg << " delta " << delta_deg << " gamma " << result.angle_rad;
+      EXPECT_GT(result.angle_rad, -M_PI / 2.0);
+      EXPECT_LE(result.angle_rad, M_PI / 2.0);
+    }
+  }
+}
