@@ -6,7 +6,7 @@ green_max: 80                     # and G below this [0-255] (paper: 80)
 blue_max: 80                      # and B below this [0-255] (paper: 80)
 min_blob_area_px: 1.0             # smaller red blobs are noise [px^2]
 max_blob_area_px: 5000.0          # larger red blobs are not an LED [px^2]
-max_blobs: 10                     # pattern: only the largest blobs are grouped [-]
+max_blobs: 10                     # pattern: only the largest blobs are grouped, 4-12 [-]
 max_reprojection_error_px: 1.0    # pattern: largest residual of the four blobs against the best
                                   # pose of the LED rectangle; score 1 [px]
 max_blob_area_ratio: 8.0          # pattern: largest over smallest blob of a group [-]

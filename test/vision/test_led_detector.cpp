@@ -99,6 +99,9 @@ TEST(LedDetector, ParamsNameTheBadField) {
   p.max_blobs = 3;
   bad.emplace_back("max_blobs", p);
   p = {};
+  p.max_blobs = 13;  // C(13, 4) = 715 groups a frame is too slow
+  bad.emplace_back("max_blobs", p);
+  p = {};
   p.max_reprojection_error_px = std::nan("");
   bad.emplace_back("max_reprojection_error_px", p);
   p = {};

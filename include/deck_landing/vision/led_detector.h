@@ -32,12 +32,12 @@ enum class LedMode {
 
 struct LedDetectorParams {
   LedMode mode = LedMode::kPattern;
-  int red_min = 150;                       ///< a red pixel has R above this [0-255]
-  int green_max = 80;                      ///< and G below this [0-255]
-  int blue_max = 80;                       ///< and B below this [0-255]
-  double min_blob_area_px = 1.0;           ///< smaller red components are noise [px^2]
-  double max_blob_area_px = 5000.0;        ///< larger red components are not an LED [px^2]
-  int max_blobs = 10;                      ///< pattern mode: only the largest blobs are grouped [-]
+  int red_min = 150;                 ///< a red pixel has R above this [0-255]
+  int green_max = 80;                ///< and G below this [0-255]
+  int blue_max = 80;                 ///< and B below this [0-255]
+  double min_blob_area_px = 1.0;     ///< smaller red components are noise [px^2]
+  double max_blob_area_px = 5000.0;  ///< larger red components are not an LED [px^2]
+  int max_blobs = 10;  ///< pattern mode: the largest blobs grouped, 4-12 (C(n, 4) groups) [-]
   double max_reprojection_error_px = 1.0;  ///< pattern mode: largest residual of the four blobs
                                            ///< against the best rectangle pose (score 1) [px]
   double max_blob_area_ratio = 8.0;     ///< pattern mode: largest over smallest blob of a group [-]

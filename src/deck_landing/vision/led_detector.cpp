@@ -46,8 +46,8 @@ bool LedDetectorParams::isValid(std::string* why) const {
     return fail(why, "min_blob_area_px must be finite and not negative");
   if (!std::isfinite(max_blob_area_px) || max_blob_area_px < min_blob_area_px)
     return fail(why, "max_blob_area_px must be finite and not below min_blob_area_px");
-  if (max_blobs < 4 || max_blobs > 30)
-    return fail(why, "max_blobs must be in [4, 30]");
+  if (max_blobs < 4 || max_blobs > 12)
+    return fail(why, "max_blobs must be in [4, 12]");
   if (!(max_reprojection_error_px > 0.0) || !std::isfinite(max_reprojection_error_px))
     return fail(why, "max_reprojection_error_px must be finite and positive");
   if (!(max_blob_area_ratio >= 1.0) || !std::isfinite(max_blob_area_ratio))
