@@ -273,19 +273,33 @@ TEST_F(VisionNodelets, ThresholdsAreLiveTunable) {
   EXPECT_TRUE(h.found);
 }
 
-TEST_F(VisionNodelets, DebugImageWhileSubscribed) {
-  vt::GroundTruth truth;
-  const cv::Mat bottom = bottomFrame(&truth);
-  int debug_images = 0;
-  ros::Subscriber debug = nh_.subscribe<sensor_msgs::Image>(
+TEST_F(VisionNodelets, DebugImagesWhileSubscribed) {
+  vt::GroundTruth h_truth, led_truth;
+  const cv::Mat bottom = bottomFrame(&h_truth);
+  const cv::Mat front = frontFrame(&led_truth);
+  int h_images = 0, led_images = 0;
+  auto check = [](const sensor_msgs::Image& image) {
+    EXPECT_EQ(image.encoding, "bgr8");
+    EXPECT_EQ(image.width, 640u);
+    EXPECT_EQ(image.height, 360u);
+  };
+  ros::Subscriber h_debug = nh_.subscribe<sensor_msgs::Image>(
       "h_detection/debug_image", 5, [&](const sensor_msgs::Image::ConstPtr& image) {
-        EXPECT_EQ(image->encoding, "bgr8");
-        EXPECT_EQ(image->width, 640u);
-        ++debug_images;
+        check(*image);
+        ++h_images;
+      });
+  ros::Subscriber led_debug = nh_.subscribe<sensor_msgs::Image>(
+      "led_detection/debug_image", 5, [&](const sensor_msgs::Image::ConstPtr& image) {
+        check(*image);
+        ++led_images;
       });
   std::uint32_t seq = 400;
-  EXPECT_TRUE(waitFor([&] { bottom_pub_.publish(toMsg(bottom, seq++)); },
-                      [&] { return debug_images > 0; }, 10.0));
+  EXPECT_TRUE(waitFor(
+      [&] {
+        bottom_pub_.publish(toMsg(bottom, seq++));
+        front_pub_.publish(toMsg(front, seq++));
+      },
+      [&] { return h_images > 0 && led_images > 0; }, 10.0));
 }
 
 TEST(VisionNodeletLoad, UnreadableReferenceFailsTheLoad) {
