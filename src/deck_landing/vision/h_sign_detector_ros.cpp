@@ -109,9 +109,17 @@ void HSignDetectorRos::onImage(const sensor_msgs::ImageConstPtr& image) {
     return;
   }
   const cv::Mat frame = bgrView(*image, &rgb_buffer_);
-  {
+  try {
     std::lock_guard<std::mutex> lock(detector_mutex_);
     detector_->detect(frame, &result_);
+  } catch (const cv::Exception& error) {
+    // Not expected after the checks above; a frame OpenCV cannot handle must not stop the node.
+    ++bad_images_;
+    std_msgs::UInt64 count;
+    count.data = bad_images_;
+    bad_images_pub_.publish(count);
+    ROS_WARN_THROTTLE(1.0, "h_sign_detector: detection failed on a frame: %s", error.what());
+    result_ = {};
   }
   if (result_.found) {
     detection.found = true;
