@@ -18,6 +18,7 @@ leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [
 h_lost_timeout_s: 0.5          # hover/land: H unseen this long above the commit height: go-around [s]
 hover_tolerance_m: 0.1         # settled over the H within this horizontal offset [m]
 hover_settle_s: 2.0            # settled this long: land [s]
+land_drift_m: 0.3              # landing: this far off the H above the commit height: hover again [m]
 reacquire_timeout_s: 3.0       # go-around: H unseen this long at hover altitude: search again [s]
 max_go_arounds: 3              # go-arounds allowed per mission [count]
 safe_end: hover                # after too many go-arounds: "hover" where it is, or "land" in place

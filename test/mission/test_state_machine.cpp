@@ -294,6 +294,29 @@ TEST(MissionStateMachine, LandCommitsAtTheCommitHeightAndLands) {
   EXPECT_EQ(s.lands_sent, 2);
 }
 
+TEST(MissionStateMachine, DriftingOffTheHWhileLandingHoversAgain) {
+  Script s;
+  s.toLand();
+  s.altitude_m = 0.6;
+  s.offset_m = 0.25;  // within the drift bound: keep landing
+  s.runFor(0.5, [&] { EXPECT_EQ(s.last.phase, Phase::kLand); });
+  s.offset_m = 0.35;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kHover);
+  EXPECT_EQ(s.last.reason, "drifted");
+  EXPECT_FALSE(s.last.descend);
+  EXPECT_EQ(s.last.go_arounds, 0u);
+  EXPECT_EQ(s.lands_sent, 0);
+  // Below the commit height a drift no longer matters: the landing is committed.
+  s.offset_m = 0.05;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLand, 3.0));
+  s.altitude_m = 0.2;
+  s.offset_m = 0.35;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kLand);
+  EXPECT_TRUE(s.last.send_land);
+}
+
 TEST(MissionStateMachine, LandedByTimeoutWhenTheAltitudeNeverReadsTouchdown) {
   Script s;
   s.toLand();
@@ -571,6 +594,10 @@ TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {
   p.altitude_hold.kp = -0.5;
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("altitude_hold_kp", 0), 0u) << why;
+  p = params();
+  p.land_drift_m = 0.05;  // below the hover tolerance: it would bounce between hover and land
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("land_drift_m", 0), 0u) << why;
   p = params();
   p.limits.max_tilt_rad = 0.0;
   EXPECT_FALSE(p.isValid(&why));

@@ -13,6 +13,8 @@
 //   with the safe end chosen by `safe_end`: kHover holds zero attitude and zero vertical speed
 //   where it is; kLandInPlace descends with zero attitude and calls land once at or below the
 //   commit height.
+// - land: drifted more than land_drift_m off the H above the commit height -> hover again to
+//   re-settle ("drifted"), not counted as a go-around.
 // - land: at or below the commit height the H is expected to leave the image: its loss, the
 //   landing controller's request, or the height itself commits ("land_committed"): the
 //   platform's land function is called (repeated every land_repeat_s) until touchdown.
@@ -82,6 +84,7 @@ struct MissionParams {
   double h_lost_timeout_s = 0.5;        ///< hover/land: H unseen this long -> go-around [s]
   double hover_tolerance_m = 0.1;       ///< settled: horizontal offset to the H below this [m]
   double hover_settle_s = 2.0;          ///< settled this long -> land [s]
+  double land_drift_m = 0.3;  ///< land: offset beyond this above the commit height -> hover [m]
   double reacquire_timeout_s =
       3.0;                 ///< go-around: H unseen this long at hover altitude -> search [s]
   int max_go_arounds = 3;  ///< go-arounds allowed in one mission, >= 0

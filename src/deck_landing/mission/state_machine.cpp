@@ -69,6 +69,7 @@ bool MissionParams::isValid(std::string* why) const {
                   {"leds_lost_timeout_s", leds_lost_timeout_s},
                   {"h_lost_timeout_s", h_lost_timeout_s},
                   {"hover_tolerance_m", hover_tolerance_m},
+                  {"land_drift_m", land_drift_m},
                   {"reacquire_timeout_s", reacquire_timeout_s},
                   {"land_in_place_speed_mps", land_in_place_speed_mps},
                   {"stale_timeout_s", stale_timeout_s},
@@ -102,6 +103,9 @@ bool MissionParams::isValid(std::string* why) const {
   if (commit_height_m >= hover_altitude_m) {
     return fail(why, "commit_height_m must be below hover_altitude_m");
   }
+  if (land_drift_m <= hover_tolerance_m) {
+    return fail(why, "land_drift_m must be above hover_tolerance_m");
+  }
   if (touchdown_height_m >= commit_height_m) {
     return fail(why, "touchdown_height_m must be below commit_height_m");
   }
@@ -127,6 +131,7 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("h_lost_timeout_s", p.h_lost_timeout_s);
   visit("hover_tolerance_m", p.hover_tolerance_m);
   visit("hover_settle_s", p.hover_settle_s);
+  visit("land_drift_m", p.land_drift_m);
   visit("reacquire_timeout_s", p.reacquire_timeout_s);
   visit("land_in_place_speed_mps", p.land_in_place_speed_mps);
   visit("stale_timeout_s", p.stale_timeout_s);
@@ -294,6 +299,9 @@ void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh
           commit("land_requested");
         } else if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
           goAroundOrSafeEnd(t);  // never land blind above the commit height
+        } else if (h_fresh && estimate_fresh && in.estimate.position_valid &&
+                   in.estimate.horizontal_offset_m > params_.land_drift_m) {
+          enter(Phase::kHover, "drifted", t);  // re-settle rather than land off the H
         }
       } else if (altitude_ok && altitude <= params_.touchdown_height_m) {
         enter(Phase::kLanded, "touchdown", t);
