@@ -1,5 +1,6 @@
 #include "deck_sim/ros/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -113,6 +114,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   front_optical_frame_ = frameParam(private_nh_, "front_camera_frame", "front_camera_optical");
   bottom_optical_frame_ = frameParam(private_nh_, "bottom_camera_frame", "bottom_camera_optical");
   sonar_frame_ = frameParam(private_nh_, "sonar_frame", "sonar");
+  body_from_truth_ = private_nh_.param("body_from_truth", false);
 
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
@@ -140,6 +142,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
+  timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
   cmd_sub_ =
       nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
   takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
@@ -148,6 +151,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publishStatic();
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
+  timeouts_pub_.publish(zero);
 
   thread_ = std::thread(&SimulatorRos::loop, this);
 }
@@ -202,7 +206,7 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
     ROS_WARN_THROTTLE(
         1.0,
         "simulator: ignored a command with a NaN or inf channel (%llu so far); the drone "
-        "keeps the last valid command and hovers when it ages",
+        "hovers",
         static_cast<unsigned long long>(rejected_commands_));
   } else if (result == CommandResult::kClamped) {
     ++clamped_commands_;
@@ -268,11 +272,19 @@ void SimulatorRos::loop() {
     if (lockstep_) {
       // Wait for the answer to the last tick, unless nobody commands the drone.
       std::unique_lock<std::mutex> lock(tick_mutex_);
-      if (!answered_ && cmd_sub_.getNumPublishers() > 0) {
+      // A controller that has just connected never saw the last tick: do not wait for it.
+      const bool commanded = cmd_sub_.getNumPublishers() > 0;
+      const bool just_connected = commanded && !was_commanded_;
+      was_commanded_ = commanded;
+      if (!answered_ && commanded && !just_connected) {
         const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
                                            [this] { return answered_ || stop_; });
         if (!got) {
+          answered_ = true;  // give this tick up and step on to the next one
           ++lockstep_timeouts_;
+          std_msgs::UInt64 count;
+          count.data = lockstep_timeouts_;
+          timeouts_pub_.publish(count);
           ROS_WARN_THROTTLE(
               5.0,
               "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
@@ -292,7 +304,6 @@ void SimulatorRos::loop() {
       break;
 
     out.clear();
-    bool tick = false;
     FlightMode mode;
     {
       std::lock_guard<std::mutex> lock(sim_mutex_);
@@ -301,12 +312,17 @@ void SimulatorRos::loop() {
       sim_->setCameraEnabled(Camera::kBottom, bottom_pub_.getNumSubscribers() > 0);
       sim_->advanceSteps(chunk_steps_, &out);
       now_s = sim_->timeS();
-      tick = sim_->stepIndex() % sim_->stepsPerCameraFrame() == 0;
       mode = sim_->flightMode();
     }
-    if (tick) {
+    // The sensor tick a controller answers is a published camera frame, stamped with its capture
+    // time: with latency the frame comes out later than it was taken, and a dropped frame is no
+    // tick at all (nobody would answer it).
+    double newest_frame_s = -1.0;
+    for (const CameraFrame& f : out.frames)
+      newest_frame_s = std::max(newest_frame_s, f.stamp_s);
+    if (newest_frame_s >= 0.0) {
       std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = now_s;
+      last_tick_s_ = newest_frame_s;
       answered_ = false;
     }
     publish(out, now_s);
@@ -355,6 +371,13 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     t.child_frame_id = deck_frame_;
     t.transform = toTransform(truth.deck.pose);
     transforms.push_back(t);
+    if (body_from_truth_) {
+      // Without an estimator: B is the truth, so the cameras hang off N in rviz.
+      t.header.frame_id = body_truth_frame_;
+      t.child_frame_id = body_frame_;
+      t.transform = toTransform(Eigen::Isometry3d::Identity());
+      transforms.push_back(t);
+    }
   }
   if (!transforms.empty())
     tf_.sendTransform(transforms);

@@ -161,16 +161,27 @@ TEST(Drone, WatchdogHoversHalfASecondAfterTheLastCommand) {
 TEST(Drone, NonFiniteCommandsAreRejected) {
   auto world = flyingAt(Eigen::Vector3d(0.0, 0.0, 1.0), 0.0);
   AttitudeSetpoint cmd;
+  cmd.pitch_rad = 0.15;
+  cmd.vertical_speed_mps = 0.3;
+  fly(world.get(), cmd, 0.5);
+  cmd = AttitudeSetpoint();
   cmd.vertical_speed_mps = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(world->setCommand(cmd), CommandResult::kRejected);
   cmd.vertical_speed_mps = 0.0;
   cmd.roll_rad = std::numeric_limits<double>::infinity();
   EXPECT_EQ(world->setCommand(cmd), CommandResult::kRejected);
-  wait(world.get(), 2.0);
+  const double rejected_at_z = world->droneState().pose.translation().z();
+  // Hovering at once (not after the 0.5 s watchdog): level within 0.4 s, climbing stopped.
+  wait(world.get(), 0.4);
+  EXPECT_FALSE(world->watchdogActive());
+  EXPECT_LT(std::fabs(world->droneState().attitude.pitch_rad), 0.15 * std::exp(-0.4 / 0.15) + 1e-3);
+  wait(world.get(), 1.6);
   const DroneState s = world->droneState();
   EXPECT_TRUE(s.pose.translation().allFinite());
-  EXPECT_NEAR(s.pose.translation().z(), 1.0, 0.01);
+  EXPECT_NEAR(s.pose.translation().z(), rejected_at_z, 0.1);  // less than the 0.3 m/s would give
+  EXPECT_NEAR(s.velocity_mps.z(), 0.0, 0.01);
   EXPECT_NEAR(s.attitude.roll_rad, 0.0, 1e-3);
+  EXPECT_NEAR(s.attitude.pitch_rad, 0.0, 1e-3);
 }
 
 TEST(Drone, TakeoffClimbsAndLandStopsTheRotorsOnContact) {
@@ -184,6 +195,10 @@ TEST(Drone, TakeoffClimbsAndLandStopsTheRotorsOnContact) {
   EXPECT_NEAR(world.droneState().pose.translation().z(),
               floor_z + DroneParams().lens_above_bottom_m, 2e-3);
   EXPECT_FALSE(world.land());
+  // Resting: no creep over a minute.
+  const Eigen::Vector3d rest = world.droneState().pose.translation();
+  wait(&world, 60.0);
+  EXPECT_LT((world.droneState().pose.translation() - rest).norm(), 1e-4);
   ASSERT_TRUE(world.takeoff());
   wait(&world, 4.0);
   EXPECT_EQ(world.mode(), FlightMode::kFlying);
@@ -313,4 +328,42 @@ TEST(Imu, YawDriftsAtTheFlyingAndStandingRates) {
   EXPECT_NEAR(standing.attitude.roll_rad, s.attitude.roll_rad, 1e-12);
   // Hovering: the accelerometer reads the specific force, -g along z_B.
   EXPECT_NEAR(standing.linear_acceleration_mps2.z(), -9.81, 0.2);
+}
+
+TEST(Drone, RestsOnASailingShipDeck) {
+  ShipParams ship;
+  ship.forward_speed_mps = 1.5;
+  ship.heave = {{0.3, 8.0, 0.0}};
+  ship.roll = {{0.05, 9.0, 1.0}};
+  auto deck = std::make_shared<ShipDeck>(ship, Eigen::Vector3d::Zero(), 0.0);  // sailing north
+  WorldParams params;
+  params.floor_height_m = -3.0;
+  params.deck_size_m = Eigen::Vector2d(20.0, 10.0);
+  DroneStart start;
+  start.position_m = Eigen::Vector3d(0.5, 0.5, 0.0);
+  World world(params, DroneParams(), deck, start);
+  wait(&world, 1.0);
+  ASSERT_EQ(world.contact(), Surface::kDeck);
+  const Eigen::Vector3d on_deck =
+      world.deckState().pose.inverse() * world.droneState().pose.translation();
+  wait(&world, 10.0);
+  EXPECT_EQ(world.contact(), Surface::kDeck);
+  const Eigen::Vector3d later =
+      world.deckState().pose.inverse() * world.droneState().pose.translation();
+  EXPECT_LT((later - on_deck).norm(), 0.05);  // carried 15 m north with the deck
+  EXPECT_GT(world.droneState().pose.translation().y(), 15.0);
+}
+
+TEST(Drone, SteadyWindPushesAHoveringDroneDownwind) {
+  DroneStart start;
+  start.position_m = Eigen::Vector3d(0.0, -2.0, 1.0);
+  start.flying = true;
+  World world(WorldParams(), DroneParams(), stationary(), start);
+  world.setWind(Eigen::Vector3d(1.0, 0.0, 0.0));  // 1 m/s toward east
+  wait(&world, 8.0);
+  const DroneState s = world.droneState();
+  // Linear drag: the drone drifts at the wind's speed once the transient (m / c = 1.2 s) is over.
+  EXPECT_NEAR(s.velocity_mps.x(), 1.0, 0.02);
+  EXPECT_NEAR(s.velocity_mps.y(), 0.0, 0.01);
+  EXPECT_NEAR(s.pose.translation().z(), 1.0, 0.02);
 }

@@ -87,13 +87,18 @@ class Harness {
           record("deck", m->header.stamp);
         }));
     subs_.push_back(nh_.subscribe<rosgraph_msgs::Clock>(
-        "/clock", 1000, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
+        "/clock", 1000,
+        [this](const rosgraph_msgs::Clock::ConstPtr& m) {
           clock_monotonic_ = clock_monotonic_ && m->clock >= clock_;
           clock_ = m->clock;
-        }));
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     subs_.push_back(nh_.subscribe<std_msgs::String>(
         "simulator/flight_mode", 10,
         [this](const std_msgs::String::ConstPtr& m) { mode_ = m->data; }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
+        "simulator/lockstep_timeouts", 10,
+        [this](const std_msgs::UInt64::ConstPtr& m) { timeouts_ = m->data; }));
     subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
         "simulator/rejected_commands", 10,
         [this](const std_msgs::UInt64::ConstPtr& m) { rejected_ = m->data; }));
@@ -126,6 +131,7 @@ class Harness {
   nav_msgs::Odometry odom_;
   std::string mode_;
   std::uint64_t rejected_ = 0;
+  std::uint64_t timeouts_ = 0;
   double front_fx_ = 0, bottom_fx_ = 0;
   float range_ = 0;
 };
@@ -171,7 +177,9 @@ TEST(Simulator, PublishesEveryTopicAtItsRateInSimTime) {
                buffer.canTransform("N", "deck", ros::Time(0)) &&
                buffer.canTransform("B", "front_camera_optical", ros::Time(0)) &&
                buffer.canTransform("B", "bottom_camera_optical", ros::Time(0)) &&
-               buffer.canTransform("B", "sonar", ros::Time(0));
+               buffer.canTransform("B", "sonar", ros::Time(0)) &&
+               // body_from_truth: the cameras hang off N through B_truth
+               buffer.canTransform("N", "bottom_camera_optical", ros::Time(0));
       },
       10.0));
 }
@@ -186,6 +194,11 @@ TEST(Simulator, LockstepWaitsForTheAnswer) {
   // No answer: within the 3 s timeout the clock stays at the last tick (one chunk of slack).
   waitFor([] { return false; }, 1.0);
   EXPECT_LE(simNow() - frozen, 0.051) << "the simulation ran ahead without answers";
+  // After the 3 s timeout it gives the tick up and steps on to the next (one period, not one
+  // chunk).
+  const double before_timeout = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > before_timeout + 0.04; }, 8.0));
+  EXPECT_GE(simNow() - before_timeout, 0.05 - 1e-6);
   h.answering_ = true;
   deck_landing::AttitudeCommand c;
   c.header.stamp = h.clock_;
@@ -222,6 +235,42 @@ TEST(Simulator, AnswersTakeoffCommandAndLand) {
   ASSERT_TRUE(waitFor([&] { return simNow() > t1 + 0.5; }, 10.0));
   EXPECT_TRUE(std::isfinite(h.odom_.pose.pose.position.z));
   EXPECT_LT(h.odom_.pose.pose.position.z, 0.0);  // back on the floor (or the deck edge)
+}
+
+// Run by simulator_faults.test only: 120 ms latency and 20 % drops, answered by image stamp.
+TEST(SimulatorFaults, LatencyAndDropsDoNotStallTheLockstep) {
+  Harness& h = *harness;
+  // In step: frames arrive and are answered (a connection made while the simulation runs may cost
+  // a timeout or two first).
+  ASSERT_TRUE(waitFor(
+      [&] { return h.stamps_.count("bottom_image") && h.stamps_["bottom_image"].size() > 5; },
+      40.0));
+  const double sim0 = simNow();
+  const std::uint64_t timeouts0 = h.timeouts_;
+  ASSERT_TRUE(waitFor([&] { return simNow() > sim0 + 3.0; }, 30.0)) << "stuck at " << simNow();
+  // Every delayed frame was answered in time and no dropped frame was waited for.
+  EXPECT_EQ(h.timeouts_, timeouts0);
+  const double rate = h.rate("bottom_image", sim0);
+  EXPECT_GT(rate, 12.0);  // 20 Hz less the drops
+  EXPECT_LT(rate, 19.0);
+
+  // The latency: answer by hand, once the clock has settled. The simulator waits for the answer
+  // at the step the frame came out, 120 ms after its capture.
+  h.answering_ = false;
+  ros::WallDuration(0.2).sleep();
+  ros::spinOnce();
+  for (int frame = 0; frame < 5; ++frame) {
+    const size_t seen = h.stamps_["bottom_image"].size();
+    deck_landing::AttitudeCommand answer;  // to the last frame, so that the next one comes
+    answer.header.stamp = ros::Time(h.stamps_["bottom_image"].back());
+    h.cmd_pub_.publish(answer);
+    ASSERT_TRUE(waitFor([&] { return h.stamps_["bottom_image"].size() > seen; }, 10.0));
+    const double stamp = h.stamps_["bottom_image"].back();
+    waitFor([&] { return simNow() >= stamp + 0.12 - 1e-6; }, 1.0);
+    waitFor([] { return false; }, 0.05);  // and stays there: the simulator waits for us
+    EXPECT_NEAR(simNow() - stamp, 0.12, 1e-6) << "frame stamped " << stamp;
+  }
+  h.answering_ = true;
 }
 
 // Run by paced.test only (see its --gtest_filter): simulated time follows the real-time factor.

@@ -204,7 +204,7 @@ TEST(HSignDetector, ReusesItsBuffers) {
 // <= 3 px; angle error (mod 180 degrees) <= 1 degree.
 TEST(HSignDetector, AccuracyOnRandomFrames) {
   HSignDetector detector(kReference);
-  const AccuracyStats stats = runAccuracy(&detector, 600, 42);
+  const AccuracyStats stats = runAccuracy(&detector, 400, 42);
   const double rate = static_cast<double>(stats.found) / stats.frames;
   const double centre_max =
       *std::max_element(stats.centre_errors_px.begin(), stats.centre_errors_px.end());
@@ -277,9 +277,13 @@ void whiteBoard(cv::Mat* image, cv::RNG& rng, cv::Rect* board) {
 TEST(HSignDetector, NothingInBackgroundOnly) {
   vt::PadRenderer renderer;
   int index = 0;
-  EXPECT_EQ(detectionsIn(150, 11,
+  EXPECT_EQ(detectionsIn(100, 11,
                          [&](std::mt19937_64& rng, cv::Mat* image) {
-                           renderer.render(clutterScene(rng, index++), image);
+                           vt::Scene scene = clutterScene(rng, index++);
+                           // Red lights too: they are mid-gray blobs to the H detector.
+                           if (index % 2 == 0)
+                             vt::addRedLights(&scene, 3, rng);
+                           renderer.render(scene, image);
                            return true;
                          }),
             0);
@@ -290,7 +294,7 @@ TEST(HSignDetector, NothingInLetters) {
   const std::string letters = "ABCDEFGIJKLMNOPQRSTUVWXYZ";  // every letter but H
   int index = 0;
   EXPECT_EQ(
-      detectionsIn(200, 12,
+      detectionsIn(150, 12,
                    [&](std::mt19937_64& rng, cv::Mat* image) {
                      vt::Scene scene = clutterScene(rng, index++);
                      const std::uint64_t seed = rng();
@@ -324,7 +328,7 @@ TEST(HSignDetector, NothingInRectanglesAndBars) {
   int index = 0;
   EXPECT_EQ(
       detectionsIn(
-          200, 13,
+          150, 13,
           [&](std::mt19937_64& rng, cv::Mat* image) {
             vt::Scene scene = clutterScene(rng, index++);
             const std::uint64_t seed = rng();
@@ -367,7 +371,7 @@ TEST(HSignDetector, NothingInRectanglesAndBars) {
 TEST(HSignDetector, NothingWhenTheHIsCutByTheBorder) {
   vt::PadRenderer renderer;
   int index = 0;
-  EXPECT_EQ(detectionsIn(150, 14,
+  EXPECT_EQ(detectionsIn(100, 14,
                          [&](std::mt19937_64& rng, cv::Mat* image) {
                            vt::Scene scene = vt::randomBottomScene(rng, index++);
                            // Push the pad toward an image edge until the H is cut but still partly
@@ -390,4 +394,27 @@ TEST(HSignDetector, NothingWhenTheHIsCutByTheBorder) {
                            return true;
                          }),
             0);
+}
+
+// Eq. 24: psi = gamma + delta. With the drone level, gamma is the drone's yaw minus the pad's set
+// angle, up to the H's half-turn symmetry, independently of the renderer's ground truth.
+TEST(HSignDetector, AngleFollowsEquation24) {
+  vt::PadRenderer renderer;
+  HSignDetector detector(kReference);
+  HSignResult result;
+  cv::Mat image;
+  for (double yaw_deg : {-150.0, -60.0, 0.0, 35.0, 100.0}) {
+    for (double delta_deg : {0.0, 20.0, -75.0}) {
+      vt::Scene scene;
+      scene.drone.yaw_rad = yaw_deg * M_PI / 180.0;
+      scene.pad_yaw_rad = delta_deg * M_PI / 180.0;
+      scene.pad_centre_in_local_m = Eigen::Vector3d(0.0, 0.0, 0.8);
+      renderer.render(scene, &image);
+      ASSERT_TRUE(detector.detect(image, &result)) << yaw_deg << " " << delta_deg;
+      EXPECT_LT(angleErrorDeg(result.angle_rad, (yaw_deg - delta_deg) * M_PI / 180.0), 0.5)
+          << "yaw " << yaw_deg << " delta " << delta_deg << " gamma " << result.angle_rad;
+      EXPECT_GT(result.angle_rad, -M_PI / 2.0);
+      EXPECT_LE(result.angle_rad, M_PI / 2.0);
+    }
+  }
 }

@@ -1,10 +1,11 @@
 // ROS wrapper of deck_sim::Simulation: owns the simulated clock (/clock), publishes the sensors,
 // ground truth and tf, and takes ardrone_autonomy-like commands. See README_parts/sim.md.
 //
-// Modes: lockstep (default) advances one control period (one camera frame) only after a `cmd`
-// answering the last sensor tick has arrived (header.stamp >= the tick's stamp), or after
-// ~lockstep_timeout_s of wall time, or at once when nobody publishes `cmd`; paced runs at
-// ~real_time_factor.
+// Modes: lockstep (default) stops after each published camera frame (the sensor tick) until a
+// `cmd` answering it has arrived (header.stamp >= the frame's capture stamp, or a zero stamp), or
+// ~lockstep_timeout_s of wall time has passed, and does not wait when nobody publishes `cmd`;
+// between ticks it runs as fast as it can, so one answered tick buys one control period (50 ms).
+// Paced mode runs at ~real_time_factor times the wall clock.
 #pragma once
 
 #include <atomic>
@@ -53,6 +54,7 @@ class SimulatorRos {
   double real_time_factor_ = 1.0;
   double lockstep_timeout_s_ = 1.0;
   double duration_s_ = 0.0;
+  bool body_from_truth_ = false;
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
   std::string front_optical_frame_, bottom_optical_frame_, sonar_frame_;
 
@@ -61,6 +63,7 @@ class SimulatorRos {
   std::condition_variable tick_cv_;
   double last_tick_s_ = -1.0;
   bool answered_ = true;
+  bool was_commanded_ = false;  // cmd had a publisher at the last tick
   std::uint64_t lockstep_timeouts_ = 0;
 
   std::uint64_t rejected_commands_ = 0;
@@ -68,7 +71,8 @@ class SimulatorRos {
 
   image_transport::ImageTransport it_;
   image_transport::CameraPublisher front_pub_, bottom_pub_;
-  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
+      timeouts_pub_;
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
