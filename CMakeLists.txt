@@ -123,6 +123,10 @@ if(CATKIN_ENABLE_TESTING)
     DECK_LANDING_INCLUDE_ROOT="${PROJECT_SOURCE_DIR}/include")
 endif()
 
+catkin_install_python(PROGRAMS scripts/trial_recorder
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/deck_landing_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml controller_plugins.xml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

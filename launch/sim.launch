@@ -11,6 +11,7 @@
   <arg name="duration" default="0.0"/>            <!-- simulated seconds to run; 0 forever -->
   <arg name="lockstep_timeout" default="1.0"/>    <!-- wall seconds to wait for an answering cmd -->
   <arg name="body_from_truth" default="$(arg rviz)"/>  <!-- tf B_truth -> B when no estimator runs -->
+  <arg name="hold_until_connected" default="false"/>  <!-- lockstep: clock held until cmd and cameras connect -->
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="start_manager" default="true"/>
 
@@ -26,6 +27,7 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="duration_s" value="$(arg duration)"/>
     <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
+    <param name="hold_until_connected" value="$(arg hold_until_connected)"/>
     <param name="body_from_truth" value="$(arg body_from_truth)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>

@@ -10,7 +10,7 @@
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/approach_paper_start.yaml"/>
   <arg name="seed" default="-1"/>
-  <arg name="rviz" default="$(eval env('DISPLAY') != '')"/>
+  <arg name="rviz" default="$(eval optenv('DISPLAY', '') != '')"/>
   <arg name="rate" default="1.0"/>
   <arg name="auto_start" default="true"/>
   <arg name="duration" default="0.0"/>
@@ -26,6 +26,7 @@
     <arg name="rate" value="$(eval arg('rate') if float(arg('rate')) > 0.0 else 1.0)"/>
     <arg name="duration" value="$(arg duration)"/>
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <arg name="hold_until_connected" value="true"/>
     <arg name="manager" value="$(arg manager)"/>
   </include>
 
@@ -40,6 +41,13 @@
   <node pkg="nodelet" type="nodelet" name="estimator"
         args="load deck_landing/Estimator $(arg manager)" output="screen" required="true">
     <rosparam command="load" file="$(find deck_landing)/config/estimator.yaml"/>
+    <!-- The simulator's IMU reports B (x forward, y right, z down) in N. -->
+    <param name="imu_body_frame" value="frd"/>
+    <param name="imu_world_frame" value="enu"/>
+    <!-- Under lockstep the sensor messages of a step can arrive before /clock reaches their stamp. -->
+    <param name="future_tolerance_s" value="0.1"/>
+    <!-- One estimate, hence one command, per camera tick: what lockstep waits for. -->
+    <param name="publish_on_detections" value="true"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="frame_broadcaster"
         args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true">

@@ -104,6 +104,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   lockstep_timeout_s_ = private_nh_.param("lockstep_timeout_s", 1.0);
   if (!std::isfinite(lockstep_timeout_s_) || lockstep_timeout_s_ <= 0.0)
     throw std::invalid_argument("parameter ~lockstep_timeout_s must be positive [s]");
+  hold_until_connected_ = private_nh_.param("hold_until_connected", false);
   duration_s_ = private_nh_.param("duration_s", 0.0);
   if (!std::isfinite(duration_s_) || duration_s_ < 0.0)
     throw std::invalid_argument("parameter ~duration_s must not be negative (0: run forever) [s]");
@@ -268,6 +269,16 @@ void SimulatorRos::loop() {
       announced_done = true;
       ros::WallDuration(0.05).sleep();
       continue;
+    }
+    if (lockstep_ && hold_until_connected_) {
+      if (cmd_sub_.getNumPublishers() == 0 || front_pub_.getNumSubscribers() == 0 ||
+          bottom_pub_.getNumSubscribers() == 0) {
+        ROS_INFO_THROTTLE(5.0, "simulator: holding the clock until cmd and both cameras connect");
+        ros::WallDuration(0.01).sleep();
+        continue;
+      }
+      hold_until_connected_ = false;
+      ROS_INFO("simulator: cmd and both cameras connected; the clock runs");
     }
     if (lockstep_) {
       // Wait for the answer to the last tick, unless nobody commands the drone.

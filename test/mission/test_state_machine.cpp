@@ -197,6 +197,37 @@ TEST(MissionStateMachine, SearchYawsInPlaceUntilTheLedsAreFound) {
   EXPECT_FALSE(s.last.reset_controller);
 }
 
+TEST(MissionStateMachine, SearchWidensAfterEachFullTurnUpToItsCeiling) {
+  dm::MissionParams p;
+  p.search_climb_step_m = 0.5;
+  p.max_search_altitude_m = 2.8;
+  Script s(p);
+  s.toSearch();
+  const double turn_s = 2.0 * M_PI / p.search_yaw_rate_radps;
+  s.runFor(turn_s - 0.2);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.0);  // the first turn at the paper's 2 m
+  s.runFor(0.4);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.5);
+  EXPECT_GT(s.last.command.vertical_speed_mps, 0.0);  // climbs toward it
+  s.runFor(turn_s);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.8);  // capped
+  s.runFor(3 * turn_s);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.8);
+  EXPECT_EQ(s.last.phase, Phase::kSearch);
+}
+
+TEST(MissionStateMachine, SearchAltitudeParametersAreValidated) {
+  dm::MissionParams p;
+  std::string why;
+  p.max_search_altitude_m = 1.5;  // below the search altitude
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_NE(why.find("max_search_altitude_m"), std::string::npos);
+  p = dm::MissionParams();
+  p.search_climb_step_m = -0.1;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_NE(why.find("search_climb_step_m"), std::string::npos);
+}
+
 TEST(MissionStateMachine, SearchTimesOutWhenAsked) {
   dm::MissionParams p;
   p.search_timeout_s = 5.0;

@@ -25,6 +25,10 @@ namespace deck_landing {
 /// The parameters of the wrapper itself (the estimator's are EstimatorParams).
 struct EstimatorRosParams {
   double publish_rate_hz = 30.0;  ///< state_estimate rate, in ROS time [Hz]
+  /// Instead of the timer: one estimate per camera tick, stamped with the tick, once the LED and
+  /// the H detection of that tick have both arrived (or the one whose topic has a publisher). A
+  /// lockstep simulator then gets exactly one answer per tick: fast and deterministic.
+  bool publish_on_detections = false;
   std::string frame_id = "L";     ///< header.frame_id of state_estimate
   /// How the IMU's orientation and vectors are expressed: world "enu" (REP-103) or "ned" (L);
   /// body "flu" (REP-103 base_link) or "frd" (the paper's B).
@@ -57,6 +61,10 @@ class EstimatorRos {
   void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
+  /// publish_on_detections: publishes once every detection stream has reached `stamp`.
+  void publishIfTickComplete(const ros::Time& stamp);
+  /// Publishes the estimate at `stamp_s` unless it has a non-finite field.
+  void publishEstimate(double stamp_s);
   /// Warns (throttled) about the rejections since the last call and publishes the counters.
   void reportRejections();
 
@@ -71,6 +79,7 @@ class EstimatorRos {
   ros::WallTime last_report_;
   bool front_info_applied_ = false;
   bool bottom_info_applied_ = false;
+  ros::Time last_led_stamp_, last_h_stamp_, last_published_tick_;  ///< publish_on_detections
 
   ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
   ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_;

@@ -80,6 +80,11 @@ struct MissionParams {
   double takeoff_timeout_s = 10.0;      ///< not airborne by then -> aborted [s], > 0
   double search_yaw_rate_radps = 0.35;  ///< yaw in place while searching, positive right [rad/s]
   double search_timeout_s = 0.0;        ///< LEDs not found by then -> aborted [s] (0: never)
+  /// After each full turn without the LEDs, search this much higher [m] (0: stay): the front
+  /// camera sees the ground at most one altitude ahead (its view's upper edge is 45 degrees down),
+  /// so a platform farther than the search altitude needs a higher search.
+  double search_climb_step_m = 0.5;
+  double max_search_altitude_m = 3.0;  ///< the widening search's ceiling [m], >= search_altitude_m
   double leds_lost_timeout_s = 0.5;     ///< approach: LEDs unseen this long -> search [s]
   double h_lost_timeout_s = 0.5;        ///< hover/land: H unseen this long -> go-around [s]
   double hover_tolerance_m = 0.1;       ///< settled: horizontal offset to the H below this [m]
@@ -185,6 +190,9 @@ class MissionStateMachine {
   void goAroundOrSafeEnd(double time_s);
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
   bool inFlight() const;
+
+  /// The search altitude after `time_in_search_s` of searching (widening after each full turn).
+  double searchAltitude(double time_in_search_s) const;
 
   MissionParams params_;
   control::Pid altitude_hold_;

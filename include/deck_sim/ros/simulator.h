@@ -53,6 +53,9 @@ class SimulatorRos {
   bool lockstep_ = true;
   double real_time_factor_ = 1.0;
   double lockstep_timeout_s_ = 1.0;
+  /// Lockstep: hold the clock at its start until `cmd` has a publisher and both cameras have a
+  /// subscriber, so that a whole pipeline starts from the same simulated instant every run.
+  bool hold_until_connected_ = false;
   double duration_s_ = 0.0;
   bool body_from_truth_ = false;
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;

@@ -96,6 +96,7 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
   load(pnh, "kf2/reinit_after_gated", &p->kf2.reinit_after_gated);
 
   load(pnh, "publish_rate_hz", &r->publish_rate_hz);
+  load(pnh, "publish_on_detections", &r->publish_on_detections);
   load(pnh, "frame_id", &r->frame_id);
   load(pnh, "imu_world_frame", &r->imu_world_frame);
   load(pnh, "imu_body_frame", &r->imu_body_frame);
@@ -224,8 +225,10 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
         nh.subscribe("bottom_camera/camera_info", 1, &EstimatorRos::onBottomInfo, this);
   }
   // A timer in ROS time: under /clock it follows the simulator.
-  timer_ =
-      nh.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &EstimatorRos::onTimer, this);
+  if (!params_.publish_on_detections) {
+    timer_ =
+        nh.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &EstimatorRos::onTimer, this);
+  }
 }
 
 void EstimatorRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -258,8 +261,12 @@ void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
   sample.found = msg->found;
   sample.u_px = msg->u;
   sample.v_px = msg->v;
-  std::lock_guard<std::mutex> lock(mutex_);
-  estimator_->addLedDetection(sample, ros::Time::now().toSec());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_->addLedDetection(sample, ros::Time::now().toSec());
+    last_led_stamp_ = std::max(last_led_stamp_, msg->header.stamp);
+  }
+  if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
 }
 
 void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
@@ -269,8 +276,25 @@ void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
   sample.u_px = msg->u;
   sample.v_px = msg->v;
   sample.angle_rad = msg->angle;
-  std::lock_guard<std::mutex> lock(mutex_);
-  estimator_->addHDetection(sample, ros::Time::now().toSec());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_->addHDetection(sample, ros::Time::now().toSec());
+    last_h_stamp_ = std::max(last_h_stamp_, msg->header.stamp);
+  }
+  if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
+}
+
+void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool led_done = led_sub_.getNumPublishers() == 0 || last_led_stamp_ >= stamp;
+    const bool h_done = h_sub_.getNumPublishers() == 0 || last_h_stamp_ >= stamp;
+    if (!led_done || !h_done || stamp <= last_published_tick_) return;
+    last_published_tick_ = stamp;
+  }
+  // Never earlier than now: the core treats an earlier time as the clock going back. The tick's
+  // stamp is later than now when its frames overtake /clock.
+  publishEstimate(std::max(stamp, ros::Time::now()).toSec());
 }
 
 void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
@@ -341,11 +365,13 @@ void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
            camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
 }
 
-void EstimatorRos::onTimer(const ros::TimerEvent&) {
+void EstimatorRos::onTimer(const ros::TimerEvent&) { publishEstimate(ros::Time::now().toSec()); }
+
+void EstimatorRos::publishEstimate(double stamp_s) {
   StateEstimate msg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    msg = toMessage(estimator_->estimate(ros::Time::now().toSec()), params_.frame_id);
+    msg = toMessage(estimator_->estimate(stamp_s), params_.frame_id);
   }
   if (!ros_checks::allFinite(msg) || !std::isfinite(msg.deck_heave) ||
       !std::isfinite(msg.deck_heave_rate)) {

@@ -89,7 +89,9 @@ bool MissionParams::isValid(std::string* why) const {
   const struct {
     const char* name;
     double value;
-  } non_negative[] = {{"search_timeout_s", search_timeout_s}, {"hover_settle_s", hover_settle_s}};
+  } non_negative[] = {{"search_timeout_s", search_timeout_s},
+                      {"hover_settle_s", hover_settle_s},
+                      {"search_climb_step_m", search_climb_step_m}};
   for (const auto& field : non_negative) {
     if (!std::isfinite(field.value) || field.value < 0.0) {
       return fail(why, std::string(field.name) + " must be a finite number >= 0");
@@ -109,6 +111,9 @@ bool MissionParams::isValid(std::string* why) const {
   if (touchdown_height_m >= commit_height_m) {
     return fail(why, "touchdown_height_m must be below commit_height_m");
   }
+  if (!std::isfinite(max_search_altitude_m) || max_search_altitude_m < search_altitude_m) {
+    return fail(why, "max_search_altitude_m must be a finite number >= search_altitude_m");
+  }
   if (takeoff_altitude_m >= search_altitude_m) {
     return fail(why, "takeoff_altitude_m must be below search_altitude_m");
   }
@@ -127,6 +132,8 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("takeoff_timeout_s", p.takeoff_timeout_s);
   visit("search_yaw_rate_radps", p.search_yaw_rate_radps);
   visit("search_timeout_s", p.search_timeout_s);
+  visit("search_climb_step_m", p.search_climb_step_m);
+  visit("max_search_altitude_m", p.max_search_altitude_m);
   visit("leds_lost_timeout_s", p.leds_lost_timeout_s);
   visit("h_lost_timeout_s", p.h_lost_timeout_s);
   visit("hover_tolerance_m", p.hover_tolerance_m);
@@ -343,6 +350,13 @@ double MissionStateMachine::altitudeHold(double target_m, const MissionInput& in
   return altitude_hold_.update(target_m - in.estimate.altitude_m, dt);
 }
 
+double MissionStateMachine::searchAltitude(double time_in_search_s) const {
+  const double turn_s = 2.0 * M_PI / std::fabs(params_.search_yaw_rate_radps);
+  const double turns = std::floor(std::max(0.0, time_in_search_s) / turn_s);
+  return std::min(params_.max_search_altitude_m,
+                  params_.search_altitude_m + turns * params_.search_climb_step_m);
+}
+
 MissionOutput MissionStateMachine::step(const MissionInput& in) {
   const double t = in.time_s;
   if (fresh(in.leds, t))
@@ -378,11 +392,13 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
       out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
       out.altitude_target_m = params_.search_altitude_m;
       break;
-    case Phase::kSearch:
+    case Phase::kSearch: {
+      const double altitude_m = searchAltitude(t - phase_entry_s_);
       out.command.yaw_rate_radps = params_.search_yaw_rate_radps;
-      out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
-      out.altitude_target_m = params_.search_altitude_m;
+      out.command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
+      out.altitude_target_m = altitude_m;
       break;
+    }
     case Phase::kApproach:
       out.source = CommandSource::kApproach;
       break;
