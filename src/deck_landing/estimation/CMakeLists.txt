@@ -8,6 +8,12 @@ install(TARGETS deck_landing_estimation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
+# Benchmark (built, not a test): the cost per input, as JSON lines for scripts/bench.
+add_executable(bench_estimator bench_estimator.cpp)
+target_link_libraries(bench_estimator deck_landing_estimation)
+deck_landing_warnings(bench_estimator)
+install(TARGETS bench_estimator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 deck_landing_core_gtest(test_estimation_filters
   ${PROJECT_SOURCE_DIR}/test/estimation/test_filters.cpp)
 if(TARGET test_estimation_filters)
