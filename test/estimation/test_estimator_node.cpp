@@ -19,6 +19,7 @@
 #include "deck_landing/HSignDetection.h"
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/estimation/estimator.h"
+#include "deck_landing/estimation/estimator_ros.h"
 #include "deck_landing/geometry/bottom_camera.h"
 #include "deck_landing/geometry/frames.h"
 #include "deck_landing/ros/message_checks.h"
@@ -227,6 +228,73 @@ TEST(EstimatorNode, NanInputsAreCountedAndNeverReachTheOutput) {
   EXPECT_TRUE(waitFor([&] { feeder.publish(false); },
                       [&] { return received > 5 && converged(last); }, 10.0));
   EXPECT_FALSE(any_non_finite);
+}
+
+TEST(EstimatorRos, ABadParameterStopsStartUpNamingIt) {
+  ros::NodeHandle nh;
+  ros::NodeHandle bad("~bad_estimator");
+  bad.setParam("kf2/gate_nis", -3.0);
+  try {
+    deck_landing::EstimatorRos estimator(nh, bad);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("~kf2/gate_nis"), std::string::npos) << error.what();
+  }
+  bad.deleteParam("kf2/gate_nis");
+  bad.setParam("approach_model", "guess");
+  EXPECT_THROW(deck_landing::EstimatorRos(nh, bad), std::invalid_argument);
+  bad.setParam("approach_model", "paper");
+  bad.setParam("publish_rate_hz", 5.0);  // below the 20 Hz the issue asks for
+  EXPECT_THROW(deck_landing::EstimatorRos(nh, bad), std::invalid_argument);
+  bad.deleteParam("publish_rate_hz");
+  EXPECT_NO_THROW(deck_landing::EstimatorRos(nh, bad));
+}
+
+TEST(EstimatorRos, ImuConventionsGiveTheSameSample) {
+  // One attitude, written once as REP-103 (FLU in ENU) and once in the paper's frames (B in L).
+  const dg::EulerAngles a = pose();
+  const Eigen::Matrix3d c_bl = dg::rotationBodyToLocal(a);
+  const Eigen::Matrix3d flu_from_b = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  const Eigen::Vector3d rates_b(0.1, -0.2, 0.3), force_b(0.5, -0.4, -9.7);
+  const auto message = [](const Eigen::Matrix3d& r, const Eigen::Vector3d& w,
+                          const Eigen::Vector3d& f) {
+    sensor_msgs::Imu m;
+    const Eigen::Quaterniond q(r);
+    m.orientation.w = q.w();
+    m.orientation.x = q.x();
+    m.orientation.y = q.y();
+    m.orientation.z = q.z();
+    m.angular_velocity.x = w.x();
+    m.angular_velocity.y = w.y();
+    m.angular_velocity.z = w.z();
+    m.linear_acceleration.x = f.x();
+    m.linear_acceleration.y = f.y();
+    m.linear_acceleration.z = f.z();
+    return m;
+  };
+  deck_landing::EstimatorRosParams rep103, paper;
+  paper.imu_world_frame = "ned";
+  paper.imu_body_frame = "frd";
+  de::ImuSample s1, s2;
+  ASSERT_TRUE(deck_landing::EstimatorRos::toSample(
+      message(dg::rotationLocalToInertial() * c_bl * flu_from_b, flu_from_b * rates_b,
+              flu_from_b * force_b),
+      rep103, &s1));
+  ASSERT_TRUE(deck_landing::EstimatorRos::toSample(message(c_bl, rates_b, force_b), paper, &s2));
+  for (const de::ImuSample* s : {&s1, &s2}) {
+    EXPECT_NEAR(s->roll_rad, a.roll_rad, 1e-9);
+    EXPECT_NEAR(s->pitch_rad, a.pitch_rad, 1e-9);
+    EXPECT_NEAR(s->yaw_rad, a.yaw_rad, 1e-9);
+    EXPECT_TRUE(s->has_rates && s->has_specific_force);
+    EXPECT_LT((s->body_rates_radps - rates_b).norm(), 1e-9);
+    EXPECT_LT((s->specific_force_mps2 - force_b).norm(), 1e-9);
+  }
+  // A message without orientation is refused; one without acceleration says so.
+  sensor_msgs::Imu none = message(c_bl, rates_b, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(deck_landing::EstimatorRos::toSample(none, paper, &s2));
+  EXPECT_FALSE(s2.has_specific_force);
+  none.orientation_covariance[0] = -1.0;
+  EXPECT_FALSE(deck_landing::EstimatorRos::toSample(none, paper, &s2));
 }
 
 int main(int argc, char** argv) {

@@ -42,6 +42,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_estimator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_estimator_node ${PROJECT_NAME}_generate_messages_cpp
       deck_landing_estimator deck_landing_frame_broadcaster)
-    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimation)
+    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimator
+      deck_landing_estimation)
   endif()
 endif()
