@@ -63,7 +63,7 @@ kf1:
 kf2:
   acceleration_sigma_mps2: 0.3   # relative acceleration beyond the IMU's (deck motion, IMU and
                                  # attitude errors) [m/s^2/sqrt(Hz)]
-  acceleration_sigma_no_imu_mps2: 1.5  # the same without the IMU's acceleration [m/s^2/sqrt(Hz)]
+  acceleration_sigma_no_imu_mps2: 0.5  # the same without the IMU's acceleration [m/s^2/sqrt(Hz)]
   yaw_walk_rad2_per_s: 1.5e-4    # yaw random walk: the IMU's drift, about 12 deg/min [rad^2/s]
   initial_velocity_sigma_mps: 0.5  # velocity std at a fix without a prior [m/s]
   initial_yaw_sigma_rad: 0.5     # std of the IMU's yaw prior before the first H [rad]

@@ -31,11 +31,11 @@ de::ImuSample Sensors::imu(const Truth& truth, double dt_s) {
   s.roll_rad = truth.attitude.roll_rad + normal(noise_.attitude_rad);
   s.pitch_rad = truth.attitude.pitch_rad + normal(noise_.attitude_rad);
   s.yaw_rad = dg::wrapAngle(truth.attitude.yaw_rad + yaw_drift_);
-  s.has_rates = true;
+  s.has_rates = imu_vectors;
   s.body_rates_radps = bodyRates(truth.attitude, truth.euler_rates) +
                        Eigen::Vector3d(normal(noise_.gyro_radps), normal(noise_.gyro_radps),
                                        normal(noise_.gyro_radps));
-  s.has_specific_force = true;
+  s.has_specific_force = imu_vectors;
   // f_B = C_L^B (a_L - g_L), g_L = (0, 0, g) in north-east-down.
   const Eigen::Matrix3d c = dg::rotationBodyToLocal(truth.attitude);
   s.specific_force_mps2 = c.transpose() * (truth.accel_mps2 - Eigen::Vector3d(0, 0, kGravity)) +

@@ -62,6 +62,8 @@ class Sensors {
   double imuYawError() const { return yaw_drift_; }
   /// False: report the H and the LEDs wherever they project, inside the image or not.
   bool require_in_image = true;
+  /// False: IMU samples without rates and accelerations (a driver that fills only the orientation).
+  bool imu_vectors = true;
   double normal(double sigma) { return sigma * gauss_(rng_); }
 
   deck_landing::geometry::BottomCameraModel bottom;

@@ -206,6 +206,36 @@ TEST(Estimator, HoverOverTheHTracksTheTruth) {
   EXPECT_EQ(estimator.numericalResets(), 0u);
 }
 
+TEST(Estimator, HoverWithoutImuRatesAndAccelerationsStillTracks) {
+  // The fall-back models: constant velocity in KF2, a random-walk climb rate in KF1. A degraded
+  // mode: checked against the paper's standard deviations (about 1 cm) rather than its maxima.
+  synthetic::Noise noise;
+  synthetic::Sensors sensors(2, noise);
+  sensors.imu_vectors = false;
+  de::Estimator estimator(synthetic::paramsFor(noise));
+  Trajectory trajectory;
+  RunOptions options;
+  options.duration_s = 20.0;
+  double sum_pos = 0.0, sum_z = 0.0, max_yaw = 0.0;
+  int n = 0;
+  run(
+      estimator, sensors, [&](double t) { return trajectory.at(t); }, options,
+      [&](const de::Estimate& e, const Truth& truth) {
+        ASSERT_TRUE(allFinite(e));
+        if (truth.t < 2.0)
+          return;
+        EXPECT_EQ(e.stage, de::Estimate::Stage::kLanding);
+        const auto err = synthetic::error(e, truth);
+        sum_pos += 0.5 * err.head<2>().squaredNorm();
+        sum_z += err(2) * err(2);
+        max_yaw = std::max(max_yaw, std::fabs(err(5)));
+        ++n;
+      });
+  EXPECT_LT(std::sqrt(sum_pos / n), 0.012);
+  EXPECT_LT(std::sqrt(sum_z / n), 0.012);
+  EXPECT_LT(max_yaw, 2.05 * kDeg);  // the paper's Table 1 maximum
+}
+
 // Monte-Carlo NEES: truth drawn from the filters' own models (white relative acceleration, IMU yaw
 // drift as a random walk, heave as the damped oscillator, white IMU acceleration noise), so that
 // the averaged NEES must fall in the chi-square 95% interval at most times.

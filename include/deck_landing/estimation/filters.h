@@ -181,7 +181,7 @@ class AttitudeAltitudeFilter {
 struct PositionYawParams {
   double acceleration_sigma_mps2 = 0.3;  ///< white relative acceleration beyond the IMU's, incl.
                                          ///< the deck's and the IMU's errors [m/s^2/sqrt(Hz)]
-  double acceleration_sigma_no_imu_mps2 = 1.5;  ///< the same without the IMU's acceleration
+  double acceleration_sigma_no_imu_mps2 = 0.5;  ///< the same without the IMU's acceleration
   double yaw_walk_rad2_per_s = 1.5e-4;      ///< yaw random walk: IMU drift, 12 deg/min [rad^2/s]
   double initial_velocity_sigma_mps = 0.5;  ///< velocity std at the first H without a prior [m/s]
   double initial_yaw_sigma_rad = 0.5;       ///< yaw std of the IMU's prior before the first H [rad]
