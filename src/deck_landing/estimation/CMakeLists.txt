@@ -8,6 +8,12 @@ install(TARGETS deck_landing_estimation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
+# Benchmark (built, not a test): the cost per input, as JSON lines for scripts/bench.
+add_executable(bench_estimator bench_estimator.cpp)
+target_link_libraries(bench_estimator deck_landing_estimation)
+deck_landing_warnings(bench_estimator)
+install(TARGETS bench_estimator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 deck_landing_core_gtest(test_estimation_filters
   ${PROJECT_SOURCE_DIR}/test/estimation/test_filters.cpp)
 if(TARGET test_estimation_filters)
@@ -36,6 +42,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_estimator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_estimator_node ${PROJECT_NAME}_generate_messages_cpp
       deck_landing_estimator deck_landing_frame_broadcaster)
-    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimation)
+    target_link_libraries(test_estimator_node ${catkin_LIBRARIES} deck_landing_estimator
+      deck_landing_estimation)
   endif()
 endif()
