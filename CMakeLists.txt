@@ -89,6 +89,7 @@ add_subdirectory(src/deck_landing/vision)
 add_subdirectory(src/deck_landing/control)
 add_subdirectory(src/deck_landing/mission)
 add_subdirectory(src/deck_landing/estimation)
+add_subdirectory(test/closed_loop)
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

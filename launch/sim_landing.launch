@@ -6,6 +6,7 @@
        scenario  scenario YAML (config/scenarios/)       seed   >= 0 overrides the scenario's seed
        rviz      start rviz (default: when DISPLAY is set) rate  real-time factor; 0 runs in lockstep as fast as it can
        auto_start  start the mission at once (else: rosservice call /mission/start)
+       land      false: hover over the H and never land (the paper's hover experiments)
        duration  simulated seconds the simulator runs (0: until stopped) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/approach_paper_start.yaml"/>
@@ -13,6 +14,7 @@
   <arg name="rviz" default="$(eval optenv('DISPLAY', '') != '')"/>
   <arg name="rate" default="1.0"/>
   <arg name="auto_start" default="true"/>
+  <arg name="land" default="true"/>  <!-- false: hover over the H until stopped (Tables 1-2) -->
   <arg name="duration" default="0.0"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="deck_landing_manager"/>
@@ -48,6 +50,8 @@
     <param name="future_tolerance_s" value="0.1"/>
     <!-- One estimate, hence one command, per camera tick: what lockstep waits for. -->
     <param name="publish_on_detections" value="true"/>
+    <!-- The simulator's floor is 15 cm below the deck at rest. -->
+    <param name="kf1/floor_offset_m" value="0.15"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="frame_broadcaster"
         args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true">
@@ -58,6 +62,7 @@
     <rosparam command="load" file="$(find deck_landing)/config/mission.yaml"/>
     <rosparam command="load" file="$(find deck_landing)/config/controllers.yaml"/>
     <param name="auto_start" value="$(arg auto_start)"/>
+    <param unless="$(arg land)" name="hover_settle_s" type="double" value="1000000000.0"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
