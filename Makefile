@@ -23,7 +23,10 @@ test: build
 bench: build
 	@scripts/bench
 
-demo campaign: build
+demo: build
+	@scripts/demo
+
+campaign: build
 	@echo "make $@: not available yet (its issue has not landed)" >&2
 	@exit 1
 

@@ -18,8 +18,13 @@
   <arg name="duration" default="0.0"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="deck_landing_manager"/>
+  <arg name="workers" default="1"/>  <!-- the nodelet manager's worker threads -->
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
+  <!-- The manager's callbacks on one thread: the detectors, the estimator and the mission then see
+       each tick's messages in the order they were published, which keeps a lockstep run
+       deterministic (the simulator renders and steps on a thread of its own). -->
+  <param name="$(arg manager)/num_worker_threads" value="$(arg workers)"/>
   <include file="$(find deck_landing)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="seed" value="$(arg seed)"/>

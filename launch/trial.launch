@@ -18,5 +18,7 @@
   <node pkg="deck_landing" type="trial_recorder" name="trial_recorder" required="true" output="screen">
     <param name="out" value="$(arg out)"/>
     <param name="timeout" value="$(arg timeout)"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="seed" value="$(arg seed)"/>
   </node>
 </launch>

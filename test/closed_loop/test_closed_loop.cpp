@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -27,6 +28,17 @@
 namespace dg = deck_landing::geometry;
 
 namespace {
+
+// The sample of `history` (stamp [s], value) nearest to `t_s`; the estimate is compared with the
+// truth at its own stamp, since the streams arrive on different threads and, in lockstep, in bursts.
+template <typename T>
+const T& nearest(const std::deque<std::pair<double, T>>& history, double t_s) {
+  auto best = history.begin();
+  for (auto it = history.begin(); it != history.end(); ++it) {
+    if (std::fabs(it->first - t_s) < std::fabs(best->first - t_s)) best = it;
+  }
+  return best->second;
+}
 
 struct Truth {
   bool valid = false;
@@ -66,12 +78,17 @@ class ClosedLoop : public ::testing::Test {
     truth_.drone_n = Eigen::Vector3d(p.x, p.y, p.z);
     truth_.rotation_b_n = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
     truth_.valid = true;
+    drone_history_.emplace_back(msg->header.stamp.toSec(),
+                                std::make_pair(truth_.drone_n, truth_.rotation_b_n));
+    if (drone_history_.size() > 400) drone_history_.pop_front();
   }
   void onDeck(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     truth_.deck_n = Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y,
                                     msg->pose.position.z);
     truth_.deck_valid = true;
+    deck_history_.emplace_back(msg->header.stamp.toSec(), truth_.deck_n);
+    if (deck_history_.size() > 400) deck_history_.pop_front();
   }
   void onEstimate(const deck_landing::StateEstimate::ConstPtr& e) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -79,9 +96,11 @@ class ClosedLoop : public ::testing::Test {
     const double t = e->header.stamp.toSec();
     if (t < hover_since_s_ + settle_s_ || !e->position_valid || !e->yaw_valid) return;
     // Truth in the estimator's terms: the H centre relative to the drone in L, angles of Eq. 6.
+    const auto& drone = nearest(drone_history_, t);
+    const Eigen::Vector3d& deck = nearest(deck_history_, t);
     const Eigen::Matrix3d c_l_n = dg::rotationLocalToInertial();
-    const Eigen::Vector3d rel_l = c_l_n.transpose() * (truth_.deck_n - truth_.drone_n);
-    const dg::EulerAngles angles = dg::eulerAnglesFromRotation(c_l_n.transpose() * truth_.rotation_b_n);
+    const Eigen::Vector3d rel_l = c_l_n.transpose() * (deck - drone.first);
+    const dg::EulerAngles angles = dg::eulerAnglesFromRotation(c_l_n.transpose() * drone.second);
     const double errors[6] = {e->x_l - rel_l.x(),
                               e->y_l - rel_l.y(),
                               e->z_l - rel_l.z(),
@@ -120,6 +139,8 @@ class ClosedLoop : public ::testing::Test {
   double settle_s_ = 5.0;
   double first_sample_s_ = -1.0, last_sample_s_ = -1.0;
   std::vector<double> errors_[6];
+  std::deque<std::pair<double, std::pair<Eigen::Vector3d, Eigen::Matrix3d>>> drone_history_;
+  std::deque<std::pair<double, Eigen::Vector3d>> deck_history_;
 };
 
 struct Stat {

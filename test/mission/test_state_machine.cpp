@@ -216,6 +216,22 @@ TEST(MissionStateMachine, SearchWidensAfterEachFullTurnUpToItsCeiling) {
   EXPECT_EQ(s.last.phase, Phase::kSearch);
 }
 
+TEST(MissionStateMachine, SearchAfterLosingTheLedsResumesAtTheAltitudeThatFoundThem) {
+  dm::MissionParams p;
+  p.search_climb_step_m = 0.5;
+  p.max_search_altitude_m = 3.0;
+  Script s(p);
+  s.toSearch();
+  s.runFor(2.0 * M_PI / p.search_yaw_rate_radps + 0.1);
+  ASSERT_DOUBLE_EQ(s.last.altitude_target_m, 2.5);
+  s.leds_visible = s.approach_valid = true;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kApproach, 1.0));
+  s.leds_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 2.0));
+  EXPECT_EQ(s.last.reason, "leds_lost");
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.5);  // not back down to 2 m
+}
+
 TEST(MissionStateMachine, SearchAltitudeParametersAreValidated) {
   dm::MissionParams p;
   std::string why;

@@ -100,6 +100,7 @@ class Mission {
   ros::Publisher takeoff_pub_;
   ros::Publisher land_pub_;
   ros::Publisher status_pub_;
+  ros::Publisher phase_marker_pub_;  ///< ~phase_marker: the phase as text above the drone (lazy)
   ros::Publisher rejected_pub_;
   ros::Publisher setpoint_pub_;
   ros::ServiceServer start_srv_;

@@ -191,10 +191,15 @@ class MissionStateMachine {
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
   bool inFlight() const;
 
-  /// The search altitude after `time_in_search_s` of searching (widening after each full turn).
+  /// The search altitude after `time_in_search_s` of searching (widening after each full turn,
+  /// from the highest altitude searched so far in this mission).
   double searchAltitude(double time_in_search_s) const;
 
   MissionParams params_;
+  /// Where the current search started, and the highest search altitude of this mission [m]: a
+  /// search after losing the LEDs resumes at the altitude that found them.
+  double search_entry_altitude_m_ = 0.0;
+  double highest_search_altitude_m_ = 0.0;
   control::Pid altitude_hold_;
 
   Phase phase_ = Phase::kIdle;

@@ -7,6 +7,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/UInt64.h>
+#include <visualization_msgs/Marker.h>
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/control/param_loading.h"
@@ -88,6 +89,7 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1);
   land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
   status_pub_ = nh_.advertise<MissionStatus>("mission_status", 10, true);
+  phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 10);
   start_srv_ = private_nh_.advertiseService("start", &Mission::onStart, this);
@@ -143,11 +145,15 @@ void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
   estimate_ = *estimate;
   estimate_stamp_ = stamp;
   has_estimate_ = true;
+  // Step at the estimate's own time (never backward): the clock of this process follows /clock
+  // on a thread of its own, so its reading here would make the transitions of a lockstep run
+  // depend on thread timing.
+  const ros::Time step_time = std::max(stamp, last_step_time_);
   if (auto_start_ && machine_.phase() == mission::Phase::kIdle) {
     auto_start_ = false;  // once: a reset mission waits for ~start
-    machine_.requestStart(now.toSec());
+    machine_.requestStart(step_time.toSec());
   }
-  step(now, true, stamp);
+  step(step_time, true, stamp);
 }
 
 void Mission::onLeds(const LedDetection::ConstPtr& detection) {
@@ -311,6 +317,24 @@ void Mission::publishStatus(const ros::Time& now) {
   status.reason = machine_.reason();
   status.go_arounds = machine_.goArounds();
   status_pub_.publish(status);
+
+  if (phase_marker_pub_.getNumSubscribers() > 0) {
+    // For rviz: the phase as text 30 cm above the drone (z of L points down).
+    visualization_msgs::Marker marker;
+    marker.header.stamp = now;
+    marker.header.frame_id = "L";
+    marker.ns = "mission_phase";
+    marker.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    marker.action = visualization_msgs::Marker::ADD;
+    marker.pose.position.z = -0.3;
+    marker.pose.orientation.w = 1.0;
+    marker.scale.z = 0.15;
+    marker.color.r = marker.color.g = 1.0;
+    marker.color.b = 0.3;
+    marker.color.a = 1.0;
+    marker.text = status.phase_name + (status.reason.empty() ? "" : " (" + status.reason + ")");
+    phase_marker_pub_.publish(marker);
+  }
 }
 
 bool Mission::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
