@@ -1,0 +1,60 @@
+<!-- The ground computer's side of the mission (paper Sec. 2.1.1: the AR.Drone streams images and
+     IMU data over Wi-Fi to a ground computer, which runs everything and streams commands back):
+     both detectors, the estimator, the frame broadcaster and the mission in one nodelet manager.
+     sim_landing.launch includes it beside the simulator; split_landing.launch runs it on another
+     machine. Arguments:
+       manager, start_manager  the nodelet manager to load into (started here by default)
+       machine      roslaunch <machine> to run on ("" = this one)
+       workers      the manager's worker threads (1 keeps a lockstep run deterministic)
+       auto_start   start the mission at the first estimate (else: rosservice call /mission/start)
+       land         false: hover over the H and never land
+       imu_body_frame  the IMU driver's body axes: frd (the paper's B, the simulator) or flu (REP-103)
+       floor_offset    how far the floor lies below the deck's surface at rest [m] (simulator: 0.15) -->
+<launch>
+  <arg name="manager" default="deck_landing_ground_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="machine" default=""/>
+  <arg name="workers" default="1"/>
+  <arg name="auto_start" default="true"/>
+  <arg name="land" default="true"/>
+  <arg name="imu_body_frame" default="frd"/>
+  <arg name="floor_offset" default="0.15"/>
+
+  <!-- On one thread the detectors, the estimator and the mission see each tick's messages in the
+       order they were published, which keeps a lockstep run deterministic. -->
+  <param name="$(arg manager)/num_worker_threads" value="$(arg workers)"/>
+  <node if="$(arg start_manager)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="$(arg manager)" args="manager" output="screen" required="true"/>
+
+  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="h_sign_detector"
+        args="load deck_landing/HSignDetector $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/h_sign_detector.yaml"/>
+  </node>
+  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="led_detector"
+        args="load deck_landing/LedDetector $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/led_detector.yaml"/>
+  </node>
+  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="estimator"
+        args="load deck_landing/Estimator $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/estimator.yaml"/>
+    <param name="imu_body_frame" value="$(arg imu_body_frame)"/>
+    <param name="imu_world_frame" value="enu"/>
+    <!-- A step's sensor messages can arrive before /clock (or the network's delay) catches up. -->
+    <param name="future_tolerance_s" value="0.1"/>
+    <!-- One estimate, hence one command, per camera tick: the lowest latency, and what a lockstep
+         simulator waits for. -->
+    <param name="publish_on_detections" value="true"/>
+    <param name="kf1/floor_offset_m" value="$(arg floor_offset)"/>
+  </node>
+  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="frame_broadcaster"
+        args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/frame_broadcaster.yaml"/>
+  </node>
+  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="mission"
+        args="load deck_landing/Mission $(arg manager)" output="screen" required="true">
+    <rosparam command="load" file="$(find deck_landing)/config/mission.yaml"/>
+    <rosparam command="load" file="$(find deck_landing)/config/controllers.yaml"/>
+    <param name="auto_start" value="$(arg auto_start)"/>
+    <param unless="$(arg land)" name="hover_settle_s" type="double" value="1000000000.0"/>
+  </node>
+</launch>
