@@ -124,7 +124,7 @@ if(CATKIN_ENABLE_TESTING)
     DECK_LANDING_INCLUDE_ROOT="${PROJECT_SOURCE_DIR}/include")
 endif()
 
-catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py
+catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scripts/bench_loop
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/deck_landing_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
