@@ -90,6 +90,9 @@ add_subdirectory(src/deck_landing/control)
 add_subdirectory(src/deck_landing/mission)
 add_subdirectory(src/deck_landing/estimation)
 add_subdirectory(test/closed_loop)
+if(CATKIN_ENABLE_TESTING)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/campaign/campaign.test)
+endif()
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})
@@ -125,6 +128,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scripts/bench_loop
+  scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/deck_landing_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

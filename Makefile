@@ -27,8 +27,7 @@ demo: build
 	@scripts/demo
 
 campaign: build
-	@echo "make $@: not available yet (its issue has not landed)" >&2
-	@exit 1
+	@scripts/campaign
 
 format:
 	@find include src test -name '*.h' -o -name '*.cpp' | xargs clang-format -i

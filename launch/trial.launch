@@ -7,6 +7,9 @@
   <arg name="out"/>
   <arg name="timeout" default="150.0"/>  <!-- simulated seconds -->
   <arg name="lockstep_timeout" default="1.0"/>
+  <arg name="land" default="true"/>      <!-- false: hover over the H (the hover experiments) -->
+  <arg name="hover_s" default="0.0"/>    <!-- > 0: end after this long in the hover phase [sim s] -->
+  <arg name="bag" default="false"/>      <!-- record the non-image topics to OUT/trial.bag -->
 
   <include file="$(find deck_landing)/launch/sim_landing.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -14,11 +17,16 @@
     <arg name="rviz" value="false"/>
     <arg name="rate" value="0"/>
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <arg name="land" value="$(arg land)"/>
   </include>
   <node pkg="deck_landing" type="trial_recorder" name="trial_recorder" required="true" output="screen">
     <param name="out" value="$(arg out)"/>
     <param name="timeout" value="$(arg timeout)"/>
+    <param name="hover_s" value="$(arg hover_s)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
+  <node if="$(arg bag)" pkg="rosbag" type="record" name="trial_bag"
+        args="-O $(arg out)/trial.bag /mission_status /state_estimate /cmd /led_detection
+              /h_detection /imu /sonar /ground_truth/drone /ground_truth/deck /tf"/>
 </launch>

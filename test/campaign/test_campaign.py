@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""rostest: the campaign runs QUICK (3 trials each) on two experiments; summary.json parses, has
+every key, and its numbers equal those recomputed here, independently, from the per-trial CSVs."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rostest
+
+PKG_DIR = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
+CAMPAIGN = os.path.join(PKG_DIR, "scripts", "campaign")
+HOVER_S = 10.0
+SETTLE_S = 5.0
+
+
+def rows(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def mean_std(values):
+    m = sum(values) / len(values)
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
+
+
+class CampaignQuick(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.out = tempfile.mkdtemp(prefix="campaign_test_")
+        env = dict(os.environ, QUICK="1")
+        cls.result = subprocess.run(
+            [sys.executable, CAMPAIGN, "--experiments", "landing_stationary,hover_stationary",
+             "--jobs", "2", "--hover-s", str(HOVER_S), "--out", cls.out],
+            env=env, capture_output=True, text=True, timeout=600)
+        with open(os.path.join(cls.out, "summary.json")) as f:
+            cls.summary = json.load(f)
+
+    def test_ran_and_wrote_everything(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr[-2000:])
+        self.assertIn("[6/6]", self.result.stdout)  # progress was reported
+        for name in ("summary.json", "report.md"):
+            self.assertTrue(os.path.exists(os.path.join(self.out, name)), name)
+        report = open(os.path.join(self.out, "report.md")).read()
+        self.assertIn("Table 1", report)
+        self.assertIn("Landing, stationary deck", report)
+
+    def test_summary_has_every_key(self):
+        self.assertEqual(set(self.summary), {"landing_stationary", "hover_stationary"})
+        landing = self.summary["landing_stationary"]
+        self.assertEqual(landing["trials"], 3)
+        for key in ("trials", "successes", "failures", "error_cm"):
+            self.assertIn(key, landing)
+        self.assertEqual(set(landing["error_cm"]), {"mean", "std", "max"})
+        hover = self.summary["hover_stationary"]
+        self.assertEqual(hover["trials"], 3)
+        self.assertEqual(set(hover["error"]),
+                         {"x_cm", "y_cm", "z_cm", "roll_deg", "pitch_deg", "yaw_deg"})
+        for stat in hover["error"].values():
+            self.assertEqual(set(stat), {"mean", "std", "max_abs"})
+
+    def test_landing_numbers_recompute_from_the_csvs(self):
+        errors = []
+        for seed_dir in sorted(os.listdir(os.path.join(self.out, "landing_stationary"))):
+            trial = os.path.join(self.out, "landing_stationary", seed_dir)
+            outcome = json.load(open(os.path.join(trial, "trial.json")))
+            if outcome["status"] != "landed":
+                continue
+            last = rows(os.path.join(trial, "trial.csv"))[-1]
+            errors.append(100 * math.hypot(last["true_x_n"] - last["deck_x_n"],
+                                           last["true_y_n"] - last["deck_y_n"]))
+        s = self.summary["landing_stationary"]
+        self.assertEqual(s["successes"], len(errors))
+        self.assertGreater(len(errors), 0)
+        m, sd = mean_std(errors)
+        self.assertAlmostEqual(s["error_cm"]["mean"], m, places=9)
+        self.assertAlmostEqual(s["error_cm"]["std"], sd, places=9)
+        self.assertAlmostEqual(s["error_cm"]["max"], max(errors), places=9)
+
+    def test_hover_numbers_recompute_from_the_csvs(self):
+        x_errors, yaw_errors = [], []
+        for seed_dir in sorted(os.listdir(os.path.join(self.out, "hover_stationary"))):
+            trial = os.path.join(self.out, "hover_stationary", seed_dir)
+            if json.load(open(os.path.join(trial, "trial.json")))["status"] != "hovered":
+                continue
+            data = rows(os.path.join(trial, "trial.csv"))
+            start = next(r["t"] for r in data if r["phase"] == 5) + SETTLE_S
+            for r in data:
+                if (r["phase"] == 5 and start <= r["t"] < start + HOVER_S and r["position_valid"]
+                        and r["yaw_valid"]):
+                    x_errors.append(100 * (r["est_x_l"] - r["true_x_l"]))
+                    d = math.remainder(r["est_yaw"] - r["true_yaw"], 2 * math.pi)
+                    yaw_errors.append(math.degrees(d))
+        s = self.summary["hover_stationary"]
+        self.assertEqual(s["samples"], len(x_errors))
+        self.assertGreater(len(x_errors), 100)
+        m, sd = mean_std(x_errors)
+        self.assertAlmostEqual(s["error"]["x_cm"]["mean"], m, places=6)
+        self.assertAlmostEqual(s["error"]["x_cm"]["std"], sd, places=6)
+        self.assertAlmostEqual(s["error"]["x_cm"]["max_abs"], max(map(abs, x_errors)), places=6)
+        m, sd = mean_std(yaw_errors)
+        self.assertAlmostEqual(s["error"]["yaw_deg"]["mean"], m, places=6)
+        self.assertAlmostEqual(s["error"]["yaw_deg"]["max_abs"], max(map(abs, yaw_errors)),
+                               places=6)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("deck_landing", "campaign_quick", CampaignQuick)
