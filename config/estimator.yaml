@@ -5,6 +5,9 @@
 publish_rate_hz: 30.0          # state_estimate rate, ROS time (sim time under /clock) [Hz], >= 20
 publish_on_detections: false   # instead: one estimate per camera tick, once both detections of the
                                # tick are in (sim_landing.launch sets it for lockstep runs)
+clock_from_stamps: false       # the clock the filters see: the later of ROS time and the newest
+                               # input stamp within future_tolerance_s (ground.launch sets it:
+                               # under /clock a loaded machine's clock lags the sensors' stamps)
 frame_id: L                    # header.frame_id of state_estimate
 imu_world_frame: enu           # the IMU's orientation is relative to: enu (REP-103) or ned (frame L)
 imu_body_frame: flu            # ... of its body frame: flu (REP-103 base_link) or frd (frame B)

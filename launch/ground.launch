@@ -39,7 +39,12 @@
     <rosparam command="load" file="$(find deck_landing)/config/estimator.yaml"/>
     <param name="imu_body_frame" value="$(arg imu_body_frame)"/>
     <param name="imu_world_frame" value="enu"/>
-    <!-- A step's sensor messages can arrive before /clock (or the network's delay) catches up. -->
+    <!-- The sensors' stamps can run ahead of this process's clock: /clock is handled on the
+         manager's main thread, the sensors on its worker, and on a loaded machine the clock falls
+         behind by seconds (seen: hundreds of inputs a second rejected as "from the future", the
+         altitude frozen). The stamps are the simulator's own time: the estimator keeps its clock
+         from them (a wild stamp, beyond the tolerance, is still rejected). -->
+    <param name="clock_from_stamps" value="true"/>
     <param name="future_tolerance_s" value="0.1"/>
     <!-- One estimate, hence one command, per camera tick: the lowest latency, and what a lockstep
          simulator waits for. -->

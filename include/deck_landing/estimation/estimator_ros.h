@@ -29,6 +29,10 @@ struct EstimatorRosParams {
   /// the H detection of that tick have both arrived (or the one whose topic has a publisher). A
   /// lockstep simulator then gets exactly one answer per tick: fast and deterministic.
   bool publish_on_detections = false;
+  /// Take the clock the core sees as the later of ROS time and the newest input stamp within the
+  /// future tolerance: under /clock the sensors' stamps are the simulator's own time, and this
+  /// process's reading of /clock can fall seconds behind them on a loaded machine.
+  bool clock_from_stamps = false;
   std::string frame_id = "L";     ///< header.frame_id of state_estimate
   /// How the IMU's orientation and vectors are expressed: world "enu" (REP-103) or "ned" (L);
   /// body "flu" (REP-103 base_link) or "frd" (the paper's B).
@@ -63,8 +67,12 @@ class EstimatorRos {
   void onTimer(const ros::TimerEvent& event);
   /// publish_on_detections: publishes once every detection stream has reached `stamp`.
   void publishIfTickComplete(const ros::Time& stamp);
-  /// Publishes the estimate at `stamp_s` unless it has a non-finite field.
-  void publishEstimate(double stamp_s);
+  /// The time [s] the core is given with an input stamped `stamp_s` (see clock_from_stamps);
+  /// called with mutex_ held.
+  double inputClock(double stamp_s);
+  /// Publishes the estimate at this node's clock `now_s`, stamped `stamp`, unless it has a
+  /// non-finite field.
+  void publishEstimate(double now_s, const ros::Time& stamp);
   /// Warns (throttled) about the rejections since the last call and publishes the counters.
   void reportRejections();
 
@@ -80,6 +88,8 @@ class EstimatorRos {
   bool front_info_applied_ = false;
   bool bottom_info_applied_ = false;
   ros::Time last_led_stamp_, last_h_stamp_, last_published_tick_;  ///< publish_on_detections
+  double stamp_clock_s_ = 0.0;        ///< clock_from_stamps: the newest plausible input stamp [s]
+  double future_tolerance_s_ = 0.02;  ///< the core's future tolerance [s]
 
   ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
   ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_;

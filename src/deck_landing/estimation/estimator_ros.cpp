@@ -97,6 +97,7 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
 
   load(pnh, "publish_rate_hz", &r->publish_rate_hz);
   load(pnh, "publish_on_detections", &r->publish_on_detections);
+  load(pnh, "clock_from_stamps", &r->clock_from_stamps);
   load(pnh, "frame_id", &r->frame_id);
   load(pnh, "imu_world_frame", &r->imu_world_frame);
   load(pnh, "imu_body_frame", &r->imu_body_frame);
@@ -199,6 +200,7 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
   est::EstimatorParams params;
   loadParams(private_nh, &params, &params_);
   estimator_ = std::make_unique<est::Estimator>(params);
+  future_tolerance_s_ = params.future_tolerance_s;
   ROS_INFO(
       "estimator: %s approach geometry, H noise %.2f px / %.3f rad, sonar %.3f m, IMU "
       "attitude %.4f rad, heave %.3f m over %.1f s, gates (approach %.2f, sonar %.2f, H %.2f), "
@@ -242,7 +244,7 @@ void EstimatorRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
                       static_cast<unsigned long>(imu_without_orientation_));
     return;
   }
-  estimator_->addImu(sample, ros::Time::now().toSec());
+  estimator_->addImu(sample, inputClock(sample.stamp_s));
 }
 
 void EstimatorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
@@ -252,7 +254,7 @@ void EstimatorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
   sample.min_range_m = msg->min_range;
   sample.max_range_m = msg->max_range;
   std::lock_guard<std::mutex> lock(mutex_);
-  estimator_->addSonar(sample, ros::Time::now().toSec());
+  estimator_->addSonar(sample, inputClock(sample.stamp_s));
 }
 
 void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
@@ -263,7 +265,7 @@ void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
   sample.v_px = msg->v;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    estimator_->addLedDetection(sample, ros::Time::now().toSec());
+    estimator_->addLedDetection(sample, inputClock(sample.stamp_s));
     last_led_stamp_ = std::max(last_led_stamp_, msg->header.stamp);
   }
   if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
@@ -278,7 +280,7 @@ void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
   sample.angle_rad = msg->angle;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    estimator_->addHDetection(sample, ros::Time::now().toSec());
+    estimator_->addHDetection(sample, inputClock(sample.stamp_s));
     last_h_stamp_ = std::max(last_h_stamp_, msg->header.stamp);
   }
   if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
@@ -292,9 +294,19 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
     if (!led_done || !h_done || stamp <= last_published_tick_) return;
     last_published_tick_ = stamp;
   }
-  // Never earlier than now: the core treats an earlier time as the clock going back. The tick's
-  // stamp is later than now when its frames overtake /clock.
-  publishEstimate(std::max(stamp, ros::Time::now()).toSec());
+  // The core is asked at the clock its inputs were given (any time it is given counts as a clock
+  // reading, and a reading ahead of that clock followed by the clock itself would look like a
+  // backward jump and reset the filters); the message carries the tick's stamp when the frames
+  // overtook /clock, so that a lockstep simulator takes it as the answer to that tick.
+  double now_s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    now_s = params_.clock_from_stamps ? std::max(ros::Time::now().toSec(), stamp_clock_s_)
+                                      : ros::Time::now().toSec();
+  }
+  ros::Time now;
+  now.fromSec(now_s);
+  publishEstimate(now_s, std::max(stamp, now));
 }
 
 void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
@@ -365,14 +377,28 @@ void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
            camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
 }
 
-void EstimatorRos::onTimer(const ros::TimerEvent&) { publishEstimate(ros::Time::now().toSec()); }
+double EstimatorRos::inputClock(double stamp_s) {
+  const double clock_s = ros::Time::now().toSec();
+  if (!params_.clock_from_stamps) return clock_s;
+  const double now_s = std::max(clock_s, stamp_clock_s_);
+  // Only a stamp within the tolerance of that time advances it: a wild stamp is still rejected.
+  if (std::isfinite(stamp_s) && stamp_s <= now_s + future_tolerance_s_)
+    stamp_clock_s_ = std::max(stamp_clock_s_, stamp_s);
+  return now_s;
+}
 
-void EstimatorRos::publishEstimate(double stamp_s) {
+void EstimatorRos::onTimer(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  publishEstimate(now.toSec(), now);
+}
+
+void EstimatorRos::publishEstimate(double now_s, const ros::Time& stamp) {
   StateEstimate msg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    msg = toMessage(estimator_->estimate(stamp_s), params_.frame_id);
+    msg = toMessage(estimator_->estimate(now_s), params_.frame_id);
   }
+  msg.header.stamp = stamp;
   if (!ros_checks::allFinite(msg) || !std::isfinite(msg.deck_heave) ||
       !std::isfinite(msg.deck_heave_rate)) {
     // The core never returns one; this is the last guard of the promise.
