@@ -110,6 +110,9 @@ faults:
     speed_mps: 1.0                # peak horizontal speed, random direction [m/s]
     duration_s: 2.0               # rises and falls as sin^2 over this [s]
   distractor_lights: []           # [{position_m: [x, y, z], radius_m: r}] red lights in N
+  occlusions: []                  # [{camera: front|bottom, start_s: t, duration_s: d}]: that camera's
+                                  # frames captured in [t, t + d) of simulated time [s] show no pad
+                                  # (plate, H and LEDs covered), still published at the camera's rate
 
 render:
   background: floor               # floor | sea

@@ -111,9 +111,11 @@ class CameraRenderer {
 
   /// Draws the scene seen by `view` with the deck at `deck_pose` (deck frame in N, deck_motion.h)
   /// into `out` (made 640x360 bgr8 if it is not already). `rng` picks the noise pattern.
+  /// `pad_visible` false leaves the pad out (plate, H and LEDs: the occlusion fault); the deck
+  /// surface around it, the floor and the distractors are drawn as usual.
   void render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
               const std::vector<RedLight>& distractors, const ImageEffects& effects,
-              std::mt19937_64* rng, cv::Mat* out);
+              std::mt19937_64* rng, cv::Mat* out, bool pad_visible = true);
 
   /// Where `point_in_n_m` projects in `view`; false when it is behind the camera.
   static bool project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,

@@ -59,10 +59,26 @@ struct WindConfig {
   double gust_duration_s = 2.0;  ///< a gust rises and falls as sin^2 over this time [s]
 };
 
+enum class Camera : std::uint8_t { kFront, kBottom };
+
+/// A camera's view of the pad blocked for a while (a hand, a cloud of spray, the LEDs off): the
+/// frames are still captured and published at the camera's rate, but show no pad (no plate, no H,
+/// no LEDs), as if the pad were covered; the floor, the deck surface and distractors stay.
+struct OcclusionWindow {
+  Camera camera = Camera::kFront;
+  double start_s = 0.0;     ///< simulated time the occlusion begins [s]
+  double duration_s = 0.0;  ///< how long it lasts [s]
+  /// True for a frame captured at `time_s` in [start_s, start_s + duration_s).
+  bool covers(Camera which, double time_s) const {
+    return which == camera && time_s >= start_s && time_s < start_s + duration_s;
+  }
+};
+
 struct FaultConfig {
   double frame_drop_probability = 0.0;      ///< each camera frame is lost with this probability [-]
   double latency_s = 0.0;                   ///< frames are delivered this long after capture [s]
   std::vector<RedLight> distractor_lights;  ///< red lights that are not the pad's
+  std::vector<OcclusionWindow> occlusions;  ///< windows in which a camera sees no pad
 };
 
 struct Scenario {

@@ -31,8 +31,6 @@
 
 namespace deck_sim {
 
-enum class Camera : std::uint8_t { kFront, kBottom };
-
 struct CameraFrame {
   Camera camera = Camera::kFront;
   double stamp_s = 0.0;        ///< capture time (what the image shows)
@@ -62,6 +60,7 @@ struct SimulationCounters {
   std::uint64_t physics_steps = 0;
   std::uint64_t frames_rendered = 0;
   std::uint64_t frames_dropped = 0;
+  std::uint64_t frames_occluded = 0;    ///< rendered without the pad (faults.occlusions)
   std::uint64_t commands_rejected = 0;  ///< NaN or inf in a channel
   std::uint64_t commands_clamped = 0;   ///< beyond a saturation
   std::uint64_t gusts = 0;

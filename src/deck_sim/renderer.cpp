@@ -422,7 +422,7 @@ void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out
 
 void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
                             const std::vector<RedLight>& distractors, const ImageEffects& effects,
-                            std::mt19937_64* rng, cv::Mat* out) {
+                            std::mt19937_64* rng, cv::Mat* out, bool pad_visible) {
   out->create(height_px_, width_px_, CV_8UC3);
   const SceneParams& sp = textures_->params();
   drawFloor(view, out);
@@ -432,12 +432,14 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
                    0.5 * Eigen::Vector2d(sp.deck_surface_size_m.y(), sp.deck_surface_size_m.x()),
                    nullptr, Eigen::Matrix3d::Identity(), cv::Scalar(92, 96, 98), out);
   }
-  const double half_plate = 0.5 * sp.pad.plate_size_m;
-  drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate), &textures_->padLevels(),
-                 textures_->padTextureToDeck(), cv::Scalar(), out);
-  const Eigen::Vector3d normal = deck_pose.linear().col(2);
-  for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
-    drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+  if (pad_visible) {
+    const double half_plate = 0.5 * sp.pad.plate_size_m;
+    drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate),
+                   &textures_->padLevels(), textures_->padTextureToDeck(), cv::Scalar(), out);
+    const Eigen::Vector3d normal = deck_pose.linear().col(2);
+    for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
+      drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+    }
   }
   for (const RedLight& light : distractors)
     drawGlow(view, light.position_m, light.radius_m, nullptr, out);

@@ -328,6 +328,33 @@ void parseInto(const YAML::Node& root, Scenario* s) {
         s->faults.distractor_lights.push_back(light);
       }
     }
+    if (m.has("occlusions")) {
+      const YAML::Node windows = m.take("occlusions");
+      if (!windows.IsSequence())
+        throw ScenarioError("scenario key 'faults.occlusions': expected a list");
+      s->faults.occlusions.clear();
+      for (size_t i = 0; i < windows.size(); ++i) {
+        const std::string path = "faults.occlusions[" + std::to_string(i) + "]";
+        MapReader w(windows[i], path);
+        OcclusionWindow window;
+        if (!w.has("camera"))
+          throw ScenarioError("scenario key '" + path + ".camera': missing (front or bottom)");
+        std::string camera;
+        w.text("camera", &camera);
+        if (camera == "front") {
+          window.camera = Camera::kFront;
+        } else if (camera == "bottom") {
+          window.camera = Camera::kBottom;
+        } else {
+          throw ScenarioError("scenario key '" + path + ".camera': '" + camera +
+                              "' is not front or bottom");
+        }
+        w.number("start_s", &window.start_s);
+        w.number("duration_s", &window.duration_s);
+        w.finish();
+        s->faults.occlusions.push_back(window);
+      }
+    }
     m.finish();
   }
   if (top.has("render")) {
@@ -446,6 +473,11 @@ void Scenario::validate() const {
   for (size_t i = 0; i < faults.distractor_lights.size(); ++i) {
     check(faults.distractor_lights[i].radius_m > 0.0 && faults.distractor_lights[i].radius_m <= 1.0,
           "faults.distractor_lights[" + std::to_string(i) + "].radius_m", "must lie in (0, 1] m");
+  }
+  for (size_t i = 0; i < faults.occlusions.size(); ++i) {
+    const std::string path = "faults.occlusions[" + std::to_string(i) + "]";
+    check(faults.occlusions[i].start_s >= 0.0, path + ".start_s", "must not be negative");
+    check(faults.occlusions[i].duration_s > 0.0, path + ".duration_s", "must be positive");
   }
   SceneParams scene = sceneParams();
   if (!scene.isValid(&why))
@@ -608,6 +640,15 @@ std::string scenarioToYaml(const Scenario& s) {
     out << YAML::Flow << YAML::BeginMap;
     emitVector(&out, "position_m", light.position_m);
     emit(&out, "radius_m", light.radius_m);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "occlusions" << YAML::Value << YAML::BeginSeq;
+  for (const OcclusionWindow& window : s.faults.occlusions) {
+    out << YAML::Flow << YAML::BeginMap;
+    emit(&out, "camera", window.camera == Camera::kFront ? "front" : "bottom");
+    emit(&out, "start_s", window.start_s);
+    emit(&out, "duration_s", window.duration_s);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

@@ -1,5 +1,6 @@
 #include "deck_sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace deck_sim {
@@ -154,10 +155,16 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
     buffer = cv::Mat();
   const CameraView view = front ? frontView() : bottomView();
   CameraRenderer& renderer = front ? *front_renderer_ : *bottom_renderer_;
+  const double t = timeS();
+  const bool occluded =
+      std::any_of(scenario_.faults.occlusions.begin(), scenario_.faults.occlusions.end(),
+                  [&](const OcclusionWindow& w) { return w.covers(camera, t); });
   renderer.render(view, world_->deckState().pose, scenario_.faults.distractor_lights,
                   front ? scenario_.front_camera : scenario_.bottom_camera,
-                  front ? &rng_front_ : &rng_bottom_, &buffer);
+                  front ? &rng_front_ : &rng_bottom_, &buffer, !occluded);
   ++counters_.frames_rendered;
+  if (occluded)
+    ++counters_.frames_occluded;
   CameraFrame frame;
   frame.camera = camera;
   frame.stamp_s = timeS();

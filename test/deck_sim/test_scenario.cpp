@@ -44,8 +44,9 @@ TEST(Scenario, YamlRoundTrip) {
 }
 
 TEST(Scenario, ShippedExperimentsLoad) {
-  for (const char* name : {"hover_stationary", "hover_moving", "landing_stationary",
-                           "landing_moving", "approach", "approach_paper_start"}) {
+  for (const char* name :
+       {"hover_stationary", "hover_moving", "landing_stationary", "landing_moving", "approach",
+        "approach_paper_start", "demo", "approach_leds_hidden", "landing_h_hidden"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(deck_sim::loadScenario(kDir + "/" + name + ".yaml"));
   }
@@ -108,6 +109,50 @@ TEST(Scenario, OutOfRangeValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf("sonar: {max_range_m: 0.01}").find("'sonar.max_range_m'"), std::string::npos);
   EXPECT_EQ(errorOf(""), "");  // an empty scenario is all defaults
+}
+
+TEST(Scenario, OcclusionsParseAndTheirErrorsNameTheKey) {
+  const Scenario s = deck_sim::parseScenario(
+      "faults: {occlusions: [{camera: front, start_s: 30, duration_s: 3},"
+      " {camera: bottom, start_s: 41.5, duration_s: 1}]}");
+  ASSERT_EQ(s.faults.occlusions.size(), 2u);
+  EXPECT_EQ(s.faults.occlusions[0].camera, deck_sim::Camera::kFront);
+  EXPECT_EQ(s.faults.occlusions[1].camera, deck_sim::Camera::kBottom);
+  EXPECT_EQ(s.faults.occlusions[1].start_s, 41.5);
+  EXPECT_EQ(s.faults.occlusions[1].duration_s, 1.0);
+  EXPECT_TRUE(s.faults.occlusions[0].covers(deck_sim::Camera::kFront, 30.0));
+  EXPECT_TRUE(s.faults.occlusions[0].covers(deck_sim::Camera::kFront, 32.99));
+  EXPECT_FALSE(s.faults.occlusions[0].covers(deck_sim::Camera::kFront, 33.0));
+  EXPECT_FALSE(s.faults.occlusions[0].covers(deck_sim::Camera::kFront, 29.99));
+  EXPECT_FALSE(s.faults.occlusions[0].covers(deck_sim::Camera::kBottom, 31.0));
+  const Scenario back = deck_sim::parseScenario(deck_sim::scenarioToYaml(s));
+  EXPECT_EQ(deck_sim::scenarioToYaml(back), deck_sim::scenarioToYaml(s));
+
+  const std::string camera =
+      errorOf("faults: {occlusions: [{camera: side, start_s: 1, duration_s: 1}]}");
+  EXPECT_NE(camera.find("'faults.occlusions[0].camera': 'side' is not front or bottom"),
+            std::string::npos)
+      << camera;
+  EXPECT_NE(errorOf("faults: {occlusions: [{start_s: 1, duration_s: 1}]}")
+                .find("'faults.occlusions[0].camera': missing"),
+            std::string::npos);
+  const std::string duration = errorOf(
+      "faults: {occlusions: [{camera: front, start_s: 1, duration_s: 1},"
+      " {camera: bottom, start_s: 1, duration_s: -2}]}");
+  EXPECT_NE(duration.find("'faults.occlusions[1].duration_s': must be positive"), std::string::npos)
+      << duration;
+  EXPECT_NE(errorOf("faults: {occlusions: [{camera: front, start_s: -1, duration_s: 1}]}")
+                .find("'faults.occlusions[0].start_s': must not be negative"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: {occlusions: [{camera: front, start_s: x, duration_s: 1}]}")
+                .find("'faults.occlusions[0].start_s': expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: {occlusions: [{camera: front, start_s: 1, length_s: 1}]}")
+                .find("'faults.occlusions[0].length_s'"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf("faults: {occlusions: {camera: front}}").find("'faults.occlusions': expected a list"),
+      std::string::npos);
 }
 
 TEST(Scenario, MissingFileIsNamed) {

@@ -241,3 +241,100 @@ TEST(Simulation, DisabledCamerasRenderNothingAndLeaveTheOtherStreamsAlone) {
   EXPECT_EQ(a.imu.back().attitude.roll_rad, b.imu.back().attitude.roll_rad);
   EXPECT_LT(bottom_only.counters().frames_rendered, all.counters().frames_rendered);
 }
+
+namespace {
+
+// Pixels the paper's red rule (Sec. 4.2: R > 150, G < 80, B < 80) calls an LED.
+int redPixels(const cv::Mat& bgr) {
+  cv::Mat mask;
+  cv::inRange(bgr, cv::Scalar(0, 0, 151), cv::Scalar(79, 79, 255), mask);
+  return cv::countNonZero(mask);
+}
+
+// Pixels as dark as the H's ink (every channel below 60).
+int darkPixels(const cv::Mat& bgr) {
+  cv::Mat mask;
+  cv::inRange(bgr, cv::Scalar(0, 0, 0), cv::Scalar(59, 59, 59), mask);
+  return cv::countNonZero(mask);
+}
+
+// The frames of one camera over `duration_s` of hovering (no command: the watchdog's hover).
+std::vector<CameraFrame> hoverFrames(const Scenario& s, Camera camera, double duration_s) {
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(duration_s, &out);
+  std::vector<CameraFrame> frames;
+  for (const CameraFrame& f : out.frames) {
+    if (f.camera == camera) {
+      frames.push_back(f);
+      frames.back().image = f.image.clone();
+    }
+  }
+  return frames;
+}
+
+// Hovering 1 m south of the H, 1.5 m up, facing north: the front camera sees the four LEDs.
+Scenario facingThePad() {
+  Scenario s;
+  s.initial.position_m = Eigen::Vector3d(0.0, -1.0, 1.5);
+  s.initial.flying = true;
+  return s;
+}
+
+}  // namespace
+
+TEST(Simulation, FrontOcclusionHidesTheLedsOnlyInsideItsWindow) {
+  Scenario s = facingThePad();
+  s.faults.occlusions.push_back({Camera::kFront, 0.5, 0.4});
+  const std::vector<CameraFrame> occluded = hoverFrames(s, Camera::kFront, 1.5);
+  const std::vector<CameraFrame> clear = hoverFrames(facingThePad(), Camera::kFront, 1.5);
+  // Still published at the camera's rate.
+  ASSERT_EQ(occluded.size(), clear.size());
+  ASSERT_EQ(occluded.size(), 30u);
+  int inside = 0;
+  for (size_t i = 0; i < occluded.size(); ++i) {
+    const double t = occluded[i].stamp_s;
+    SCOPED_TRACE(t);
+    ASSERT_GT(redPixels(clear[i].image), 8);  // the scene does show the LEDs
+    if (t >= 0.5 - 1e-9 && t < 0.9 - 1e-9) {
+      ++inside;
+      EXPECT_EQ(redPixels(occluded[i].image), 0);
+      EXPECT_GT(cv::norm(occluded[i].image, clear[i].image, cv::NORM_L1), 0.0);
+    } else {
+      EXPECT_EQ(cv::norm(occluded[i].image, clear[i].image, cv::NORM_INF), 0.0);
+    }
+  }
+  EXPECT_EQ(inside, 8);  // 0.40 s at 20 Hz
+}
+
+TEST(Simulation, BottomOcclusionHidesTheHAndLeavesTheFrontCameraAlone) {
+  Scenario s = loadScenario(kDir + "/hover_stationary.yaml");
+  const Scenario reference = s;
+  s.faults.occlusions.push_back({Camera::kBottom, 0.3, 0.5});
+  const std::vector<CameraFrame> occluded = hoverFrames(s, Camera::kBottom, 1.2);
+  const std::vector<CameraFrame> clear = hoverFrames(reference, Camera::kBottom, 1.2);
+  ASSERT_EQ(occluded.size(), clear.size());
+  int inside = 0;
+  for (size_t i = 0; i < occluded.size(); ++i) {
+    const double t = occluded[i].stamp_s;
+    SCOPED_TRACE(t);
+    ASSERT_GT(darkPixels(clear[i].image), 500);  // the H's ink, 1 m below
+    if (t >= 0.3 - 1e-9 && t < 0.8 - 1e-9) {
+      ++inside;
+      EXPECT_LT(darkPixels(occluded[i].image), 50);
+    } else {
+      EXPECT_EQ(cv::norm(occluded[i].image, clear[i].image, cv::NORM_INF), 0.0);
+    }
+  }
+  EXPECT_EQ(inside, 10);
+  // The front camera's frames are untouched by a bottom-camera occlusion.
+  const std::vector<CameraFrame> front = hoverFrames(s, Camera::kFront, 1.2);
+  const std::vector<CameraFrame> front_clear = hoverFrames(reference, Camera::kFront, 1.2);
+  ASSERT_EQ(front.size(), front_clear.size());
+  for (size_t i = 0; i < front.size(); ++i)
+    EXPECT_EQ(cv::norm(front[i].image, front_clear[i].image, cv::NORM_INF), 0.0);
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(1.2, &out);
+  EXPECT_EQ(sim.counters().frames_occluded, 10u);
+}
