@@ -7,6 +7,10 @@
 //                    pitch and yaw are printed beside the paper's Table 1 or 2 (~table) and each
 //                    standard deviation and maximum must be at least as good as the paper's.
 //   ~deadline_wall_s: wall-clock limit of the wait.
+//   ~expect_transitions (optional, list of strings): transitions the mission must have gone
+//                    through, in this order (others may come between): "phase" or "phase:reason",
+//                    e.g. ["approach", "search:leds_lost", "approach", "landed"]; checked once the
+//                    mission has landed (land) or hovered ~hover_s (hover).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <Eigen/Geometry>
 
 #include "deck_landing/MissionStatus.h"
 #include "deck_landing/StateEstimate.h"
@@ -30,12 +34,14 @@ namespace dg = deck_landing::geometry;
 namespace {
 
 // The sample of `history` (stamp [s], value) nearest to `t_s`; the estimate is compared with the
-// truth at its own stamp, since the streams arrive on different threads and, in lockstep, in bursts.
+// truth at its own stamp, since the streams arrive on different threads and, in lockstep, in
+// bursts.
 template <typename T>
 const T& nearest(const std::deque<std::pair<double, T>>& history, double t_s) {
   auto best = history.begin();
   for (auto it = history.begin(); it != history.end(); ++it) {
-    if (std::fabs(it->first - t_s) < std::fabs(best->first - t_s)) best = it;
+    if (std::fabs(it->first - t_s) < std::fabs(best->first - t_s))
+      best = it;
   }
   return best->second;
 }
@@ -65,6 +71,7 @@ class ClosedLoop : public ::testing::Test {
     if (msg->phase != phase_) {
       ROS_INFO("closed loop: %.2f s %s (%s)", msg->header.stamp.toSec(), msg->phase_name.c_str(),
                msg->reason.c_str());
+      transitions_.push_back({msg->phase_name, msg->reason});
     }
     phase_ = msg->phase;
     go_arounds_ = msg->go_arounds;
@@ -80,21 +87,25 @@ class ClosedLoop : public ::testing::Test {
     truth_.valid = true;
     drone_history_.emplace_back(msg->header.stamp.toSec(),
                                 std::make_pair(truth_.drone_n, truth_.rotation_b_n));
-    if (drone_history_.size() > 400) drone_history_.pop_front();
+    if (drone_history_.size() > 400)
+      drone_history_.pop_front();
   }
   void onDeck(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    truth_.deck_n = Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y,
-                                    msg->pose.position.z);
+    truth_.deck_n =
+        Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z);
     truth_.deck_valid = true;
     deck_history_.emplace_back(msg->header.stamp.toSec(), truth_.deck_n);
-    if (deck_history_.size() > 400) deck_history_.pop_front();
+    if (deck_history_.size() > 400)
+      deck_history_.pop_front();
   }
   void onEstimate(const deck_landing::StateEstimate::ConstPtr& e) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (mode_ != "hover" || !truth_.valid || !truth_.deck_valid || hover_since_s_ < 0.0) return;
+    if (mode_ != "hover" || !truth_.valid || !truth_.deck_valid || hover_since_s_ < 0.0)
+      return;
     const double t = e->header.stamp.toSec();
-    if (t < hover_since_s_ + settle_s_ || !e->position_valid || !e->yaw_valid) return;
+    if (t < hover_since_s_ + settle_s_ || !e->position_valid || !e->yaw_valid)
+      return;
     // Truth in the estimator's terms: the H centre relative to the drone in L, angles of Eq. 6.
     const auto& drone = nearest(drone_history_, t);
     const Eigen::Vector3d& deck = nearest(deck_history_, t);
@@ -107,9 +118,11 @@ class ClosedLoop : public ::testing::Test {
                               dg::wrapAngle(e->roll - angles.roll_rad),
                               dg::wrapAngle(e->pitch - angles.pitch_rad),
                               dg::wrapAngle(e->yaw - angles.yaw_rad)};
-    for (int i = 0; i < 6; ++i) errors_[i].push_back(errors[i]);
+    for (int i = 0; i < 6; ++i)
+      errors_[i].push_back(errors[i]);
     last_sample_s_ = t;
-    if (first_sample_s_ < 0.0) first_sample_s_ = t;
+    if (first_sample_s_ < 0.0)
+      first_sample_s_ = t;
   }
 
   // Spins until `done` or the wall deadline.
@@ -119,7 +132,8 @@ class ClosedLoop : public ::testing::Test {
     while (ros::ok() && ros::WallTime::now() < deadline) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (done()) return true;
+        if (done())
+          return true;
       }
       ros::WallDuration(0.02).sleep();
     }
@@ -134,6 +148,7 @@ class ClosedLoop : public ::testing::Test {
   double deadline_wall_s_ = 240.0;
   std::uint8_t phase_ = 255;
   std::uint32_t go_arounds_ = 0;
+  std::vector<std::pair<std::string, std::string>> transitions_;  // (phase name, reason)
   Truth truth_;
   double hover_since_s_ = -1.0;
   double settle_s_ = 5.0;
@@ -154,8 +169,37 @@ Stat statOf(const std::vector<double>& v, double scale) {
     max_abs = std::max(max_abs, std::fabs(x * scale));
   }
   const double mean = sum / v.size();
-  for (double x : v) sq += (x * scale - mean) * (x * scale - mean);
+  for (double x : v)
+    sq += (x * scale - mean) * (x * scale - mean);
   return {mean, std::sqrt(sq / v.size()), max_abs};
+}
+
+// Whether `expected` ("phase" or "phase:reason" entries) is an ordered subsequence of `seen`;
+// `why` names the first entry not found.
+bool containsInOrder(const std::vector<std::pair<std::string, std::string>>& seen,
+                     const std::vector<std::string>& expected, std::string* why) {
+  size_t next = 0;
+  for (const std::string& entry : expected) {
+    const size_t colon = entry.find(':');
+    const std::string phase = entry.substr(0, colon);
+    const std::string reason = colon == std::string::npos ? "" : entry.substr(colon + 1);
+    while (next < seen.size() &&
+           !(seen[next].first == phase && (reason.empty() || seen[next].second == reason)))
+      ++next;
+    if (next == seen.size()) {
+      *why = "no transition '" + entry + "' in order";
+      return false;
+    }
+    ++next;
+  }
+  return true;
+}
+
+std::string describe(const std::vector<std::pair<std::string, std::string>>& seen) {
+  std::string text;
+  for (const auto& t : seen)
+    text += (text.empty() ? "" : " -> ") + t.first + " (" + t.second + ")";
+  return text;
 }
 
 }  // namespace
@@ -164,6 +208,15 @@ TEST_F(ClosedLoop, Mission) {
   ros::NodeHandle pnh("~");
   ros::AsyncSpinner spinner(2);
   spinner.start();
+  std::vector<std::string> expected;
+  if (pnh.hasParam("expect_transitions"))
+    ASSERT_TRUE(pnh.getParam("expect_transitions", expected))
+        << "~expect_transitions: not a list of strings";
+  const auto checkTransitions = [&] {
+    std::string why;
+    EXPECT_TRUE(containsInOrder(transitions_, expected, &why))
+        << why << "; the mission went " << describe(transitions_);
+  };
   if (mode_ == "land") {
     const double max_error_m = pnh.param("max_landing_error_m", 0.10);
     ASSERT_TRUE(waitFor([&] {
@@ -181,6 +234,7 @@ TEST_F(ClosedLoop, Mission) {
                 100.0 * error_m, 100.0 * offset.z(), go_arounds_);
     EXPECT_LE(error_m, max_error_m);
     EXPECT_LT(offset.z(), 0.10) << "the drone does not rest on the plate";
+    checkTransitions();
   } else {
     const double hover_s = pnh.param("hover_s", 60.0);
     const std::string table = pnh.param<std::string>("table", "stationary");
@@ -188,6 +242,7 @@ TEST_F(ClosedLoop, Mission) {
         << "no " << hover_s << " s of hover (phase " << int(phase_) << ")";
     std::lock_guard<std::mutex> lock(mutex_);
     EXPECT_EQ(phase_, deck_landing::MissionStatus::PHASE_HOVER);
+    checkTransitions();
     // The paper's Tables 1 (stationary) and 2 (moving): mean, std, max abs; cm and degrees.
     const double paper_stationary[3][6] = {{-0.05, -0.44, 1.07, 0.13, -0.02, -0.28},
                                            {0.95, 1.01, 0.82, 0.22, 0.24, 0.63},
@@ -196,8 +251,8 @@ TEST_F(ClosedLoop, Mission) {
                                        {1.34, 1.21, 3.15, 0.23, 0.35, 1.82},
                                        {7.43, 4.72, 8.55, 1.73, 1.56, 2.73}};
     const auto& paper = table == "moving" ? paper_moving : paper_stationary;
-    const char* names[6] = {"x_l (cm)", "y_l (cm)", "z_l (cm)", "phi (deg)", "theta (deg)",
-                            "psi (deg)"};
+    const char* names[6] = {"x_l (cm)",  "y_l (cm)",    "z_l (cm)",
+                            "phi (deg)", "theta (deg)", "psi (deg)"};
     std::printf("\nhover %.0f s, %s deck (paper's Table %s): ours | paper\n", hover_s,
                 table.c_str(), table == "moving" ? "2" : "1");
     std::printf("%-12s %18s %18s %18s\n", "", "mean error", "std", "max abs error");
