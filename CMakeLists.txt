@@ -128,6 +128,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scripts/bench_loop
+  scripts/bench_campaign
   scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/deck_landing_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
