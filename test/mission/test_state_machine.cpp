@@ -232,6 +232,33 @@ TEST(MissionStateMachine, SearchAfterLosingTheLedsResumesAtTheAltitudeThatFoundT
   EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.5);  // not back down to 2 m
 }
 
+// The LEDs glimpsed at the far edge of the front camera's view and lost again, over and over (a
+// platform just beyond what the camera sees from 2 m): the short searches add up to a climb.
+TEST(MissionStateMachine, ShortSearchesBetweenLostApproachesAddUpToAClimb) {
+  dm::MissionParams p;
+  p.search_climb_step_m = 0.5;
+  p.max_search_altitude_m = 3.0;
+  Script s(p);
+  s.toSearch();
+  const double turn_s = 2.0 * M_PI / p.search_yaw_rate_radps;
+  double searched_s = 0.0;
+  while (searched_s < turn_s + 1.0) {
+    s.leds_visible = s.approach_valid = false;
+    EXPECT_DOUBLE_EQ(s.last.altitude_target_m, searched_s < turn_s ? 2.0 : 2.5);
+    s.runFor(3.0);  // a short search...
+    searched_s += 3.0;
+    s.leds_visible = s.approach_valid = true;  // ...finds the LEDs...
+    ASSERT_TRUE(s.runUntilPhase(Phase::kApproach, 1.0));
+    s.leds_visible = false;  // ...and loses them again
+    ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 2.0));
+  }
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.5);
+  // A new mission starts from the paper's 2 m again.
+  s.machine.requestReset(s.t);
+  s.toSearch();
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, 2.0);
+}
+
 TEST(MissionStateMachine, SearchAltitudeParametersAreValidated) {
   dm::MissionParams p;
   std::string why;

@@ -80,15 +80,17 @@ struct MissionParams {
   double takeoff_timeout_s = 10.0;      ///< not airborne by then -> aborted [s], > 0
   double search_yaw_rate_radps = 0.35;  ///< yaw in place while searching, positive right [rad/s]
   double search_timeout_s = 0.0;        ///< LEDs not found by then -> aborted [s] (0: never)
-  /// After each full turn without the LEDs, search this much higher [m] (0: stay): the front
+  /// After each full turn's worth of searching (all searches of the mission together, so that
+  /// LEDs glimpsed at the far edge of the view and lost again count), search this much higher
+  /// [m] (0: stay): the front
   /// camera sees the ground at most one altitude ahead (its view's upper edge is 45 degrees down),
   /// so a platform farther than the search altitude needs a higher search.
   double search_climb_step_m = 0.5;
   double max_search_altitude_m = 3.0;  ///< the widening search's ceiling [m], >= search_altitude_m
-  double leds_lost_timeout_s = 0.5;     ///< approach: LEDs unseen this long -> search [s]
-  double h_lost_timeout_s = 0.5;        ///< hover/land: H unseen this long -> go-around [s]
-  double hover_tolerance_m = 0.1;       ///< settled: horizontal offset to the H below this [m]
-  double hover_settle_s = 2.0;          ///< settled this long -> land [s]
+  double leds_lost_timeout_s = 0.5;    ///< approach: LEDs unseen this long -> search [s]
+  double h_lost_timeout_s = 0.5;       ///< hover/land: H unseen this long -> go-around [s]
+  double hover_tolerance_m = 0.1;      ///< settled: horizontal offset to the H below this [m]
+  double hover_settle_s = 2.0;         ///< settled this long -> land [s]
   double land_drift_m = 0.3;  ///< land: offset beyond this above the commit height -> hover [m]
   double reacquire_timeout_s =
       3.0;                 ///< go-around: H unseen this long at hover altitude -> search [s]
@@ -191,15 +193,17 @@ class MissionStateMachine {
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
   bool inFlight() const;
 
-  /// The search altitude after `time_in_search_s` of searching (widening after each full turn,
-  /// from the highest altitude searched so far in this mission).
+  /// The search altitude `time_in_search_s` into the current search: one climb step higher for
+  /// each full turn's worth of searching in this mission, all searches together.
   double searchAltitude(double time_in_search_s) const;
 
   MissionParams params_;
-  /// Where the current search started, and the highest search altitude of this mission [m]: a
-  /// search after losing the LEDs resumes at the altitude that found them.
-  double search_entry_altitude_m_ = 0.0;
-  double highest_search_altitude_m_ = 0.0;
+  /// Seconds spent searching in this mission before the current search, over all searches [s].
+  /// The search widens with it, so a search after losing the LEDs resumes at least as high as
+  /// the one that found them, and short searches that keep finding the LEDs at the edge of the
+  /// view, then losing them, add up to a climb: the platform is farther than the camera sees
+  /// well from this altitude.
+  double searched_s_ = 0.0;
   control::Pid altitude_hold_;
 
   Phase phase_ = Phase::kIdle;

@@ -168,8 +168,8 @@ void MissionStateMachine::enter(Phase phase, const std::string& reason, double t
   if (controllerOf(phase) != controllerOf(phase_) || phase == Phase::kApproach) {
     reset_controller_ = true;
   }
-  if (phase == Phase::kSearch) {
-    search_entry_altitude_m_ = std::max(params_.search_altitude_m, highest_search_altitude_m_);
+  if (phase_ == Phase::kSearch && phase != Phase::kSearch) {
+    searched_s_ += std::max(0.0, time_s - phase_entry_s_);
   }
   phase_ = phase;
   reason_ = reason;
@@ -190,7 +190,7 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
                          "); reset it first");
   }
   go_arounds_ = 0;
-  highest_search_altitude_m_ = params_.search_altitude_m;
+  searched_s_ = 0.0;
   enter(Phase::kTakeoff, "start_requested", time_s);
   return true;
 }
@@ -356,9 +356,9 @@ double MissionStateMachine::altitudeHold(double target_m, const MissionInput& in
 
 double MissionStateMachine::searchAltitude(double time_in_search_s) const {
   const double turn_s = 2.0 * M_PI / std::fabs(params_.search_yaw_rate_radps);
-  const double turns = std::floor(std::max(0.0, time_in_search_s) / turn_s);
+  const double turns = std::floor((searched_s_ + std::max(0.0, time_in_search_s)) / turn_s);
   return std::min(params_.max_search_altitude_m,
-                  search_entry_altitude_m_ + turns * params_.search_climb_step_m);
+                  params_.search_altitude_m + turns * params_.search_climb_step_m);
 }
 
 MissionOutput MissionStateMachine::step(const MissionInput& in) {
@@ -398,7 +398,6 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
       break;
     case Phase::kSearch: {
       const double altitude_m = searchAltitude(t - phase_entry_s_);
-      highest_search_altitude_m_ = std::max(highest_search_altitude_m_, altitude_m);
       out.command.yaw_rate_radps = params_.search_yaw_rate_radps;
       out.command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
       out.altitude_target_m = altitude_m;
