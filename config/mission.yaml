@@ -14,7 +14,7 @@ takeoff_altitude_m: 0.3        # airborne above this [m]
 takeoff_timeout_s: 10.0        # not airborne by then: aborted [s]
 search_yaw_rate_radps: 0.35    # yaw in place while searching, positive turns right [rad/s]
 search_timeout_s: 0.0          # LEDs not found by then: aborted [s]; 0 searches forever
-search_climb_step_m: 0.5       # after each full turn without the LEDs, search this much higher [m]
+search_climb_step_m: 0.5       # after each full turn's worth of searching (all searches of the mission together), search this much higher [m]
                                # (the front camera sees at most one altitude ahead); 0 stays
 max_search_altitude_m: 3.0     # ceiling of that widening search [m]
 leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [s]
