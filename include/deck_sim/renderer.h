@@ -117,12 +117,22 @@ class CameraRenderer {
               const std::vector<RedLight>& distractors, const ImageEffects& effects,
               std::mt19937_64* rng, cv::Mat* out, bool pad_visible = true);
 
+  /// Whether the last frame needed the floor (false when the plate or the deck surface filled it).
+  bool lastFrameDrewFloor() const { return floor_drawn_; }
+
   /// Where `point_in_n_m` projects in `view`; false when it is behind the camera.
   static bool project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
                       Eigen::Vector2d* uv);
 
  private:
-  void drawFloor(const CameraView& view, cv::Mat* out);
+  /// The floor, everywhere but inside `covered` (which the deck overwrites; empty for nowhere).
+  void drawFloor(const CameraView& view, const cv::Rect& covered, cv::Mat* out);
+  /// An axis-aligned rectangle of pixels that drawPlanarQuad certainly overwrites for that quad
+  /// (empty when none is found, or the quad crosses the near plane or faces away). `texel_m` is
+  /// the size of a base texel of `texture_levels` on the plane (textured quads only).
+  cv::Rect coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                       const Eigen::Vector2d& half_size_m,
+                       const std::vector<cv::Mat>* texture_levels, double texel_m) const;
   void drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
                       const Eigen::Vector2d& half_size_m,
                       const std::vector<cv::Mat>* texture_levels,
@@ -138,6 +148,7 @@ class CameraRenderer {
   cv::Mat scratch_, mask_;  // for quads that cross the camera's near plane
   std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
   double noise_bank_std_ = -1.0;
+  bool floor_drawn_ = true;
   std::uint64_t noise_seed_;
 };
 

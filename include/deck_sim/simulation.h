@@ -10,7 +10,16 @@
 //
 // Determinism: every random draw comes from generators seeded from Scenario::seed (one stream per
 // subsystem, so that switching a noise on does not change another's draws): the same scenario and
-// seed give bit-identical outputs.
+// seed give bit-identical outputs. A camera frame's draws (its noise pattern) come from a generator
+// seeded from the seed, the camera and the frame's sequence number, so that a frame is the same
+// whether or not its camera rendered the frames before it, and an inactive camera draws nothing.
+// The frame-drop draw is one per tick for both cameras (rng_faults_), made whether or not they
+// are active.
+//
+// Lazy cameras: setCameraEnabled(camera, false) stops rendering that camera (the nodelet does it
+// while nobody subscribes to its image). Its ticks still come out, in SensorOutputs::idle_frames
+// (stamp and sequence, no image), so that camera_info keeps its rate; the IMU, the sonar, the
+// truth and the other camera's frames are bit-identical either way.
 //
 // ROS-free.
 #pragma once
@@ -36,7 +45,7 @@ struct CameraFrame {
   double stamp_s = 0.0;        ///< capture time (what the image shows)
   std::uint64_t sequence = 0;  ///< counts this camera's captured frames, dropped ones included
   /// bgr8 640x360. Shares the simulator's buffer: valid until the buffer is reused, which happens
-  /// only once nobody else holds a reference (cv::Mat reference counting).
+  /// only once nobody else holds a reference (cv::Mat reference counting). Empty in an idle frame.
   cv::Mat image;
 };
 
@@ -51,7 +60,10 @@ struct TruthSample {
 struct SensorOutputs {
   std::vector<ImuSample> imu;
   std::vector<SonarSample> sonar;
-  std::vector<CameraFrame> frames;
+  std::vector<CameraFrame> frames;  ///< rendered frames of the active cameras
+  /// Ticks of inactive cameras: what a frame would have been (camera, stamp, sequence; delayed
+  /// and dropped like a frame), without an image. Nothing was rendered or drawn for them.
+  std::vector<CameraFrame> idle_frames;
   std::vector<TruthSample> truth;
   void clear();
 };
@@ -59,6 +71,7 @@ struct SensorOutputs {
 struct SimulationCounters {
   std::uint64_t physics_steps = 0;
   std::uint64_t frames_rendered = 0;
+  std::uint64_t frames_idle = 0;  ///< ticks of an inactive camera (not rendered)
   std::uint64_t frames_dropped = 0;
   std::uint64_t frames_occluded = 0;    ///< rendered without the pad (faults.occlusions)
   std::uint64_t commands_rejected = 0;  ///< NaN or inf in a channel
@@ -102,8 +115,10 @@ class Simulation {
   /// The current wind, steady plus gust, in N [m/s].
   const Eigen::Vector3d& windMps() const { return wind_mps_; }
 
-  /// A disabled camera renders nothing (its frames are neither drawn nor emitted; its sequence
-  /// numbers and frame-drop draws go on, so the other streams do not change). For lazy publishing.
+  /// A disabled camera renders nothing and draws nothing: its ticks come out as idle_frames (its
+  /// sequence numbers and the shared frame-drop draw go on), so no other stream changes, and its
+  /// next frame once enabled again is the one it would have rendered anyway. For lazy publishing;
+  /// takes effect from the next tick.
   void setCameraEnabled(Camera camera, bool enabled);
   bool cameraEnabled(Camera camera) const {
     return camera == Camera::kFront ? front_enabled_ : bottom_enabled_;
@@ -116,6 +131,8 @@ class Simulation {
  private:
   void updateWind();
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
+  /// A rendered frame into out->frames, an idle one (no image) into out->idle_frames.
+  static void emit(CameraFrame frame, SensorOutputs* out);
 
   Scenario scenario_;
   double physics_step_s_;
@@ -123,8 +140,7 @@ class Simulation {
   std::int64_t latency_steps_;
   std::int64_t step_ = 0;
 
-  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_front_, rng_bottom_, rng_faults_,
-      rng_wind_;
+  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_;
   DroneStart start_;
   std::shared_ptr<const DeckMotionModel> deck_;
   std::unique_ptr<World> world_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -69,6 +70,33 @@ cv::Mat greyGrain(cv::RNG* rng, const cv::Size& size, int cell_px, double std_de
   }
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
   return bgr;
+}
+
+// The level of `levels` with about one texel per pixel for a quad covering `area_px` on screen.
+int mipLevel(const std::vector<cv::Mat>& levels, double area_px) {
+  const cv::Mat& base = levels.front();
+  const double texels_per_px =
+      std::sqrt(static_cast<double>(base.cols) * base.rows / std::max(area_px, 1.0));
+  return std::clamp(static_cast<int>(std::floor(std::log2(std::max(texels_per_px, 1.0)))), 0,
+                    static_cast<int>(levels.size()) - 1);
+}
+
+// The span [*left, *right] of row y (any real y) inside the convex polygon; false if the row misses
+// it.
+bool rowSpan(const std::vector<Eigen::Vector2d>& polygon, double y, double* left, double* right) {
+  *left = std::numeric_limits<double>::infinity();
+  *right = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    if (y < std::min(a.y(), b.y()) || y > std::max(a.y(), b.y()))
+      continue;
+    const double x =
+        a.y() == b.y() ? a.x() : a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+    *left = std::min({*left, x, a.y() == b.y() ? std::min(a.x(), b.x()) : x});
+    *right = std::max({*right, x, a.y() == b.y() ? std::max(a.x(), b.x()) : x});
+  }
+  return *left <= *right;
 }
 
 }  // namespace
@@ -241,7 +269,7 @@ bool CameraRenderer::project(const CameraView& view, const Eigen::Vector3d& poin
   return true;
 }
 
-void CameraRenderer::drawFloor(const CameraView& view, cv::Mat* out) {
+void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, cv::Mat* out) {
   // The floor plane z = floor_height in N: H = K [r1 r2 (z_f r3 + t)] (texture -> plane).
   const Eigen::Isometry3d n_in_camera = view.optical_in_n.inverse();
   const double z_f = textures_->params().floor_height_m;
@@ -258,9 +286,119 @@ void CameraRenderer::drawFloor(const CameraView& view, cv::Mat* out) {
   const cv::Scalar far_floor = textures_->params().background == Background::kFloor
                                    ? cv::Scalar(110, 116, 120)
                                    : cv::Scalar(112, 74, 28);
-  cv::warpPerspective(textures_->floor(), floor_half_, toCv(h), floor_half_.size(),
-                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
-  cv::resize(floor_half_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+  const cv::Rect frame(0, 0, out->cols, out->rows);
+  const bool even = out->cols % 2 == 0 && out->rows % 2 == 0;
+  if (covered.empty() || !even) {
+    cv::warpPerspective(textures_->floor(), floor_half_, toCv(h), floor_half_.size(),
+                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+    cv::resize(floor_half_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+    return;
+  }
+  // Only around `covered`, which the plate overwrites: the four bands of the frame outside it.
+  // Each is upsampled from a half-size region one half pixel larger on every side and aligned to
+  // even full-size pixels, so that every pixel of the band gets the same two half-size neighbours,
+  // and the same weights, as in the upsampling of a whole frame.
+  const cv::Rect bands[] = {
+      cv::Rect(0, 0, frame.width, covered.y),
+      cv::Rect(0, covered.br().y, frame.width, frame.height - covered.br().y),
+      cv::Rect(0, covered.y, covered.x, covered.height),
+      cv::Rect(covered.br().x, covered.y, frame.width - covered.br().x, covered.height)};
+  for (const cv::Rect& band : bands) {
+    if (band.empty())
+      continue;
+    const int x0 = std::max(0, (band.x - 2) & ~1), y0 = std::max(0, (band.y - 2) & ~1);
+    const int x1 = std::min(frame.width, (band.br().x + 3) & ~1);
+    const int y1 = std::min(frame.height, (band.br().y + 3) & ~1);
+    const cv::Rect full(x0, y0, x1 - x0, y1 - y0);
+    const cv::Rect half_roi(x0 / 2, y0 / 2, full.width / 2, full.height / 2);
+    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+    shift(0, 2) = -half_roi.x;
+    shift(1, 2) = -half_roi.y;
+    cv::Mat half_band = floor_half_(half_roi);
+    cv::warpPerspective(textures_->floor(), half_band, toCv(shift * h), half_roi.size(),
+                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+    cv::Mat upsampled = scratch_(cv::Rect(0, 0, full.width, full.height));
+    cv::resize(half_band, upsampled, full.size(), 0, 0, cv::INTER_LINEAR);
+    upsampled(band - full.tl()).copyTo((*out)(band));
+  }
+}
+
+cv::Rect CameraRenderer::coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                                     const Eigen::Vector2d& half_size_m,
+                                     const std::vector<cv::Mat>* texture_levels,
+                                     double texel_m) const {
+  const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
+  if (!((plane_in_camera.inverse().translation()).z() > 0.0))
+    return cv::Rect();  // seen from below: not drawn
+  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  auto image = [&](const Eigen::Vector2d& half, std::vector<Eigen::Vector2d>* polygon) {
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d p =
+          plane_in_camera * Eigen::Vector3d(sx[i] * half.x(), sy[i] * half.y(), 0.0);
+      if (!(p.z() >= kNearPlaneM))
+        return false;  // crossing the near plane: drawn clipped, never assumed to cover
+      const Eigen::Vector3d h = view.intrinsics * p;
+      polygon->push_back(h.head<2>() / h.z());
+    }
+    return true;
+  };
+  std::vector<Eigen::Vector2d> polygon;
+  if (!image(half_size_m, &polygon))
+    return cv::Rect();
+  // A textured quad writes only the pixels whose bilinear footprint lies inside its texture at
+  // the level drawPlanarQuad picks: keep two of that level's texels (and one more of the base)
+  // away from the plate's edge.
+  double margin_m = 0.0;
+  if (texture_levels) {
+    double area_px = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector2d& a = polygon[i];
+      const Eigen::Vector2d& b = polygon[(i + 1) % 4];
+      area_px += a.x() * b.y() - b.x() * a.y();
+    }
+    margin_m =
+        (std::ldexp(2.0, mipLevel(*texture_levels, 0.5 * std::fabs(area_px))) + 1.0) * texel_m;
+  }
+  const Eigen::Vector2d inner = half_size_m - Eigen::Vector2d::Constant(margin_m);
+  if (inner.minCoeff() <= 0.0)
+    return cv::Rect();
+  polygon.clear();
+  image(inner, &polygon);
+  // The largest rectangle found over a grid of rows: for a convex polygon, the span common to the
+  // rows [ya, yb] is the intersection of the two end rows' spans. Two more pixels on every side
+  // cover the anti-aliased edge of a filled quad.
+  constexpr double kEdgePx = 2.0;
+  constexpr int kRowStep = 8;
+  std::vector<int> rows;
+  for (int y = 0; y < height_px_ - 1; y += kRowStep)
+    rows.push_back(y);
+  rows.push_back(height_px_ - 1);
+  std::vector<double> left(rows.size()), right(rows.size()), left_low(rows.size()),
+      right_low(rows.size());
+  std::vector<bool> top_ok(rows.size()), bottom_ok(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    top_ok[i] = rowSpan(polygon, rows[i] - kEdgePx, &left[i], &right[i]);
+    bottom_ok[i] = rowSpan(polygon, rows[i] + kEdgePx, &left_low[i], &right_low[i]);
+  }
+  cv::Rect best;
+  for (size_t a = 0; a < rows.size(); ++a) {
+    if (!top_ok[a])
+      continue;
+    for (size_t b = a; b < rows.size(); ++b) {
+      if (!bottom_ok[b])
+        continue;
+      const int x0 =
+          std::max(0, static_cast<int>(std::ceil(std::max(left[a], left_low[b]) + kEdgePx)));
+      const int x1 = std::min(
+          width_px_ - 1, static_cast<int>(std::floor(std::min(right[a], right_low[b]) - kEdgePx)));
+      if (x1 < x0)
+        continue;
+      const cv::Rect r(x0, rows[a], x1 - x0 + 1, rows[b] - rows[a] + 1);
+      if (r.area() > best.area())
+        best = r;
+    }
+  }
+  return best;
 }
 
 void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
@@ -308,7 +446,7 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
     cv::fillConvexPoly(*out, polygon, colour, cv::LINE_AA, kShiftBits);
     return;
   }
-  // The mip level with about one texel per pixel: texels per pixel from the areas.
+  // The mip level with about one texel per pixel.
   double area_px = 0.0;
   for (size_t i = 0; i < polygon.size(); ++i) {
     const cv::Point& a = polygon[i];
@@ -316,12 +454,7 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
     area_px += (static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y);
   }
   area_px = std::fabs(0.5 * area_px) / (kShiftScale * kShiftScale);
-  const cv::Mat& base = texture_levels->front();
-  const double texels_per_px =
-      std::sqrt(static_cast<double>(base.cols) * base.rows / std::max(area_px, 1.0));
-  const int level =
-      std::clamp(static_cast<int>(std::floor(std::log2(std::max(texels_per_px, 1.0)))), 0,
-                 static_cast<int>(texture_levels->size()) - 1);
+  const int level = mipLevel(*texture_levels, area_px);
   const cv::Mat* texture = &(*texture_levels)[level];
   Eigen::Matrix3d level_to_base = Eigen::Matrix3d::Identity();
   level_to_base(0, 0) = level_to_base(1, 1) = std::ldexp(1.0, level);
@@ -425,17 +558,31 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
                             std::mt19937_64* rng, cv::Mat* out, bool pad_visible) {
   out->create(height_px_, width_px_, CV_8UC3);
   const SceneParams& sp = textures_->params();
-  drawFloor(view, out);
   // The deck frame's x is the pad's y (deck_motion.h): half sizes along the deck's x and y.
-  if (sp.deck_surface_size_m.minCoeff() > 0.0) {
-    drawPlanarQuad(view, deck_pose,
-                   0.5 * Eigen::Vector2d(sp.deck_surface_size_m.y(), sp.deck_surface_size_m.x()),
-                   nullptr, Eigen::Matrix3d::Identity(), cv::Scalar(92, 96, 98), out);
+  const bool deck_surface = sp.deck_surface_size_m.minCoeff() > 0.0;
+  const Eigen::Vector2d surface_half =
+      0.5 * Eigen::Vector2d(sp.deck_surface_size_m.y(), sp.deck_surface_size_m.x());
+  const double half_plate = 0.5 * sp.pad.plate_size_m;
+  const Eigen::Vector2d plate_half(half_plate, half_plate);
+  // What the deck certainly covers needs no floor underneath; what the plate covers, no deck
+  // surface either (the larger of the two rectangles is kept: the floor is the costly part).
+  const cv::Rect under_plate =
+      pad_visible ? coveredRect(view, deck_pose, plate_half, &textures_->padLevels(),
+                                1.0 / sp.pad_texture_pixels_per_m)
+                  : cv::Rect();
+  const cv::Rect under_surface =
+      deck_surface ? coveredRect(view, deck_pose, surface_half, nullptr, 0.0) : cv::Rect();
+  const cv::Rect frame(0, 0, width_px_, height_px_);
+  floor_drawn_ = under_plate != frame && under_surface != frame;
+  if (floor_drawn_)
+    drawFloor(view, under_surface.area() > under_plate.area() ? under_surface : under_plate, out);
+  if (deck_surface && under_plate != frame) {
+    drawPlanarQuad(view, deck_pose, surface_half, nullptr, Eigen::Matrix3d::Identity(),
+                   cv::Scalar(92, 96, 98), out);
   }
   if (pad_visible) {
-    const double half_plate = 0.5 * sp.pad.plate_size_m;
-    drawPlanarQuad(view, deck_pose, Eigen::Vector2d(half_plate, half_plate),
-                   &textures_->padLevels(), textures_->padTextureToDeck(), cv::Scalar(), out);
+    drawPlanarQuad(view, deck_pose, plate_half, &textures_->padLevels(),
+                   textures_->padTextureToDeck(), cv::Scalar(), out);
     const Eigen::Vector3d normal = deck_pose.linear().col(2);
     for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
       drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);

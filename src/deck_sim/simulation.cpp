@@ -13,6 +13,16 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
   return std::mt19937_64(seq);
 }
 
+// Stream ids 0-6 are the subsystems'; a camera frame's generator is keyed by its camera and
+// sequence number, so that it does not depend on which frames were rendered before.
+std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
+  const std::uint32_t id = camera == Camera::kFront ? 3 : 4;
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), id,
+                    static_cast<std::uint32_t>(sequence),
+                    static_cast<std::uint32_t>(sequence >> 32)};
+  return std::mt19937_64(seq);
+}
+
 int divider(double physics_hz, double rate_hz) {
   return static_cast<int>(std::lround(physics_hz / rate_hz));
 }
@@ -29,6 +39,7 @@ void SensorOutputs::clear() {
   imu.clear();
   sonar.clear();
   frames.clear();
+  idle_frames.clear();
   truth.clear();
 }
 
@@ -37,8 +48,6 @@ Simulation::Simulation(const Scenario& scenario)
       rng_initial_(stream(scenario.seed, 0)),
       rng_imu_(stream(scenario.seed, 1)),
       rng_sonar_(stream(scenario.seed, 2)),
-      rng_front_(stream(scenario.seed, 3)),
-      rng_bottom_(stream(scenario.seed, 4)),
       rng_faults_(stream(scenario.seed, 5)),
       rng_wind_(stream(scenario.seed, 6)) {
   scenario_.validate();
@@ -144,37 +153,44 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
     ++counters_.frames_dropped;
     return;
   }
-  if (!(front ? front_enabled_ : bottom_enabled_))
-    return;
-  std::vector<cv::Mat>& pool = front ? front_pool_ : bottom_pool_;
-  int& slot = front ? front_slot_ : bottom_slot_;
-  cv::Mat& buffer = pool[slot];
-  slot = (slot + 1) % kPoolSize;
-  // A buffer still held by a consumer (or a delayed frame) is left to it; render into a new one.
-  if (buffer.u && buffer.u->refcount > 1)
-    buffer = cv::Mat();
-  const CameraView view = front ? frontView() : bottomView();
-  CameraRenderer& renderer = front ? *front_renderer_ : *bottom_renderer_;
-  const double t = timeS();
-  const bool occluded =
-      std::any_of(scenario_.faults.occlusions.begin(), scenario_.faults.occlusions.end(),
-                  [&](const OcclusionWindow& w) { return w.covers(camera, t); });
-  renderer.render(view, world_->deckState().pose, scenario_.faults.distractor_lights,
-                  front ? scenario_.front_camera : scenario_.bottom_camera,
-                  front ? &rng_front_ : &rng_bottom_, &buffer, !occluded);
-  ++counters_.frames_rendered;
-  if (occluded)
-    ++counters_.frames_occluded;
   CameraFrame frame;
   frame.camera = camera;
   frame.stamp_s = timeS();
   frame.sequence = sequence;
-  frame.image = buffer;
-  if (latency_steps_ == 0) {
-    out->frames.push_back(frame);
+  if (front ? front_enabled_ : bottom_enabled_) {
+    std::vector<cv::Mat>& pool = front ? front_pool_ : bottom_pool_;
+    int& slot = front ? front_slot_ : bottom_slot_;
+    cv::Mat& buffer = pool[slot];
+    slot = (slot + 1) % kPoolSize;
+    // A buffer still held by a consumer (or a delayed frame) is left to it; render into a new one.
+    if (buffer.u && buffer.u->refcount > 1)
+      buffer = cv::Mat();
+    const CameraView view = front ? frontView() : bottomView();
+    CameraRenderer& renderer = front ? *front_renderer_ : *bottom_renderer_;
+    const double t = frame.stamp_s;
+    const bool occluded =
+        std::any_of(scenario_.faults.occlusions.begin(), scenario_.faults.occlusions.end(),
+                    [&](const OcclusionWindow& w) { return w.covers(camera, t); });
+    std::mt19937_64 rng = frameStream(scenario_.seed, camera, sequence);
+    renderer.render(view, world_->deckState().pose, scenario_.faults.distractor_lights,
+                    front ? scenario_.front_camera : scenario_.bottom_camera, &rng, &buffer,
+                    !occluded);
+    ++counters_.frames_rendered;
+    if (occluded)
+      ++counters_.frames_occluded;
+    frame.image = buffer;
   } else {
-    pending_.push_back({step_ + latency_steps_, frame});
+    ++counters_.frames_idle;
   }
+  if (latency_steps_ == 0) {
+    emit(std::move(frame), out);
+  } else {
+    pending_.push_back({step_ + latency_steps_, std::move(frame)});
+  }
+}
+
+void Simulation::emit(CameraFrame frame, SensorOutputs* out) {
+  (frame.image.empty() ? out->idle_frames : out->frames).push_back(std::move(frame));
 }
 
 void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
@@ -206,7 +222,7 @@ void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
       captureFrame(Camera::kBottom, dropped, out);
     }
     while (!pending_.empty() && pending_.front().release_step <= step_) {
-      out->frames.push_back(pending_.front().frame);
+      emit(std::move(pending_.front().frame), out);
       pending_.pop_front();
     }
   }

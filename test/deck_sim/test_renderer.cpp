@@ -294,3 +294,81 @@ TEST(Renderer, FrontCameraFramesAgreeWithTheApproachGeometry) {
   }
   EXPECT_GT(checks, 10);
 }
+
+namespace {
+
+// Pixels of `image` within `margin_px` of the plate's image in `view` (the deck at `deck_pose`).
+cv::Mat nearThePlate(const CameraView& view, const Eigen::Isometry3d& deck_pose, double plate_m,
+                     int margin_px) {
+  cv::Mat mask = cv::Mat::zeros(view.height_px, view.width_px, CV_8UC1);
+  std::vector<cv::Point> polygon;
+  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector2d uv;
+    if (!CameraRenderer::project(
+            view, deck_pose * Eigen::Vector3d(0.5 * sx[i] * plate_m, 0.5 * sy[i] * plate_m, 0.0),
+            &uv))
+      return cv::Mat();
+    polygon.emplace_back(static_cast<int>(std::lround(uv.x())),
+                         static_cast<int>(std::lround(uv.y())));
+  }
+  cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+  cv::dilate(mask, mask, cv::Mat(), cv::Point(-1, -1), margin_px);
+  return mask;
+}
+
+}  // namespace
+
+// The floor is drawn only where the plate does not certainly cover the frame: whatever the buffer
+// held before never shows, and outside the plate the frame is the floor of a full rendering.
+TEST(Renderer, FloorIsLeftOutOnlyUnderThePlate) {
+  Fixture f;
+  ImageEffects effects;
+  effects.noise_std = 0.0;
+  std::mt19937_64 pose_rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double plate_m = f.textures->params().pad.plate_size_m;
+  int skipped = 0, partial = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double u01 = 0.5 + 0.5 * unit(pose_rng);
+    const double height = trial % 2 == 0 ? 0.2 + 0.3 * u01 : 0.5 + 1.2 * u01;  // [m]
+    const Eigen::Isometry3d body =
+        bodyPose(Eigen::Vector3d(0.15 * unit(pose_rng), 0.15 * unit(pose_rng), height),
+                 0.1 * unit(pose_rng), 0.1 * unit(pose_rng), M_PI * unit(pose_rng));
+    const Eigen::Isometry3d deck_pose = f.deck->poseAt(0.37 * trial);
+    for (const bool front : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << (front ? " front" : " bottom"));
+      const CameraView view =
+          front ? frontCameraView(f.front, body) : bottomCameraView(f.bottom, body);
+      CameraRenderer& renderer = front ? *f.front_renderer : *f.bottom_renderer;
+      std::mt19937_64 rng(1);
+      cv::Mat magenta(360, 640, CV_8UC3, cv::Scalar(255, 0, 255));
+      cv::Mat green(360, 640, CV_8UC3, cv::Scalar(0, 255, 0));
+      cv::Mat no_plate(360, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+      renderer.render(view, deck_pose, {}, effects, &rng, &magenta);
+      const bool drew_floor = renderer.lastFrameDrewFloor();
+      renderer.render(view, deck_pose, {}, effects, &rng, &green);
+      renderer.render(view, deck_pose, {}, effects, &rng, &no_plate, false);
+      ASSERT_TRUE(renderer.lastFrameDrewFloor());  // no plate: all floor
+      ASSERT_EQ(cv::norm(magenta, green, cv::NORM_INF), 0.0) << "a stale pixel shows";
+      const cv::Mat near = nearThePlate(view, deck_pose, plate_m, 3);
+      if (near.empty())
+        continue;  // the plate crosses the camera's near plane
+      cv::Mat diff, away, channels[3];
+      cv::absdiff(magenta, no_plate, diff);
+      cv::split(diff, channels);
+      cv::max(channels[0], channels[1], diff);
+      cv::max(diff, channels[2], diff);
+      cv::bitwise_not(near, away);
+      double worst = 0.0;
+      cv::minMaxLoc(diff, nullptr, &worst, nullptr, nullptr, away);
+      EXPECT_LE(worst, 1.0) << "the floor away from the plate differs from a full rendering";
+      if (!drew_floor)
+        ++skipped;
+      else if (cv::countNonZero(near) > 0)
+        ++partial;
+    }
+  }
+  EXPECT_GT(skipped, 5);  // low over the plate: no floor at all
+  EXPECT_GT(partial, 10);
+}

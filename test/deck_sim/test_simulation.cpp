@@ -1,6 +1,7 @@
 // The Simulation: every sensor at its rate, frames delayed and dropped by the faults, the initial
 // draw within its ranges, and determinism (the same scenario and seed give bit-identical sensor
 // streams; another seed does not).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -215,31 +216,109 @@ TEST(Simulation, GustsPushTheDrone) {
   EXPECT_GT((sim.droneTruth().pose.translation() - sim.start().position_m).head<2>().norm(), 0.1);
 }
 
-TEST(Simulation, DisabledCamerasRenderNothingAndLeaveTheOtherStreamsAlone) {
-  const Scenario s = noisyScenario();
-  Simulation all(s), bottom_only(s);
-  bottom_only.setCameraEnabled(Camera::kFront, false);
-  SensorOutputs a, b;
-  all.advance(2.0, &a);
-  bottom_only.advance(2.0, &b);
-  size_t front_frames = 0;
-  std::vector<const CameraFrame*> bottom_a;
-  for (const CameraFrame& f : a.frames) {
-    if (f.camera == Camera::kFront)
-      ++front_frames;
-    if (f.camera == Camera::kBottom)
-      bottom_a.push_back(&f);
+namespace {
+
+// Every output of a run over the noisy scenario in which the front camera is active only while
+// `front_active(t)` holds (t: the time at the start of the control period).
+template <typename Active>
+SensorOutputs runWithFront(Active front_active, Simulation* sim) {
+  SensorOutputs all, out;
+  while (sim->timeS() < 2.5 - 1e-9) {
+    sim->setCameraEnabled(Camera::kFront, front_active(sim->timeS()));
+    out.clear();
+    sim->advanceSteps(sim->stepsPerCameraFrame(), &out);
+    all.imu.insert(all.imu.end(), out.imu.begin(), out.imu.end());
+    all.sonar.insert(all.sonar.end(), out.sonar.begin(), out.sonar.end());
+    all.truth.insert(all.truth.end(), out.truth.begin(), out.truth.end());
+    for (const CameraFrame& f : out.frames) {
+      all.frames.push_back(f);
+      all.frames.back().image = f.image.clone();
+    }
+    all.idle_frames.insert(all.idle_frames.end(), out.idle_frames.begin(), out.idle_frames.end());
   }
-  EXPECT_GT(front_frames, 0u);
-  ASSERT_EQ(b.frames.size(), bottom_a.size());
-  for (size_t i = 0; i < b.frames.size(); ++i) {
-    EXPECT_EQ(b.frames[i].camera, Camera::kBottom);
-    EXPECT_EQ(b.frames[i].sequence, bottom_a[i]->sequence);
-    EXPECT_EQ(cv::norm(b.frames[i].image, bottom_a[i]->image, cv::NORM_INF), 0.0);
-  }
+  return all;
+}
+
+std::vector<CameraFrame> framesOf(const std::vector<CameraFrame>& frames, Camera camera) {
+  std::vector<CameraFrame> out;
+  for (const CameraFrame& f : frames)
+    if (f.camera == camera)
+      out.push_back(f);
+  return out;
+}
+
+void expectSameNonCameraStreams(const SensorOutputs& a, const SensorOutputs& b) {
   ASSERT_EQ(a.imu.size(), b.imu.size());
-  EXPECT_EQ(a.imu.back().attitude.roll_rad, b.imu.back().attitude.roll_rad);
-  EXPECT_LT(bottom_only.counters().frames_rendered, all.counters().frames_rendered);
+  for (size_t i = 0; i < a.imu.size(); ++i) {
+    ASSERT_EQ(a.imu[i].attitude.roll_rad, b.imu[i].attitude.roll_rad) << i;
+    ASSERT_EQ(a.imu[i].attitude.yaw_rad, b.imu[i].attitude.yaw_rad) << i;
+    ASSERT_EQ(a.imu[i].linear_acceleration_mps2, b.imu[i].linear_acceleration_mps2) << i;
+    ASSERT_EQ(a.truth[i].drone.pose.matrix(), b.truth[i].drone.pose.matrix()) << i;
+  }
+  ASSERT_EQ(a.sonar.size(), b.sonar.size());
+  for (size_t i = 0; i < a.sonar.size(); ++i)
+    ASSERT_EQ(std::memcmp(&a.sonar[i].range_m, &b.sonar[i].range_m, sizeof(double)), 0) << i;
+}
+
+}  // namespace
+
+TEST(Simulation, AnInactiveCameraRendersNothingAndChangesNoOtherStream) {
+  const Scenario s = noisyScenario();  // frame drops, sonar outliers, gusts, a distractor
+  Simulation on(s), off(s);
+  const SensorOutputs a = runWithFront([](double) { return true; }, &on);
+  const SensorOutputs b = runWithFront([](double) { return false; }, &off);
+  expectSameNonCameraStreams(a, b);
+  // The bottom camera's frames are bit-identical.
+  const std::vector<CameraFrame> bottom_a = framesOf(a.frames, Camera::kBottom);
+  ASSERT_EQ(b.frames.size(), bottom_a.size());
+  ASSERT_GT(bottom_a.size(), 20u);
+  for (size_t i = 0; i < b.frames.size(); ++i) {
+    ASSERT_EQ(b.frames[i].camera, Camera::kBottom);
+    ASSERT_EQ(b.frames[i].sequence, bottom_a[i].sequence);
+    ASSERT_EQ(cv::norm(b.frames[i].image, bottom_a[i].image, cv::NORM_INF), 0.0) << i;
+  }
+  // The front camera's ticks come out idle, where its frames would have been (drops included).
+  const std::vector<CameraFrame> front_a = framesOf(a.frames, Camera::kFront);
+  ASSERT_EQ(b.idle_frames.size(), front_a.size());
+  for (size_t i = 0; i < front_a.size(); ++i) {
+    EXPECT_EQ(b.idle_frames[i].camera, Camera::kFront);
+    EXPECT_EQ(b.idle_frames[i].stamp_s, front_a[i].stamp_s);
+    EXPECT_EQ(b.idle_frames[i].sequence, front_a[i].sequence);
+    EXPECT_TRUE(b.idle_frames[i].image.empty());
+  }
+  EXPECT_TRUE(a.idle_frames.empty());
+  EXPECT_EQ(off.counters().frames_rendered, bottom_a.size());
+  EXPECT_EQ(off.counters().frames_idle, front_a.size());
+  EXPECT_EQ(off.counters().frames_dropped, on.counters().frames_dropped);
+}
+
+TEST(Simulation, ACameraSwitchedBackOnRendersTheFramesItWouldHaveAnyway) {
+  const Scenario s = noisyScenario();
+  Simulation on(s), toggled(s);
+  const SensorOutputs a = runWithFront([](double) { return true; }, &on);
+  const SensorOutputs b =
+      runWithFront([](double t) { return t < 0.5 - 1e-9 || t >= 1.2 - 1e-9; }, &toggled);
+  expectSameNonCameraStreams(a, b);
+  const std::vector<CameraFrame> front_a = framesOf(a.frames, Camera::kFront);
+  const std::vector<CameraFrame> front_b = framesOf(b.frames, Camera::kFront);
+  ASSERT_LT(front_b.size(), front_a.size());
+  size_t after = 0;
+  for (const CameraFrame& f : front_b) {
+    const auto same = std::find_if(front_a.begin(), front_a.end(),
+                                   [&](const CameraFrame& g) { return g.sequence == f.sequence; });
+    ASSERT_NE(same, front_a.end());
+    EXPECT_EQ(same->stamp_s, f.stamp_s);
+    // Its noise pattern is keyed by the frame, not by how many frames were rendered before.
+    EXPECT_EQ(cv::norm(same->image, f.image, cv::NORM_INF), 0.0) << "frame " << f.sequence;
+    if (f.stamp_s > 1.2)
+      ++after;
+  }
+  EXPECT_GT(after, 10u);
+  ASSERT_EQ(front_b.size() + b.idle_frames.size(), front_a.size());
+  for (const CameraFrame& f : b.idle_frames) {
+    EXPECT_GT(f.stamp_s, 0.5);
+    EXPECT_LE(f.stamp_s, 1.2 + 1e-9);
+  }
 }
 
 namespace {
