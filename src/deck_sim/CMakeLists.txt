@@ -62,6 +62,7 @@ install(TARGETS bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING AND TARGET test_simulator_node)
   add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_paced.test DEPENDENCIES test_simulator_node)
   add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_faults.test DEPENDENCIES test_simulator_node)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/deck_sim/simulator_lazy.test DEPENDENCIES test_simulator_node)
 endif()
 
 add_executable(check_scenario tools/check_scenario.cpp)

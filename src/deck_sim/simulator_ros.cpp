@@ -134,8 +134,17 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       sim_->start().yaw_rad, sim_->start().flying ? "flying" : "landed");
   ROS_DEBUG_STREAM("simulator: scenario in effect:\n" << scenarioToYaml(scenario));
 
-  front_pub_ = it_.advertiseCamera("front_camera/image_raw", 2);
-  bottom_pub_ = it_.advertiseCamera("bottom_camera/image_raw", 2);
+  front_image_pub_ = it_.advertise("front_camera/image_raw", 2);
+  bottom_image_pub_ = it_.advertise("bottom_camera/image_raw", 2);
+  front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
+  bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("bottom_camera/camera_info", 2);
+  front_info_ =
+      cameraInfo(frontCameraView(scenario.front_camera_model, Eigen::Isometry3d::Identity()),
+                 front_optical_frame_);
+  bottom_info_ =
+      cameraInfo(bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity()),
+                 bottom_optical_frame_);
+  frames_rendered_pub_ = private_nh_.advertise<std_msgs::UInt64>("frames_rendered", 1, true);
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 20);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/drone", 50);
@@ -153,6 +162,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
   timeouts_pub_.publish(zero);
+  frames_rendered_pub_.publish(zero);
 
   thread_ = std::thread(&SimulatorRos::loop, this);
 }
@@ -271,8 +281,8 @@ void SimulatorRos::loop() {
       continue;
     }
     if (lockstep_ && hold_until_connected_) {
-      if (cmd_sub_.getNumPublishers() == 0 || front_pub_.getNumSubscribers() == 0 ||
-          bottom_pub_.getNumSubscribers() == 0) {
+      if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
+          bottom_image_pub_.getNumSubscribers() == 0) {
         ROS_INFO_THROTTLE(5.0, "simulator: holding the clock until cmd and both cameras connect");
         ros::WallDuration(0.01).sleep();
         continue;
@@ -316,14 +326,16 @@ void SimulatorRos::loop() {
 
     out.clear();
     FlightMode mode;
+    std::uint64_t rendered;
     {
       std::lock_guard<std::mutex> lock(sim_mutex_);
-      // Lazy cameras: a frame nobody subscribes to is not rendered.
-      sim_->setCameraEnabled(Camera::kFront, front_pub_.getNumSubscribers() > 0);
-      sim_->setCameraEnabled(Camera::kBottom, bottom_pub_.getNumSubscribers() > 0);
+      // Lazy cameras: an image nobody subscribes to is not rendered (camera_info goes on).
+      sim_->setCameraEnabled(Camera::kFront, front_image_pub_.getNumSubscribers() > 0);
+      sim_->setCameraEnabled(Camera::kBottom, bottom_image_pub_.getNumSubscribers() > 0);
       sim_->advanceSteps(chunk_steps_, &out);
       now_s = sim_->timeS();
       mode = sim_->flightMode();
+      rendered = sim_->counters().frames_rendered;
     }
     // The sensor tick a controller answers is a published camera frame, stamped with its capture
     // time: with latency the frame comes out later than it was taken, and a dropped frame is no
@@ -337,6 +349,12 @@ void SimulatorRos::loop() {
       answered_ = false;
     }
     publish(out, now_s);
+    if (rendered != frames_rendered_) {
+      frames_rendered_ = rendered;
+      std_msgs::UInt64 count;
+      count.data = rendered;
+      frames_rendered_pub_.publish(count);
+    }
     if (mode != last_mode) {
       std_msgs::String name;
       name.data = flightModeName(mode);
@@ -424,33 +442,56 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
     sonar_pub_.publish(range);
   }
-  for (const CameraFrame& f : out.frames) {
-    const bool front = f.camera == Camera::kFront;
-    image_transport::CameraPublisher& pub = front ? front_pub_ : bottom_pub_;
-    if (pub.getNumSubscribers() == 0)
-      continue;
-    sensor_msgs::ImagePtr image = boost::make_shared<sensor_msgs::Image>();
-    image->header.stamp = stamp(f.stamp_s);
-    image->header.seq = static_cast<std::uint32_t>(f.sequence);
-    image->header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
-    image->height = f.image.rows;
-    image->width = f.image.cols;
-    image->encoding = sensor_msgs::image_encodings::BGR8;
-    image->is_bigendian = 0;
-    image->step = static_cast<std::uint32_t>(f.image.cols * 3);
-    image->data.resize(static_cast<size_t>(image->step) * image->height);
-    for (int r = 0; r < f.image.rows; ++r) {
-      std::copy(f.image.ptr<uchar>(r), f.image.ptr<uchar>(r) + image->step,
-                image->data.data() + r * image->step);
+  // camera_info for every tick, rendered or idle; the image only for a rendered frame.
+  for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {
+    for (const CameraFrame& f : *frames) {
+      const bool front = f.camera == Camera::kFront;
+      std_msgs::Header header;
+      header.stamp = stamp(f.stamp_s);
+      header.seq = static_cast<std::uint32_t>(f.sequence);
+      header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
+      if (!f.image.empty()) {
+        image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
+        if (pub.getNumSubscribers() > 0) {
+          sensor_msgs::ImagePtr image = imageMessage(f);
+          image->header = header;
+          pub.publish(image);
+        }
+      }
+      ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
+      if (info_pub.getNumSubscribers() > 0) {
+        sensor_msgs::CameraInfoPtr info =
+            boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
+        info->header = header;
+        info_pub.publish(info);
+      }
     }
-    const CameraView view =
-        front ? frontCameraView(scenario.front_camera_model, Eigen::Isometry3d::Identity())
-              : bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity());
-    sensor_msgs::CameraInfoPtr info =
-        boost::make_shared<sensor_msgs::CameraInfo>(cameraInfo(view, image->header.frame_id));
-    info->header = image->header;
-    pub.publish(image, info);
   }
+}
+
+sensor_msgs::ImagePtr SimulatorRos::imageMessage(const CameraFrame& f) {
+  std::vector<sensor_msgs::ImagePtr>& pool =
+      f.camera == Camera::kFront ? front_images_ : bottom_images_;
+  const auto free = std::find_if(pool.begin(), pool.end(),
+                                 [](const sensor_msgs::ImagePtr& m) { return m.use_count() == 1; });
+  sensor_msgs::ImagePtr image;
+  if (free != pool.end()) {
+    image = *free;
+  } else {
+    image = boost::make_shared<sensor_msgs::Image>();
+    if (pool.size() < 8)  // beyond, subscribers hold on to frames: let them go with them
+      pool.push_back(image);
+  }
+  image->height = f.image.rows;
+  image->width = f.image.cols;
+  image->encoding = sensor_msgs::image_encodings::BGR8;
+  image->is_bigendian = 0;
+  image->step = static_cast<std::uint32_t>(f.image.cols * f.image.elemSize());
+  image->data.resize(static_cast<size_t>(image->step) * image->height);
+  // The renderer's buffers are continuous: one copy of the whole frame.
+  f.image.copyTo(
+      cv::Mat(f.image.rows, f.image.cols, f.image.type(), image->data.data(), image->step));
+  return image;
 }
 
 }  // namespace deck_sim

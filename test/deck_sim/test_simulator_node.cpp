@@ -1,5 +1,6 @@
 // rostest: the simulator started from launch/sim.launch publishes every topic at its rate in sim
 // time, steps in lockstep with the commands, and answers cmd, takeoff and land.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -37,13 +38,33 @@ bool waitFor(Done done, double timeout_s) {
   return done();
 }
 
-// Subscribes to everything; answers each bottom-camera frame with `command` (lockstep).
+// Subscribes to everything; answers each bottom-camera frame with `command` (lockstep). Without
+// `images`, it subscribes to neither image nor commands the drone (the lazy-camera test).
 class Harness {
  public:
-  Harness() {
-    cmd_pub_ = nh_.advertise<deck_landing::AttitudeCommand>("cmd", 10);
+  explicit Harness(bool images) {
+    if (images)
+      subscribeImages();
     takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1, true);
     land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1, true);
+    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
+        "front_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          record("front_info", m->header.stamp);
+          front_fx_ = m->K[0];
+        }));
+    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
+        "bottom_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          record("bottom_info", m->header.stamp);
+          bottom_fx_ = m->K[0];
+        }));
+    subs_.push_back(nh_.subscribe<std_msgs::UInt64>(
+        "simulator/frames_rendered", 10,
+        [this](const std_msgs::UInt64::ConstPtr& m) { frames_rendered_ = m->data; }));
+    subscribeTheRest();
+  }
+
+  void subscribeImages() {
+    cmd_pub_ = nh_.advertise<deck_landing::AttitudeCommand>("cmd", 10);
     subs_.push_back(nh_.subscribe<sensor_msgs::Image>(
         "front_camera/image_raw", 100, [this](const sensor_msgs::Image::ConstPtr& m) {
           record("front_image", m->header.stamp);
@@ -59,16 +80,9 @@ class Harness {
             cmd_pub_.publish(c);
           }
         }));
-    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-        "front_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
-          record("front_info", m->header.stamp);
-          front_fx_ = m->K[0];
-        }));
-    subs_.push_back(nh_.subscribe<sensor_msgs::CameraInfo>(
-        "bottom_camera/camera_info", 100, [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
-          record("bottom_info", m->header.stamp);
-          bottom_fx_ = m->K[0];
-        }));
+  }
+
+  void subscribeTheRest() {
     subs_.push_back(nh_.subscribe<sensor_msgs::Imu>(
         "imu", 1000,
         [this](const sensor_msgs::Imu::ConstPtr& m) { record("imu", m->header.stamp); }));
@@ -132,6 +146,7 @@ class Harness {
   std::string mode_;
   std::uint64_t rejected_ = 0;
   std::uint64_t timeouts_ = 0;
+  std::uint64_t frames_rendered_ = 0;
   double front_fx_ = 0, bottom_fx_ = 0;
   float range_ = 0;
 };
@@ -287,11 +302,54 @@ TEST(SimulatorPaced, SimulatedTimeRunsAtTheRealTimeFactor) {
   EXPECT_NEAR(measured, factor, 0.25 * factor);
 }
 
+// Run by simulator_lazy.test only (~subscribe_images false): nobody subscribes to an image at
+// first, so nothing is rendered while camera_info keeps its rate; subscribing to the front
+// camera's image starts that camera alone, unsubscribing stops it.
+TEST(SimulatorLazy, ACameraRendersOnlyWhileItsImageIsSubscribed) {
+  Harness& h = *harness;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return simNow() > 0.5 && h.stamps_.count("front_info") && h.stamps_.count("bottom_info");
+      },
+      20.0))
+      << "no clock or camera_info";
+  double from = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > from + 2.0; }, 30.0)) << "stuck at " << simNow();
+  EXPECT_NEAR(h.rate("front_info", from), 20.0, 0.6);
+  EXPECT_NEAR(h.rate("bottom_info", from), 20.0, 0.6);
+  EXPECT_EQ(h.frames_rendered_, 0u) << "rendered with no image subscriber";
+
+  std::vector<double> image_stamps;
+  ros::Subscriber front = h.nh_.subscribe<sensor_msgs::Image>(
+      "front_camera/image_raw", 100, [&](const sensor_msgs::Image::ConstPtr& m) {
+        image_stamps.push_back(m->header.stamp.toSec());
+      });
+  ASSERT_TRUE(waitFor([&] { return image_stamps.size() >= 5; }, 20.0)) << "no front image";
+  // The front camera alone: 20 rendered frames per simulated second, not 40.
+  from = simNow();
+  const std::uint64_t rendered0 = h.frames_rendered_;
+  ASSERT_TRUE(waitFor([&] { return simNow() > from + 2.0; }, 30.0));
+  const double rendered_rate = (h.frames_rendered_ - rendered0) / (simNow() - from);
+  EXPECT_NEAR(rendered_rate, 20.0, 2.0);
+  EXPECT_NEAR(h.rate("front_info", from), 20.0, 0.6);  // unchanged by the image's subscriber
+  // Every image comes with its camera_info (the same stamp).
+  const std::vector<double>& infos = h.stamps_["front_info"];
+  for (double t : image_stamps)
+    EXPECT_NE(std::find(infos.begin(), infos.end(), t), infos.end()) << "image at " << t;
+
+  front.shutdown();
+  ASSERT_TRUE(waitFor([&] { return simNow() > from + 3.0; }, 30.0));  // the unsubscription lands
+  const std::uint64_t stopped = h.frames_rendered_;
+  from = simNow();
+  ASSERT_TRUE(waitFor([&] { return simNow() > from + 1.0; }, 30.0));
+  EXPECT_EQ(h.frames_rendered_, stopped) << "still rendering without a subscriber";
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_simulator");
   ros::NodeHandle nh;
-  Harness h;
+  Harness h(ros::NodeHandle("~").param("subscribe_images", true));
   harness = &h;
   return RUN_ALL_TESTS();
 }

@@ -6,6 +6,11 @@
 // ~lockstep_timeout_s of wall time has passed, and does not wait when nobody publishes `cmd`;
 // between ticks it runs as fast as it can, so one answered tick buys one control period (50 ms).
 // Paced mode runs at ~real_time_factor times the wall clock.
+//
+// Lazy cameras: a camera is rendered only while its image_raw (any image_transport transport) has
+// a subscriber, as ROS camera drivers and Gazebo's camera plugins do; its camera_info keeps its
+// 20 Hz (stamped and numbered as the frame would have been) for whoever subscribes to it, e.g. the
+// estimator, which takes the camera models from it. ~frames_rendered counts the rendered frames.
 #pragma once
 
 #include <atomic>
@@ -15,9 +20,12 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <std_msgs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -39,6 +47,9 @@ class SimulatorRos {
  private:
   void loop();
   void publish(const SensorOutputs& out, double now_s);
+  /// A message for `frame`'s pixels: one of the camera's pool that nobody holds any more (no
+  /// in-process subscriber still has it), else a new one.
+  sensor_msgs::ImagePtr imageMessage(const CameraFrame& frame);
   void publishStatic();
   void onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg);
   void onTakeoff(const std_msgs::Empty::ConstPtr&);
@@ -73,7 +84,12 @@ class SimulatorRos {
   std::uint64_t clamped_commands_ = 0;
 
   image_transport::ImageTransport it_;
-  image_transport::CameraPublisher front_pub_, bottom_pub_;
+  image_transport::Publisher front_image_pub_, bottom_image_pub_;
+  ros::Publisher front_info_pub_, bottom_info_pub_;
+  sensor_msgs::CameraInfo front_info_, bottom_info_;                 // all but the header
+  std::vector<sensor_msgs::ImagePtr> front_images_, bottom_images_;  // reused messages
+  ros::Publisher frames_rendered_pub_;
+  std::uint64_t frames_rendered_ = 0;
   ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
       timeouts_pub_;
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_;
