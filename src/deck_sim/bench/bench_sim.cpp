@@ -1,8 +1,13 @@
 // Benchmarks of the simulator core, one JSON object per line on stdout:
-//   sim_rtf           simulated seconds per wall second: lockstep (one control period per call,
-//                     as the nodelet does), both cameras at 20 Hz, physics at 400 Hz, no consumers,
-//                     one core (cv::setNumThreads(1)). Baseline: the same run with the cameras'
-//                     rendering left out (physics, IMU, sonar, ground truth only).
+//   sim_rtf           simulated seconds per wall second as issue 3 defines it: lockstep (one
+//                     control period per call, as the nodelet does), both cameras at 20 Hz,
+//                     physics at 400 Hz, no consumers, one core (cv::setNumThreads(1)). With lazy
+//                     cameras, no consumer means idle cameras: their ticks (and camera_info) go
+//                     on, nothing is rendered. Baseline: the same run with every frame dropped
+//                     (physics, IMU, sonar, ground truth only).
+//   sim_rtf_rendering the same run with both cameras rendering every frame, i.e. what the
+//                     simulator costs with a consumer on each image (the closed loop). Baseline:
+//                     sim_rtf of the same run.
 //   render_ms_front   median milliseconds per 640x360 frame of the front camera over a moving deck.
 //   render_ms_bottom  the same for the bottom camera.
 //                     Baseline: a bare cv::warpPerspective of the pad texture into a 640x360 frame.
@@ -42,16 +47,20 @@ void print(const char* figure, double value, const char* unit, const char* basel
   std::fflush(stdout);
 }
 
+enum class Cameras { kDropped, kIdle, kRendering };
+
 // Simulated seconds per wall second of a hovering flight over the moving deck, one control period
-// (one camera frame) per call as in lockstep. `drop_all_frames` leaves the rendering out.
-double realTimeFactor(double simulated_s, bool drop_all_frames) {
+// (one camera frame) per call as in lockstep.
+double realTimeFactor(double simulated_s, Cameras cameras) {
   Scenario scenario;
   scenario.deck.model = DeckModelType::kEmulator;
   scenario.initial.position_m = Eigen::Vector3d(0.1, -0.1, 1.0);
   scenario.initial.flying = true;
-  if (drop_all_frames)
+  if (cameras == Cameras::kDropped)
     scenario.faults.frame_drop_probability = 1.0;  // dropped before rendering
   Simulation sim(scenario);
+  sim.setCameraEnabled(Camera::kFront, cameras == Cameras::kRendering);
+  sim.setCameraEnabled(Camera::kBottom, cameras == Cameras::kRendering);
   SensorOutputs out;
   AttitudeSetpoint cmd;
   std::int64_t k = 0;
@@ -76,10 +85,15 @@ int main(int argc, char** argv) {
   const double simulated_s = argc > 1 ? std::atof(argv[1]) : 20.0;
   cv::setNumThreads(1);
 
-  const double baseline_rtf = realTimeFactor(simulated_s, true);
-  const double rtf = realTimeFactor(simulated_s, false);
-  print("sim_rtf", rtf, "sim s / wall s", "physics, IMU, sonar, ground truth without rendering",
+  const double baseline_rtf = realTimeFactor(simulated_s, Cameras::kDropped);
+  const double rtf = realTimeFactor(simulated_s, Cameras::kIdle);
+  const double rendering_rtf = realTimeFactor(simulated_s, Cameras::kRendering);
+  print("sim_rtf", rtf, "sim s / wall s",
+        "no consumers = idle lazy cameras (ticks, no rendering); baseline: every frame dropped",
         baseline_rtf, ">= 200");
+  print("sim_rtf_rendering", rendering_rtf, "sim s / wall s",
+        "both cameras rendered every frame (two consumers); baseline: sim_rtf, idle cameras", rtf,
+        "none (issue 3's >= 200 is for no consumers)");
 
   // Rendering: frames of a drone circling the moving deck.
   Scenario scenario;
