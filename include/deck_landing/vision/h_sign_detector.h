@@ -72,6 +72,9 @@ struct HSignResult {
 
 class HSignDetector {
  public:
+  using Params = HSignDetectorParams;
+  using Result = HSignResult;
+
   /// Extracts the reference contour from the image file `reference_path` (black H on white, as
   /// data/h_reference.png). Throws std::runtime_error naming the path when the file is missing,
   /// unreadable or holds no H; std::invalid_argument when `params` or `pad` is invalid.

@@ -72,6 +72,9 @@ struct LedResult {
 
 class LedDetector {
  public:
+  using Params = LedDetectorParams;
+  using Result = LedResult;
+
   /// Throws std::invalid_argument naming a bad field of `params`, `camera` or `pad`.
   explicit LedDetector(const LedDetectorParams& params = {},
                        const geometry::FrontCameraModel& camera = {},

@@ -1,0 +1,171 @@
+// The ROS plumbing the two detector wrappers (HSignDetectorRos, LedDetectorRos) share: the
+// ~image_width / ~image_height check, one detection message for every frame, bad input (wrong
+// encodings, empty or odd images, frames OpenCV rejects) counted on ~bad_images with a throttled
+// warning and answered by a not-found detection, the lazy debug image, and dynamic_reconfigure of
+// the detector's parameters. A wrapper derives from it, loads its parameters, builds its detector
+// and calls start(); the per-detector parts are the hooks below.
+//
+// A class template (one instantiation per detector) rather than a plain base class: a throttled
+// ROS warning keeps its state per call site, and each detector must keep its own, as before (a
+// burst of bad front-camera frames must not silence the bottom camera's warning in a shared
+// nodelet manager).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <cv_bridge/cv_bridge.h>
+#include <dynamic_reconfigure/server.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <std_msgs/UInt64.h>
+#include <boost/bind/bind.hpp>
+#include <boost/thread/recursive_mutex.hpp>
+
+#include "deck_landing/vision/ros_image.h"
+
+namespace deck_landing {
+namespace vision {
+
+/// `Detector`: a core detector with Params and Result types, params(), setParams(), detect() and
+/// a static drawResult(); `Config`: its dynamic_reconfigure config; `Detection`: the message
+/// published for every frame (with `header` and `found`).
+template <typename Detector, typename Config, typename Detection>
+class DetectorRos {
+ public:
+  using Params = typename Detector::Params;
+  using Result = typename Detector::Result;
+
+  DetectorRos(const DetectorRos&) = delete;
+  DetectorRos& operator=(const DetectorRos&) = delete;
+  virtual ~DetectorRos() = default;
+
+  /// Frames rejected so far as bad input (also published on ~bad_images).
+  std::uint64_t badImageCount() const { return bad_images_; }
+
+ protected:
+  /// `name` starts every log line and error message, e.g. "h_sign_detector".
+  DetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string name)
+      : nh_(nh), private_nh_(private_nh), name_(std::move(name)), transport_(nh) {}
+
+  /// Reads ~image_width and ~image_height [px] (0 accepts any size). Throws
+  /// std::invalid_argument when one is negative.
+  void loadImageSize() {
+    private_nh_.param("image_width", width_px_, width_px_);
+    private_nh_.param("image_height", height_px_, height_px_);
+    if (width_px_ < 0 || height_px_ < 0)
+      throw std::invalid_argument(name_ +
+                                  ": parameters ~image_width and ~image_height must "
+                                  "not be negative [px] (0 accepts any size)");
+  }
+  int widthPx() const { return width_px_; }
+  int heightPx() const { return height_px_; }
+
+  /// Takes the detector, advertises `detection_topic`, its debug image and ~bad_images, starts
+  /// the reconfigure server and subscribes to `image_topic`. The wrapper's constructor calls it
+  /// last: from here on the callbacks run, and they call the hooks.
+  void start(std::unique_ptr<Detector> detector, const std::string& image_topic,
+             const std::string& detection_topic) {
+    detector_ = std::move(detector);
+    detection_pub_ = nh_.advertise<Detection>(detection_topic, 10);
+    bad_images_pub_ = private_nh_.advertise<std_msgs::UInt64>("bad_images", 1, true);
+    debug_pub_ = transport_.advertise(detection_topic + "/debug_image", 1);
+    // The server starts from the parameters loaded (same names) and may retune them later.
+    reconfigure_ =
+        std::make_unique<dynamic_reconfigure::Server<Config>>(reconfigure_mutex_, private_nh_);
+    reconfigure_->setCallback(boost::bind(&DetectorRos::onReconfigure, this,
+                                          boost::placeholders::_1, boost::placeholders::_2));
+    image_sub_ = transport_.subscribe(image_topic, 1, &DetectorRos::onImage, this);
+  }
+
+  /// Hook: the detector's parameters from a reconfigure request (checked by the caller).
+  virtual Params paramsFromConfig(const Config& config) const = 0;
+  /// Hook: fills `detection` (header set, found false) from the result of a good frame.
+  virtual void fillDetection(const Result& result, Detection* detection) const = 0;
+  /// Hook: fills `detection` (header set, found false) for a frame rejected as bad input, from
+  /// the parameters in effect. Nothing to add by default.
+  virtual void fillRejected(const Params& /*params*/, Detection* /*detection*/) const {}
+
+ private:
+  void onReconfigure(Config& config, std::uint32_t /*level*/) {
+    const Params params = paramsFromConfig(config);
+    std::string why;
+    if (!params.isValid(&why)) {
+      ROS_WARN("%s: reconfigure ignored: %s", name_.c_str(), why.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(detector_mutex_);
+    detector_->setParams(params);
+  }
+
+  void countBadImage() {
+    ++bad_images_;
+    std_msgs::UInt64 count;
+    count.data = bad_images_;
+    bad_images_pub_.publish(count);
+  }
+
+  void onImage(const sensor_msgs::ImageConstPtr& image) {
+    Detection detection;
+    detection.header = image->header;
+    detection.found = false;
+    const std::string problem = imageProblem(*image, width_px_, height_px_);
+    if (!problem.empty()) {
+      countBadImage();
+      ROS_WARN_THROTTLE(1.0, "%s: ignored a bad image: %s (%lu so far)", name_.c_str(),
+                        problem.c_str(), static_cast<unsigned long>(bad_images_));
+      {
+        std::lock_guard<std::mutex> lock(detector_mutex_);
+        fillRejected(detector_->params(), &detection);
+      }
+      detection_pub_.publish(detection);
+      return;
+    }
+    const cv::Mat frame = bgrView(*image, &rgb_buffer_);
+    try {
+      std::lock_guard<std::mutex> lock(detector_mutex_);
+      detector_->detect(frame, &result_);
+    } catch (const cv::Exception& error) {
+      // Not expected after the checks above; a frame OpenCV cannot handle must not stop the node.
+      countBadImage();
+      ROS_WARN_THROTTLE(1.0, "%s: detection failed on a frame: %s", name_.c_str(), error.what());
+      result_ = {};
+    }
+    fillDetection(result_, &detection);
+    detection_pub_.publish(detection);
+
+    // Lazy: the annotated copy costs nothing while nobody listens.
+    if (debug_pub_.getNumSubscribers() > 0) {
+      cv_bridge::CvImage debug(image->header, "bgr8", frame.clone());
+      Detector::drawResult(result_, &debug.image);
+      debug_pub_.publish(debug.toImageMsg());
+    }
+  }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
+  std::string name_;
+  int width_px_ = 640;
+  int height_px_ = 360;
+  std::mutex detector_mutex_;  // the image and the reconfigure callbacks may run in two threads
+  std::unique_ptr<Detector> detector_;
+  Result result_;
+  cv::Mat rgb_buffer_;
+
+  image_transport::ImageTransport transport_;
+  image_transport::Subscriber image_sub_;
+  image_transport::Publisher debug_pub_;
+  ros::Publisher detection_pub_;
+  ros::Publisher bad_images_pub_;
+  std::uint64_t bad_images_ = 0;
+
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;
+};
+
+}  // namespace vision
+}  // namespace deck_landing
