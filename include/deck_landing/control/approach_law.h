@@ -71,6 +71,8 @@ struct ApproachOutput {
 
 class ApproachLaw {
  public:
+  using Params = ApproachParams;
+
   /// Throws std::invalid_argument naming the field when `params` is not valid.
   explicit ApproachLaw(const ApproachParams& params = ApproachParams());
 

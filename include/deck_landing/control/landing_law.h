@@ -71,6 +71,8 @@ struct LandingOutput {
 
 class LandingLaw {
  public:
+  using Params = LandingParams;
+
   /// Throws std::invalid_argument naming the field when `params` is not valid.
   explicit LandingLaw(const LandingParams& params = LandingParams());
 
