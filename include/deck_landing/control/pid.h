@@ -28,6 +28,8 @@
 #pragma once
 
 #include <functional>
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
 
 namespace deck_landing {
@@ -94,6 +96,29 @@ void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor&
 
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);
+
+/// Sets `*why` (when given) to `text` and returns false: the failing branch of the control core's
+/// isValid() functions.
+bool failWith(std::string* why, const std::string& text);
+
+/// One PID's gains in a law's parameters, with the prefix of its ROS parameters.
+struct NamedGains {
+  const char* prefix;  ///< e.g. "heading": its parameters are heading_kp, heading_ki, ...
+  const PidGains& gains;
+};
+
+/// True when every one of `gains` is valid; otherwise false and `why` (when given) names the
+/// first bad field as its ROS parameter, "<prefix>_<field>" (e.g. "heading_kp must be ...").
+bool validGains(std::initializer_list<NamedGains> gains, std::string* why);
+
+/// Throws std::invalid_argument "<what>: <why>" when `params.isValid(&why)` is false: the check
+/// the core's setters start with, so that a bad set never replaces a good one.
+template <typename Params>
+void requireValid(const Params& params, const std::string& what) {
+  std::string why;
+  if (!params.isValid(&why))
+    throw std::invalid_argument(what + ": " + why);
+}
 
 }  // namespace control
 }  // namespace deck_landing

@@ -8,48 +8,31 @@ namespace deck_landing {
 namespace control {
 
 namespace {
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
-
-bool validGains(const PidGains& gains, const std::string& prefix, std::string* why) {
-  std::string field;
-  if (!gains.isValid(&field))
-    return fail(why, prefix + "_" + field);
-  return true;
-}
-
 bool finiteAtLeast(double value, double minimum) {
   return std::isfinite(value) && value >= minimum;
 }
 }  // namespace
 
 bool ApproachParams::isValid(std::string* why) const {
-  if (!validGains(heading, "heading", why))
-    return false;
-  if (!validGains(distance, "distance", why))
-    return false;
-  if (!validGains(altitude, "altitude", why))
+  if (!validGains({{"heading", heading}, {"distance", distance}, {"altitude", altitude}}, why))
     return false;
   if (!std::isfinite(align_threshold_rad) || align_threshold_rad <= 0.0 ||
       align_threshold_rad > M_PI) {
-    return fail(why, "align_threshold_rad must be in (0, pi]");
+    return failWith(why, "align_threshold_rad must be in (0, pi]");
   }
   if (!finiteAtLeast(align_hysteresis_rad, 0.0) || align_hysteresis_rad >= align_threshold_rad) {
-    return fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
+    return failWith(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
   }
   if (!finiteAtLeast(min_forward_pitch_rad, 0.0) || min_forward_pitch_rad > distance.output_limit) {
-    return fail(why, "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
+    return failWith(why, "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
   }
   if (!finiteAtLeast(descend_u_px, 0.0))
-    return fail(why, "descend_u_px must be a finite number >= 0");
+    return failWith(why, "descend_u_px must be a finite number >= 0");
   if (!finiteAtLeast(descent_rate_mps, 0.0)) {
-    return fail(why, "descent_rate_mps must be a finite number >= 0");
+    return failWith(why, "descent_rate_mps must be a finite number >= 0");
   }
   if (!std::isfinite(min_altitude_m) || min_altitude_m <= 0.0) {
-    return fail(why, "min_altitude_m must be a finite number > 0");
+    return failWith(why, "min_altitude_m must be a finite number > 0");
   }
   return true;
 }
@@ -71,9 +54,7 @@ ApproachLaw::ApproachLaw(const ApproachParams& params) {
 }
 
 void ApproachLaw::setParams(const ApproachParams& params) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument("approach law: " + why);
+  requireValid(params, "approach law");
   params_ = params;
   heading_pid_.setGains(params.heading);
   distance_pid_.setGains(params.distance);

@@ -9,35 +9,14 @@
 namespace deck_landing {
 namespace control {
 
-namespace {
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
-
-bool validGains(const PidGains& gains, const std::string& prefix, std::string* why) {
-  std::string field;
-  if (!gains.isValid(&field))
-    return fail(why, prefix + "_" + field);
-  return true;
-}
-}  // namespace
-
 bool LandingParams::isValid(std::string* why) const {
-  if (!validGains(x, "x", why))
-    return false;
-  if (!validGains(y, "y", why))
-    return false;
-  if (!validGains(yaw, "yaw", why))
-    return false;
-  if (!validGains(altitude, "altitude", why))
+  if (!validGains({{"x", x}, {"y", y}, {"yaw", yaw}, {"altitude", altitude}}, why))
     return false;
   if (!std::isfinite(descent_rate_mps) || descent_rate_mps <= 0.0) {
-    return fail(why, "descent_rate_mps must be a finite number > 0");
+    return failWith(why, "descent_rate_mps must be a finite number > 0");
   }
   if (!std::isfinite(deck_heading_rad))
-    return fail(why, "deck_heading_rad must be finite");
+    return failWith(why, "deck_heading_rad must be finite");
   return true;
 }
 
@@ -55,9 +34,7 @@ LandingLaw::LandingLaw(const LandingParams& params) {
 }
 
 void LandingLaw::setParams(const LandingParams& params) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument("landing law: " + why);
+  requireValid(params, "landing law");
   params_ = params;
   x_pid_.setGains(params.x);
   y_pid_.setGains(params.y);

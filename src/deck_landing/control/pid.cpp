@@ -7,13 +7,11 @@
 namespace deck_landing {
 namespace control {
 
-namespace {
-bool fail(std::string* why, const std::string& text) {
+bool failWith(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
 }
-}  // namespace
 
 bool PidGains::isValid(std::string* why) const {
   const struct {
@@ -26,11 +24,11 @@ bool PidGains::isValid(std::string* why) const {
                       {"derivative_filter_s", derivative_filter_s}};
   for (const auto& field : non_negative) {
     if (!std::isfinite(field.value) || field.value < 0.0) {
-      return fail(why, std::string(field.name) + " must be a finite number >= 0");
+      return failWith(why, std::string(field.name) + " must be a finite number >= 0");
     }
   }
   if (!std::isfinite(output_limit) || output_limit <= 0.0) {
-    return fail(why, "output_limit must be a finite number > 0");
+    return failWith(why, "output_limit must be a finite number > 0");
   }
   return true;
 }
@@ -44,6 +42,15 @@ void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor&
   visit(prefix + "_derivative_filter_s", gains.derivative_filter_s);
 }
 
+bool validGains(std::initializer_list<NamedGains> gains, std::string* why) {
+  std::string field;
+  for (const NamedGains& named : gains) {
+    if (!named.gains.isValid(&field))
+      return failWith(why, std::string(named.prefix) + "_" + field);
+  }
+  return true;
+}
+
 double clampSymmetric(double value, double limit) {
   return std::clamp(value, -limit, limit);
 }
@@ -53,9 +60,7 @@ Pid::Pid(const PidGains& gains) {
 }
 
 void Pid::setGains(const PidGains& gains) {
-  std::string why;
-  if (!gains.isValid(&why))
-    throw std::invalid_argument("PID gains: " + why);
+  requireValid(gains, "PID gains");
   gains_ = gains;
   clampIntegral();
 }
