@@ -33,48 +33,27 @@ class MapReader {
   }
 
   void number(const std::string& name, double* value) {
-    if (!has(name))
-      return;
-    const YAML::Node n = take(name);
-    *value = scalarNumber(n, key(name));
+    if (has(name))
+      *value = scalarNumber(take(name), key(name));
   }
 
   void integer(const std::string& name, std::uint64_t* value) {
-    if (!has(name))
-      return;
-    const YAML::Node n = take(name);
-    try {
-      if (!n.IsScalar())
-        throw YAML::BadConversion(n.Mark());
-      const std::string text = n.Scalar();
-      if (text.empty() || text[0] == '-')
-        throw YAML::BadConversion(n.Mark());
-      *value = n.as<std::uint64_t>();
-    } catch (const YAML::Exception&) {
-      throw ScenarioError("scenario key '" + key(name) + "': expected a non-negative integer");
+    // yaml-cpp would wrap "-1" around to a huge unsigned number: the text must not be negative.
+    if (has(name)) {
+      *value = scalar<std::uint64_t>(
+          take(name), key(name), "a non-negative integer",
+          [](const std::string& text, std::uint64_t) { return !text.empty() && text[0] != '-'; });
     }
   }
 
   void boolean(const std::string& name, bool* value) {
-    if (!has(name))
-      return;
-    const YAML::Node n = take(name);
-    try {
-      if (!n.IsScalar())
-        throw YAML::BadConversion(n.Mark());
-      *value = n.as<bool>();
-    } catch (const YAML::Exception&) {
-      throw ScenarioError("scenario key '" + key(name) + "': expected true or false");
-    }
+    if (has(name))
+      *value = scalar<bool>(take(name), key(name), "true or false");
   }
 
   void text(const std::string& name, std::string* value) {
-    if (!has(name))
-      return;
-    const YAML::Node n = take(name);
-    if (!n.IsScalar())
-      throw ScenarioError("scenario key '" + key(name) + "': expected a string");
-    *value = n.Scalar();
+    if (has(name))
+      *value = scalar<std::string>(take(name), key(name), "a string");
   }
 
   template <int N>
@@ -91,6 +70,35 @@ class MapReader {
     }
   }
 
+  /// The map `name`, when present, read by `read(MapReader& section)`; its unread keys are
+  /// rejected. The section's path in messages is this map's path and `name`.
+  template <typename Read>
+  void section(const std::string& name, Read read) {
+    if (!has(name))
+      return;
+    MapReader m(take(name), key(name));
+    read(m);
+    m.finish();
+  }
+
+  /// The list `name` (which must be present) of maps, each read by `read_item(MapReader& item,
+  /// const std::string& path)`, which returns the element; the item's unread keys are rejected.
+  template <typename T, typename ReadItem>
+  std::vector<T> list(const std::string& name, ReadItem read_item) {
+    const YAML::Node n = take(name);
+    const std::string path = key(name);
+    if (!n.IsSequence())
+      throw ScenarioError("scenario key '" + path + "': expected a list");
+    std::vector<T> items;
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string item_path = path + "[" + std::to_string(i) + "]";
+      MapReader item(n[i], item_path);
+      items.push_back(read_item(item, item_path));
+      item.finish();
+    }
+    return items;
+  }
+
   /// Rejects the keys nobody read.
   void finish() const {
     for (const std::string& k : keys_) {
@@ -104,21 +112,31 @@ class MapReader {
     return "scenario key '" + (path_.empty() ? std::string("<top>") : path_) + "': ";
   }
 
-  static double scalarNumber(const YAML::Node& n, const std::string& full_key) {
+  // `n` as a T, or ScenarioError "scenario key '<full_key>': expected <expected>" when it is not
+  // a scalar, yaml-cpp cannot convert it or `accept(text, value)` refuses it.
+  template <typename T, typename Accept>
+  static T scalar(const YAML::Node& n, const std::string& full_key, const char* expected,
+                  Accept accept) {
     try {
-      if (!n.IsScalar())
-        throw YAML::BadConversion(n.Mark());
-      const std::string& s = n.Scalar();
-      // yaml-cpp turns "true" into a double error already; ".nan" and ".inf" are numbers to it but
-      // not to a scenario.
-      const double v = n.as<double>();
-      if (!std::isfinite(v))
-        throw YAML::BadConversion(n.Mark());
-      (void)s;
-      return v;
+      if (n.IsScalar()) {
+        const T value = n.as<T>();
+        if (accept(n.Scalar(), value))
+          return value;
+      }
     } catch (const YAML::Exception&) {
-      throw ScenarioError("scenario key '" + full_key + "': expected a finite number");
     }
+    throw ScenarioError("scenario key '" + full_key + "': expected " + expected);
+  }
+  template <typename T>
+  static T scalar(const YAML::Node& n, const std::string& full_key, const char* expected) {
+    return scalar<T>(n, full_key, expected, [](const std::string&, const T&) { return true; });
+  }
+
+  static double scalarNumber(const YAML::Node& n, const std::string& full_key) {
+    // yaml-cpp turns "true" into a double error already; ".nan" and ".inf" are numbers to it but
+    // not to a scenario.
+    return scalar<double>(n, full_key, "a finite number",
+                          [](const std::string&, double v) { return std::isfinite(v); });
   }
 
   YAML::Node node_;
@@ -126,28 +144,15 @@ class MapReader {
   std::set<std::string> keys_, read_;
 };
 
-void readSinusoid(const YAML::Node& node, const std::string& path, const char* amplitude_key,
-                  Sinusoid* s) {
-  MapReader m(node, path);
-  m.number(amplitude_key, &s->amplitude);
-  m.number("period_s", &s->period_s);
-  m.number("phase_rad", &s->phase_rad);
-  m.finish();
-}
-
 std::vector<Sinusoid> readSinusoids(MapReader* parent, const std::string& name,
                                     const char* amplitude_key) {
-  std::vector<Sinusoid> terms;
-  const YAML::Node n = parent->take(name);
-  const std::string path = parent->key(name);
-  if (!n.IsSequence())
-    throw ScenarioError("scenario key '" + path + "': expected a list");
-  for (size_t i = 0; i < n.size(); ++i) {
+  return parent->list<Sinusoid>(name, [&](MapReader& m, const std::string&) {
     Sinusoid s;
-    readSinusoid(n[i], path + "[" + std::to_string(i) + "]", amplitude_key, &s);
-    terms.push_back(s);
-  }
-  return terms;
+    m.number(amplitude_key, &s.amplitude);
+    m.number("period_s", &s.period_s);
+    m.number("phase_rad", &s.phase_rad);
+    return s;
+  });
 }
 
 void parseInto(const YAML::Node& root, Scenario* s) {
@@ -157,17 +162,14 @@ void parseInto(const YAML::Node& root, Scenario* s) {
   top.integer("seed", &s->seed);
   top.number("physics_rate_hz", &s->physics_rate_hz);
   top.number("camera_rate_hz", &s->camera_rate_hz);
-  if (top.has("initial")) {
-    MapReader m(top.take("initial"), "initial");
+  top.section("initial", [&](MapReader& m) {
     m.vector<3>("position_m", &s->initial.position_m);
     m.vector<3>("position_spread_m", &s->initial.position_spread_m);
     m.number("yaw_rad", &s->initial.yaw_rad);
     m.number("yaw_spread_rad", &s->initial.yaw_spread_rad);
     m.boolean("flying", &s->initial.flying);
-    m.finish();
-  }
-  if (top.has("deck")) {
-    MapReader m(top.take("deck"), "deck");
+  });
+  top.section("deck", [&](MapReader& m) {
     std::string model = deckModelName(s->deck.model);
     m.text("model", &model);
     if (model == "stationary") {
@@ -183,8 +185,7 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.vector<3>("position_m", &s->deck.position_m);
     m.number("pad_angle_rad", &s->deck.pad_angle_rad);
     m.number("floor_height_m", &s->deck.floor_height_m);
-    if (m.has("emulator")) {
-      MapReader e(m.take("emulator"), "deck.emulator");
+    m.section("emulator", [&](MapReader& e) {
       EmulatorParams& p = s->deck.emulator;
       e.number("plate_size_m", &p.plate_size_m);
       e.number("triangle_side_m", &p.triangle_side_m);
@@ -198,10 +199,8 @@ void parseInto(const YAML::Node& root, Scenario* s) {
         for (int i = 0; i < 3; ++i)
           p.servos[i] = servos[i];
       }
-      e.finish();
-    }
-    if (m.has("ship")) {
-      MapReader sh(m.take("ship"), "deck.ship");
+    });
+    m.section("ship", [&](MapReader& sh) {
       ShipParams& p = s->deck.ship;
       if (sh.has("heave"))
         p.heave = readSinusoids(&sh, "heave", "amplitude_m");
@@ -212,12 +211,9 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       sh.number("forward_speed_mps", &p.forward_speed_mps);
       sh.number("deck_length_m", &p.deck_length_m);
       sh.number("deck_width_m", &p.deck_width_m);
-      sh.finish();
-    }
-    m.finish();
-  }
-  if (top.has("pad")) {
-    MapReader m(top.take("pad"), "pad");
+    });
+  });
+  top.section("pad", [&](MapReader& m) {
     deck_landing::pad::LandingPad& p = s->pad;
     m.number("plate_size_m", &p.plate_size_m);
     m.number("h_length_m", &p.h_length_m);
@@ -226,10 +222,8 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("h_crossbar_height_m", &p.h_crossbar_height_m);
     m.number("led_offset_m", &p.led_offset_m);
     m.number("led_radius_m", &p.led_radius_m);
-    m.finish();
-  }
-  if (top.has("drone")) {
-    MapReader m(top.take("drone"), "drone");
+  });
+  top.section("drone", [&](MapReader& m) {
     DroneParams& p = s->drone;
     m.number("mass_kg", &p.mass_kg);
     m.vector<3>("body_size_m", &p.body_size_m);
@@ -250,12 +244,9 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("command_timeout_s", &p.command_timeout_s);
     m.number("friction", &p.friction);
     m.number("restitution", &p.restitution);
-    m.finish();
-  }
-  if (top.has("cameras")) {
-    MapReader m(top.take("cameras"), "cameras");
-    if (m.has("front")) {
-      MapReader f(m.take("front"), "cameras.front");
+  });
+  top.section("cameras", [&](MapReader& m) {
+    m.section("front", [&](MapReader& f) {
       f.number("noise_std", &s->front_camera.noise_std);
       f.number("blur_sigma_px", &s->front_camera.blur_sigma_px);
       f.number("exposure_gain", &s->front_camera.exposure_gain);
@@ -263,20 +254,15 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       f.number("fov_u_rad", &s->front_camera_model.fov_u_rad);
       f.number("fov_v_rad", &s->front_camera_model.fov_v_rad);
       f.vector<3>("lens_in_body_m", &s->front_camera_lens_in_body_m);
-      f.finish();
-    }
-    if (m.has("bottom")) {
-      MapReader b(m.take("bottom"), "cameras.bottom");
+    });
+    m.section("bottom", [&](MapReader& b) {
       b.number("noise_std", &s->bottom_camera.noise_std);
       b.number("blur_sigma_px", &s->bottom_camera.blur_sigma_px);
       b.number("exposure_gain", &s->bottom_camera.exposure_gain);
       b.number("k_over_f", &s->bottom_camera_model.k_over_f);
-      b.finish();
-    }
-    m.finish();
-  }
-  if (top.has("imu")) {
-    MapReader m(top.take("imu"), "imu");
+    });
+  });
+  top.section("imu", [&](MapReader& m) {
     ImuParams& p = s->imu;
     m.number("rate_hz", &p.rate_hz);
     m.number("roll_pitch_noise_std_rad", &p.roll_pitch_noise_std_rad);
@@ -285,80 +271,57 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("yaw_drift_ground_radps", &p.yaw_drift_ground_radps);
     m.number("gyro_noise_std_radps", &p.gyro_noise_std_radps);
     m.number("accel_noise_std_mps2", &p.accel_noise_std_mps2);
-    m.finish();
-  }
-  if (top.has("sonar")) {
-    MapReader m(top.take("sonar"), "sonar");
+  });
+  top.section("sonar", [&](MapReader& m) {
     SonarParams& p = s->sonar;
     m.number("rate_hz", &p.rate_hz);
     m.number("noise_std_m", &p.noise_std_m);
     m.number("min_range_m", &p.min_range_m);
     m.number("max_range_m", &p.max_range_m);
     m.number("field_of_view_rad", &p.field_of_view_rad);
-    m.finish();
-  }
-  if (top.has("wind")) {
-    MapReader m(top.take("wind"), "wind");
-    m.vector<3>("steady_mps", &s->wind.steady_mps);
-    m.finish();
-  }
-  if (top.has("faults")) {
-    MapReader m(top.take("faults"), "faults");
+  });
+  top.section("wind", [&](MapReader& m) { m.vector<3>("steady_mps", &s->wind.steady_mps); });
+  top.section("faults", [&](MapReader& m) {
     m.number("frame_drop_probability", &s->faults.frame_drop_probability);
     m.number("latency_s", &s->faults.latency_s);
     m.number("sonar_outlier_probability", &s->sonar.outlier_probability);
-    if (m.has("gusts")) {
-      MapReader g(m.take("gusts"), "faults.gusts");
+    m.section("gusts", [&](MapReader& g) {
       g.number("rate_per_s", &s->wind.gust_rate_per_s);
       g.number("speed_mps", &s->wind.gust_speed_mps);
       g.number("duration_s", &s->wind.gust_duration_s);
-      g.finish();
-    }
+    });
     if (m.has("distractor_lights")) {
-      const YAML::Node lights = m.take("distractor_lights");
-      if (!lights.IsSequence())
-        throw ScenarioError("scenario key 'faults.distractor_lights': expected a list");
-      s->faults.distractor_lights.clear();
-      for (size_t i = 0; i < lights.size(); ++i) {
-        MapReader l(lights[i], "faults.distractor_lights[" + std::to_string(i) + "]");
-        RedLight light;
-        l.vector<3>("position_m", &light.position_m);
-        l.number("radius_m", &light.radius_m);
-        l.finish();
-        s->faults.distractor_lights.push_back(light);
-      }
+      s->faults.distractor_lights =
+          m.list<RedLight>("distractor_lights", [](MapReader& l, const std::string&) {
+            RedLight light;
+            l.vector<3>("position_m", &light.position_m);
+            l.number("radius_m", &light.radius_m);
+            return light;
+          });
     }
     if (m.has("occlusions")) {
-      const YAML::Node windows = m.take("occlusions");
-      if (!windows.IsSequence())
-        throw ScenarioError("scenario key 'faults.occlusions': expected a list");
-      s->faults.occlusions.clear();
-      for (size_t i = 0; i < windows.size(); ++i) {
-        const std::string path = "faults.occlusions[" + std::to_string(i) + "]";
-        MapReader w(windows[i], path);
-        OcclusionWindow window;
-        if (!w.has("camera"))
-          throw ScenarioError("scenario key '" + path + ".camera': missing (front or bottom)");
-        std::string camera;
-        w.text("camera", &camera);
-        if (camera == "front") {
-          window.camera = Camera::kFront;
-        } else if (camera == "bottom") {
-          window.camera = Camera::kBottom;
-        } else {
-          throw ScenarioError("scenario key '" + path + ".camera': '" + camera +
-                              "' is not front or bottom");
-        }
-        w.number("start_s", &window.start_s);
-        w.number("duration_s", &window.duration_s);
-        w.finish();
-        s->faults.occlusions.push_back(window);
-      }
+      s->faults.occlusions =
+          m.list<OcclusionWindow>("occlusions", [](MapReader& w, const std::string& path) {
+            OcclusionWindow window;
+            if (!w.has("camera"))
+              throw ScenarioError("scenario key '" + path + ".camera': missing (front or bottom)");
+            std::string camera;
+            w.text("camera", &camera);
+            if (camera == "front") {
+              window.camera = Camera::kFront;
+            } else if (camera == "bottom") {
+              window.camera = Camera::kBottom;
+            } else {
+              throw ScenarioError("scenario key '" + path + ".camera': '" + camera +
+                                  "' is not front or bottom");
+            }
+            w.number("start_s", &window.start_s);
+            w.number("duration_s", &window.duration_s);
+            return window;
+          });
     }
-    m.finish();
-  }
-  if (top.has("render")) {
-    MapReader m(top.take("render"), "render");
+  });
+  top.section("render", [&](MapReader& m) {
     SceneParams& p = s->render;
     std::string background = p.background == Background::kFloor ? "floor" : "sea";
     m.text("background", &background);
@@ -379,8 +342,7 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     std::uint64_t texture_seed = p.texture_seed;
     m.integer("texture_seed", &texture_seed);
     p.texture_seed = texture_seed;
-    m.finish();
-  }
+  });
   top.finish();
 }
 
