@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bad_params.h"
 #include "deck_landing/vision/h_sign_detector.h"
 #include "pad_renderer.h"
 #include "scenes.h"
@@ -109,43 +110,19 @@ TEST(HSignDetector, ReferenceFromMemoryEqualsTheFile) {
 }
 
 TEST(HSignDetector, ParamsNameTheBadField) {
-  const std::vector<std::pair<std::string, HSignDetectorParams>> bad = [] {
-    std::vector<std::pair<std::string, HSignDetectorParams>> cases;
-    HSignDetectorParams p;
-    p.fixed_threshold = 0;
-    cases.emplace_back("fixed_threshold", p);
-    p = {};
-    p.adaptive_block_px = 4;
-    cases.emplace_back("adaptive_block_px", p);
-    p = {};
-    p.morph_kernel_px = 2;
-    cases.emplace_back("morph_kernel_px", p);
-    p = {};
-    p.min_contour_area_px = std::nan("");
-    cases.emplace_back("min_contour_area_px", p);
-    p = {};
-    p.max_contour_area_fraction = 0.0;
-    cases.emplace_back("max_contour_area_fraction", p);
-    p = {};
-    p.match_threshold = -1.0;
-    cases.emplace_back("match_threshold", p);
-    p = {};
-    p.max_corner_error_fraction = INFINITY;
-    cases.emplace_back("max_corner_error_fraction", p);
-    p = {};
-    p.threshold_mode = static_cast<ThresholdMode>(7);
-    cases.emplace_back("threshold_mode", p);
-    return cases;
-  }();
-  EXPECT_TRUE(HSignDetectorParams{}.isValid());
+  using P = HSignDetectorParams;
+  const std::vector<vt::BadParams<P>> bad = {
+      vt::badParams("fixed_threshold", &P::fixed_threshold, 0),
+      vt::badParams("adaptive_block_px", &P::adaptive_block_px, 4),
+      vt::badParams("morph_kernel_px", &P::morph_kernel_px, 2),
+      vt::badParams("min_contour_area_px", &P::min_contour_area_px, std::nan("")),
+      vt::badParams("max_contour_area_fraction", &P::max_contour_area_fraction, 0.0),
+      vt::badParams("match_threshold", &P::match_threshold, -1.0),
+      vt::badParams("max_corner_error_fraction", &P::max_corner_error_fraction, INFINITY),
+      vt::badParams("threshold_mode", &P::threshold_mode, static_cast<ThresholdMode>(7)),
+  };
   HSignDetector detector(kReference);
-  for (const auto& [field, params] : bad) {
-    std::string why;
-    EXPECT_FALSE(params.isValid(&why)) << field;
-    EXPECT_NE(why.find(field), std::string::npos) << why;
-    EXPECT_THROW(detector.setParams(params), std::invalid_argument) << field;
-  }
-  EXPECT_TRUE(detector.params().isValid());  // the old parameters stay
+  vt::expectRejectedByName(detector, bad);
 }
 
 TEST(HSignDetector, RejectsEmptyAndWrongTypes) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bad_params.h"
 #include "deck_landing/vision/led_detector.h"
 #include "pad_renderer.h"
 #include "scenes.h"
@@ -79,46 +80,22 @@ Rates run(LedMode mode, int frames, int extra_lights, std::uint64_t seed) {
 }  // namespace
 
 TEST(LedDetector, ParamsNameTheBadField) {
-  std::vector<std::pair<std::string, LedDetectorParams>> bad;
-  LedDetectorParams p;
-  p.red_min = 300;
-  bad.emplace_back("red_min", p);
-  p = {};
-  p.green_max = 0;
-  bad.emplace_back("green_max", p);
-  p = {};
-  p.blue_max = 256;
-  bad.emplace_back("blue_max", p);
-  p = {};
-  p.min_blob_area_px = -1.0;
-  bad.emplace_back("min_blob_area_px", p);
-  p = {};
-  p.max_blob_area_px = 0.5;
-  bad.emplace_back("max_blob_area_px", p);
-  p = {};
-  p.max_blobs = 3;
-  bad.emplace_back("max_blobs", p);
-  p = {};
-  p.max_blobs = 13;  // C(13, 4) = 715 groups a frame is too slow
-  bad.emplace_back("max_blobs", p);
-  p = {};
-  p.max_reprojection_error_px = std::nan("");
-  bad.emplace_back("max_reprojection_error_px", p);
-  p = {};
-  p.max_range_m = 0.1;
-  bad.emplace_back("max_range_m", p);
-  p = {};
-  p.mode = static_cast<LedMode>(5);
-  bad.emplace_back("mode", p);
-  EXPECT_TRUE(LedDetectorParams{}.isValid());
+  using P = LedDetectorParams;
+  const std::vector<vt::BadParams<P>> bad = {
+      vt::badParams("red_min", &P::red_min, 300),
+      vt::badParams("green_max", &P::green_max, 0),
+      vt::badParams("blue_max", &P::blue_max, 256),
+      vt::badParams("min_blob_area_px", &P::min_blob_area_px, -1.0),
+      vt::badParams("max_blob_area_px", &P::max_blob_area_px, 0.5),
+      vt::badParams("max_blobs", &P::max_blobs, 3),
+      // C(13, 4) = 715 groups a frame is too slow
+      vt::badParams("max_blobs", &P::max_blobs, 13),
+      vt::badParams("max_reprojection_error_px", &P::max_reprojection_error_px, std::nan("")),
+      vt::badParams("max_range_m", &P::max_range_m, 0.1),
+      vt::badParams("mode", &P::mode, static_cast<LedMode>(5)),
+  };
   LedDetector detector;
-  for (const auto& [field, params] : bad) {
-    std::string why;
-    EXPECT_FALSE(params.isValid(&why)) << field;
-    EXPECT_NE(why.find(field), std::string::npos) << why;
-    EXPECT_THROW(detector.setParams(params), std::invalid_argument) << field;
-  }
-  EXPECT_TRUE(detector.params().isValid());
+  vt::expectRejectedByName(detector, bad);
 }
 
 TEST(LedDetector, RejectsEmptyAndWrongTypes) {
