@@ -465,20 +465,40 @@ void emitVector(YAML::Emitter* out, const char* key, const Eigen::VectorXd& v) {
   *out << YAML::EndSeq;
 }
 
-void emitSinusoids(YAML::Emitter* out, const char* key, const char* amplitude_key,
-                   const std::vector<Sinusoid>& terms) {
+template <typename T>
+void emit(YAML::Emitter* out, const char* key, const T& value) {
+  *out << YAML::Key << key << YAML::Value << value;
+}
+
+// `key:` and a block map whose entries `entries()` emits: what MapReader::section() reads.
+template <typename Entries>
+void emitSection(YAML::Emitter* out, const char* key, Entries entries) {
+  *out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  entries();
+  *out << YAML::EndMap;
+}
+
+// `key:` and a list of flow maps, one an item, whose entries `entries(item)` emits: what
+// MapReader::list() reads.
+template <typename Items, typename Entries>
+void emitList(YAML::Emitter* out, const char* key, const Items& items, Entries entries) {
   *out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
-  for (const Sinusoid& t : terms) {
-    *out << YAML::Flow << YAML::BeginMap << YAML::Key << amplitude_key << YAML::Value << t.amplitude
-         << YAML::Key << "period_s" << YAML::Value << t.period_s << YAML::Key << "phase_rad"
-         << YAML::Value << t.phase_rad << YAML::EndMap;
+  for (const auto& item : items) {
+    *out << YAML::Flow << YAML::BeginMap;
+    entries(item);
+    *out << YAML::EndMap;
   }
   *out << YAML::EndSeq;
 }
 
-template <typename T>
-void emit(YAML::Emitter* out, const char* key, const T& value) {
-  *out << YAML::Key << key << YAML::Value << value;
+template <typename Terms>
+void emitSinusoids(YAML::Emitter* out, const char* key, const char* amplitude_key,
+                   const Terms& terms) {
+  emitList(out, key, terms, [&](const Sinusoid& t) {
+    emit(out, amplitude_key, t.amplitude);
+    emit(out, "period_s", t.period_s);
+    emit(out, "phase_rad", t.phase_rad);
+  });
 }
 
 void emitEffects(YAML::Emitter* out, const ImageEffects& e) {
@@ -496,134 +516,132 @@ std::string scenarioToYaml(const Scenario& s) {
   emit(&out, "seed", s.seed);
   emit(&out, "physics_rate_hz", s.physics_rate_hz);
   emit(&out, "camera_rate_hz", s.camera_rate_hz);
-  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
-  emitVector(&out, "position_m", s.initial.position_m);
-  emitVector(&out, "position_spread_m", s.initial.position_spread_m);
-  emit(&out, "yaw_rad", s.initial.yaw_rad);
-  emit(&out, "yaw_spread_rad", s.initial.yaw_spread_rad);
-  emit(&out, "flying", s.initial.flying);
+  emitSection(&out, "initial", [&] {
+    emitVector(&out, "position_m", s.initial.position_m);
+    emitVector(&out, "position_spread_m", s.initial.position_spread_m);
+    emit(&out, "yaw_rad", s.initial.yaw_rad);
+    emit(&out, "yaw_spread_rad", s.initial.yaw_spread_rad);
+    emit(&out, "flying", s.initial.flying);
+  });
+  emitSection(&out, "deck", [&] {
+    emit(&out, "model", deckModelName(s.deck.model));
+    emitVector(&out, "position_m", s.deck.position_m);
+    emit(&out, "pad_angle_rad", s.deck.pad_angle_rad);
+    emit(&out, "floor_height_m", s.deck.floor_height_m);
+    emitSection(&out, "emulator", [&] {
+      const EmulatorParams& p = s.deck.emulator;
+      emit(&out, "plate_size_m", p.plate_size_m);
+      emit(&out, "triangle_side_m", p.triangle_side_m);
+      emit(&out, "arm_length_m", p.arm_length_m);
+      emit(&out, "joint_offset_m", p.joint_offset_m);
+      emit(&out, "mean_height_m", p.mean_height_m);
+      emitSinusoids(&out, "servos", "amplitude_m", p.servos);
+    });
+    emitSection(&out, "ship", [&] {
+      const ShipParams& p = s.deck.ship;
+      emitSinusoids(&out, "heave", "amplitude_m", p.heave);
+      emitSinusoids(&out, "roll", "amplitude_rad", p.roll);
+      emitSinusoids(&out, "pitch", "amplitude_rad", p.pitch);
+      emit(&out, "forward_speed_mps", p.forward_speed_mps);
+      emit(&out, "deck_length_m", p.deck_length_m);
+      emit(&out, "deck_width_m", p.deck_width_m);
+    });
+  });
+  emitSection(&out, "pad", [&] {
+    const deck_landing::pad::LandingPad& p = s.pad;
+    emit(&out, "plate_size_m", p.plate_size_m);
+    emit(&out, "h_length_m", p.h_length_m);
+    emit(&out, "h_width_m", p.h_width_m);
+    emit(&out, "h_bar_width_m", p.h_bar_width_m);
+    emit(&out, "h_crossbar_height_m", p.h_crossbar_height_m);
+    emit(&out, "led_offset_m", p.led_offset_m);
+    emit(&out, "led_radius_m", p.led_radius_m);
+  });
+  emitSection(&out, "drone", [&] {
+    const DroneParams& p = s.drone;
+    emit(&out, "mass_kg", p.mass_kg);
+    emitVector(&out, "body_size_m", p.body_size_m);
+    emit(&out, "lens_above_bottom_m", p.lens_above_bottom_m);
+    emit(&out, "attitude_time_constant_s", p.attitude_time_constant_s);
+    emit(&out, "yaw_rate_time_constant_s", p.yaw_rate_time_constant_s);
+    emit(&out, "vertical_speed_time_constant_s", p.vertical_speed_time_constant_s);
+    emit(&out, "max_tilt_rad", p.max_tilt_rad);
+    emit(&out, "max_yaw_rate_radps", p.max_yaw_rate_radps);
+    emit(&out, "max_vertical_speed_mps", p.max_vertical_speed_mps);
+    emit(&out, "max_vertical_accel_mps2", p.max_vertical_accel_mps2);
+    emit(&out, "max_thrust_to_weight", p.max_thrust_to_weight);
+    emit(&out, "horizontal_drag_n_s_per_m", p.horizontal_drag_n_s_per_m);
+    emit(&out, "vertical_drag_n_s_per_m", p.vertical_drag_n_s_per_m);
+    emit(&out, "takeoff_height_m", p.takeoff_height_m);
+    emit(&out, "takeoff_speed_mps", p.takeoff_speed_mps);
+    emit(&out, "land_speed_mps", p.land_speed_mps);
+    emit(&out, "command_timeout_s", p.command_timeout_s);
+    emit(&out, "friction", p.friction);
+    emit(&out, "restitution", p.restitution);
+  });
+  emitSection(&out, "cameras", [&] {
+    emitSection(&out, "front", [&] {
+      emitEffects(&out, s.front_camera);
+      emit(&out, "axis_depression_rad", s.front_camera_model.axis_depression_rad);
+      emit(&out, "fov_u_rad", s.front_camera_model.fov_u_rad);
+      emit(&out, "fov_v_rad", s.front_camera_model.fov_v_rad);
+      emitVector(&out, "lens_in_body_m", s.front_camera_lens_in_body_m);
+    });
+    emitSection(&out, "bottom", [&] {
+      emitEffects(&out, s.bottom_camera);
+      emit(&out, "k_over_f", s.bottom_camera_model.k_over_f);
+    });
+  });
+  emitSection(&out, "imu", [&] {
+    const ImuParams& p = s.imu;
+    emit(&out, "rate_hz", p.rate_hz);
+    emit(&out, "roll_pitch_noise_std_rad", p.roll_pitch_noise_std_rad);
+    emit(&out, "yaw_noise_std_rad", p.yaw_noise_std_rad);
+    emit(&out, "yaw_drift_flying_radps", p.yaw_drift_flying_radps);
+    emit(&out, "yaw_drift_ground_radps", p.yaw_drift_ground_radps);
+    emit(&out, "gyro_noise_std_radps", p.gyro_noise_std_radps);
+    emit(&out, "accel_noise_std_mps2", p.accel_noise_std_mps2);
+  });
+  emitSection(&out, "sonar", [&] {
+    const SonarParams& p = s.sonar;
+    emit(&out, "rate_hz", p.rate_hz);
+    emit(&out, "noise_std_m", p.noise_std_m);
+    emit(&out, "min_range_m", p.min_range_m);
+    emit(&out, "max_range_m", p.max_range_m);
+    emit(&out, "field_of_view_rad", p.field_of_view_rad);
+  });
+  emitSection(&out, "wind", [&] { emitVector(&out, "steady_mps", s.wind.steady_mps); });
+  emitSection(&out, "faults", [&] {
+    emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
+    emit(&out, "latency_s", s.faults.latency_s);
+    emit(&out, "sonar_outlier_probability", s.sonar.outlier_probability);
+    emitSection(&out, "gusts", [&] {
+      emit(&out, "rate_per_s", s.wind.gust_rate_per_s);
+      emit(&out, "speed_mps", s.wind.gust_speed_mps);
+      emit(&out, "duration_s", s.wind.gust_duration_s);
+    });
+    emitList(&out, "distractor_lights", s.faults.distractor_lights, [&](const RedLight& light) {
+      emitVector(&out, "position_m", light.position_m);
+      emit(&out, "radius_m", light.radius_m);
+    });
+    emitList(&out, "occlusions", s.faults.occlusions, [&](const OcclusionWindow& window) {
+      emit(&out, "camera", window.camera == Camera::kFront ? "front" : "bottom");
+      emit(&out, "start_s", window.start_s);
+      emit(&out, "duration_s", window.duration_s);
+    });
+  });
+  emitSection(&out, "render", [&] {
+    const SceneParams& p = s.render;
+    emit(&out, "background", p.background == Background::kFloor ? "floor" : "sea");
+    emit(&out, "pad_texture_pixels_per_m", p.pad_texture_pixels_per_m);
+    emit(&out, "floor_texture_pixels_per_m", p.floor_texture_pixels_per_m);
+    emit(&out, "floor_extent_m", p.floor_extent_m);
+    emit(&out, "led_core_min_radius_px", p.led_core_min_radius_px);
+    emit(&out, "led_glow_sigma_px", p.led_glow_sigma_px);
+    emit(&out, "led_glow_strength", p.led_glow_strength);
+    emit(&out, "texture_seed", p.texture_seed);
+  });
   out << YAML::EndMap;
-  out << YAML::Key << "deck" << YAML::Value << YAML::BeginMap;
-  emit(&out, "model", deckModelName(s.deck.model));
-  emitVector(&out, "position_m", s.deck.position_m);
-  emit(&out, "pad_angle_rad", s.deck.pad_angle_rad);
-  emit(&out, "floor_height_m", s.deck.floor_height_m);
-  out << YAML::Key << "emulator" << YAML::Value << YAML::BeginMap;
-  emit(&out, "plate_size_m", s.deck.emulator.plate_size_m);
-  emit(&out, "triangle_side_m", s.deck.emulator.triangle_side_m);
-  emit(&out, "arm_length_m", s.deck.emulator.arm_length_m);
-  emit(&out, "joint_offset_m", s.deck.emulator.joint_offset_m);
-  emit(&out, "mean_height_m", s.deck.emulator.mean_height_m);
-  emitSinusoids(
-      &out, "servos", "amplitude_m",
-      std::vector<Sinusoid>(s.deck.emulator.servos.begin(), s.deck.emulator.servos.end()));
-  out << YAML::EndMap;
-  out << YAML::Key << "ship" << YAML::Value << YAML::BeginMap;
-  emitSinusoids(&out, "heave", "amplitude_m", s.deck.ship.heave);
-  emitSinusoids(&out, "roll", "amplitude_rad", s.deck.ship.roll);
-  emitSinusoids(&out, "pitch", "amplitude_rad", s.deck.ship.pitch);
-  emit(&out, "forward_speed_mps", s.deck.ship.forward_speed_mps);
-  emit(&out, "deck_length_m", s.deck.ship.deck_length_m);
-  emit(&out, "deck_width_m", s.deck.ship.deck_width_m);
-  out << YAML::EndMap << YAML::EndMap;
-  out << YAML::Key << "pad" << YAML::Value << YAML::BeginMap;
-  emit(&out, "plate_size_m", s.pad.plate_size_m);
-  emit(&out, "h_length_m", s.pad.h_length_m);
-  emit(&out, "h_width_m", s.pad.h_width_m);
-  emit(&out, "h_bar_width_m", s.pad.h_bar_width_m);
-  emit(&out, "h_crossbar_height_m", s.pad.h_crossbar_height_m);
-  emit(&out, "led_offset_m", s.pad.led_offset_m);
-  emit(&out, "led_radius_m", s.pad.led_radius_m);
-  out << YAML::EndMap;
-  const DroneParams& d = s.drone;
-  out << YAML::Key << "drone" << YAML::Value << YAML::BeginMap;
-  emit(&out, "mass_kg", d.mass_kg);
-  emitVector(&out, "body_size_m", d.body_size_m);
-  emit(&out, "lens_above_bottom_m", d.lens_above_bottom_m);
-  emit(&out, "attitude_time_constant_s", d.attitude_time_constant_s);
-  emit(&out, "yaw_rate_time_constant_s", d.yaw_rate_time_constant_s);
-  emit(&out, "vertical_speed_time_constant_s", d.vertical_speed_time_constant_s);
-  emit(&out, "max_tilt_rad", d.max_tilt_rad);
-  emit(&out, "max_yaw_rate_radps", d.max_yaw_rate_radps);
-  emit(&out, "max_vertical_speed_mps", d.max_vertical_speed_mps);
-  emit(&out, "max_vertical_accel_mps2", d.max_vertical_accel_mps2);
-  emit(&out, "max_thrust_to_weight", d.max_thrust_to_weight);
-  emit(&out, "horizontal_drag_n_s_per_m", d.horizontal_drag_n_s_per_m);
-  emit(&out, "vertical_drag_n_s_per_m", d.vertical_drag_n_s_per_m);
-  emit(&out, "takeoff_height_m", d.takeoff_height_m);
-  emit(&out, "takeoff_speed_mps", d.takeoff_speed_mps);
-  emit(&out, "land_speed_mps", d.land_speed_mps);
-  emit(&out, "command_timeout_s", d.command_timeout_s);
-  emit(&out, "friction", d.friction);
-  emit(&out, "restitution", d.restitution);
-  out << YAML::EndMap;
-  out << YAML::Key << "cameras" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "front" << YAML::Value << YAML::BeginMap;
-  emitEffects(&out, s.front_camera);
-  emit(&out, "axis_depression_rad", s.front_camera_model.axis_depression_rad);
-  emit(&out, "fov_u_rad", s.front_camera_model.fov_u_rad);
-  emit(&out, "fov_v_rad", s.front_camera_model.fov_v_rad);
-  emitVector(&out, "lens_in_body_m", s.front_camera_lens_in_body_m);
-  out << YAML::EndMap;
-  out << YAML::Key << "bottom" << YAML::Value << YAML::BeginMap;
-  emitEffects(&out, s.bottom_camera);
-  emit(&out, "k_over_f", s.bottom_camera_model.k_over_f);
-  out << YAML::EndMap << YAML::EndMap;
-  out << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
-  emit(&out, "rate_hz", s.imu.rate_hz);
-  emit(&out, "roll_pitch_noise_std_rad", s.imu.roll_pitch_noise_std_rad);
-  emit(&out, "yaw_noise_std_rad", s.imu.yaw_noise_std_rad);
-  emit(&out, "yaw_drift_flying_radps", s.imu.yaw_drift_flying_radps);
-  emit(&out, "yaw_drift_ground_radps", s.imu.yaw_drift_ground_radps);
-  emit(&out, "gyro_noise_std_radps", s.imu.gyro_noise_std_radps);
-  emit(&out, "accel_noise_std_mps2", s.imu.accel_noise_std_mps2);
-  out << YAML::EndMap;
-  out << YAML::Key << "sonar" << YAML::Value << YAML::BeginMap;
-  emit(&out, "rate_hz", s.sonar.rate_hz);
-  emit(&out, "noise_std_m", s.sonar.noise_std_m);
-  emit(&out, "min_range_m", s.sonar.min_range_m);
-  emit(&out, "max_range_m", s.sonar.max_range_m);
-  emit(&out, "field_of_view_rad", s.sonar.field_of_view_rad);
-  out << YAML::EndMap;
-  out << YAML::Key << "wind" << YAML::Value << YAML::BeginMap;
-  emitVector(&out, "steady_mps", s.wind.steady_mps);
-  out << YAML::EndMap;
-  out << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
-  emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
-  emit(&out, "latency_s", s.faults.latency_s);
-  emit(&out, "sonar_outlier_probability", s.sonar.outlier_probability);
-  out << YAML::Key << "gusts" << YAML::Value << YAML::BeginMap;
-  emit(&out, "rate_per_s", s.wind.gust_rate_per_s);
-  emit(&out, "speed_mps", s.wind.gust_speed_mps);
-  emit(&out, "duration_s", s.wind.gust_duration_s);
-  out << YAML::EndMap;
-  out << YAML::Key << "distractor_lights" << YAML::Value << YAML::BeginSeq;
-  for (const RedLight& light : s.faults.distractor_lights) {
-    out << YAML::Flow << YAML::BeginMap;
-    emitVector(&out, "position_m", light.position_m);
-    emit(&out, "radius_m", light.radius_m);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  out << YAML::Key << "occlusions" << YAML::Value << YAML::BeginSeq;
-  for (const OcclusionWindow& window : s.faults.occlusions) {
-    out << YAML::Flow << YAML::BeginMap;
-    emit(&out, "camera", window.camera == Camera::kFront ? "front" : "bottom");
-    emit(&out, "start_s", window.start_s);
-    emit(&out, "duration_s", window.duration_s);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq << YAML::EndMap;
-  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap;
-  emit(&out, "background", s.render.background == Background::kFloor ? "floor" : "sea");
-  emit(&out, "pad_texture_pixels_per_m", s.render.pad_texture_pixels_per_m);
-  emit(&out, "floor_texture_pixels_per_m", s.render.floor_texture_pixels_per_m);
-  emit(&out, "floor_extent_m", s.render.floor_extent_m);
-  emit(&out, "led_core_min_radius_px", s.render.led_core_min_radius_px);
-  emit(&out, "led_glow_sigma_px", s.render.led_glow_sigma_px);
-  emit(&out, "led_glow_strength", s.render.led_glow_strength);
-  emit(&out, "texture_seed", s.render.texture_seed);
-  out << YAML::EndMap << YAML::EndMap;
   return out.c_str();
 }
 
