@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "bad_params.h"
+#include "bad_input.h"
 #include "deck_landing/vision/h_sign_detector.h"
 #include "pad_renderer.h"
 #include "scenes.h"
@@ -127,12 +127,7 @@ TEST(HSignDetector, ParamsNameTheBadField) {
 
 TEST(HSignDetector, RejectsEmptyAndWrongTypes) {
   HSignDetector detector(kReference);
-  HSignResult result;
-  EXPECT_THROW(detector.detect(cv::Mat(), &result), std::invalid_argument);
-  EXPECT_THROW(detector.detect(cv::Mat(360, 640, CV_16UC1, cv::Scalar(0)), &result),
-               std::invalid_argument);
-  EXPECT_THROW(detector.detect(cv::Mat(360, 640, CV_8UC4, cv::Scalar(0)), &result),
-               std::invalid_argument);
+  vt::expectRejectsImageTypes(detector, {CV_16UC1, CV_8UC4});
 }
 
 TEST(HSignDetector, LevelPadStraightBelow) {

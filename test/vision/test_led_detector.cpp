@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bad_params.h"
+#include "bad_input.h"
 #include "deck_landing/vision/led_detector.h"
 #include "pad_renderer.h"
 #include "scenes.h"
@@ -100,14 +100,7 @@ TEST(LedDetector, ParamsNameTheBadField) {
 
 TEST(LedDetector, RejectsEmptyAndWrongTypes) {
   LedDetector detector;
-  LedResult result;
-  EXPECT_THROW(detector.detect(cv::Mat(), &result), std::invalid_argument);
-  EXPECT_THROW(detector.detect(cv::Mat(360, 640, CV_8UC1, cv::Scalar(0)), &result),
-               std::invalid_argument);
-  EXPECT_THROW(detector.detect(cv::Mat(360, 640, CV_8UC4, cv::Scalar(0)), &result),
-               std::invalid_argument);
-  EXPECT_THROW(detector.detect(cv::Mat(360, 640, CV_16UC3, cv::Scalar(0)), &result),
-               std::invalid_argument);
+  vt::expectRejectsImageTypes(detector, {CV_8UC1, CV_8UC4, CV_16UC3});
 }
 
 TEST(LedDetector, NothingWithoutRedLights) {

@@ -1,11 +1,14 @@
-// Test support: the "a bad parameter is rejected by name" check both detector tests make.
+// Test support: the bad-input checks both detector tests make (parameters rejected by name,
+// images of the wrong type rejected).
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 namespace deck_landing {
 namespace vision_test {
@@ -37,6 +40,19 @@ void expectRejectedByName(Detector& detector, const std::vector<BadParams<Params
     EXPECT_THROW(detector.setParams(bad.params), std::invalid_argument) << bad.field;
   }
   EXPECT_TRUE(detector.params().isValid());  // the old parameters stay
+}
+
+/// Expects `detector.detect()` to throw std::invalid_argument on an empty image and on a 640x360
+/// image of each of the OpenCV `types` (CV_8UC1, ...).
+template <typename Detector>
+void expectRejectsImageTypes(Detector& detector, std::initializer_list<int> types) {
+  typename Detector::Result result;
+  EXPECT_THROW(detector.detect(cv::Mat(), &result), std::invalid_argument);
+  for (int type : types) {
+    EXPECT_THROW(detector.detect(cv::Mat(360, 640, type, cv::Scalar(0)), &result),
+                 std::invalid_argument)
+        << cv::typeToString(type);
+  }
 }
 
 }  // namespace vision_test
