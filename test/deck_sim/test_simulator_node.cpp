@@ -161,15 +161,21 @@ double simNow() {
 
 TEST(Simulator, PublishesEveryTopicAtItsRateInSimTime) {
   Harness& h = *harness;
-  ASSERT_TRUE(waitFor([&] { return simNow() > 0.5 && h.stamps_.count("bottom_image"); }, 20.0))
-      << "no clock or images";
+  const std::map<std::string, double> expected = {
+      {"front_image", 20.0}, {"bottom_image", 20.0}, {"front_info", 20.0}, {"bottom_info", 20.0},
+      {"imu", 100.0},        {"sonar", 25.0},        {"drone", 100.0},     {"deck", 100.0}};
+  // Every subscription connected first: on a loaded machine one can take a few seconds.
+  const auto all_arrived = [&] {
+    for (const auto& e : expected)
+      if (!h.stamps_.count(e.first))
+        return false;
+    return simNow() > 0.5;
+  };
+  ASSERT_TRUE(waitFor(all_arrived, 30.0)) << "no clock, or a topic never arrived";
   const double from = simNow();
   ASSERT_TRUE(waitFor([&] { return simNow() > from + 3.0; }, 30.0))
       << "sim time stuck at " << simNow();
   EXPECT_TRUE(h.clock_monotonic_);
-  const std::map<std::string, double> expected = {
-      {"front_image", 20.0}, {"bottom_image", 20.0}, {"front_info", 20.0}, {"bottom_info", 20.0},
-      {"imu", 100.0},        {"sonar", 25.0},        {"drone", 100.0},     {"deck", 100.0}};
   for (const auto& e : expected) {
     ASSERT_TRUE(h.stamps_.count(e.first)) << e.first << " never arrived";
     EXPECT_NEAR(h.rate(e.first, from), e.second, 0.03 * e.second) << e.first;
