@@ -27,8 +27,6 @@ approach:
 # Landing stage (bottom camera, H), Eqs. 24-27
 h_pixel_sigma_px: 1.0          # noise of the H centre (u, v) [px]
 h_angle_sigma_rad: 0.02        # noise of the H's angle gamma [rad]
-h_height_variance_factor: 10.0 # KF1's height variance is inflated by this in the H measurement:
-                               # its error is correlated over about this many frames [-]
 pad_set_angle_rad: 0.0         # delta of Eq. 24: the H's axis from north [rad]
 deck_half_size_m: 0.30         # half the plate's side: the sonar sees the deck within it [m]
 imu_yaw_offset_rad: 0.0        # north-referenced yaw minus the IMU's yaw at start; the yaw prior
@@ -51,7 +49,7 @@ kf1:
   gyro_sigma_radps: 0.002        # gyro noise, drives the attitude prediction [rad/s/sqrt(Hz)]
   attitude_rate_sigma_radps: 1.0 # attitude random walk when the IMU gives no rates [rad/s/sqrt(Hz)]
   sonar_sigma_m: 0.01            # sonar noise [m]
-  sonar_gate_nis: 6.63           # sonar innovation gate, chi-square 1 dof (99%) [-]
+  sonar_gate_nis: 10.83          # sonar innovation gate, chi-square 1 dof (99.9%) [-]
   sonar_reinit_after_gated: 5    # gated readings in a row that mean a new surface [-]
   acceleration_sigma_mps2: 0.05  # noise of the IMU's vertical acceleration [m/s^2/sqrt(Hz)]
   acceleration_sigma_no_imu_mps2: 1.5  # the drone's vertical acceleration without an accelerometer
@@ -66,14 +64,16 @@ kf1:
 
 # KF2: the H centre (x_l, y_l) in L, its rate, and the yaw
 kf2:
-  acceleration_sigma_mps2: 0.3   # relative acceleration beyond the IMU's (deck motion, IMU and
-                                 # attitude errors) [m/s^2/sqrt(Hz)]
+  acceleration_sigma_mps2: 0.3   # relative acceleration beyond the IMU's (deck motion, the
+                                 # accelerometer's noise; the roll/pitch noise's share, g times
+                                 # kf1/attitude_sigma_rad, KF2 adds itself) [m/s^2/sqrt(Hz)]
   acceleration_sigma_no_imu_mps2: 0.5  # the same without the IMU's acceleration [m/s^2/sqrt(Hz)]
   yaw_walk_rad2_per_s: 1.5e-4    # yaw random walk: the IMU's drift, about 12 deg/min [rad^2/s]
   initial_velocity_sigma_mps: 0.5  # velocity std at a fix without a prior [m/s]
   initial_yaw_sigma_rad: 0.5     # std of the IMU's yaw prior before the first H [rad]
   lost_timeout_s: 3.0            # without an accepted H for this long: position_valid false [s]
-  gate_nis: 7.815                # innovation gate, chi-square 3 dof at 95% [-]
+  gate_nis: 16.27                # innovation gate, chi-square 3 dof at 99.9% (a 95% gate drops
+                                 # 1 in 20 good H, the largest innovations: overconfident) [-]
   reinit_after_gated: 10         # gated H in a row that re-initialise the position [-]
 
 # Camera models used until a valid camera_info arrives.

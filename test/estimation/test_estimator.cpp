@@ -236,47 +236,82 @@ TEST(Estimator, HoverWithoutImuRatesAndAccelerationsStillTracks) {
   EXPECT_LT(max_yaw, 2.05 * kDeg);  // the paper's Table 1 maximum
 }
 
-// Monte-Carlo NEES: truth drawn from the filters' own models (white relative acceleration, IMU yaw
-// drift as a random walk, heave as the damped oscillator, white IMU acceleration noise), so that
-// the averaged NEES must fall in the chi-square 95% interval at most times.
-TEST(Estimator, NeesWithinChiSquareBoundsOnModelTrajectories) {
-  constexpr int kRuns = 30;
-  constexpr double kDuration = 8.0, kStart = 3.0;
-  constexpr double kAccelSigma =
-      0.02;  // the drone's horizontal acceleration density [m/s^2/sqrt(Hz)]
+// Monte-Carlo NEES. The truth follows the filters' own models: the drone hovers at an offset from
+// the H under a PD controller driven by white acceleration (which the IMU reports, so that KF2's
+// input is exact up to the IMU's noise), the IMU's yaw drifts as a random walk, the deck heaves as
+// the damped oscillator of KF1, the IMU's noise is white. For each filter the normalised error
+// squared, averaged over the runs at each time step, times the number of runs, is chi-square with
+// (runs x dof) degrees of freedom when the filter is consistent: inside its 95% interval at 95% of
+// the steps. The steps are correlated in time (KF2's error over about a second), so the fraction
+// inside scatters by a few percent from seed to seed (measured over 12 seeds: 90-99%); the test
+// asks for 90%, and for the mean over the steps inside the same interval.
+struct NeesStatistic {
+  double mean = 0.0;      ///< NEES averaged over runs and steps
+  double fraction = 0.0;  ///< of the steps whose run-averaged NEES is inside [low, high]
+  double low = 0.0, high = 0.0;
+  bool consistent() const { return fraction >= 0.9 && mean >= low && mean <= high; }
+};
+
+struct NeesStudy {
+  NeesStatistic kf2;       ///< (x_l, y_l, yaw), 3 dof
+  NeesStatistic height;    ///< KF1's z_l, 1 dof
+  NeesStatistic attitude;  ///< KF1's (roll, pitch), 2 dof
+};
+
+constexpr double kNeesHoverOffsetM = 0.15;  // hover point from the H centre; within the 0.3 m deck
+
+// The sensors' noise of the study, and the filter parameters that match it.
+synthetic::Noise neesNoise() {
   synthetic::Noise noise;
   noise.h_px = 2.0;
-  de::EstimatorParams params = synthetic::paramsFor(noise);
+  return noise;
+}
+de::EstimatorParams neesParams() {
+  de::EstimatorParams params = synthetic::paramsFor(neesNoise());
   params.kf1.heave_sigma_m = 0.02;
-  const double omega = 2.0 * M_PI / params.kf1.heave_period_s, zeta = params.kf1.heave_damping;
-  const double heave_q =
-      4.0 * zeta * omega * omega * omega * params.kf1.heave_sigma_m * params.kf1.heave_sigma_m;
+  return params;
+}
+
+NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
+  constexpr int kRuns = 50;
+  constexpr double kDuration = 24.0, kStart = 4.0;
+  constexpr double kAccelSigma = 0.05;  // white acceleration of the drone [m/s^2/sqrt(Hz)]
+  constexpr double kStiffness = 1.0, kDamping = 1.4;  // PD hover: omega 1 rad/s, zeta 0.7
+  constexpr int kSubsteps = 10;  // the heave integrated at 1 ms: its variance right to < 1%
+  synthetic::Noise noise = neesNoise();
+  // The world's heave is that of the nominal model, whatever the filter is told.
+  const de::EstimatorParams nominal = neesParams();
+  const double omega = 2.0 * M_PI / nominal.kf1.heave_period_s, zeta = nominal.kf1.heave_damping;
+  const double heave_sigma = nominal.kf1.heave_sigma_m;
+  const double heave_q = 4.0 * zeta * omega * omega * omega * heave_sigma * heave_sigma;
 
   const int samples = static_cast<int>((kDuration - kStart) / 0.02) + 2;
-  std::vector<double> nees_xy_yaw(samples, 0.0), nees_z(samples, 0.0);
+  std::vector<double> nees_kf2(samples, 0.0), nees_z(samples, 0.0), nees_att(samples, 0.0);
   std::vector<int> counts(samples, 0);
-  std::mt19937_64 rng(42);
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int run_index = 0; run_index < kRuns; ++run_index) {
     // The accelerometer's bias, drawn from the filter's prior.
-    noise.accel_bias_up_mps2 = params.kf1.accel_bias_sigma_mps2 * gauss(rng);
-    synthetic::Sensors sensors(100 + run_index, noise);
-    sensors.require_in_image = false;  // the random walk may leave the image; the geometry holds
+    noise.accel_bias_up_mps2 = nominal.kf1.accel_bias_sigma_mps2 * gauss(rng);
+    synthetic::Sensors sensors(seed * 1000 + run_index, noise);
+    sensors.require_in_image = false;  // the geometry holds outside the image too
     de::Estimator estimator(params);
-    // Truth state stepped at the IMU rate.
-    // Near the H, as in a hover: KF2 takes the height from KF1 as independent from frame to frame,
-    // which it is not, and the error this neglects grows with the offset (x_l dz / z_l).
-    Eigen::Vector2d pos(0.05 * gauss(rng), 0.05 * gauss(rng)),
-        vel(0.01 * gauss(rng), 0.01 * gauss(rng));
-    double heave = params.kf1.heave_sigma_m * gauss(rng);
-    double heave_rate = params.kf1.heave_sigma_m * omega * gauss(rng);
+    const double bearing = 2.0 * M_PI * unit(rng);
+    const Eigen::Vector2d hover_point =
+        kNeesHoverOffsetM * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    Eigen::Vector2d pos = hover_point + Eigen::Vector2d(0.02 * gauss(rng), 0.02 * gauss(rng));
+    Eigen::Vector2d vel(0.01 * gauss(rng), 0.01 * gauss(rng));
+    double heave = heave_sigma * gauss(rng);
+    double heave_rate = heave_sigma * omega * gauss(rng);
     double last_t = 0.0;
     Truth state;
     // The drone's acceleration is drawn at each IMU tick and held until the next: the IMU reports
     // the one that acts next, as the estimator assumes (zero-order hold).
     const auto drawAccel = [&] {
-      return Eigen::Vector2d(kAccelSigma / std::sqrt(kImuDt) * gauss(rng),
-                             kAccelSigma / std::sqrt(kImuDt) * gauss(rng));
+      const Eigen::Vector2d white(gauss(rng), gauss(rng));
+      return Eigen::Vector2d(kAccelSigma / std::sqrt(kImuDt) * white -
+                             kStiffness * (pos - hover_point) - kDamping * vel);
     };
     Eigen::Vector2d accel = drawAccel();
     const TruthFn truth_at = [&](double t) {
@@ -286,9 +321,12 @@ TEST(Estimator, NeesWithinChiSquareBoundsOnModelTrajectories) {
         vel += accel * dt;
         accel = drawAccel();
         // Semi-implicit Euler keeps the lightly damped oscillator's energy right.
-        heave_rate += (-omega * omega * heave - 2.0 * zeta * omega * heave_rate) * dt +
-                      std::sqrt(heave_q * dt) * gauss(rng);
-        heave += heave_rate * dt;
+        const double h = dt / kSubsteps;
+        for (int i = 0; i < kSubsteps; ++i) {
+          heave_rate += (-omega * omega * heave - 2.0 * zeta * omega * heave_rate) * h +
+                        std::sqrt(heave_q * h) * gauss(rng);
+          heave += heave_rate * h;
+        }
         last_t = t;
       }
       state.accel_mps2.head<2>() = accel;
@@ -309,49 +347,106 @@ TEST(Estimator, NeesWithinChiSquareBoundsOnModelTrajectories) {
     options.duration_s = kDuration;
     int index = 0;
     run(estimator, sensors, truth_at, options, [&](const de::Estimate& e, const Truth& truth) {
-      if (truth.t < kStart)
+      if (truth.t < kStart || index >= samples)
         return;
-      ASSERT_LT(index, samples);
       const auto err = synthetic::error(e, truth);
       Eigen::Vector3d exy;
       exy << err(0), err(1), err(5);
-      nees_xy_yaw[index] += exy.dot(positionYawCovariance(e).ldlt().solve(exy));
+      nees_kf2[index] += exy.dot(positionYawCovariance(e).ldlt().solve(exy));
       nees_z[index] += err(2) * err(2) / e.covariance(2, 2);
+      const Eigen::Vector2d e_att = err.segment<2>(3);
+      nees_att[index] += e_att.dot(e.covariance.block<2, 2>(3, 3).ldlt().solve(e_att));
       ++counts[index];
       ++index;
     });
   }
-  // Averaged over kRuns runs, NEES * kRuns is chi-square with kRuns * dof degrees of freedom.
-  const auto check = [&](const std::vector<double>& nees, int dof, const char* name,
-                         double min_fraction) {
+  const auto statistic = [&](const std::vector<double>& nees, int dof) {
+    NeesStatistic out;
     const double k = kRuns * dof;
-    const double low = chiSquareQuantile(k, -1.959964) / kRuns;
-    const double high = chiSquareQuantile(k, 1.959964) / kRuns;
+    out.low = chiSquareQuantile(k, -1.959964) / kRuns;
+    out.high = chiSquareQuantile(k, 1.959964) / kRuns;
     int inside = 0, total = 0;
-    double mean = 0.0;
     for (std::size_t i = 0; i < nees.size(); ++i) {
       if (counts[i] != kRuns)
         continue;
       const double average = nees[i] / kRuns;
-      inside += (average >= low && average <= high) ? 1 : 0;
-      mean += average;
+      inside += (average >= out.low && average <= out.high) ? 1 : 0;
+      out.mean += average;
       ++total;
     }
-    ASSERT_GT(total, 100);
-    mean /= total;
-    const double fraction = static_cast<double>(inside) / total;
-    RecordProperty(std::string(name) + "_mean_nees", std::to_string(mean));
-    std::printf("%s: mean NEES %.2f (dof %d), %.0f%% of times inside [%.2f, %.2f]\n", name, mean,
-                dof, 100.0 * fraction, low, high);
-    // Nominally 95% of the times. Two known approximations lower it: the 95% gate drops the
-    // largest innovations (truncation makes any gated filter a little optimistic), and KF1's
-    // height error, correlated over time, is only approximated in KF2 (h_height_variance_factor).
-    EXPECT_GT(fraction, min_fraction) << name;
-    EXPECT_GT(mean, low) << name;
-    EXPECT_LT(mean, high) << name;
+    if (total > 0) {
+      out.mean /= total;
+      out.fraction = static_cast<double>(inside) / total;
+    }
+    return out;
   };
-  check(nees_xy_yaw, 3, "kf2 (x_l, y_l, yaw)", 0.5);
-  check(nees_z, 1, "kf1 z_l", 0.7);
+  NeesStudy study;
+  study.kf2 = statistic(nees_kf2, 3);
+  study.height = statistic(nees_z, 1);
+  study.attitude = statistic(nees_att, 2);
+  return study;
+}
+
+void printNees(const char* label, const NeesStudy& study) {
+  const auto line = [label](const char* name, const NeesStatistic& s) {
+    std::printf("%s %-24s mean NEES %.2f, %3.0f%% of the steps inside [%.2f, %.2f]\n", label, name,
+                s.mean, 100.0 * s.fraction, s.low, s.high);
+  };
+  line("kf2 (x_l, y_l, yaw)", study.kf2);
+  line("kf1 z_l", study.height);
+  line("kf1 (roll, pitch)", study.attitude);
+}
+
+TEST(Estimator, NeesWithinChiSquareBoundsAtEveryStepOnModelTrajectories) {
+  const NeesStudy study = neesStudy(neesParams(), 42);
+  printNees("matched:", study);
+  const auto expectConsistent = [](const NeesStatistic& s, const char* name) {
+    RecordProperty(std::string(name) + "_mean_nees", std::to_string(s.mean));
+    EXPECT_GE(s.fraction, 0.9) << name << ": steps inside the 95% interval";
+    EXPECT_GT(s.mean, s.low) << name;
+    EXPECT_LT(s.mean, s.high) << name;
+  };
+  expectConsistent(study.kf2, "kf2");
+  expectConsistent(study.height, "kf1_height");
+  expectConsistent(study.attitude, "kf1_attitude");
+}
+
+// The same check must fail for a filter that is told the wrong noise: the measurement noise (R)
+// or the process noise (Q) scaled, so that the filter is over- or under-confident.
+TEST(Estimator, NeesCheckFailsForOverOrUnderConfidentFilters) {
+  const auto scaleR = [](double variance_factor) {
+    de::EstimatorParams p = neesParams();
+    const double f = std::sqrt(variance_factor);
+    p.h_pixel_sigma_px *= f;
+    p.h_angle_sigma_rad *= f;
+    p.kf1.sonar_sigma_m *= f;
+    p.kf1.attitude_sigma_rad *= f;
+    return p;
+  };
+  const auto scaleQ = [](double variance_factor) {
+    de::EstimatorParams p = neesParams();
+    const double f = std::sqrt(variance_factor);
+    p.kf2.acceleration_sigma_mps2 *= f;
+    p.kf2.yaw_walk_rad2_per_s *= variance_factor;
+    p.kf1.gyro_sigma_radps *= f;
+    p.kf1.acceleration_sigma_mps2 *= f;
+    p.kf1.heave_sigma_m *= f;
+    return p;
+  };
+  struct Case {
+    const char* name;
+    de::EstimatorParams params;
+  };
+  const Case cases[] = {{"R x 0.5:", scaleR(0.5)},
+                        {"R x 2:", scaleR(2.0)},
+                        {"Q x 0.25:", scaleQ(0.25)},
+                        {"Q x 4:", scaleQ(4.0)}};
+  for (const Case& c : cases) {
+    const NeesStudy study = neesStudy(c.params, 42);
+    printNees(c.name, study);
+    EXPECT_FALSE(study.kf2.consistent() && study.height.consistent() && study.attitude.consistent())
+        << c.name << " passed the consistency check";
+  }
 }
 
 // ---- covariance health

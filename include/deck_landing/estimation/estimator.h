@@ -52,10 +52,7 @@ struct EstimatorParams {
   double led_pixel_sigma_px = 2.0;  ///< noise of the LED centroid (u, v) [px]
   double h_pixel_sigma_px = 1.0;    ///< noise of the H centre (u, v) [px]
   double h_angle_sigma_rad = 0.02;  ///< noise of the H's angle gamma [rad]
-  /// KF1's height variance is multiplied by this in the H measurement's covariance: the height
-  /// error is correlated over about this many frames and does not average out in KF2 [-]
-  double h_height_variance_factor = 10.0;
-  double pad_set_angle_rad = 0.0;  ///< delta of Eq. 24: the H's axis from north [rad]
+  double pad_set_angle_rad = 0.0;   ///< delta of Eq. 24: the H's axis from north [rad]
   double deck_half_size_m = 0.30;  ///< half the plate's side: the sonar sees the deck within it [m]
   double imu_yaw_offset_rad = 0.0;   ///< north-referenced yaw minus the IMU's yaw at start [rad]
   double max_yaw_sigma_rad = 0.2;    ///< yaw_valid while its std stays below this [rad]
@@ -231,12 +228,20 @@ class Estimator {
   bool admit(InputSource source, double stamp_s, double now_s);
   /// Predicts every filter to `time_s` when it is later than the filters' time.
   void predictTo(double time_s);
+  /// Which IMU samples an interpolated record comes from, and their weights.
+  struct ImuSources {
+    int count = 0;
+    double stamps_s[2] = {0.0, 0.0};
+    double weights[2] = {0.0, 0.0};
+  };
   /// The IMU's (unwrapped) yaw and its attitude at `stamp_s`, interpolated in the history; false
   /// when the history does not cover it.
-  bool imuAt(double stamp_s, ImuRecord* record) const;
+  bool imuAt(double stamp_s, ImuRecord* record, ImuSources* sources = nullptr) const;
   double latestImuYaw() const;
-  /// Attitude and its covariance for an image stamped `stamp_s`.
-  void attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance) const;
+  /// Attitude and its covariance for an image stamped `stamp_s`; `sources` the IMU samples it
+  /// comes from (none when it is KF1's estimate).
+  void attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
+                  ImuSources* sources = nullptr) const;
   bool overDeck(double time_s) const;
   PositionPrior approachPrior() const;
   void checkFinite();

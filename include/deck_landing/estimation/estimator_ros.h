@@ -33,7 +33,7 @@ struct EstimatorRosParams {
   /// future tolerance: under /clock the sensors' stamps are the simulator's own time, and this
   /// process's reading of /clock can fall seconds behind them on a loaded machine.
   bool clock_from_stamps = false;
-  std::string frame_id = "L";     ///< header.frame_id of state_estimate
+  std::string frame_id = "L";  ///< header.frame_id of state_estimate
   /// How the IMU's orientation and vectors are expressed: world "enu" (REP-103) or "ned" (L);
   /// body "flu" (REP-103 base_link) or "frd" (the paper's B).
   std::string imu_world_frame = "enu";

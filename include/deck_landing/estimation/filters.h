@@ -16,6 +16,7 @@
 // ROS-free: Eigen and std only.
 #pragma once
 
+#include <deque>
 #include <string>
 
 #include <Eigen/Core>
@@ -101,8 +102,10 @@ struct AttitudeAltitudeParams {
   double gyro_sigma_radps = 0.002;    ///< noise of the gyro rates used to predict [rad/s/sqrt(Hz)]
   double attitude_rate_sigma_radps = 1.0;  ///< attitude random walk without gyro [rad/s/sqrt(Hz)]
   double sonar_sigma_m = 0.01;             ///< sonar noise (of the tilt-corrected height) [m]
-  double sonar_gate_nis = 6.63;            ///< sonar innovation gate (chi-square 1 dof; 99%: 6.63)
-  int sonar_reinit_after_gated = 5;        ///< gated sonar readings in a row that re-initialise a
+  /// Sonar innovation gate (chi-square 1 dof; 99.9%: 10.83). A gate drops the largest
+  /// innovations of good readings too, which makes the filter overconfident: 99% measurably so.
+  double sonar_gate_nis = 10.83;
+  int sonar_reinit_after_gated = 5;  ///< gated sonar readings in a row that re-initialise a
   /// Noise of the IMU's vertical acceleration [m/s^2/sqrt(Hz)].
   double acceleration_sigma_mps2 = 0.05;
   double acceleration_sigma_no_imu_mps2 = 1.5;  ///< the drone's white vertical acceleration when
@@ -179,14 +182,17 @@ class AttitudeAltitudeFilter {
 /// without the IMU's acceleration, a constant-velocity model. The yaw is carried by the IMU's yaw
 /// increments (drift-free over seconds, drifting over minutes: a random walk).
 struct PositionYawParams {
-  double acceleration_sigma_mps2 = 0.3;  ///< white relative acceleration beyond the IMU's, incl.
-                                         ///< the deck's and the IMU's errors [m/s^2/sqrt(Hz)]
+  /// White relative acceleration beyond the IMU's: the deck's, the accelerometer's noise
+  /// [m/s^2/sqrt(Hz)]. The roll/pitch noise's share is added from beginImuSample's covariance.
+  double acceleration_sigma_mps2 = 0.3;
   double acceleration_sigma_no_imu_mps2 = 0.5;  ///< the same without the IMU's acceleration
   double yaw_walk_rad2_per_s = 1.5e-4;      ///< yaw random walk: IMU drift, 12 deg/min [rad^2/s]
   double initial_velocity_sigma_mps = 0.5;  ///< velocity std at the first H without a prior [m/s]
   double initial_yaw_sigma_rad = 0.5;       ///< yaw std of the IMU's prior before the first H [rad]
   double lost_timeout_s = 3.0;  ///< without an accepted H for this long: position lost [s]
-  double gate_nis = 7.815;      ///< innovation gate (chi-square 3 dof at 95%)
+  /// Innovation gate (chi-square 3 dof; 99.9%: 16.27). A 95% gate would drop 1 in 20 good
+  /// detections, the largest innovations, and leave KF2 about 6% overconfident (NEES study).
+  double gate_nis = 16.27;
   int reinit_after_gated = 10;  ///< gated H detections in a row that re-initialise
 
   bool isValid(std::string* why = nullptr) const;
@@ -201,6 +207,14 @@ struct HObservation {
   double pad_set_angle_rad = 0.0;     ///< delta of Eq. 24: the H's axis from north [rad]
   double lag_s = 0.0;                 ///< measured this long before the filter's time [s]
   double yaw_change_since_rad = 0.0;  ///< the drone's yaw change since then (IMU) [rad]
+  /// The IMU samples (stamps, interpolation weights) whose roll and pitch located the H, and
+  /// d(point, axis angle)/d(roll, pitch): their error is part of `covariance` and is shared with
+  /// the acceleration KF2 integrated (see PositionYawFilter::beginImuSample). Empty: the attitude
+  /// came from elsewhere.
+  int attitude_sample_count = 0;
+  double attitude_stamps_s[2] = {0.0, 0.0};
+  double attitude_weights[2] = {0.0, 0.0};
+  Eigen::Matrix<double, 3, 2> attitude_jacobian = Eigen::Matrix<double, 3, 2>::Zero();
 };
 
 /// Position prior for the first H fix (from the approach stage), in L.
@@ -232,9 +246,22 @@ class PositionYawFilter {
   /// once set, until reset.
   void setYawPrior(double yaw_rad);
   bool hasYawPrior() const { return has_yaw_prior_; }
+  /// A new IMU sample, stamped `stamp_s`, drives the predicts that follow. Its roll/pitch error
+  /// (covariance `attitude_covariance`) turned its specific force into the level frame, so it is
+  /// an error of the acceleration held until the next sample (through `accel_jacobian`, d(level
+  /// acceleration)/d(roll, pitch)); and an H seen at its time is located with the same roll and
+  /// pitch. The IMU's attitude noise being white from sample to sample, the filter keeps, for each
+  /// recent sample, the cross-covariance of its own error with that sample's attitude error, and
+  /// the H update allows for it (a Kalman filter with correlated process and measurement noise).
+  /// Without this the attitude noise counts as independent twice and KF2 is overconfident.
+  void beginImuSample(double stamp_s, const Eigen::Matrix2d& accel_jacobian,
+                      const Eigen::Matrix2d& attitude_covariance);
+  /// Drops the samples stamped before `stamp_s` (no H older than that will be fused).
+  void forgetImuSamplesBefore(double stamp_s);
   /// `drone_accel_level_mps2`: the drone's horizontal acceleration in its level frame (forward,
   /// right), held over the step; it is turned into L with the filter's own yaw, whose uncertainty
-  /// therefore enters the velocity's (the EKF Jacobian). `has_accel` false when unknown.
+  /// therefore enters the velocity's (the EKF Jacobian). `has_accel` false when unknown; when
+  /// known, its attitude error is that of the last beginImuSample.
   void predict(double time_s, double yaw_change_rad,
                const Eigen::Vector2d& drone_accel_level_mps2 = Eigen::Vector2d::Zero(),
                bool has_accel = false);
@@ -252,8 +279,22 @@ class PositionYawFilter {
   const Covariance& covariance() const { return kf_.covariance(); }
 
  private:
+  struct ImuAttitude {
+    double stamp_s;
+    Eigen::Matrix2d accel_jacobian;
+    Eigen::Matrix2d covariance;
+    Eigen::Matrix<double, 5, 2> cross;  ///< E[(state error) (this sample's roll/pitch error)^T]
+  };
+  /// The cross-covariance of the state's error with the measurement noise of `observation`
+  /// (through its attitude), 5x3, and of that noise with each sample's attitude error.
+  Eigen::Matrix<double, 5, 3> attitudeCross(const HObservation& observation,
+                                            const Eigen::Matrix<double, 3, 2>& attitude_jacobian);
+  /// After a position (re-)initialisation: the new position knows nothing of past attitude errors.
+  void forgetPositionCorrelation();
+
   PositionYawParams params_;
   LinearKalmanFilter<5> kf_;
+  std::deque<ImuAttitude> imu_attitudes_;
   bool has_yaw_prior_ = false;
   bool yaw_fixed_ = false;
   bool position_initialised_ = false;

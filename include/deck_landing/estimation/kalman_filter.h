@@ -62,8 +62,23 @@ class LinearKalmanFilter {
   UpdateResult updateWithInnovation(const Eigen::Matrix<double, M, 1>& innovation,
                                     const Eigen::Matrix<double, M, N>& h,
                                     const Eigen::Matrix<double, M, M>& r, double gate) {
+    return updateCorrelated<M>(innovation, h, r, Eigen::Matrix<double, N, M>::Zero(), gate);
+  }
+
+  /// As updateWithInnovation, for a measurement noise v correlated with the state's error e =
+  /// x_true
+  /// - x: `cross` = E[e v^T]. Then S = H P H^T + R + H C + C^T H^T, K = (P H^T + C) S^-1, and
+  /// P <- (I - K H) P (I - K H)^T + K R K^T - (I - K H) C K^T - K C^T (I - K H)^T (the Joseph form
+  /// with the cross terms). `gain`, when given, receives K (left unchanged when not accepted).
+  template <int M>
+  UpdateResult updateCorrelated(const Eigen::Matrix<double, M, 1>& innovation,
+                                const Eigen::Matrix<double, M, N>& h,
+                                const Eigen::Matrix<double, M, M>& r,
+                                const Eigen::Matrix<double, N, M>& cross, double gate,
+                                Eigen::Matrix<double, N, M>* gain = nullptr) {
     UpdateResult result;
-    const Eigen::Matrix<double, M, M> s = h * p_ * h.transpose() + r;
+    const Eigen::Matrix<double, M, M> s =
+        h * p_ * h.transpose() + r + h * cross + cross.transpose() * h.transpose();
     const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(0.5 * (s + s.transpose()));
     if (llt.info() != Eigen::Success) {
       result.nis = NAN;
@@ -72,12 +87,16 @@ class LinearKalmanFilter {
     result.nis = innovation.dot(llt.solve(innovation));
     if (!std::isfinite(result.nis) || result.nis > gate)
       return result;
-    // K = P H^T S^-1 computed as (S^-1 H P)^T, S being symmetric.
-    const Eigen::Matrix<double, N, M> k = llt.solve(h * p_).transpose();
+    // K = (P H^T + C) S^-1 computed as (S^-1 (H P + C^T))^T, S being symmetric.
+    const Eigen::Matrix<double, N, M> k = llt.solve(h * p_ + cross.transpose()).transpose();
     const Matrix i_kh = Matrix::Identity() - k * h;
+    const Matrix cross_terms = i_kh * cross * k.transpose();
     x_ += k * innovation;
-    p_ = i_kh * p_ * i_kh.transpose() + k * r * k.transpose();
+    p_ = i_kh * p_ * i_kh.transpose() + k * r * k.transpose() - cross_terms -
+         cross_terms.transpose();
     p_ = 0.5 * (p_ + p_.transpose());
+    if (gain)
+      *gain = k;
     result.accepted = true;
     return result;
   }
@@ -100,14 +119,14 @@ class LinearKalmanFilter {
 };
 
 /// Covariance of y = f(x) for x ~ N(x0, cov_x), to first order: J cov_x J^T with the Jacobian J
-/// taken by central differences of step `step` on each input. `f` returns false when undefined;
-/// then false is returned.
+/// taken by central differences of step `step` on each input (returned in `jacobian_out` when
+/// given). `f` returns false when undefined; then false is returned.
 template <int In, int Out, typename Function>
 bool propagateCovariance(Function f, const Eigen::Matrix<double, In, 1>& x0,
                          const Eigen::Matrix<double, In, 1>& step,
                          const Eigen::Matrix<double, In, In>& cov_x,
-                         Eigen::Matrix<double, Out, 1>* y0,
-                         Eigen::Matrix<double, Out, Out>* cov_y) {
+                         Eigen::Matrix<double, Out, 1>* y0, Eigen::Matrix<double, Out, Out>* cov_y,
+                         Eigen::Matrix<double, Out, In>* jacobian_out = nullptr) {
   if (!f(x0, y0))
     return false;
   Eigen::Matrix<double, Out, In> jacobian;
@@ -120,6 +139,8 @@ bool propagateCovariance(Function f, const Eigen::Matrix<double, In, 1>& x0,
       return false;
     jacobian.col(i) = (y_plus - y_minus) / (2.0 * step(i));
   }
+  if (jacobian_out)
+    *jacobian_out = jacobian;
   *cov_y = jacobian * cov_x * jacobian.transpose();
   *cov_y = 0.5 * (*cov_y + cov_y->transpose());
   return cov_y->allFinite() && y0->allFinite();

@@ -46,8 +46,6 @@ bool EstimatorParams::isValid(std::string* why) const {
     return fail(why, "h_pixel_sigma_px must be finite and positive");
   if (!positiveFinite(h_angle_sigma_rad))
     return fail(why, "h_angle_sigma_rad must be finite and positive");
-  if (!std::isfinite(h_height_variance_factor) || h_height_variance_factor < 1.0)
-    return fail(why, "h_height_variance_factor must be finite and at least 1");
   if (!std::isfinite(pad_set_angle_rad))
     return fail(why, "pad_set_angle_rad must be finite");
   if (!positiveFinite(deck_half_size_m))
@@ -219,13 +217,18 @@ void Estimator::predictTo(double time_s) {
   filter_time_s_ = time_s;
 }
 
-bool Estimator::imuAt(double stamp_s, ImuRecord* record) const {
+bool Estimator::imuAt(double stamp_s, ImuRecord* record, ImuSources* sources) const {
   if (imu_history_.empty() || stamp_s < imu_history_.front().stamp_s)
     return false;
   if (stamp_s >= imu_history_.back().stamp_s) {
     if (stamp_s - imu_history_.back().stamp_s > kImuExtrapolationS)
       return false;
     *record = imu_history_.back();
+    if (sources) {
+      sources->count = 1;
+      sources->stamps_s[0] = record->stamp_s;
+      sources->weights[0] = 1.0;
+    }
     return true;
   }
   const auto after = std::upper_bound(imu_history_.begin(), imu_history_.end(), stamp_s,
@@ -238,20 +241,36 @@ bool Estimator::imuAt(double stamp_s, ImuRecord* record) const {
   record->roll_rad = a.roll_rad + w * geometry::wrapAngle(b.roll_rad - a.roll_rad);
   record->pitch_rad = a.pitch_rad + w * (b.pitch_rad - a.pitch_rad);
   record->yaw_unwrapped_rad = a.yaw_unwrapped_rad + w * (b.yaw_unwrapped_rad - a.yaw_unwrapped_rad);
+  if (sources) {
+    sources->count = 2;
+    sources->stamps_s[0] = a.stamp_s;
+    sources->stamps_s[1] = b.stamp_s;
+    sources->weights[0] = 1.0 - w;
+    sources->weights[1] = w;
+  }
   return true;
 }
 
-void Estimator::attitudeAt(double stamp_s, double* roll, double* pitch,
-                           Eigen::Matrix2d* covariance) const {
+void Estimator::attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
+                           ImuSources* sources) const {
   ImuRecord record;
-  if (imuAt(stamp_s, &record)) {
+  ImuSources used;
+  if (imuAt(stamp_s, &record, &used)) {
     // The IMU's own reading at the image's time: its noise, not the filter's lagged smoothing.
+    // Interpolated between two samples of independent noise, its variance is sum(w_i^2) sigma^2.
     *roll = record.roll_rad;
     *pitch = record.pitch_rad;
-    *covariance = Eigen::Matrix2d::Identity() * params_.kf1.attitude_sigma_rad *
+    double weight2 = 0.0;
+    for (int i = 0; i < used.count; ++i)
+      weight2 += used.weights[i] * used.weights[i];
+    *covariance = Eigen::Matrix2d::Identity() * weight2 * params_.kf1.attitude_sigma_rad *
                   params_.kf1.attitude_sigma_rad;
+    if (sources)
+      *sources = used;
     return;
   }
+  if (sources)
+    *sources = ImuSources();
   *roll = kf1_.roll();
   *pitch = kf1_.pitch();
   *covariance = kf1_.attitudeCovariance();
@@ -299,18 +318,35 @@ bool Estimator::addImu(const ImuSample& s, double now_s) {
   double up_accel = 0.0;
   has_drone_accel_ = s.has_specific_force;
   drone_accel_.setZero();
+  Eigen::Matrix2d accel_jacobian = Eigen::Matrix2d::Zero();  // d(drone_accel_)/d(roll, pitch)
   if (s.has_specific_force) {
-    geometry::EulerAngles attitude;
-    attitude.roll_rad = s.roll_rad;
-    attitude.pitch_rad = s.pitch_rad;
     // The drone's kinematic acceleration a = C f_B + g (north-east-down) in its level frame (the
     // yaw left out: KF2 applies its own); up is -z.
-    const Eigen::Vector3d accel_level =
-        geometry::rotationBodyToLocal(attitude) * s.specific_force_mps2 +
-        Eigen::Vector3d(0, 0, kGravity);
+    const auto accelLevel = [&s](double roll, double pitch) {
+      geometry::EulerAngles attitude;
+      attitude.roll_rad = roll;
+      attitude.pitch_rad = pitch;
+      return Eigen::Vector3d(geometry::rotationBodyToLocal(attitude) * s.specific_force_mps2 +
+                             Eigen::Vector3d(0, 0, kGravity));
+    };
+    const Eigen::Vector3d accel_level = accelLevel(s.roll_rad, s.pitch_rad);
     up_accel = -accel_level.z();
     drone_accel_ = accel_level.head<2>();
+    constexpr double kStep = 1e-4;  // [rad]
+    accel_jacobian.col(0) =
+        (accelLevel(s.roll_rad + kStep, s.pitch_rad) - accelLevel(s.roll_rad - kStep, s.pitch_rad))
+            .head<2>() /
+        (2.0 * kStep);
+    accel_jacobian.col(1) =
+        (accelLevel(s.roll_rad, s.pitch_rad + kStep) - accelLevel(s.roll_rad, s.pitch_rad - kStep))
+            .head<2>() /
+        (2.0 * kStep);
   }
+  // The sample's roll/pitch error is shared by the acceleration above and any H seen at its time.
+  kf2_.beginImuSample(s.stamp_s, accel_jacobian,
+                      Eigen::Matrix2d::Identity() * params_.kf1.attitude_sigma_rad *
+                          params_.kf1.attitude_sigma_rad);
+  kf2_.forgetImuSamplesBefore(imu_history_.front().stamp_s);
   kf1_.setImuInputs(s.body_rates_radps, s.has_rates, up_accel, s.has_specific_force);
   kf1_.updateAttitude(s.roll_rad, s.pitch_rad);
   last_imu_s_ = std::max(last_imu_s_, s.stamp_s);
@@ -455,7 +491,8 @@ bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
   const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
   double roll, pitch;
   Eigen::Matrix2d attitude_cov;
-  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov);
+  ImuSources attitude_sources;
+  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov, &attitude_sources);
   const double height = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag;
 
   // (u, v, gamma, roll, pitch, z_l) -> the H centre and the angle of its axis in the level frame:
@@ -496,17 +533,25 @@ bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
   in_cov(0, 0) = in_cov(1, 1) = params_.h_pixel_sigma_px * params_.h_pixel_sigma_px;
   in_cov(2, 2) = params_.h_angle_sigma_rad * params_.h_angle_sigma_rad;
   in_cov.block<2, 2>(3, 3) = attitude_cov;
-  // KF1's height error stays correlated over many frames, so it does not average out in KF2 as
-  // independent noise would: its share of the measurement covariance is inflated (a "consider"
-  // approximation of the joint filter).
-  in_cov(5, 5) = kf1_.heightAboveDeckVariance() * params_.h_height_variance_factor;
+  // KF1's height error enters as measurement noise of its variance. It is correlated from frame to
+  // frame, which KF2 neglects: its share scales with the H's offset over the height (x_l dz / z_l)
+  // and is small over the deck (measured in test_estimator's NEES study at 0.15 m off the H).
+  in_cov(5, 5) = kf1_.heightAboveDeckVariance();
   Eigen::Vector3d level_obs;
   Eigen::Matrix3d level_cov;
-  if (!propagateCovariance<6, 3>(located, in, step, in_cov, &level_obs, &level_cov)) {
+  Eigen::Matrix<double, 3, 6> level_jacobian;
+  if (!propagateCovariance<6, 3>(located, in, step, in_cov, &level_obs, &level_cov,
+                                 &level_jacobian)) {
     rejections_.add(InputSource::kH, RejectReason::kGeometry);
     return false;
   }
   HObservation obs;
+  obs.attitude_sample_count = attitude_sources.count;
+  for (int i = 0; i < attitude_sources.count; ++i) {
+    obs.attitude_stamps_s[i] = attitude_sources.stamps_s[i];
+    obs.attitude_weights[i] = attitude_sources.weights[i];
+  }
+  obs.attitude_jacobian = level_jacobian.middleCols<2>(3);
   obs.point_level_m = level_obs.head<2>();
   obs.axis_angle_level_rad = level_obs(2);
   obs.covariance = level_cov;

@@ -38,7 +38,6 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
   load(pnh, "led_pixel_sigma_px", &p->led_pixel_sigma_px);
   load(pnh, "h_pixel_sigma_px", &p->h_pixel_sigma_px);
   load(pnh, "h_angle_sigma_rad", &p->h_angle_sigma_rad);
-  load(pnh, "h_height_variance_factor", &p->h_height_variance_factor);
   load(pnh, "pad_set_angle_rad", &p->pad_set_angle_rad);
   load(pnh, "deck_half_size_m", &p->deck_half_size_m);
   load(pnh, "imu_yaw_offset_rad", &p->imu_yaw_offset_rad);
@@ -268,7 +267,8 @@ void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
     estimator_->addLedDetection(sample, inputClock(sample.stamp_s));
     last_led_stamp_ = std::max(last_led_stamp_, msg->header.stamp);
   }
-  if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
+  if (params_.publish_on_detections)
+    publishIfTickComplete(msg->header.stamp);
 }
 
 void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
@@ -283,7 +283,8 @@ void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
     estimator_->addHDetection(sample, inputClock(sample.stamp_s));
     last_h_stamp_ = std::max(last_h_stamp_, msg->header.stamp);
   }
-  if (params_.publish_on_detections) publishIfTickComplete(msg->header.stamp);
+  if (params_.publish_on_detections)
+    publishIfTickComplete(msg->header.stamp);
 }
 
 void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
@@ -291,7 +292,8 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool led_done = led_sub_.getNumPublishers() == 0 || last_led_stamp_ >= stamp;
     const bool h_done = h_sub_.getNumPublishers() == 0 || last_h_stamp_ >= stamp;
-    if (!led_done || !h_done || stamp <= last_published_tick_) return;
+    if (!led_done || !h_done || stamp <= last_published_tick_)
+      return;
     last_published_tick_ = stamp;
   }
   // The core is asked at the clock its inputs were given (any time it is given counts as a clock
@@ -379,7 +381,8 @@ void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
 
 double EstimatorRos::inputClock(double stamp_s) {
   const double clock_s = ros::Time::now().toSec();
-  if (!params_.clock_from_stamps) return clock_s;
+  if (!params_.clock_from_stamps)
+    return clock_s;
   const double now_s = std::max(clock_s, stamp_clock_s_);
   // Only a stamp within the tolerance of that time advances it: a wild stamp is still rejected.
   if (std::isfinite(stamp_s) && stamp_s <= now_s + future_tolerance_s_)

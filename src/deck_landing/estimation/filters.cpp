@@ -1,6 +1,8 @@
 #include "deck_landing/estimation/filters.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -372,6 +374,7 @@ void PositionYawFilter::reset() {
   p.diagonal() << kUninformedPositionVariance, kUninformedPositionVariance, 1.0, 1.0,
       params_.initial_yaw_sigma_rad * params_.initial_yaw_sigma_rad;
   kf_.reset(State::Zero(), p);
+  imu_attitudes_.clear();
   has_yaw_prior_ = yaw_fixed_ = position_initialised_ = time_set_ = false;
   time_s_ = 0.0;
   last_accepted_s_ = -1e300;
@@ -383,6 +386,22 @@ void PositionYawFilter::setYawPrior(double yaw_rad) {
     return;
   kf_.mutableState()(kYaw) = geometry::wrapAngle(yaw_rad);
   has_yaw_prior_ = true;
+}
+
+void PositionYawFilter::beginImuSample(double stamp_s, const Eigen::Matrix2d& accel_jacobian,
+                                       const Eigen::Matrix2d& attitude_covariance) {
+  imu_attitudes_.push_back(
+      {stamp_s, accel_jacobian, attitude_covariance, Eigen::Matrix<double, 5, 2>::Zero()});
+}
+
+void PositionYawFilter::forgetImuSamplesBefore(double stamp_s) {
+  while (imu_attitudes_.size() > 1 && imu_attitudes_.front().stamp_s < stamp_s)
+    imu_attitudes_.pop_front();
+}
+
+void PositionYawFilter::forgetPositionCorrelation() {
+  for (ImuAttitude& sample : imu_attitudes_)
+    sample.cross.topRows<4>().setZero();
 }
 
 void PositionYawFilter::predict(double time_s, double yaw_change_rad,
@@ -407,6 +426,7 @@ void PositionYawFilter::predict(double time_s, double yaw_change_rad,
     f.topLeftCorner<4, 4>().setIdentity();  // nothing to carry yet
   State u = State::Zero();
   u(kYaw) = yaw_change_rad;
+  Eigen::Matrix<double, 5, 2> attitude_input = Eigen::Matrix<double, 5, 2>::Zero();
   if (has_accel && position_initialised_) {
     // The H relative to the drone accelerates opposite to the drone: -R_z(psi) a_level, with psi
     // at the middle of the step. Its derivative in psi couples the yaw into the position.
@@ -422,7 +442,25 @@ void PositionYawFilter::predict(double time_s, double yaw_change_rad,
     f.block<2, 1>(kVx, kYaw) += -d_accel * dt;
     u.head<2>() -= -0.5 * d_accel * dt * dt * kf_.state()(kYaw);
     u.segment<2>(kVx) -= -d_accel * dt * kf_.state()(kYaw);
+    if (!imu_attitudes_.empty()) {
+      // The current sample's attitude error d moves the acceleration by G d, and so the state's
+      // error by g d, g = B R_z(psi) G (B: 0.5 dt^2 on the position, dt on the velocity), the same
+      // d for every step until the next sample: P <- F P F^T + Q + g S g^T + F C g^T + g C^T F^T,
+      // C <- F C + g S, with C the cross-covariance of the state's error with d, S its covariance.
+      Eigen::Matrix<double, 5, 2> b = Eigen::Matrix<double, 5, 2>::Zero();
+      b.topRows<2>() = 0.5 * dt * dt * Eigen::Matrix2d::Identity();
+      b.middleRows<2>(kVx) = dt * Eigen::Matrix2d::Identity();
+      attitude_input = b * yawRotation(yaw) * imu_attitudes_.back().accel_jacobian;
+      const ImuAttitude& current = imu_attitudes_.back();
+      const Covariance shared = f * current.cross * attitude_input.transpose();
+      q += attitude_input * current.covariance * attitude_input.transpose() + shared +
+           shared.transpose();
+    }
   }
+  for (ImuAttitude& sample : imu_attitudes_)
+    sample.cross = f * sample.cross;
+  if (!imu_attitudes_.empty())
+    imu_attitudes_.back().cross += attitude_input * imu_attitudes_.back().covariance;
   kf_.predict(f, q, u);
   kf_.mutableState()(kYaw) = geometry::wrapAngle(kf_.state()(kYaw));
   time_s_ = std::max(time_s_, time_s);
@@ -461,6 +499,32 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
     y(2) = geometry::wrapAngle(y(2));
     return y;
   };
+  // The measurement's attitude error, shared with the acceleration KF2 integrated since then.
+  const Eigen::Matrix<double, 3, 2> attitude_jacobian = jacobian * obs.attitude_jacobian;
+  const auto fuse = [&](double gate) {
+    Eigen::Matrix<double, 5, 3> cross = Eigen::Matrix<double, 5, 3>::Zero();
+    std::vector<std::pair<ImuAttitude*, double>> used;
+    for (int i = 0; i < obs.attitude_sample_count && i < 2; ++i) {
+      for (ImuAttitude& sample : imu_attitudes_) {
+        if (std::fabs(sample.stamp_s - obs.attitude_stamps_s[i]) < 1e-9) {
+          cross += obs.attitude_weights[i] * sample.cross * attitude_jacobian.transpose();
+          used.emplace_back(&sample, obs.attitude_weights[i]);
+          break;
+        }
+      }
+    }
+    Eigen::Matrix<double, 5, 3> k;
+    const UpdateResult result = kf_.updateCorrelated<3>(innovation(), h, r, cross, gate, &k);
+    if (result.accepted) {
+      // e <- (I - K H) e - K v: the cross-covariances with each sample's attitude error follow.
+      const Covariance i_kh = Covariance::Identity() - k * h;
+      for (ImuAttitude& sample : imu_attitudes_)
+        sample.cross = i_kh * sample.cross;
+      for (const auto& entry : used)
+        entry.first->cross -= k * attitude_jacobian * (entry.second * entry.first->covariance);
+    }
+    return result;
+  };
   const auto accept = [&](const UpdateResult& result, bool initialised) {
     out.accepted = true;
     out.initialised = initialised;
@@ -481,7 +545,8 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
     p(kVx, kVx) = p(kVy, kVy) =
         params_.initial_velocity_sigma_mps * params_.initial_velocity_sigma_mps;
     kf_.reset(x, p);
-    accept(kf_.updateWithInnovation<3>(innovation(), h, r, INFINITY), true);
+    forgetPositionCorrelation();
+    accept(fuse(INFINITY), true);
   };
 
   if (!positionValid(time_s_)) {
@@ -493,7 +558,8 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
       p.leftCols<4>().setZero();
       p.topLeftCorner<4, 4>() = prior->covariance;
       kf_.reset(x, p);
-      const UpdateResult result = kf_.updateWithInnovation<3>(innovation(), h, r, params_.gate_nis);
+      forgetPositionCorrelation();
+      const UpdateResult result = fuse(params_.gate_nis);
       if (result.accepted) {
         accept(result, true);
         return out;
@@ -502,7 +568,7 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
     initialiseFromMeasurement();
     return out;
   }
-  const UpdateResult result = kf_.updateWithInnovation<3>(innovation(), h, r, params_.gate_nis);
+  const UpdateResult result = fuse(params_.gate_nis);
   out.nis = result.nis;
   if (result.accepted) {
     accept(result, false);
