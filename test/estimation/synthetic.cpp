@@ -104,6 +104,9 @@ de::EstimatorParams paramsFor(const Noise& noise, double imu_dt_s) {
   // The horizontal acceleration from the IMU errs by its own noise and by g times the attitude's;
   // KF2 models the second itself, from kf1.attitude_sigma_rad (it is shared with the H).
   p.kf2.acceleration_sigma_mps2 = noise.accel_mps2 * std::sqrt(imu_dt_s);
+  // The approach filter counts both as white (the platform does not move here).
+  p.approach.acceleration_sigma_mps2 =
+      std::hypot(noise.accel_mps2, 9.80665 * noise.attitude_rad) * std::sqrt(imu_dt_s);
   return p;
 }
 

@@ -698,7 +698,7 @@ TEST(Estimator, ApproachThenHandoverToTheHWithoutAJump) {
     return Eigen::Vector2d(de::yawRotation(-e.yaw_rad) * Eigen::Vector2d(e.x_l_m, e.y_l_m));
   };
   const double level_jump = (level(after) - level(before)).norm();
-  const double bound = 3.0 * measurement_sigma + motion;  // within 3 sigma of the H's noise
+  const double bound = measurement_sigma + motion;  // within 1 sigma of the H's noise
   EXPECT_LT(level_jump, bound) << "level-frame jump at the handover";
   EXPECT_LT(std::fabs(after.approach_distance_m - before.approach_distance_m), bound);
   EXPECT_LT(std::fabs(dg::wrapAngle(after.approach_heading_rad - before.approach_heading_rad)),
@@ -720,6 +720,109 @@ TEST(Estimator, ApproachThenHandoverToTheHWithoutAJump) {
     saw_behind = saw_behind || estimates[i].approach_distance_m < 0.0;
   }
   EXPECT_TRUE(saw_behind);
+}
+
+// The step of the published estimate across the LED -> H handover, over many approaches. What the
+// controllers hold, the H in the drone's level frame (x_b, y_b, l and the approach heading), steps
+// by the Kalman gain times the innovation: the approach estimate's error corrected by the H. It
+// stays under 1 sigma of the H position measurement's noise at that height (pixel and attitude)
+// at every handover because the approach estimate is better than one H measurement (the approach
+// filter integrates the IMU's acceleration) and because KF2's prior keeps its correlation with the
+// yaw (so the first H's yaw correction turns the prior rather than overruling it). The yaw in L
+// moves by the IMU drift the first H corrects; after it, the yaw error is what its std says.
+TEST(Estimator, HandoverStepsByLessThanTheHMeasurementNoise) {
+  constexpr int kApproaches = 100;
+  synthetic::Noise noise;
+  const de::EstimatorParams params = synthetic::paramsFor(noise);
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double sum_level2 = 0.0, max_level = 0.0, sum_heading2 = 0.0, max_heading = 0.0, sum_yaw2 = 0.0,
+         sum_yaw_error2 = 0.0, sum_yaw_variance = 0.0, sum_sigma2 = 0.0;
+  int handovers = 0;
+  for (int run_index = 0; run_index < kApproaches; ++run_index) {
+    synthetic::Sensors sensors(500 + run_index, noise);
+    de::Estimator estimator(params);
+    Trajectory trajectory;
+    trajectory.centre << -1.5, 0.1 * unit(rng), -1.0 - 0.1 * unit(rng);
+    trajectory.velocity << 0.25, 0.0, 0.0;
+    trajectory.amplitude << 0.0, 0.02, 0.02;
+    trajectory.yaw0 = 0.05 * unit(rng);
+    trajectory.yaw_amp = 0.03;
+    RunOptions options;
+    options.duration_s = 7.0;
+    options.leds = true;
+    de::Estimate before, previous;
+    Truth truth_before, truth_previous;
+    bool have_previous = false, done = false;
+    run(
+        estimator, sensors, [&](double t) { return trajectory.at(t); }, options,
+        [&](const de::Estimate& e, const Truth& truth) {
+          if (done)
+            return;
+          if (e.stage == de::Estimate::Stage::kLanding) {
+            if (!have_previous || previous.stage != de::Estimate::Stage::kApproach)
+              return;
+            before = previous;
+            truth_before = truth_previous;
+            done = true;
+            // The step, less the true motion of the H in the level frame over it.
+            const auto level = [](const Eigen::Vector2d& xy, double yaw) {
+              return Eigen::Vector2d(de::yawRotation(-yaw) * xy);
+            };
+            const Eigen::Vector2d step = level({e.x_l_m, e.y_l_m}, e.yaw_rad) -
+                                         level({before.x_l_m, before.y_l_m}, before.yaw_rad);
+            const Eigen::Vector2d motion =
+                level({truth.xL(), truth.yL()}, truth.attitude.yaw_rad) -
+                level({truth_before.xL(), truth_before.yL()}, truth_before.attitude.yaw_rad);
+            const Eigen::Vector2d jump = step - motion;
+            const double z = truth.zL();
+            const double sigma =
+                std::hypot(z * params.bottom_camera.k_over_f * noise.h_px, z * noise.attitude_rad);
+            sum_level2 += jump.squaredNorm() / 2.0;
+            sum_sigma2 += sigma * sigma;
+            max_level = std::max(max_level, jump.norm() / sigma);
+            const double distance = level({e.x_l_m, e.y_l_m}, e.yaw_rad).norm();
+            const auto heading = [](const Eigen::Vector2d& level_point) {
+              return -std::atan2(level_point.y(), level_point.x());
+            };
+            const double true_heading_step =
+                dg::wrapAngle(heading(level({truth.xL(), truth.yL()}, truth.attitude.yaw_rad)) -
+                              heading(level({truth_before.xL(), truth_before.yL()},
+                                            truth_before.attitude.yaw_rad)));
+            const double heading_step =
+                dg::wrapAngle(e.approach_heading_rad - before.approach_heading_rad) -
+                true_heading_step;
+            sum_heading2 += std::pow(heading_step * distance / sigma, 2);
+            max_heading = std::max(max_heading, std::fabs(heading_step) * distance / sigma);
+            sum_yaw2 += std::pow(dg::wrapAngle(e.yaw_rad - before.yaw_rad), 2);
+            sum_yaw_error2 += std::pow(dg::wrapAngle(e.yaw_rad - truth.attitude.yaw_rad), 2);
+            sum_yaw_variance += e.covariance(5, 5);
+            ++handovers;
+            return;
+          }
+          previous = e;
+          truth_previous = truth;
+          have_previous = true;
+        });
+  }
+  ASSERT_GT(handovers, kApproaches * 9 / 10);
+  const double rms_level = std::sqrt(sum_level2 / handovers);
+  const double rms_sigma = std::sqrt(sum_sigma2 / handovers);
+  const double rms_heading = std::sqrt(sum_heading2 / handovers);  // in units of sigma / distance
+  const double rms_yaw = std::sqrt(sum_yaw2 / handovers);
+  const double rms_yaw_error = std::sqrt(sum_yaw_error2 / handovers);
+  const double yaw_sigma = std::sqrt(sum_yaw_variance / handovers);
+  std::printf(
+      "handover over %d approaches: level-frame step rms %.2f mm per axis, largest %.2f sigma of "
+      "the H's noise (%.2f mm rms); heading step rms %.2f, largest %.2f sigma/distance; yaw step "
+      "rms %.2f deg, yaw error after it %.2f deg rms (its std %.2f deg)\n",
+      handovers, 1e3 * rms_level, max_level, 1e3 * rms_sigma, rms_heading, max_heading,
+      rms_yaw / kDeg, rms_yaw_error / kDeg, yaw_sigma / kDeg);
+  EXPECT_LT(max_level, 1.0) << "a level-frame step above 1 sigma of the H measurement's noise";
+  EXPECT_LT(rms_level, 0.5 * rms_sigma);
+  EXPECT_LT(max_heading, 1.0) << "a heading step above 1 sigma of the H's noise over the distance";
+  // The yaw after the step is as good as its covariance says (100 runs: the rms within 15%).
+  EXPECT_LT(rms_yaw_error, 1.15 * yaw_sigma) << "the first H leaves the yaw within its std";
 }
 
 TEST(Estimator, PaperApproachModelIsSelectableAndCoarser) {

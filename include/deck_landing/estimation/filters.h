@@ -36,12 +36,15 @@ void discretise(const Eigen::Matrix<double, N, N>& a, const Eigen::Matrix<double
                 double dt_s, Eigen::Matrix<double, N, N>* f, Eigen::Matrix<double, N, N>* qd);
 
 // ------------------------------------------------------------------------------------------------
-/// Constant-velocity filter on the platform's ground point (forward, right) [m] in the level frame,
-/// state (f, s, df/dt, ds/dt). The drone's yaw turns the level frame: a yaw change dpsi rotates
-/// the point by R_z(-dpsi).
+/// Filter on the platform's ground point (forward, right) [m] relative to the drone in the level
+/// frame, state (f, s, df/dt, ds/dt): driven by the drone's acceleration from the IMU (the point
+/// accelerates opposite to the drone) plus white acceleration; without the IMU's acceleration,
+/// constant velocity. The drone's yaw turns the level frame: a yaw change dpsi rotates the point
+/// by R_z(-dpsi).
 struct ApproachFilterParams {
-  double acceleration_sigma_mps2 =
-      0.8;  ///< white acceleration of the ground point [m/s^2/sqrt(Hz)]
+  /// White acceleration of the ground point beyond the IMU's (the deck's, the IMU's errors), or
+  /// all of it without the IMU's acceleration [m/s^2/sqrt(Hz)]
+  double acceleration_sigma_mps2 = 0.8;
   double initial_velocity_sigma_mps = 0.5;  ///< std of the velocity at the first sighting [m/s]
   double lost_timeout_s = 1.0;  ///< without an accepted LED detection for this long: not valid [s]
   double gate_nis = 9.21;       ///< innovation gate on the 2-D point (chi-square 2 dof; 99%: 9.21)
@@ -59,8 +62,11 @@ class ApproachFilter {
 
   void reset();
   /// Predicts to `time_s` (ignored when not after the filter's time); `yaw_change_rad` is the
-  /// drone's yaw change since the last predict (from the IMU).
-  void predict(double time_s, double yaw_change_rad);
+  /// drone's yaw change since the last predict (from the IMU); `drone_accel_level_mps2` the
+  /// drone's horizontal acceleration in its level frame held over the step, when `has_accel`.
+  void predict(double time_s, double yaw_change_rad,
+               const Eigen::Vector2d& drone_accel_level_mps2 = Eigen::Vector2d::Zero(),
+               bool has_accel = false);
   /// A ground point `point_level_m` measured `lag_s` before the filter's time, with covariance
   /// `covariance_m2`; the drone has turned by `yaw_change_since_rad` since. Initialises the
   /// filter when it is not valid.
@@ -222,6 +228,9 @@ struct PositionPrior {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();  ///< of (x, y, vx, vy)
+  /// Of (x, y, vx, vy) with the filter's yaw: a prior turned into L by that yaw moves with it, so
+  /// that the H's yaw correction turns the prior instead of overruling it.
+  Eigen::Vector4d yaw_covariance = Eigen::Vector4d::Zero();
 };
 
 class PositionYawFilter {

@@ -212,7 +212,7 @@ void Estimator::predictTo(double time_s) {
   const double yaw_change = latestImuYaw() - yaw_at_last_predict_;
   yaw_at_last_predict_ = latestImuYaw();
   kf1_.predict(time_s);
-  approach_.predict(time_s, yaw_change);
+  approach_.predict(time_s, yaw_change, drone_accel_, has_drone_accel_);
   kf2_.predict(time_s, yaw_change, drone_accel_, has_drone_accel_);
   filter_time_s_ = time_s;
 }
@@ -468,8 +468,11 @@ PositionPrior Estimator::approachPrior() const {
   turn.topLeftCorner<2, 2>() = rot;
   turn.bottomRightCorner<2, 2>() = rot;
   prior.covariance = turn * approach_.covariance() * turn.transpose();
-  const Eigen::Vector2d d_position = d_rot * x.head<2>();
-  prior.covariance.topLeftCorner<2, 2>() += d_position * yaw_var * d_position.transpose();
+  // The yaw's uncertainty turns position and velocity alike: d(R_z(psi) p)/d(psi) = R_z' p.
+  Eigen::Vector4d d_yaw;
+  d_yaw << d_rot * x.head<2>(), d_rot * x.tail<2>();
+  prior.covariance += d_yaw * yaw_var * d_yaw.transpose();
+  prior.yaw_covariance = d_yaw * yaw_var;
   return prior;
 }
 
@@ -649,12 +652,8 @@ Estimate Estimator::estimate(double now_s) {
     e.vx_l_mps = prior.velocity_mps.x();
     e.vy_l_mps = prior.velocity_mps.y();
     e.covariance.block<2, 2>(0, 0) = prior.covariance.topLeftCorner<2, 2>();
-    const double yaw = x2(K2::kYaw);
-    Eigen::Matrix2d d_rot;
-    d_rot << -std::sin(yaw), -std::cos(yaw), std::cos(yaw), -std::sin(yaw);
-    const Eigen::Vector2d cross = d_rot * approach_.state().head<2>() * p2(K2::kYaw, K2::kYaw);
-    e.covariance.block<2, 1>(0, 5) = cross;
-    e.covariance.block<1, 2>(5, 0) = cross.transpose();
+    e.covariance.block<2, 1>(0, 5) = prior.yaw_covariance.head<2>();
+    e.covariance.block<1, 2>(5, 0) = prior.yaw_covariance.head<2>().transpose();
   }
 
   // Approach outputs: from the LEDs, or from KF2 once the H is seen, so that l and the heading stay

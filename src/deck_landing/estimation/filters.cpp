@@ -84,7 +84,8 @@ void ApproachFilter::reset() {
   gated_in_a_row_ = 0;
 }
 
-void ApproachFilter::predict(double time_s, double yaw_change_rad) {
+void ApproachFilter::predict(double time_s, double yaw_change_rad,
+                             const Eigen::Vector2d& drone_accel_level_mps2, bool has_accel) {
   if (!initialised_) {
     time_s_ = time_s;
     return;
@@ -97,11 +98,17 @@ void ApproachFilter::predict(double time_s, double yaw_change_rad) {
                                  params_.acceleration_sigma_mps2;
   Eigen::Matrix4d f, q;
   discretise<4>(a, qc, dt, &f, &q);
+  State u = State::Zero();
+  if (has_accel) {
+    // The point relative to the drone accelerates opposite to it (exact for a held acceleration).
+    u.head<2>() = -0.5 * drone_accel_level_mps2 * dt * dt;
+    u.tail<2>() = -drone_accel_level_mps2 * dt;
+  }
   // The drone's turn by dpsi turns the level frame: points and velocities rotate by -dpsi.
   Eigen::Matrix4d turn = Eigen::Matrix4d::Zero();
   turn.topLeftCorner<2, 2>() = yawRotation(-yaw_change_rad);
   turn.bottomRightCorner<2, 2>() = yawRotation(-yaw_change_rad);
-  kf_.predict(turn * f, turn * q * turn.transpose());
+  kf_.predict(turn * f, turn * q * turn.transpose(), turn * u);
   time_s_ = std::max(time_s_, time_s);
 }
 
@@ -557,6 +564,8 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
       p.topRows<4>().setZero();
       p.leftCols<4>().setZero();
       p.topLeftCorner<4, 4>() = prior->covariance;
+      p.block<4, 1>(0, kYaw) = prior->yaw_covariance;
+      p.block<1, 4>(kYaw, 0) = prior->yaw_covariance.transpose();
       kf_.reset(x, p);
       forgetPositionCorrelation();
       const UpdateResult result = fuse(params_.gate_nis);
