@@ -226,6 +226,12 @@ class Estimator {
 
   /// Checks the clock and the stamp; counts and returns false when the sample must be dropped.
   bool admit(InputSource source, double stamp_s, double now_s);
+  /// A detection's checks, in order: its fields finite, admit(), found (false, not counted: a
+  /// frame without the target), the filters it needs ready. Counts what it rejects.
+  bool admitDetection(InputSource source, double stamp_s, bool fields_finite, bool found,
+                      bool filters_ready, double now_s);
+  /// Takes `now_s` as the latest time; a jump back beyond clock_jump_tolerance_s resets.
+  void observeClock(double now_s);
   /// Predicts every filter to `time_s` when it is later than the filters' time.
   void predictTo(double time_s);
   /// Which IMU samples an interpolated record comes from, and their weights.

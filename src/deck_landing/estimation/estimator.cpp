@@ -168,11 +168,7 @@ bool Estimator::setBottomCamera(const geometry::BottomCameraModel& camera) {
   return true;
 }
 
-bool Estimator::admit(InputSource source, double stamp_s, double now_s) {
-  if (!std::isfinite(stamp_s) || !std::isfinite(now_s)) {
-    rejections_.add(source, RejectReason::kNonFinite);
-    return false;
-  }
+void Estimator::observeClock(double now_s) {
   if (have_now_ && now_s < latest_now_s_ - params_.clock_jump_tolerance_s) {
     // The clock went back (a simulator restart, a bag loop): what we know belongs to another time.
     reset();
@@ -181,6 +177,29 @@ bool Estimator::admit(InputSource source, double stamp_s, double now_s) {
   }
   latest_now_s_ = have_now_ ? std::max(latest_now_s_, now_s) : now_s;
   have_now_ = true;
+}
+
+bool Estimator::admitDetection(InputSource source, double stamp_s, bool fields_finite, bool found,
+                               bool filters_ready, double now_s) {
+  if (!fields_finite) {
+    rejections_.add(source, RejectReason::kNonFinite);
+    return false;
+  }
+  if (!admit(source, stamp_s, now_s) || !found)
+    return false;
+  if (!filters_ready) {
+    rejections_.add(source, RejectReason::kNotReady);
+    return false;
+  }
+  return true;
+}
+
+bool Estimator::admit(InputSource source, double stamp_s, double now_s) {
+  if (!std::isfinite(stamp_s) || !std::isfinite(now_s)) {
+    rejections_.add(source, RejectReason::kNonFinite);
+    return false;
+  }
+  observeClock(now_s);
   if (stamp_s > now_s + params_.future_tolerance_s) {
     rejections_.add(source, RejectReason::kFromFuture);
     return false;
@@ -388,19 +407,10 @@ bool Estimator::addSonar(const SonarSample& s, double now_s) {
 }
 
 bool Estimator::addLedDetection(const LedDetectionSample& s, double now_s) {
-  if (!std::isfinite(s.stamp_s) ||
-      (s.found && (!std::isfinite(s.u_px) || !std::isfinite(s.v_px)))) {
-    rejections_.add(InputSource::kLed, RejectReason::kNonFinite);
+  const bool finite = !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px));
+  if (!admitDetection(InputSource::kLed, s.stamp_s, finite, s.found, kf1_.verticalInitialised(),
+                      now_s))
     return false;
-  }
-  if (!admit(InputSource::kLed, s.stamp_s, now_s))
-    return false;
-  if (!s.found)
-    return false;
-  if (!kf1_.verticalInitialised()) {
-    rejections_.add(InputSource::kLed, RejectReason::kNotReady);
-    return false;
-  }
   predictTo(s.stamp_s);
   const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
   double roll, pitch;
@@ -477,19 +487,11 @@ PositionPrior Estimator::approachPrior() const {
 }
 
 bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
-  if (!std::isfinite(s.stamp_s) || (s.found && (!std::isfinite(s.u_px) || !std::isfinite(s.v_px) ||
-                                                !std::isfinite(s.angle_rad)))) {
-    rejections_.add(InputSource::kH, RejectReason::kNonFinite);
+  const bool finite =
+      !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px) && std::isfinite(s.angle_rad));
+  if (!admitDetection(InputSource::kH, s.stamp_s, finite, s.found,
+                      kf1_.verticalInitialised() && kf1_.attitudeInitialised(), now_s))
     return false;
-  }
-  if (!admit(InputSource::kH, s.stamp_s, now_s))
-    return false;
-  if (!s.found)
-    return false;
-  if (!kf1_.verticalInitialised() || !kf1_.attitudeInitialised()) {
-    rejections_.add(InputSource::kH, RejectReason::kNotReady);
-    return false;
-  }
   predictTo(s.stamp_s);
   const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
   double roll, pitch;
@@ -593,13 +595,7 @@ Estimate Estimator::estimate(double now_s) {
   if (!std::isfinite(now_s)) {
     now_s = have_time_ ? filter_time_s_ : 0.0;
   } else {
-    if (have_now_ && now_s < latest_now_s_ - params_.clock_jump_tolerance_s) {
-      reset();
-      ++clock_resets_;
-      latest_now_s_ = now_s;
-    }
-    latest_now_s_ = have_now_ ? std::max(latest_now_s_, now_s) : now_s;
-    have_now_ = true;
+    observeClock(now_s);
     if (have_time_)
       predictTo(now_s);
     checkFinite();
