@@ -51,6 +51,7 @@ Recording run(const Scenario& scenario, double duration_s) {
 
 Scenario noisyScenario() {
   Scenario s = loadScenario(kDir + "/landing_moving.yaml");
+  s.faults.latency_s = 0.0;  // every frame out by the end of the run (latency has its own test)
   s.faults.frame_drop_probability = 0.2;
   s.sonar.outlier_probability = 0.1;
   s.wind.gust_rate_per_s = 0.5;
@@ -62,13 +63,15 @@ Scenario noisyScenario() {
 
 TEST(Simulation, EverySensorAtItsRate) {
   Scenario s = loadScenario(kDir + "/hover_stationary.yaml");
+  s.faults.latency_s = 0.0;  // frames out at their capture time (latency has its own test)
   Simulation sim(s);
   SensorOutputs out;
   sim.advance(2.0, &out);
   EXPECT_DOUBLE_EQ(sim.timeS(), 2.0);
-  EXPECT_EQ(out.imu.size(), 200u);
-  EXPECT_EQ(out.truth.size(), 200u);
-  EXPECT_EQ(out.sonar.size(), 50u);
+  // The file's rates (the paper's 20 Hz navdata), not the built-in defaults.
+  EXPECT_EQ(out.imu.size(), static_cast<size_t>(std::lround(2.0 * s.imu.rate_hz)));
+  EXPECT_EQ(out.truth.size(), out.imu.size());  // ground truth comes with each IMU sample
+  EXPECT_EQ(out.sonar.size(), static_cast<size_t>(std::lround(2.0 * s.sonar.rate_hz)));
   ASSERT_EQ(out.frames.size(), 80u);  // 20 Hz from each camera
   int front = 0;
   for (size_t i = 0; i < out.frames.size(); ++i) {
@@ -82,7 +85,7 @@ TEST(Simulation, EverySensorAtItsRate) {
   }
   EXPECT_EQ(front, 40);
   EXPECT_NEAR(out.imu.back().stamp_s, 2.0, 1e-12);
-  EXPECT_NEAR(out.sonar.front().stamp_s, 0.04, 1e-12);
+  EXPECT_NEAR(out.sonar.front().stamp_s, 1.0 / s.sonar.rate_hz, 1e-12);
   // Hovering 1 m above the H: the sonar sees the deck about 1 m below.
   EXPECT_EQ(out.sonar.back().surface, Surface::kDeck);
   EXPECT_NEAR(out.sonar.back().range_m, 1.0, 0.03);
