@@ -5,6 +5,7 @@ import csv
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -61,7 +62,7 @@ class CampaignQuick(unittest.TestCase):
         self.assertEqual(set(hover["error"]),
                          {"x_cm", "y_cm", "z_cm", "roll_deg", "pitch_deg", "yaw_deg"})
         for stat in hover["error"].values():
-            self.assertEqual(set(stat), {"mean", "std", "max_abs"})
+            self.assertEqual(set(stat), {"mean", "std", "max_abs", "max_abs_trial_median"})
 
     def test_landing_numbers_recompute_from_the_csvs(self):
         errors = []
@@ -82,19 +83,23 @@ class CampaignQuick(unittest.TestCase):
         self.assertAlmostEqual(s["error_cm"]["max"], max(errors), places=9)
 
     def test_hover_numbers_recompute_from_the_csvs(self):
-        x_errors, yaw_errors = [], []
+        x_errors, yaw_errors, x_trial_max = [], [], []
         for seed_dir in sorted(os.listdir(os.path.join(self.out, "hover_stationary"))):
             trial = os.path.join(self.out, "hover_stationary", seed_dir)
             if json.load(open(os.path.join(trial, "trial.json")))["status"] != "hovered":
                 continue
             data = rows(os.path.join(trial, "trial.csv"))
             start = next(r["t"] for r in data if r["phase"] == 5) + SETTLE_S
+            trial_x = []
             for r in data:
                 if (r["phase"] == 5 and start <= r["t"] < start + HOVER_S and r["position_valid"]
                         and r["yaw_valid"]):
-                    x_errors.append(100 * (r["est_x_l"] - r["true_x_l"]))
+                    trial_x.append(100 * (r["est_x_l"] - r["true_x_l"]))
                     d = math.remainder(r["est_yaw"] - r["true_yaw"], 2 * math.pi)
                     yaw_errors.append(math.degrees(d))
+            x_errors += trial_x
+            if trial_x:
+                x_trial_max.append(max(map(abs, trial_x)))
         s = self.summary["hover_stationary"]
         self.assertEqual(s["samples"], len(x_errors))
         self.assertGreater(len(x_errors), 100)
@@ -102,6 +107,8 @@ class CampaignQuick(unittest.TestCase):
         self.assertAlmostEqual(s["error"]["x_cm"]["mean"], m, places=6)
         self.assertAlmostEqual(s["error"]["x_cm"]["std"], sd, places=6)
         self.assertAlmostEqual(s["error"]["x_cm"]["max_abs"], max(map(abs, x_errors)), places=6)
+        self.assertAlmostEqual(s["error"]["x_cm"]["max_abs_trial_median"],
+                               statistics.median(x_trial_max), places=6)
         m, sd = mean_std(yaw_errors)
         self.assertAlmostEqual(s["error"]["yaw_deg"]["mean"], m, places=6)
         self.assertAlmostEqual(s["error"]["yaw_deg"]["max_abs"], max(map(abs, yaw_errors)),
