@@ -72,8 +72,11 @@ class CampaignQuick(unittest.TestCase):
             if outcome["status"] != "landed":
                 continue
             last = rows(os.path.join(trial, "trial.csv"))[-1]
-            errors.append(100 * math.hypot(last["true_x_n"] - last["deck_x_n"],
-                                           last["true_y_n"] - last["deck_y_n"]))
+            offset_m = math.hypot(last["true_x_n"] - last["deck_x_n"],
+                                  last["true_y_n"] - last["deck_y_n"])
+            # A success rests on the 60 cm plate (README, the campaign's experiments).
+            if abs(last["true_z_n"] - last["deck_z_n"]) < 0.10 and offset_m < 0.30:
+                errors.append(100 * offset_m)
         s = self.summary["landing_stationary"]
         self.assertEqual(s["successes"], len(errors))
         self.assertGreater(len(errors), 0)
