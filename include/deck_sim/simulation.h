@@ -21,6 +21,11 @@
 // (stamp and sequence, no image), so that camera_info keeps its rate; the IMU, the sonar, the
 // truth and the other camera's frames are bit-identical either way.
 //
+// Rendering ahead: with a latency of at least one control period, a frame is rendered on a thread
+// of its own (RenderQueue) between its capture and its release, so that the caller's next steps and
+// whatever consumes the frames released before it run meanwhile. The pixels are the same either
+// way; setRenderAhead(false) renders on the caller's thread at the capture.
+//
 // ROS-free.
 #pragma once
 
@@ -33,6 +38,7 @@
 #include <opencv2/core.hpp>
 
 #include "deck_sim/deck_motion.h"
+#include "deck_sim/render_queue.h"
 #include "deck_sim/renderer.h"
 #include "deck_sim/scenario.h"
 #include "deck_sim/sensors.h"
@@ -125,6 +131,11 @@ class Simulation {
   }
 
   /// The camera views for the drone's current pose (for tests and tools).
+  /// Renders a delayed frame on a thread of its own between its capture and its release (the
+  /// default); false renders every frame at its capture, on the caller's thread.
+  void setRenderAhead(bool enabled) { render_ahead_ = enabled; }
+  bool renderAhead() const { return render_ahead_; }
+
   CameraView frontView() const;
   CameraView bottomView() const;
 
@@ -149,7 +160,8 @@ class Simulation {
   std::shared_ptr<SceneTextures> textures_;
   std::unique_ptr<CameraRenderer> front_renderer_, bottom_renderer_;
 
-  static constexpr int kPoolSize = 4;
+  // A frame's buffer is reused once nobody holds it: the latency's frames and a consumer's.
+  static constexpr int kPoolSize = 6;
   std::vector<cv::Mat> front_pool_, bottom_pool_;
   int front_slot_ = 0, bottom_slot_ = 0;
   bool front_enabled_ = true, bottom_enabled_ = true;
@@ -157,8 +169,13 @@ class Simulation {
   struct Pending {
     std::int64_t release_step;
     CameraFrame frame;
+    std::uint64_t render_ticket;  ///< its job in render_queue_ (0: rendered already, or idle)
   };
   std::deque<Pending> pending_;
+  bool render_ahead_ = true;
+  std::uint64_t last_render_ticket_ = 0;  ///< the newest job submitted
+  // Last: destroyed first, so that a job still queued finds its renderer and scenario alive.
+  std::unique_ptr<RenderQueue> render_queue_;
 
   Eigen::Vector3d wind_mps_ = Eigen::Vector3d::Zero();
   double gust_start_s_ = -1.0;

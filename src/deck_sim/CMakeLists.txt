@@ -5,6 +5,7 @@ deck_landing_core_library(deck_sim_core
   world.cpp
   sensors.cpp
   renderer.cpp
+  render_queue.cpp
   scenario.cpp
   simulation.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -593,8 +593,12 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
 
   if (effects.exposure_gain != 1.0)
     out->convertTo(*out, CV_8UC3, effects.exposure_gain);
-  if (effects.blur_sigma_px > 0.0)
-    cv::GaussianBlur(*out, *out, cv::Size(0, 0), effects.blur_sigma_px);
+  if (effects.blur_sigma_px > 0.0) {
+    // A kernel to 2.5 sigma each side: the tail it cuts holds under 0.2% of the weight (less than
+    // half a grey level), where OpenCV's default of 3 sigma costs 7 taps for 0.8 px instead of 5.
+    const int radius = static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px));
+    cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
+  }
   addNoise(effects.noise_std, rng, out);
 }
 

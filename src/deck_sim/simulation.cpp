@@ -92,6 +92,11 @@ Simulation::Simulation(const Scenario& scenario)
   bottom_renderer_ = std::make_unique<CameraRenderer>(
       textures_, scenario_.bottom_camera_model.width_px, scenario_.bottom_camera_model.height_px,
       scenario_.seed * 2 + 2);
+  if (latency_steps_ >= camera_divider_) {
+    // Room for every frame of both cameras inside the latency, and the one being captured.
+    const int in_flight = 2 * static_cast<int>(latency_steps_ / camera_divider_ + 1);
+    render_queue_ = std::make_unique<RenderQueue>(in_flight);
+  }
   for (int i = 0; i < kPoolSize; ++i) {
     front_pool_.emplace_back(scenario_.front_camera_model.height_px,
                              scenario_.front_camera_model.width_px, CV_8UC3);
@@ -157,6 +162,7 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
   frame.camera = camera;
   frame.stamp_s = timeS();
   frame.sequence = sequence;
+  std::uint64_t render_ticket = 0;
   if (front ? front_enabled_ : bottom_enabled_) {
     std::vector<cv::Mat>& pool = front ? front_pool_ : bottom_pool_;
     int& slot = front ? front_slot_ : bottom_slot_;
@@ -171,10 +177,31 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
     const bool occluded =
         std::any_of(scenario_.faults.occlusions.begin(), scenario_.faults.occlusions.end(),
                     [&](const OcclusionWindow& w) { return w.covers(camera, t); });
-    std::mt19937_64 rng = frameStream(scenario_.seed, camera, sequence);
-    renderer.render(view, world_->deckState().pose, scenario_.faults.distractor_lights,
-                    front ? scenario_.front_camera : scenario_.bottom_camera, &rng, &buffer,
-                    !occluded);
+    const ImageEffects& effects = front ? scenario_.front_camera : scenario_.bottom_camera;
+    const Eigen::Isometry3d deck_pose = world_->deckState().pose;
+    const int rows =
+        front ? scenario_.front_camera_model.height_px : scenario_.bottom_camera_model.height_px;
+    const int cols =
+        front ? scenario_.front_camera_model.width_px : scenario_.bottom_camera_model.width_px;
+    buffer.create(rows, cols, CV_8UC3);  // before the job: the frame and the job share the pixels
+    if (render_queue_ && render_ahead_) {
+      RenderJob job;
+      job.renderer = &renderer;
+      job.view = view;
+      job.deck_pose = deck_pose;
+      job.distractors = &scenario_.faults.distractor_lights;
+      job.effects = &effects;
+      job.rng = frameStream(scenario_.seed, camera, sequence);
+      job.target = buffer;
+      job.pad_visible = !occluded;
+      render_ticket = render_queue_->submit(std::move(job));
+    } else {
+      if (render_queue_)
+        render_queue_->wait(last_render_ticket_);  // the renderer's scratch: one job at a time
+      std::mt19937_64 rng = frameStream(scenario_.seed, camera, sequence);
+      renderer.render(view, deck_pose, scenario_.faults.distractor_lights, effects, &rng, &buffer,
+                      !occluded);
+    }
     ++counters_.frames_rendered;
     if (occluded)
       ++counters_.frames_occluded;
@@ -182,10 +209,12 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
   } else {
     ++counters_.frames_idle;
   }
+  if (render_ticket != 0)
+    last_render_ticket_ = render_ticket;
   if (latency_steps_ == 0) {
     emit(std::move(frame), out);
   } else {
-    pending_.push_back({step_ + latency_steps_, std::move(frame)});
+    pending_.push_back({step_ + latency_steps_, std::move(frame), render_ticket});
   }
 }
 
@@ -222,6 +251,8 @@ void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
       captureFrame(Camera::kBottom, dropped, out);
     }
     while (!pending_.empty() && pending_.front().release_step <= step_) {
+      if (pending_.front().render_ticket != 0)
+        render_queue_->wait(pending_.front().render_ticket);
       emit(std::move(pending_.front().frame), out);
       pending_.pop_front();
     }

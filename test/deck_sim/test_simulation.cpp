@@ -25,8 +25,9 @@ struct Recording {
 };
 
 // Takes off, flies a fixed command pattern, lands: a run that exercises everything.
-Recording run(const Scenario& scenario, double duration_s) {
+Recording run(const Scenario& scenario, double duration_s, bool render_ahead = true) {
   Simulation sim(scenario);
+  sim.setRenderAhead(render_ahead);
   Recording rec;
   SensorOutputs out;
   sim.takeoff();
@@ -165,6 +166,24 @@ TEST(Simulation, LatencyDelaysFramesAndKeepsTheirCaptureStamp) {
   for (size_t i = 2; i < out.frames.size(); ++i) {
     EXPECT_NE(out.frames[i].image.data, out.frames[i - 2].image.data);
   }
+}
+
+TEST(Simulation, FramesRenderedAheadAreTheFramesRenderedAtTheCapture) {
+  // With a latency, a frame is drawn on the render thread between its capture and its release;
+  // the pixels (noise included) must not depend on it, for two frames in flight or six.
+  for (const double latency_s : {0.1, 0.3}) {
+    Scenario s = noisyScenario();
+    s.faults.latency_s = latency_s;
+    const Recording ahead = run(s, 3.0), here = run(s, 3.0, false);
+    ASSERT_EQ(ahead.frames.size(), here.frames.size());
+    ASSERT_GT(ahead.frames.size(), 60u);
+    for (size_t i = 0; i < ahead.frames.size(); ++i) {
+      ASSERT_EQ(ahead.frames[i].first, here.frames[i].first);
+      ASSERT_EQ(cv::norm(ahead.frames[i].second, here.frames[i].second, cv::NORM_INF), 0.0)
+          << "latency " << latency_s << " s, frame " << i;
+    }
+  }
+  EXPECT_TRUE(Simulation(Scenario()).renderAhead());  // the default
 }
 
 TEST(Simulation, FrameDropsAreCountedAndLeaveGapsInTheSequence) {
