@@ -5,6 +5,8 @@
 publish_rate_hz: 30.0          # state_estimate rate, ROS time (sim time under /clock) [Hz], >= 20
 publish_on_detections: false   # instead: one estimate per camera tick, once both detections of the
                                # tick are in (sim_landing.launch sets it for lockstep runs)
+one_camera_per_tick: false     # with publish_on_detections: one camera streams at a time (the
+                               # mission's camera switching), so a tick's first detection completes it
 clock_from_stamps: false       # the clock the filters see: the later of ROS time and the newest
                                # input stamp within future_tolerance_s (ground.launch sets it:
                                # under /clock a loaded machine's clock lags the sensors' stamps)

@@ -3,6 +3,8 @@
 approach_controller: deck_landing/PidApproachController  # plugin for the approach stage
 landing_controller: deck_landing/PidLandingController    # plugin for hovering and landing
 auto_start: false              # start at the first state estimate (else call ~start)
+camera_switching: true         # publish camera_channel: one camera at a time, front until the approach
+                               # ends, then bottom (the AR.Drone's video channel; Sec. 4.4.2)
 status_rate_hz: 10.0           # mission_status also at this rate [Hz]
 watchdog_rate_hz: 20.0         # stale-estimate check and hover command rate [Hz]
 

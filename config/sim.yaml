@@ -6,8 +6,10 @@ seed: -1                     # overrides the scenario's seed when >= 0 [-]
 mode: lockstep               # lockstep: one control period per answered tick; paced: real time x factor
 real_time_factor: 1.0        # paced mode: simulated seconds per wall second [-]
 lockstep_timeout_s: 1.0      # lockstep: step on after this much wall time without an answering cmd [s]
-hold_until_connected: false # lockstep: hold the clock until cmd has a publisher and both cameras a
-                             # subscriber (sim_landing.launch sets it: every run starts alike)
+hold_until_connected: false # lockstep: hold the clock until cmd has a publisher and both cameras,
+                             # the IMU and the sonar a subscriber (sim_landing.launch sets it: every run starts alike)
+camera_channel: both         # video channel until camera_channel selects one: both, front or bottom
+                             # (the AR.Drone streams one camera at a time; the mission selects it)
 duration_s: 0.0              # stop stepping after this much simulated time; 0 runs forever [s]
 inertial_frame: N            # ground truth and tf parent
 body_truth_frame: B_truth    # the drone's true body frame (child of N)

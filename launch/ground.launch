@@ -8,6 +8,7 @@
        workers      the manager's worker threads (1 keeps a lockstep run deterministic)
        auto_start   start the mission at the first estimate (else: rosservice call /mission/start)
        land         false: hover over the H and never land
+       camera_switching  one camera at a time, as the AR.Drone streams: front, then bottom (else both)
        imu_body_frame  the IMU driver's body axes: frd (the paper's B, the simulator) or flu (REP-103)
        floor_offset    how far the floor lies below the deck's surface at rest [m] (simulator: 0.15) -->
 <launch>
@@ -17,6 +18,7 @@
   <arg name="workers" default="1"/>
   <arg name="auto_start" default="true"/>
   <arg name="land" default="true"/>
+  <arg name="camera_switching" default="true"/>
   <arg name="imu_body_frame" default="frd"/>
   <arg name="floor_offset" default="0.15"/>
 
@@ -49,6 +51,7 @@
     <!-- One estimate, hence one command, per camera tick: the lowest latency, and what a lockstep
          simulator waits for. -->
     <param name="publish_on_detections" value="true"/>
+    <param name="one_camera_per_tick" value="$(arg camera_switching)"/>
     <param name="kf1/floor_offset_m" value="$(arg floor_offset)"/>
   </node>
   <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="frame_broadcaster"
@@ -60,6 +63,7 @@
     <rosparam command="load" file="$(find deck_landing)/config/mission.yaml"/>
     <rosparam command="load" file="$(find deck_landing)/config/controllers.yaml"/>
     <param name="auto_start" value="$(arg auto_start)"/>
+    <param name="camera_switching" value="$(arg camera_switching)"/>
     <param unless="$(arg land)" name="hover_settle_s" type="double" value="1000000000.0"/>
   </node>
 </launch>

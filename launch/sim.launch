@@ -11,7 +11,8 @@
   <arg name="duration" default="0.0"/>            <!-- simulated seconds to run; 0 forever -->
   <arg name="lockstep_timeout" default="1.0"/>    <!-- wall seconds to wait for an answering cmd -->
   <arg name="body_from_truth" default="$(arg rviz)"/>  <!-- tf B_truth -> B when no estimator runs -->
-  <arg name="hold_until_connected" default="false"/>  <!-- lockstep: clock held until cmd and cameras connect -->
+  <arg name="hold_until_connected" default="false"/>  <!-- lockstep: clock held until cmd, cameras, IMU and sonar connect -->
+  <arg name="camera_channel" default="both"/>     <!-- streaming before camera_channel selects: both | front | bottom -->
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="start_manager" default="true"/>
 
@@ -29,6 +30,7 @@
     <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
     <param name="hold_until_connected" value="$(arg hold_until_connected)"/>
     <param name="body_from_truth" value="$(arg body_from_truth)"/>
+    <param name="camera_channel" value="$(arg camera_channel)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
 </launch>

@@ -8,7 +8,9 @@
        rviz      start rviz (default: when DISPLAY is set) rate  real-time factor; 0 runs in lockstep as fast as it can
        auto_start  start the mission at once (else: rosservice call /mission/start)
        land      false: hover over the H and never land (the paper's hover experiments)
-       duration  simulated seconds the simulator runs (0: until stopped) -->
+       duration  simulated seconds the simulator runs (0: until stopped)
+       camera_switching  one camera streams at a time, as on the AR.Drone (the mission selects it);
+                 false: both cameras stream all the time -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -17,6 +19,7 @@
   <arg name="auto_start" default="true"/>
   <arg name="land" default="true"/>  <!-- false: hover over the H until stopped (Tables 1-2) -->
   <arg name="duration" default="0.0"/>
+  <arg name="camera_switching" default="true"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="workers" default="1"/>  <!-- the nodelet manager's worker threads -->
@@ -32,6 +35,9 @@
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="hold_until_connected" value="true"/>
     <arg name="manager" value="$(arg manager)"/>
+    <!-- The mission starts on the front camera: streaming it alone from the first tick keeps the
+         run independent of when the mission's (latched) selection arrives. -->
+    <arg name="camera_channel" value="$(eval 'front' if camera_switching else 'both')"/>
   </include>
   <!-- The ground computer's nodelets in the same manager: images pass by pointer. -->
   <include file="$(find deck_landing)/launch/ground.launch">
@@ -40,6 +46,7 @@
     <arg name="workers" value="$(arg workers)"/>
     <arg name="auto_start" value="$(arg auto_start)"/>
     <arg name="land" value="$(arg land)"/>
+    <arg name="camera_switching" value="$(arg camera_switching)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -116,6 +116,12 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   bottom_optical_frame_ = frameParam(private_nh_, "bottom_camera_frame", "bottom_camera_optical");
   sonar_frame_ = frameParam(private_nh_, "sonar_frame", "sonar");
   body_from_truth_ = private_nh_.param("body_from_truth", false);
+  const std::string channel = private_nh_.param<std::string>("camera_channel", "both");
+  if (channel != "both" && channel != "front" && channel != "bottom")
+    throw std::invalid_argument(
+        "parameter ~camera_channel must be 'both', 'front' or 'bottom', not '" + channel + "'");
+  stream_front_ = channel != "bottom";
+  stream_bottom_ = channel != "front";
 
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
@@ -153,16 +159,27 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
   timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
+  active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
+  rejected_channels_pub_ =
+      private_nh_.advertise<std_msgs::UInt64>("rejected_camera_channels", 1, true);
   cmd_sub_ =
       nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
   takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
   land_sub_ = nh_.subscribe("land", 5, &SimulatorRos::onLand, this);
   reset_sub_ = nh_.subscribe("reset", 5, &SimulatorRos::onReset, this);
+  // On the same (single-threaded) queue as cmd: a switch published before a command is in effect
+  // when that command answers the tick, so a lockstep run does not depend on thread timing.
+  channel_sub_ = nh_.subscribe("camera_channel", 5, &SimulatorRos::onCameraChannel, this);
   publishStatic();
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
   timeouts_pub_.publish(zero);
   frames_rendered_pub_.publish(zero);
+  rejected_channels_pub_.publish(zero);
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    publishActiveCamera();
+  }
 
   thread_ = std::thread(&SimulatorRos::loop, this);
 }
@@ -261,6 +278,36 @@ void SimulatorRos::onReset(const std_msgs::Empty::ConstPtr&) {
   ROS_WARN("simulator: reset -> %s", flightModeName(sim_->flightMode()));
 }
 
+void SimulatorRos::onCameraChannel(const deck_landing::CameraChannel::ConstPtr& msg) {
+  using deck_landing::CameraChannel;
+  if (msg->channel != CameraChannel::FRONT && msg->channel != CameraChannel::BOTTOM) {
+    ++rejected_channels_;
+    std_msgs::UInt64 count;
+    count.data = rejected_channels_;
+    rejected_channels_pub_.publish(count);
+    ROS_WARN_THROTTLE(1.0,
+                      "simulator: camera_channel %u is neither FRONT (0) nor BOTTOM (1); ignored "
+                      "(%llu so far)",
+                      static_cast<unsigned>(msg->channel),
+                      static_cast<unsigned long long>(rejected_channels_));
+    return;
+  }
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  const bool front = msg->channel == CameraChannel::FRONT;
+  if (stream_front_ == front && stream_bottom_ == !front)
+    return;
+  stream_front_ = front;
+  stream_bottom_ = !front;
+  ROS_INFO("simulator: streaming the %s camera", front ? "front" : "bottom");
+  publishActiveCamera();
+}
+
+void SimulatorRos::publishActiveCamera() {
+  std_msgs::String name;
+  name.data = stream_front_ && stream_bottom_ ? "both" : (stream_front_ ? "front" : "bottom");
+  active_camera_pub_.publish(name);
+}
+
 void SimulatorRos::loop() {
   SensorOutputs out;
   const ros::WallTime wall_start = ros::WallTime::now();
@@ -281,14 +328,19 @@ void SimulatorRos::loop() {
       continue;
     }
     if (lockstep_ && hold_until_connected_) {
+      // The IMU and the sonar too: an estimator that connects after the clock has started misses
+      // the first readings, and the run then depends on the order the nodelets were loaded in.
       if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
-          bottom_image_pub_.getNumSubscribers() == 0) {
-        ROS_INFO_THROTTLE(5.0, "simulator: holding the clock until cmd and both cameras connect");
+          bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
+          sonar_pub_.getNumSubscribers() == 0) {
+        ROS_INFO_THROTTLE(5.0,
+                          "simulator: holding the clock until cmd, both cameras, the IMU and the "
+                          "sonar connect");
         ros::WallDuration(0.01).sleep();
         continue;
       }
       hold_until_connected_ = false;
-      ROS_INFO("simulator: cmd and both cameras connected; the clock runs");
+      ROS_INFO("simulator: cmd, both cameras, the IMU and the sonar connected; the clock runs");
     }
     if (lockstep_) {
       // Wait for the answer to the last tick, unless nobody commands the drone.
@@ -329,9 +381,12 @@ void SimulatorRos::loop() {
     std::uint64_t rendered;
     {
       std::lock_guard<std::mutex> lock(sim_mutex_);
-      // Lazy cameras: an image nobody subscribes to is not rendered (camera_info goes on).
-      sim_->setCameraEnabled(Camera::kFront, front_image_pub_.getNumSubscribers() > 0);
-      sim_->setCameraEnabled(Camera::kBottom, bottom_image_pub_.getNumSubscribers() > 0);
+      // Lazy cameras: an image nobody subscribes to, or off the video channel, is not rendered
+      // (camera_info goes on).
+      sim_->setCameraEnabled(Camera::kFront,
+                             stream_front_ && front_image_pub_.getNumSubscribers() > 0);
+      sim_->setCameraEnabled(Camera::kBottom,
+                             stream_bottom_ && bottom_image_pub_.getNumSubscribers() > 0);
       sim_->advanceSteps(chunk_steps_, &out);
       now_s = sim_->timeS();
       mode = sim_->flightMode();

@@ -22,6 +22,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "deck_landing/AttitudeCommand.h"
+#include "deck_landing/CameraChannel.h"
 
 namespace {
 
@@ -349,6 +350,66 @@ TEST(SimulatorLazy, ACameraRendersOnlyWhileItsImageIsSubscribed) {
   from = simNow();
   ASSERT_TRUE(waitFor([&] { return simNow() > from + 1.0; }, 30.0));
   EXPECT_EQ(h.frames_rendered_, stopped) << "still rendering without a subscriber";
+}
+
+TEST(SimulatorLazy, TheVideoChannelStreamsOneCameraAtATime) {
+  // Like the AR.Drone: the camera selected on camera_channel streams, the other does not (its
+  // camera_info goes on); a selection of neither camera is counted and ignored.
+  Harness& h = *harness;
+  std::map<std::string, std::vector<double>> images;
+  std::string active;
+  std::uint64_t rejected = 0;
+  std::vector<ros::Subscriber> subs;
+  for (const std::string camera : {"front", "bottom"}) {
+    subs.push_back(h.nh_.subscribe<sensor_msgs::Image>(
+        camera + "_camera/image_raw", 100,
+        [&images, camera](const sensor_msgs::Image::ConstPtr& m) {
+          images[camera].push_back(m->header.stamp.toSec());
+        }));
+  }
+  subs.push_back(h.nh_.subscribe<std_msgs::String>(
+      "simulator/active_camera", 1,
+      [&](const std_msgs::String::ConstPtr& m) { active = m->data; }));
+  subs.push_back(h.nh_.subscribe<std_msgs::UInt64>(
+      "simulator/rejected_camera_channels", 1,
+      [&](const std_msgs::UInt64::ConstPtr& m) { rejected = m->data; }));
+  ASSERT_TRUE(
+      waitFor([&] { return images["front"].size() > 3 && images["bottom"].size() > 3; }, 20.0))
+      << "both cameras stream before any selection";
+  EXPECT_EQ(active, "both");
+  ros::Publisher channel_pub = h.nh_.advertise<deck_landing::CameraChannel>("camera_channel", 1);
+  ASSERT_TRUE(waitFor([&] { return channel_pub.getNumSubscribers() > 0; }, 10.0));
+
+  // Selects `channel`; returns the simulated time by which the switch has taken effect.
+  auto select = [&](std::uint8_t channel, const std::string& name) {
+    deck_landing::CameraChannel msg;
+    msg.channel = channel;
+    channel_pub.publish(msg);
+    EXPECT_TRUE(waitFor([&] { return active == name; }, 10.0)) << "active_camera: " << active;
+    return simNow() + 0.1;  // frames already on their way to this tester
+  };
+  auto countAfter = [&](const std::string& camera, double from_s) {
+    return std::count_if(images[camera].begin(), images[camera].end(),
+                         [&](double t) { return t > from_s; });
+  };
+
+  double since = select(deck_landing::CameraChannel::BOTTOM, "bottom");
+  ASSERT_TRUE(waitFor([&] { return simNow() > since + 1.5; }, 30.0));
+  EXPECT_EQ(countAfter("front", since), 0) << "the front camera streams off its channel";
+  EXPECT_NEAR(h.rate("bottom_info", since), 20.0, 0.6);
+  EXPECT_NEAR(h.rate("front_info", since), 20.0, 0.6);  // camera_info goes on for both
+  EXPECT_GE(countAfter("bottom", since), 25);           // 20 Hz for 1.5 s, less the last ones
+
+  deck_landing::CameraChannel bad;
+  bad.channel = 7;
+  channel_pub.publish(bad);
+  EXPECT_TRUE(waitFor([&] { return rejected == 1; }, 10.0)) << "rejected: " << rejected;
+  EXPECT_EQ(active, "bottom");
+
+  since = select(deck_landing::CameraChannel::FRONT, "front");
+  ASSERT_TRUE(waitFor([&] { return simNow() > since + 1.5; }, 30.0));
+  EXPECT_EQ(countAfter("bottom", since), 0) << "the bottom camera streams off its channel";
+  EXPECT_GE(countAfter("front", since), 25);
 }
 
 int main(int argc, char** argv) {

@@ -16,7 +16,7 @@ TEST(MissionConfig, MatchesTheDefaults) {
   dm::MissionParams defaults;
   std::set<std::string> known = {
       "approach_controller", "landing_controller", "auto_start", "status_rate_hz",
-      "watchdog_rate_hz",    "max_go_arounds",     "safe_end"};
+      "watchdog_rate_hz",    "max_go_arounds",     "safe_end",   "camera_switching"};
   dm::visitFields(defaults, [&](const std::string& name, double& value) {
     known.insert(name);
     const YAML::Node entry = config[name];
@@ -25,6 +25,7 @@ TEST(MissionConfig, MatchesTheDefaults) {
   });
   EXPECT_EQ(config["max_go_arounds"].as<int>(), defaults.max_go_arounds);
   EXPECT_EQ(config["safe_end"].as<std::string>(), "hover");
+  EXPECT_TRUE(config["camera_switching"].as<bool>());  // the AR.Drone's one video channel
   EXPECT_EQ(defaults.safe_end, dm::SafeEnd::kHover);
   EXPECT_EQ(config["approach_controller"].as<std::string>(), "deck_landing/PidApproachController");
   EXPECT_EQ(config["landing_controller"].as<std::string>(), "deck_landing/PidLandingController");

@@ -487,6 +487,56 @@ TEST(MissionStateMachine, GoAroundWithoutTheHSearchesAgain) {
   EXPECT_EQ(s.last.go_arounds, 1u);
 }
 
+TEST(MissionStateMachine, EachPhaseLooksThroughItsCamera) {
+  // One video channel at a time (the AR.Drone's): ahead until the approach ends, then down.
+  using dm::Camera;
+  Script s;
+  EXPECT_EQ(s.machine.camera(), Camera::kFront);
+  ASSERT_TRUE(s.machine.requestStart(s.t));
+  s.step();
+  auto lookingAheadUntil = [&](Phase phase) {
+    return s.runUntil(
+        [&] {
+          EXPECT_EQ(s.last.camera, Camera::kFront) << dm::phaseName(s.last.phase);
+          return s.last.phase == phase;
+        },
+        1.0);
+  };
+  s.altitude_m = 0.6;
+  ASSERT_TRUE(lookingAheadUntil(Phase::kClimb));
+  s.altitude_m = 2.0;
+  ASSERT_TRUE(lookingAheadUntil(Phase::kSearch));
+  s.leds_visible = s.approach_valid = true;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kApproach, 1.0));
+  EXPECT_EQ(s.last.camera, Camera::kFront);
+  s.altitude_m = 1.0;
+  s.approach_finished = true;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kHover, 1.0));
+  EXPECT_EQ(s.last.camera, Camera::kBottom);  // "switches to the bottom camera mode"
+  s.approach_finished = false;
+  s.h_visible = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 1.0));
+  EXPECT_EQ(s.last.camera, Camera::kBottom);  // the H is looked for below
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 4.0));
+  EXPECT_EQ(s.last.camera, Camera::kFront);  // the LEDs, ahead, again
+  EXPECT_STREQ(dm::cameraName(s.last.camera), "front");
+}
+
+TEST(MissionStateMachine, AnAbortedMissionKeepsItsCamera) {
+  using dm::Camera;
+  Script approaching;
+  approaching.toApproach();
+  ASSERT_TRUE(approaching.machine.requestAbort(approaching.t));
+  EXPECT_EQ(approaching.step().camera, Camera::kFront);
+  Script hovering;
+  hovering.toHover();
+  ASSERT_TRUE(hovering.machine.requestAbort(hovering.t));
+  EXPECT_EQ(hovering.step().camera, Camera::kBottom);
+  EXPECT_STREQ(dm::cameraName(Camera::kBottom), "bottom");
+  hovering.machine.requestReset(hovering.t);
+  EXPECT_EQ(hovering.step().camera, Camera::kFront);
+}
+
 TEST(MissionStateMachine, TooManyGoAroundsEndInAHover) {
   dm::MissionParams p;
   p.max_go_arounds = 2;
@@ -647,6 +697,9 @@ TEST(MissionStateMachine, PhaseValuesAndNamesMatchMissionStatus) {
   EXPECT_EQ(static_cast<int>(Phase::kAborted), 9);
   EXPECT_STREQ(dm::phaseName(Phase::kApproach), "approach");
   EXPECT_STREQ(dm::phaseName(Phase::kGoAround), "go_around");
+  // msg/CameraChannel.msg: FRONT = 0, BOTTOM = 1.
+  EXPECT_EQ(static_cast<int>(dm::Camera::kFront), 0);
+  EXPECT_EQ(static_cast<int>(dm::Camera::kBottom), 1);
 }
 
 TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {

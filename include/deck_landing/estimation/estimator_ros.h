@@ -29,6 +29,10 @@ struct EstimatorRosParams {
   /// the H detection of that tick have both arrived (or the one whose topic has a publisher). A
   /// lockstep simulator then gets exactly one answer per tick: fast and deterministic.
   bool publish_on_detections = false;
+  /// With publish_on_detections: the cameras stream one at a time (the mission switches them, as
+  /// the AR.Drone's single video channel), so a tick has one frame and its first detection
+  /// completes it.
+  bool one_camera_per_tick = false;
   /// Take the clock the core sees as the later of ROS time and the newest input stamp within the
   /// future tolerance: under /clock the sensors' stamps are the simulator's own time, and this
   /// process's reading of /clock can fall seconds behind them on a loaded machine.
@@ -65,7 +69,8 @@ class EstimatorRos {
   void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
-  /// publish_on_detections: publishes once every detection stream has reached `stamp`.
+  /// publish_on_detections: publishes once every detection stream has reached `stamp` (with
+  /// one_camera_per_tick: once one has).
   void publishIfTickComplete(const ros::Time& stamp);
   /// The time [s] the core is given with an input stamped `stamp_s` (see clock_from_stamps);
   /// called with mutex_ held.

@@ -5,11 +5,12 @@
 // Topics (relative, in nh): subscribes state_estimate, led_detection, h_detection; publishes cmd
 // (one per state estimate, plus the hover command at watchdog_rate_hz while the estimate is
 // stale), takeoff, land (std_msgs/Empty), mission_status (on every change and at
-// status_rate_hz). Private: ~rejected_estimates (std_msgs/UInt64, latched), ~altitude_setpoint
-// (geometry_msgs/PointStamped in L: the reference (0, 0, z_d) of the estimate's (x_l, y_l, z_l),
-// published with each command that has an altitude set-point), services ~start,
-// ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml; the controllers' under
-// ~approach/ and ~landing/ (config/controllers.yaml).
+// status_rate_hz), camera_channel (deck_landing/CameraChannel, latched: the camera the phase looks
+// through, on every switch, when ~camera_switching is true). Private: ~rejected_estimates
+// (std_msgs/UInt64, latched), ~altitude_setpoint (geometry_msgs/PointStamped in L: the reference
+// (0, 0, z_d) of the estimate's (x_l, y_l, z_l), published with each command that has an altitude
+// set-point), services ~start, ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml;
+// the controllers' under ~approach/ and ~landing/ (config/controllers.yaml).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include <std_srvs/Trigger.h>
 #include <pluginlib/class_loader.hpp>
 
+#include "deck_landing/CameraChannel.h"
 #include "deck_landing/HSignDetection.h"
 #include "deck_landing/LedDetection.h"
 #include "deck_landing/MissionStatus.h"
@@ -64,6 +66,9 @@ class Mission {
   mission::MissionInput makeInput(const ros::Time& now) const;
   void publishStatus(const ros::Time& now);
   void publishHover(const ros::Time& stamp);
+  /// Publishes camera_channel when switching cameras and the phase's camera is not the one
+  /// last published.
+  void publishCamera(const ros::Time& stamp);
   bool estimateStale(const ros::Time& now) const;
 
   ros::NodeHandle nh_;
@@ -77,6 +82,9 @@ class Mission {
   mission::MissionStateMachine machine_;
 
   bool auto_start_ = false;
+  bool camera_switching_ = true;  ///< ~camera_switching: select the phase's camera
+  bool camera_published_ = false;
+  mission::Camera published_camera_ = mission::Camera::kFront;
   bool has_estimate_ = false;
   StateEstimate estimate_;
   ros::Time estimate_stamp_;
@@ -100,6 +108,7 @@ class Mission {
   ros::Publisher takeoff_pub_;
   ros::Publisher land_pub_;
   ros::Publisher status_pub_;
+  ros::Publisher camera_pub_;
   ros::Publisher phase_marker_pub_;  ///< ~phase_marker: the phase as text above the drone (lazy)
   ros::Publisher rejected_pub_;
   ros::Publisher setpoint_pub_;

@@ -27,6 +27,11 @@
 // - requests: start (idle only), abort (in flight -> aborted, hover where it is), reset (any
 //   phase -> idle, counters cleared).
 //
+// Camera: each phase names the one camera it looks through (MissionOutput::camera), for a platform
+// that streams one video channel at a time like the AR.Drone: the front camera until the approach
+// ends, then the bottom camera ("switches to the bottom camera mode", Sec. 4.4.2); a search after a
+// go-around looks ahead again, and an aborted mission keeps the camera it had.
+//
 // Inputs are plain structs with timestamps; time is passed in (seconds on any one clock).
 //
 // ROS-free: std only.
@@ -65,6 +70,15 @@ enum class CommandSource : std::uint8_t {
   kApproach = 1,  ///< the approach controller
   kLanding = 2,   ///< the landing controller, with MissionOutput::descend
 };
+
+/// A camera of the drone; the values are msg/CameraChannel.msg's FRONT and BOTTOM.
+enum class Camera : std::uint8_t {
+  kFront = 0,   ///< forward-looking: the LEDs (takeoff to approach)
+  kBottom = 1,  ///< downward-looking: the H (hover to landed)
+};
+
+/// "front", "bottom".
+const char* cameraName(Camera camera);
 
 enum class SafeEnd : std::uint8_t {
   kHover = 0,        ///< hold where it is (zero attitude, zero vertical speed)
@@ -148,6 +162,7 @@ struct MissionOutput {
   double time_in_phase_s = 0.0;  ///< [s]
   unsigned go_arounds = 0;       ///< in this mission
 
+  Camera camera = Camera::kFront;  ///< the camera this phase looks through
   CommandSource source = CommandSource::kMission;
   bool reset_controller = false;      ///< the source's controller must be reset before this step
   bool descend = false;               ///< landing controller: false hover (z_d = c), true land
@@ -181,6 +196,8 @@ class MissionStateMachine {
   MissionOutput step(const MissionInput& input);
 
   Phase phase() const { return phase_; }
+  /// The camera the current phase looks through.
+  Camera camera() const { return camera_; }
   const std::string& reason() const { return reason_; }
   unsigned goArounds() const { return go_arounds_; }
 
@@ -207,6 +224,7 @@ class MissionStateMachine {
   control::Pid altitude_hold_;
 
   Phase phase_ = Phase::kIdle;
+  Camera camera_ = Camera::kFront;
   std::string reason_ = "initial";
   double phase_entry_s_ = 0.0;
   bool changed_ = true;

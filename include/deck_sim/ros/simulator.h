@@ -11,6 +11,13 @@
 // a subscriber, as ROS camera drivers and Gazebo's camera plugins do; its camera_info keeps its
 // 20 Hz (stamped and numbered as the frame would have been) for whoever subscribes to it, e.g. the
 // estimator, which takes the camera models from it. ~frames_rendered counts the rendered frames.
+//
+// Video channel: like the AR.Drone, which streams one camera at a time, the simulator renders and
+// publishes the images of the camera selected on `camera_channel` (deck_landing/CameraChannel,
+// e.g. by the mission) and of no other; ~camera_channel ("both", "front" or "bottom") is the
+// channel before any selection, and ~active_camera (latched) says which is streaming
+// (~rejected_camera_channels counts selections of neither camera, ignored). A switch
+// takes effect at the next capture: frames already captured still come out after the latency.
 #pragma once
 
 #include <atomic>
@@ -31,6 +38,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "deck_landing/AttitudeCommand.h"
+#include "deck_landing/CameraChannel.h"
 #include "deck_sim/simulation.h"
 
 namespace deck_sim {
@@ -55,6 +63,9 @@ class SimulatorRos {
   void onTakeoff(const std_msgs::Empty::ConstPtr&);
   void onLand(const std_msgs::Empty::ConstPtr&);
   void onReset(const std_msgs::Empty::ConstPtr&);
+  void onCameraChannel(const deck_landing::CameraChannel::ConstPtr& msg);
+  /// Publishes ~active_camera: "both", "front" or "bottom". Call with sim_mutex_ held.
+  void publishActiveCamera();
 
   ros::NodeHandle nh_, private_nh_;
   std::unique_ptr<Simulation> sim_;
@@ -64,8 +75,9 @@ class SimulatorRos {
   bool lockstep_ = true;
   double real_time_factor_ = 1.0;
   double lockstep_timeout_s_ = 1.0;
-  /// Lockstep: hold the clock at its start until `cmd` has a publisher and both cameras have a
-  /// subscriber, so that a whole pipeline starts from the same simulated instant every run.
+  /// Lockstep: hold the clock at its start until `cmd` has a publisher and both cameras, the IMU
+  /// and the sonar have a subscriber, so that a whole pipeline starts from the same simulated
+  /// instant every run.
   bool hold_until_connected_ = false;
   double duration_s_ = 0.0;
   bool body_from_truth_ = false;
@@ -80,6 +92,10 @@ class SimulatorRos {
   bool was_commanded_ = false;  // cmd had a publisher at the last tick
   std::uint64_t lockstep_timeouts_ = 0;
 
+  // The video channel (guarded by sim_mutex_): which cameras may stream.
+  bool stream_front_ = true, stream_bottom_ = true;
+  std::uint64_t rejected_channels_ = 0;
+
   std::uint64_t rejected_commands_ = 0;
   std::uint64_t clamped_commands_ = 0;
 
@@ -91,8 +107,8 @@ class SimulatorRos {
   ros::Publisher frames_rendered_pub_;
   std::uint64_t frames_rendered_ = 0;
   ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
-      timeouts_pub_;
-  ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_;
+      timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
+  ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   int chunk_steps_ = 1;

@@ -96,6 +96,7 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
 
   load(pnh, "publish_rate_hz", &r->publish_rate_hz);
   load(pnh, "publish_on_detections", &r->publish_on_detections);
+  load(pnh, "one_camera_per_tick", &r->one_camera_per_tick);
   load(pnh, "clock_from_stamps", &r->clock_from_stamps);
   load(pnh, "frame_id", &r->frame_id);
   load(pnh, "imu_world_frame", &r->imu_world_frame);
@@ -292,7 +293,9 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool led_done = led_sub_.getNumPublishers() == 0 || last_led_stamp_ >= stamp;
     const bool h_done = h_sub_.getNumPublishers() == 0 || last_h_stamp_ >= stamp;
-    if (!led_done || !h_done || stamp <= last_published_tick_)
+    // One camera per tick: the detection that calls this is the tick's only one.
+    const bool complete = params_.one_camera_per_tick || (led_done && h_done);
+    if (!complete || stamp <= last_published_tick_)
       return;
     last_published_tick_ = stamp;
   }
@@ -383,11 +386,13 @@ double EstimatorRos::inputClock(double stamp_s) {
   const double clock_s = ros::Time::now().toSec();
   if (!params_.clock_from_stamps)
     return clock_s;
-  const double now_s = std::max(clock_s, stamp_clock_s_);
-  // Only a stamp within the tolerance of that time advances it: a wild stamp is still rejected.
-  if (std::isfinite(stamp_s) && stamp_s <= now_s + future_tolerance_s_)
+  // Only a stamp within the tolerance of the time so far advances it: a wild stamp is still
+  // rejected. It advances it before the input is given its time, so that an input is never given
+  // a time before its own stamp: whether this process's /clock thread has already taken the
+  // tick's /clock then makes no difference, and a lockstep run is the same every time.
+  if (std::isfinite(stamp_s) && stamp_s <= std::max(clock_s, stamp_clock_s_) + future_tolerance_s_)
     stamp_clock_s_ = std::max(stamp_clock_s_, stamp_s);
-  return now_s;
+  return std::max(clock_s, stamp_clock_s_);
 }
 
 void EstimatorRos::onTimer(const ros::TimerEvent&) {

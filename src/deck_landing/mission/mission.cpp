@@ -74,21 +74,24 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   approach_ = loadController("approach_controller", kDefaultApproach, "approach", &approach_type_);
   landing_ = loadController("landing_controller", kDefaultLanding, "landing", &landing_type_);
   auto_start_ = private_nh_.param("auto_start", false);
+  camera_switching_ = private_nh_.param("camera_switching", true);
   const double status_rate_hz = positiveParam(private_nh_, "status_rate_hz", 10.0);
   const double watchdog_rate_hz = positiveParam(private_nh_, "watchdog_rate_hz", 20.0);
   const mission::MissionParams& p = machine_.params();
   ROS_INFO(
       "mission: approach %s, landing %s; search at %.2f m, hover at %.2f m, commit at "
-      "%.2f m, %d go-around(s) then %s; auto_start %s",
+      "%.2f m, %d go-around(s) then %s; auto_start %s; camera switching %s",
       approach_type_.c_str(), landing_type_.c_str(), p.search_altitude_m, p.hover_altitude_m,
       p.commit_height_m, p.max_go_arounds,
       p.safe_end == mission::SafeEnd::kHover ? "hover" : "land in place",
-      auto_start_ ? "on" : "off");
+      auto_start_ ? "on" : "off", camera_switching_ ? "on" : "off");
 
   cmd_pub_ = nh_.advertise<AttitudeCommand>("cmd", 10);
   takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1);
   land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
   status_pub_ = nh_.advertise<MissionStatus>("mission_status", 10, true);
+  if (camera_switching_)
+    camera_pub_ = nh_.advertise<CameraChannel>("camera_channel", 1, true);
   phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 10);
@@ -103,6 +106,7 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   status_timer_ =
       nh_.createTimer(ros::Duration(1.0 / status_rate_hz), &Mission::onStatusTimer, this);
   last_step_time_ = ros::Time::now();
+  publishCamera(last_step_time_);
   publishStatus(last_step_time_);
 }
 
@@ -267,6 +271,8 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
     ROS_WARN_THROTTLE(1.0, "mission: state estimate stale (older than %.2f s): hover command",
                       machine_.params().stale_timeout_s);
   }
+  // The switch first: a lockstep simulator takes it before the command that answers its tick.
+  publishCamera(cmd_stamp);
   if (publish_cmd || out.estimate_stale)
     cmd_pub_.publish(cmd);
   if (publish_cmd && std::isfinite(altitude_setpoint_m) && setpoint_pub_.getNumSubscribers() > 0) {
@@ -291,6 +297,18 @@ void Mission::publishHover(const ros::Time& stamp) {
   cmd.header.stamp = stamp;
   cmd.header.frame_id = "B";
   cmd_pub_.publish(cmd);
+}
+
+void Mission::publishCamera(const ros::Time& stamp) {
+  if (!camera_switching_ || (camera_published_ && machine_.camera() == published_camera_))
+    return;
+  CameraChannel channel;
+  channel.header.stamp = stamp;
+  channel.channel = static_cast<std::uint8_t>(machine_.camera());
+  camera_pub_.publish(channel);
+  camera_published_ = true;
+  published_camera_ = machine_.camera();
+  ROS_INFO("mission: looking through the %s camera", mission::cameraName(published_camera_));
 }
 
 void Mission::publishStatus(const ros::Time& now) {

@@ -56,6 +56,10 @@ const char* phaseName(Phase phase) {
   return "unknown";
 }
 
+const char* cameraName(Camera camera) {
+  return camera == Camera::kFront ? "front" : "bottom";
+}
+
 bool MissionParams::isValid(std::string* why) const {
   const struct {
     const char* name;
@@ -170,6 +174,23 @@ void MissionStateMachine::enter(Phase phase, const std::string& reason, double t
   }
   if (phase_ == Phase::kSearch && phase != Phase::kSearch) {
     searched_s_ += std::max(0.0, time_s - phase_entry_s_);
+  }
+  switch (phase) {
+    case Phase::kIdle:
+    case Phase::kTakeoff:
+    case Phase::kClimb:
+    case Phase::kSearch:
+    case Phase::kApproach:
+      camera_ = Camera::kFront;
+      break;
+    case Phase::kHover:
+    case Phase::kLand:
+    case Phase::kGoAround:
+    case Phase::kLanded:
+      camera_ = Camera::kBottom;
+      break;
+    case Phase::kAborted:
+      break;  // hover (or land) where it is, looking where it looked
   }
   phase_ = phase;
   reason_ = reason;
@@ -447,6 +468,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
   }
 
   out.phase = phase_;
+  out.camera = camera_;
   out.reason = reason_;
   out.changed = changed_;
   changed_ = false;
