@@ -57,6 +57,7 @@ endif()
 
 add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim deck_sim_core)
+target_compile_definitions(bench_sim PRIVATE DECK_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
 deck_landing_warnings(bench_sim)
 install(TARGETS bench_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -8,11 +8,16 @@
 //   sim_rtf_rendering the same run with both cameras rendering every frame, i.e. what the
 //                     simulator costs with a consumer on each image (the closed loop). Baseline:
 //                     sim_rtf of the same run.
+//   sim_rtf_streaming the simulator as the closed loop runs it over the H: a scenario file (default
+//                     config/scenarios/landing_moving.yaml, with the paper's sensor envelope:
+//                     noise, blur, 0.1 s latency, so frames are rendered ahead on their thread),
+//                     the bottom camera alone streaming (the video channel of hover and landing),
+//                     OpenCV's default threads. Baseline: sim_rtf_rendering.
 //   render_ms_front   median milliseconds per 640x360 frame of the front camera over a moving deck.
 //   render_ms_bottom  the same for the bottom camera.
 //                     Baseline: a bare cv::warpPerspective of the pad texture into a 640x360 frame.
 //
-//   bench_sim [simulated_seconds]
+//   bench_sim [simulated_seconds [scenario.yaml]]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -47,20 +52,26 @@ void print(const char* figure, double value, const char* unit, const char* basel
   std::fflush(stdout);
 }
 
-enum class Cameras { kDropped, kIdle, kRendering };
+enum class Cameras { kDropped, kIdle, kRendering, kBottomOnly };
 
-// Simulated seconds per wall second of a hovering flight over the moving deck, one control period
-// (one camera frame) per call as in lockstep.
-double realTimeFactor(double simulated_s, Cameras cameras) {
+// A hover over the moving deck at 1 m.
+Scenario hoverScenario() {
   Scenario scenario;
   scenario.deck.model = DeckModelType::kEmulator;
   scenario.initial.position_m = Eigen::Vector3d(0.1, -0.1, 1.0);
   scenario.initial.flying = true;
+  return scenario;
+}
+
+// Simulated seconds per wall second of a flight of `scenario`, one control period (one camera
+// frame) per call as in lockstep.
+double realTimeFactor(double simulated_s, Cameras cameras, Scenario scenario = hoverScenario()) {
   if (cameras == Cameras::kDropped)
     scenario.faults.frame_drop_probability = 1.0;  // dropped before rendering
   Simulation sim(scenario);
   sim.setCameraEnabled(Camera::kFront, cameras == Cameras::kRendering);
-  sim.setCameraEnabled(Camera::kBottom, cameras == Cameras::kRendering);
+  sim.setCameraEnabled(Camera::kBottom,
+                       cameras == Cameras::kRendering || cameras == Cameras::kBottomOnly);
   SensorOutputs out;
   AttitudeSetpoint cmd;
   std::int64_t k = 0;
@@ -83,6 +94,10 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   const double simulated_s = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const std::string scenario_path =
+      argc > 2 ? argv[2] : std::string(DECK_SIM_SCENARIO_DIR) + "/landing_moving.yaml";
+  const Scenario streaming_scenario = loadScenario(scenario_path);
+  const int default_threads = cv::getNumThreads();
   cv::setNumThreads(1);
 
   const double baseline_rtf = realTimeFactor(simulated_s, Cameras::kDropped);
@@ -94,6 +109,13 @@ int main(int argc, char** argv) {
   print("sim_rtf_rendering", rendering_rtf, "sim s / wall s",
         "both cameras rendered every frame (two consumers); baseline: sim_rtf, idle cameras", rtf,
         "none (issue 3's >= 200 is for no consumers)");
+  cv::setNumThreads(default_threads);  // as in the nodelet manager
+  const double streaming_rtf =
+      realTimeFactor(simulated_s, Cameras::kBottomOnly, streaming_scenario);
+  cv::setNumThreads(1);
+  print("sim_rtf_streaming", streaming_rtf, "sim s / wall s",
+        "the bottom camera alone streaming, the scenario's envelope; baseline: sim_rtf_rendering",
+        rendering_rtf, "none (the ceiling of issue 6's loop_rtf)");
 
   // Rendering: frames of a drone circling the moving deck.
   Scenario scenario;
