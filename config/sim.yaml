@@ -8,6 +8,8 @@ real_time_factor: 1.0        # paced mode: simulated seconds per wall second [-]
 lockstep_timeout_s: 1.0      # lockstep: step on after this much wall time without an answering cmd [s]
 hold_until_connected: false # lockstep: hold the clock until cmd has a publisher and both cameras,
                              # the IMU and the sonar a subscriber (sim_landing.launch sets it: every run starts alike)
+hold_until_subscribed: []    # with hold_until_connected, these topics of the simulator too (trial.launch:
+                             # the recorder's ground_truth/drone and ground_truth/deck)
 camera_channel: both         # video channel until camera_channel selects one: both, front or bottom
                              # (the AR.Drone streams one camera at a time; the mission selects it)
 duration_s: 0.0              # stop stepping after this much simulated time; 0 runs forever [s]

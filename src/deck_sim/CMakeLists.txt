@@ -51,7 +51,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_simulator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(test_simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_simulator)
-    target_link_libraries(test_simulator_node ${catkin_LIBRARIES})
+    target_link_libraries(test_simulator_node deck_sim_simulator ${catkin_LIBRARIES})
   endif()
 endif()
 

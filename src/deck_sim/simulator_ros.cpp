@@ -79,6 +79,14 @@ sensor_msgs::CameraInfo cameraInfo(const CameraView& view, const std::string& fr
   return info;
 }
 
+// The topics ~hold_until_subscribed may name.
+const char* const kHoldableTopics[] = {"imu",
+                                       "sonar",
+                                       "ground_truth/drone",
+                                       "ground_truth/deck",
+                                       "front_camera/camera_info",
+                                       "bottom_camera/camera_info"};
+
 }  // namespace
 
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -105,6 +113,27 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   if (!std::isfinite(lockstep_timeout_s_) || lockstep_timeout_s_ <= 0.0)
     throw std::invalid_argument("parameter ~lockstep_timeout_s must be positive [s]");
   hold_until_connected_ = private_nh_.param("hold_until_connected", false);
+  // More of this node's topics that must have a subscriber before the clock runs (a recorder's).
+  XmlRpc::XmlRpcValue extra;
+  if (private_nh_.getParam("hold_until_subscribed", extra)) {
+    const std::string bad =
+        "parameter ~hold_until_subscribed must be a list of topic names this node publishes";
+    if (extra.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      throw std::invalid_argument(bad);
+    for (int i = 0; i < extra.size(); ++i) {
+      if (extra[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+        throw std::invalid_argument(bad);
+      const std::string topic = static_cast<std::string>(extra[i]);
+      if (std::find(std::begin(kHoldableTopics), std::end(kHoldableTopics), topic) ==
+          std::end(kHoldableTopics)) {
+        throw std::invalid_argument("parameter ~hold_until_subscribed: '" + topic +
+                                    "' is not one of imu, sonar, ground_truth/drone, "
+                                    "ground_truth/deck, front_camera/camera_info, "
+                                    "bottom_camera/camera_info");
+      }
+      hold_topics_.push_back(topic);
+    }
+  }
   duration_s_ = private_nh_.param("duration_s", 0.0);
   if (!std::isfinite(duration_s_) || duration_s_ < 0.0)
     throw std::invalid_argument("parameter ~duration_s must not be negative (0: run forever) [s]");
@@ -162,6 +191,19 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
   rejected_channels_pub_ =
       private_nh_.advertise<std_msgs::UInt64>("rejected_camera_channels", 1, true);
+  const std::pair<const char*, ros::Publisher*> holdable[] = {
+      {"imu", &imu_pub_},
+      {"sonar", &sonar_pub_},
+      {"ground_truth/drone", &odom_pub_},
+      {"ground_truth/deck", &deck_pub_},
+      {"front_camera/camera_info", &front_info_pub_},
+      {"bottom_camera/camera_info", &bottom_info_pub_}};
+  for (const std::string& topic : hold_topics_) {
+    for (const auto& h : holdable) {
+      if (topic == h.first)
+        hold_publishers_.push_back(h.second);
+    }
+  }
   cmd_sub_ =
       nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
   takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
@@ -332,7 +374,9 @@ void SimulatorRos::loop() {
       // the first readings, and the run then depends on the order the nodelets were loaded in.
       if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
           bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
-          sonar_pub_.getNumSubscribers() == 0) {
+          sonar_pub_.getNumSubscribers() == 0 ||
+          std::any_of(hold_publishers_.begin(), hold_publishers_.end(),
+                      [](const ros::Publisher* p) { return p->getNumSubscribers() == 0; })) {
         ROS_INFO_THROTTLE(5.0,
                           "simulator: holding the clock until cmd, both cameras, the IMU and the "
                           "sonar connect");

@@ -23,6 +23,7 @@
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/CameraChannel.h"
+#include "deck_sim/ros/simulator.h"
 
 namespace {
 
@@ -260,6 +261,26 @@ TEST(Simulator, AnswersTakeoffCommandAndLand) {
 }
 
 // Run by simulator_faults.test only: 120 ms latency and 20 % drops, answered by image stamp.
+TEST(Simulator, ABadParameterStopsStartUpNamingIt) {
+  // Read before anything is advertised: a wrapper that throws leaves no topic behind.
+  ros::NodeHandle nh, bad("~bad_simulator");
+  auto expectStartUpError = [&](const std::string& key, const std::string& naming) {
+    try {
+      deck_sim::SimulatorRos simulator(nh, bad);
+      ADD_FAILURE() << key << ": started";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find(naming), std::string::npos) << error.what();
+    }
+    bad.deleteParam(key);
+  };
+  bad.setParam("camera_channel", "side");
+  expectStartUpError("camera_channel", "~camera_channel");
+  bad.setParam("hold_until_subscribed", "imu");  // not a list
+  expectStartUpError("hold_until_subscribed", "~hold_until_subscribed");
+  bad.setParam("hold_until_subscribed", std::vector<std::string>{"imu", "cmd"});  // not published
+  expectStartUpError("hold_until_subscribed", "'cmd'");
+}
+
 TEST(SimulatorFaults, LatencyAndDropsDoNotStallTheLockstep) {
   Harness& h = *harness;
   // In step: frames arrive and are answered (a connection made while the simulation runs may cost

@@ -79,6 +79,10 @@ class SimulatorRos {
   /// and the sonar have a subscriber, so that a whole pipeline starts from the same simulated
   /// instant every run.
   bool hold_until_connected_ = false;
+  /// ~hold_until_subscribed: more topics of this node the hold waits for (e.g. a recorder's
+  /// ground_truth/drone), and their publishers.
+  std::vector<std::string> hold_topics_;
+  std::vector<const ros::Publisher*> hold_publishers_;
   double duration_s_ = 0.0;
   bool body_from_truth_ = false;
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
