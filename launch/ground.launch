@@ -9,7 +9,9 @@
        auto_start   start the mission at the first estimate (else: rosservice call /mission/start)
        land         false: hover over the H and never land
        imu_body_frame  the IMU driver's body axes: frd (the paper's B, the simulator) or flu (REP-103)
-       floor_offset    how far the floor lies below the deck's surface at rest [m] (simulator: 0.15) -->
+       floor_offset    how far the floor lies below the deck's surface at rest [m] (simulator: 0.15)
+       container    true: the manager is a deck_landing nodelet_container, which loads the nodelets
+                    listed in MANAGER/nodelets itself (one process, no `nodelet load` processes) -->
 <launch>
   <arg name="manager" default="deck_landing_ground_manager"/>
   <arg name="start_manager" default="true"/>
@@ -19,23 +21,34 @@
   <arg name="land" default="true"/>
   <arg name="imu_body_frame" default="frd"/>
   <arg name="floor_offset" default="0.15"/>
+  <arg name="container" default="false"/>
 
   <!-- On one thread the detectors, the estimator and the mission see each tick's messages in the
        order they were published, which keeps a lockstep run deterministic. -->
   <param name="$(arg manager)/num_worker_threads" value="$(arg workers)"/>
-  <node if="$(arg start_manager)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
-        name="$(arg manager)" args="manager" output="screen" required="true"/>
+  <group if="$(arg start_manager)">
+    <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+          name="$(arg manager)" args="manager" output="screen" required="true"/>
+    <node if="$(arg container)" machine="$(arg machine)" pkg="deck_landing"
+          type="nodelet_container" name="$(arg manager)" output="screen" required="true"/>
+  </group>
 
-  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="h_sign_detector"
-        args="load deck_landing/HSignDetector $(arg manager)" output="screen" required="true">
+  <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="h_sign_detector" args="load deck_landing/HSignDetector $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/h_sign_detector" value="deck_landing/HSignDetector"/>
+  <group ns="h_sign_detector">
     <rosparam command="load" file="$(find deck_landing)/config/h_sign_detector.yaml"/>
-  </node>
-  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="led_detector"
-        args="load deck_landing/LedDetector $(arg manager)" output="screen" required="true">
+  </group>
+  <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="led_detector" args="load deck_landing/LedDetector $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/led_detector" value="deck_landing/LedDetector"/>
+  <group ns="led_detector">
     <rosparam command="load" file="$(find deck_landing)/config/led_detector.yaml"/>
-  </node>
-  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="estimator"
-        args="load deck_landing/Estimator $(arg manager)" output="screen" required="true">
+  </group>
+  <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="estimator" args="load deck_landing/Estimator $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/estimator" value="deck_landing/Estimator"/>
+  <group ns="estimator">
     <rosparam command="load" file="$(find deck_landing)/config/estimator.yaml"/>
     <param name="imu_body_frame" value="$(arg imu_body_frame)"/>
     <param name="imu_world_frame" value="enu"/>
@@ -50,16 +63,20 @@
          simulator waits for. -->
     <param name="publish_on_detections" value="true"/>
     <param name="kf1/floor_offset_m" value="$(arg floor_offset)"/>
-  </node>
-  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="frame_broadcaster"
-        args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true">
+  </group>
+  <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="frame_broadcaster" args="load deck_landing/FrameBroadcaster $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/frame_broadcaster" value="deck_landing/FrameBroadcaster"/>
+  <group ns="frame_broadcaster">
     <rosparam command="load" file="$(find deck_landing)/config/frame_broadcaster.yaml"/>
-  </node>
-  <node machine="$(arg machine)" pkg="nodelet" type="nodelet" name="mission"
-        args="load deck_landing/Mission $(arg manager)" output="screen" required="true">
+  </group>
+  <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+        name="mission" args="load deck_landing/Mission $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/mission" value="deck_landing/Mission"/>
+  <group ns="mission">
     <rosparam command="load" file="$(find deck_landing)/config/mission.yaml"/>
     <rosparam command="load" file="$(find deck_landing)/config/controllers.yaml"/>
     <param name="auto_start" value="$(arg auto_start)"/>
     <param unless="$(arg land)" name="hover_settle_s" type="double" value="1000000000.0"/>
-  </node>
+  </group>
 </launch>

@@ -14,12 +14,22 @@
   <arg name="hold_until_connected" default="false"/>  <!-- lockstep: clock held until cmd and cameras connect -->
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="start_manager" default="true"/>
+  <!-- true: the manager is a deck_landing nodelet_container, which loads the simulator (and any
+       nodelet listed in MANAGER/nodelets) itself, in one process: no `nodelet load` process -->
+  <arg name="container" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
-        output="screen"/>
-  <node pkg="nodelet" type="nodelet" name="simulator" args="load deck_landing/Simulator $(arg manager)"
-        output="screen" required="true">
+  <group if="$(arg start_manager)">
+    <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="$(arg manager)"
+          args="manager" output="screen"/>
+    <node if="$(arg container)" pkg="deck_landing" type="nodelet_container" name="$(arg manager)"
+          output="screen" required="true"/>
+  </group>
+  <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="simulator"
+        args="load deck_landing/Simulator $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/simulator" value="deck_landing/Simulator"/>
+  <!-- The simulator's private parameters, the same with either way of loading it. -->
+  <group ns="simulator">
     <rosparam command="load" file="$(find deck_landing)/config/sim.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -29,6 +39,6 @@
     <param name="lockstep_timeout_s" value="$(arg lockstep_timeout)"/>
     <param name="hold_until_connected" value="$(arg hold_until_connected)"/>
     <param name="body_from_truth" value="$(arg body_from_truth)"/>
-  </node>
+  </group>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
 </launch>

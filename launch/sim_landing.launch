@@ -8,7 +8,9 @@
        rviz      start rviz (default: when DISPLAY is set) rate  real-time factor; 0 runs in lockstep as fast as it can
        auto_start  start the mission at once (else: rosservice call /mission/start)
        land      false: hover over the H and never land (the paper's hover experiments)
-       duration  simulated seconds the simulator runs (0: until stopped) -->
+       duration  simulated seconds the simulator runs (0: until stopped)
+       container true: the manager is a deck_landing nodelet_container that loads every nodelet
+                 itself (one process instead of a manager and six `nodelet load` processes) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -20,6 +22,7 @@
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="workers" default="1"/>  <!-- the nodelet manager's worker threads -->
+  <arg name="container" default="false"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
   <include file="$(find deck_landing)/launch/sim.launch">
@@ -32,6 +35,7 @@
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="hold_until_connected" value="true"/>
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="container" value="$(arg container)"/>
   </include>
   <!-- The ground computer's nodelets in the same manager: images pass by pointer. -->
   <include file="$(find deck_landing)/launch/ground.launch">
@@ -40,6 +44,7 @@
     <arg name="workers" value="$(arg workers)"/>
     <arg name="auto_start" value="$(arg auto_start)"/>
     <arg name="land" value="$(arg land)"/>
+    <arg name="container" value="$(arg container)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

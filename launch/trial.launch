@@ -10,6 +10,9 @@
   <arg name="land" default="true"/>      <!-- false: hover over the H (the hover experiments) -->
   <arg name="hover_s" default="0.0"/>    <!-- > 0: end after this long in the hover phase [sim s] -->
   <arg name="bag" default="false"/>      <!-- record the non-image topics to OUT/trial.bag -->
+  <!-- every nodelet in one nodelet_container process: no `nodelet load` process of its own, each
+       registering with the master and following /clock -->
+  <arg name="container" default="true"/>
 
   <include file="$(find deck_landing)/launch/sim_landing.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -18,6 +21,7 @@
     <arg name="rate" value="0"/>
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="land" value="$(arg land)"/>
+    <arg name="container" value="$(arg container)"/>
   </include>
   <node pkg="deck_landing" type="trial_recorder" name="trial_recorder" required="true" output="screen">
     <param name="out" value="$(arg out)"/>

@@ -1,0 +1,21 @@
+# nodelet_container: a nodelet manager that loads the nodelets of its ~nodelets parameter itself.
+add_executable(nodelet_container nodelet_container.cpp)
+target_include_directories(nodelet_container SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(nodelet_container ${catkin_LIBRARIES})
+deck_landing_warnings(nodelet_container)
+install(TARGETS nodelet_container RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_nodelet_container_node
+    ${PROJECT_SOURCE_DIR}/test/tools/nodelet_container.test
+    ${PROJECT_SOURCE_DIR}/test/tools/test_nodelet_container.cpp)
+  if(TARGET test_nodelet_container_node)
+    target_include_directories(test_nodelet_container_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_nodelet_container_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_nodelet_container_node ${PROJECT_NAME}_generate_messages_cpp
+      nodelet_container deck_landing_frame_broadcaster)
+    target_link_libraries(test_nodelet_container_node ${catkin_LIBRARIES})
+    target_compile_definitions(test_nodelet_container_node PRIVATE
+      NODELET_CONTAINER_PATH="$<TARGET_FILE:nodelet_container>")
+  endif()
+endif()
