@@ -12,15 +12,26 @@
   <arg name="lockstep_timeout" default="1.0"/>    <!-- wall seconds to wait for an answering cmd -->
   <arg name="body_from_truth" default="$(arg rviz)"/>  <!-- tf B_truth -> B when no estimator runs -->
   <arg name="hold_until_connected" default="false"/>  <!-- lockstep: clock held until cmd, cameras, IMU and sonar connect -->
+  <arg name="hold_until_subscribed" default="[]"/>  <!-- and until these of its topics have subscribers -->
   <arg name="camera_channel" default="both"/>     <!-- streaming before camera_channel selects: both | front | bottom -->
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="start_manager" default="true"/>
+  <!-- true: the manager is a deck_landing nodelet_container, which loads the simulator (and any
+       nodelet listed in MANAGER/nodelets) itself, in one process: no `nodelet load` process -->
+  <arg name="container" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
-        output="screen"/>
-  <node pkg="nodelet" type="nodelet" name="simulator" args="load deck_landing/Simulator $(arg manager)"
-        output="screen" required="true">
+  <group if="$(arg start_manager)">
+    <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="$(arg manager)"
+          args="manager" output="screen"/>
+    <node if="$(arg container)" pkg="deck_landing" type="nodelet_container" name="$(arg manager)"
+          output="screen" required="true"/>
+  </group>
+  <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="simulator"
+        args="load deck_landing/Simulator $(arg manager)" output="screen" required="true"/>
+  <param if="$(arg container)" name="$(arg manager)/nodelets/simulator" value="deck_landing/Simulator"/>
+  <!-- The simulator's private parameters, the same with either way of loading it. -->
+  <group ns="simulator">
     <rosparam command="load" file="$(find deck_landing)/config/sim.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -31,6 +42,7 @@
     <param name="hold_until_connected" value="$(arg hold_until_connected)"/>
     <param name="body_from_truth" value="$(arg body_from_truth)"/>
     <param name="camera_channel" value="$(arg camera_channel)"/>
-  </node>
+    <rosparam param="hold_until_subscribed" subst_value="true">$(arg hold_until_subscribed)</rosparam>
+  </group>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
 </launch>

@@ -10,7 +10,10 @@
        land      false: hover over the H and never land (the paper's hover experiments)
        duration  simulated seconds the simulator runs (0: until stopped)
        camera_switching  one camera streams at a time, as on the AR.Drone (the mission selects it);
-                 false: both cameras stream all the time -->
+                 false: both cameras stream all the time
+       container true: the manager is a deck_landing nodelet_container that loads every nodelet
+                 itself (one process instead of a manager and six `nodelet load` processes)
+       hold_until_subscribed  lockstep: more simulator topics the clock waits for (a recorder's) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -20,9 +23,11 @@
   <arg name="land" default="true"/>  <!-- false: hover over the H until stopped (Tables 1-2) -->
   <arg name="duration" default="0.0"/>
   <arg name="camera_switching" default="true"/>
+  <arg name="hold_until_subscribed" default="[]"/>
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="workers" default="1"/>  <!-- the nodelet manager's worker threads -->
+  <arg name="container" default="false"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
   <include file="$(find deck_landing)/launch/sim.launch">
@@ -38,6 +43,8 @@
     <!-- The mission starts on the front camera: streaming it alone from the first tick keeps the
          run independent of when the mission's (latched) selection arrives. -->
     <arg name="camera_channel" value="$(eval 'front' if camera_switching else 'both')"/>
+    <arg name="container" value="$(arg container)"/>
+    <arg name="hold_until_subscribed" value="$(arg hold_until_subscribed)"/>
   </include>
   <!-- The ground computer's nodelets in the same manager: images pass by pointer. -->
   <include file="$(find deck_landing)/launch/ground.launch">
@@ -47,6 +54,7 @@
     <arg name="auto_start" value="$(arg auto_start)"/>
     <arg name="land" value="$(arg land)"/>
     <arg name="camera_switching" value="$(arg camera_switching)"/>
+    <arg name="container" value="$(arg container)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
