@@ -1,9 +1,11 @@
 // The cameras' renderer (DESIGN.md Sec. 4): a planar deck under a pinhole camera is exactly a
-// plane-induced homography, so each frame is the floor (or sea) texture and the pad texture warped
-// with cv::warpPerspective into a preallocated 640x360 bgr8 buffer, then the LEDs' glow drawn in
-// image space (so that they stay visible from the front camera at 5 m, as the real LEDs do), then
-// exposure, blur and noise. The textures are drawn once, from the one pad description
-// (deck_landing/pad/landing_pad.h).
+// plane-induced homography, so each frame is the floor (or sea) texture warped with
+// cv::warpPerspective into a preallocated 640x360 bgr8 buffer, the pad's shapes (plate, rim, H,
+// LED discs, from the one pad description, deck_landing/pad/landing_pad.h) projected corner by
+// corner and filled anti-aliased, then the LEDs' glow drawn in image space (so that they stay
+// visible from the front camera at 5 m, as the real LEDs do), then exposure, blur and noise. The
+// floor texture is drawn once; SceneTextures::pad() is the same pad as a texture (a reference and
+// a benchmark's baseline).
 //
 // Pixel convention: a pixel's centre is at its integer coordinates, as in the geometry headers'
 // project(): the point projecting to (u, v) is drawn centred on pixel (u, v).
@@ -127,25 +129,38 @@ class CameraRenderer {
  private:
   /// The floor, everywhere but inside `covered` (which the deck overwrites; empty for nowhere).
   void drawFloor(const CameraView& view, const cv::Rect& covered, cv::Mat* out);
-  /// An axis-aligned rectangle of pixels that drawPlanarQuad certainly overwrites for that quad
-  /// (empty when none is found, or the quad crosses the near plane or faces away). `texel_m` is
-  /// the size of a base texel of `texture_levels` on the plane (textured quads only).
+  /// An axis-aligned rectangle of pixels that drawPlanarQuad (or drawPad, for the plate) certainly
+  /// overwrites for that quad (empty when none is found, or the quad crosses the near plane or
+  /// faces away).
   cv::Rect coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                       const Eigen::Vector2d& half_size_m,
-                       const std::vector<cv::Mat>* texture_levels, double texel_m) const;
+                       const Eigen::Vector2d& half_size_m) const;
+  /// A filled quad of `colour` on the plane z = 0 of `plane_pose`, centred, `half_size_m` along x,
+  /// y.
   void drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                      const Eigen::Vector2d& half_size_m,
-                      const std::vector<cv::Mat>* texture_levels,
-                      const Eigen::Matrix3d& texture_to_plane, const cv::Scalar& colour,
-                      cv::Mat* out);
+                      const Eigen::Vector2d& half_size_m, const cv::Scalar& colour, cv::Mat* out);
+  /// The polygon `shape_m` on the plane of `plane_pose` (its (x, y) [m], or pad points, x along
+  /// the H's bars, when `pad_points`), cut at the near plane, filled anti-aliased.
+  void fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                       const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
+                       const cv::Scalar& colour, cv::Mat* out);
+  /// The plate, its rim, the H and the LEDs' unlit discs, as polygons.
+  void drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose, cv::Mat* out);
   void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
                 const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
   void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
 
   std::shared_ptr<const SceneTextures> textures_;
   int width_px_, height_px_;
-  cv::Mat floor_half_;      // the floor at half resolution, upsampled into the frame
-  cv::Mat scratch_, mask_;  // for quads that cross the camera's near plane
+  cv::Mat floor_half_;  // the floor at half resolution, upsampled into the frame
+  cv::Mat scratch_;     // the floor's upsampled bands
+  struct PadShape {
+    std::vector<Eigen::Vector2d> corners_m;  // in the pad's frame [m]
+    cv::Scalar colour;
+  };
+  std::vector<PadShape> pad_shapes_;           // plate, plate inside its rim, H, LED discs
+  std::vector<Eigen::Vector2d> shape_m_;       // a quad being drawn, on its plane [m]
+  std::vector<Eigen::Vector3d> shape_camera_;  // and in the camera frame
+  std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);
   std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
   double noise_bank_std_ = -1.0;
   bool floor_drawn_ = true;

@@ -32,7 +32,11 @@ constexpr double kShiftScale = 1 << kShiftBits;
 constexpr int kNoiseMarginPx = 48;
 constexpr int kNoiseBanks = 3;
 
-const cv::Vec3b kLedCore(30, 30, 255);  // bgr: saturated red, passes R > 150, G < 80, B < 80
+const cv::Vec3b kLedCore(30, 30, 255);         // bgr: saturated red, passes R > 150, G < 80, B < 80
+const cv::Scalar kPlateColour(236, 238, 240);  // bgr: the white plate
+const cv::Scalar kRimColour(170, 170, 170);    // its rim
+const cv::Scalar kHColour(28, 28, 28);         // the black H
+constexpr int kDiscSides = 24;                 // an LED's disc as a polygon
 const cv::Vec3d kLedGlow(50.0, 50.0, 255.0);
 
 cv::Matx33d toCv(const Eigen::Matrix3d& m) {
@@ -70,15 +74,6 @@ cv::Mat greyGrain(cv::RNG* rng, const cv::Size& size, int cell_px, double std_de
   }
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
   return bgr;
-}
-
-// The level of `levels` with about one texel per pixel for a quad covering `area_px` on screen.
-int mipLevel(const std::vector<cv::Mat>& levels, double area_px) {
-  const cv::Mat& base = levels.front();
-  const double texels_per_px =
-      std::sqrt(static_cast<double>(base.cols) * base.rows / std::max(area_px, 1.0));
-  return std::clamp(static_cast<int>(std::floor(std::log2(std::max(texels_per_px, 1.0)))), 0,
-                    static_cast<int>(levels.size()) - 1);
 }
 
 // The span [*left, *right] of row y (any real y) inside the convex polygon; false if the row misses
@@ -176,10 +171,9 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   const double ppm = params_.pad_texture_pixels_per_m;
   const int side = std::max(8, static_cast<int>(std::lround(pad.plate_size_m * ppm)));
   cv::Mat plate(side, side, CV_8UC3);
-  plate.setTo(cv::Scalar(236, 238, 240));
+  plate.setTo(kPlateColour);
   cv::subtract(plate, greyGrain(&grain, plate.size(), 8, 4.0), plate);
-  cv::rectangle(plate, cv::Rect(0, 0, side, side), cv::Scalar(170, 170, 170),
-                2);  // the plate's rim
+  cv::rectangle(plate, cv::Rect(0, 0, side, side), kRimColour, 2);  // the plate's rim
   const double c = 0.5 * (side - 1);
   auto toTexture = [&](const Eigen::Vector2d& p) {
     return cv::Point(static_cast<int>(std::lround((c + p.y() * ppm) * kShiftScale)),
@@ -188,8 +182,8 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   std::vector<cv::Point> outline;
   for (const Eigen::Vector2d& corner : pad.hOutline())
     outline.push_back(toTexture(corner));
-  cv::fillPoly(plate, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(28, 28, 28),
-               cv::LINE_AA, kShiftBits);
+  cv::fillPoly(plate, std::vector<std::vector<cv::Point>>{outline}, kHColour, cv::LINE_AA,
+               kShiftBits);
   for (const Eigen::Vector2d& led : pad.ledCentres()) {
     cv::circle(
         plate, toTexture(led), static_cast<int>(std::lround(pad.led_radius_m * ppm * kShiftScale)),
@@ -254,9 +248,28 @@ CameraRenderer::CameraRenderer(std::shared_ptr<const SceneTextures> textures, in
     throw std::invalid_argument("CameraRenderer: no textures");
   if (width_px_ <= 0 || height_px_ <= 0)
     throw std::invalid_argument("CameraRenderer: empty image");
+  // The pad's shapes, in drawing order, in the pad's frame (x along the H's bars) [m].
+  const SceneParams& sp = textures_->params();
+  const deck_landing::pad::LandingPad& pad = sp.pad;
+  auto square = [](double h) {
+    return std::vector<Eigen::Vector2d>{Eigen::Vector2d(-h, -h), Eigen::Vector2d(h, -h),
+                                        Eigen::Vector2d(h, h), Eigen::Vector2d(-h, h)};
+  };
+  const double half = 0.5 * pad.plate_size_m;
+  const double rim_m = 2.0 / sp.pad_texture_pixels_per_m;  // the texture's two-pixel rim
+  pad_shapes_.push_back({square(half), kRimColour});
+  pad_shapes_.push_back({square(half - rim_m), kPlateColour});
+  pad_shapes_.push_back({pad.hOutline(), kHColour});
+  for (const Eigen::Vector2d& led : pad.ledCentres()) {
+    PadShape disc{{}, cv::Scalar(kLedCore[0], kLedCore[1], kLedCore[2])};
+    for (int k = 0; k < kDiscSides; ++k) {
+      const double a = 2.0 * M_PI * k / kDiscSides;
+      disc.corners_m.push_back(led + pad.led_radius_m * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    pad_shapes_.push_back(disc);
+  }
   floor_half_.create((height_px_ + 1) / 2, (width_px_ + 1) / 2, CV_8UC3);
   scratch_.create(height_px_, width_px_, CV_8UC3);
-  mask_.create(height_px_, width_px_, CV_8UC1);
 }
 
 bool CameraRenderer::project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
@@ -324,46 +337,21 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
 }
 
 cv::Rect CameraRenderer::coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                                     const Eigen::Vector2d& half_size_m,
-                                     const std::vector<cv::Mat>* texture_levels,
-                                     double texel_m) const {
+                                     const Eigen::Vector2d& half_size_m) const {
   const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
   if (!((plane_in_camera.inverse().translation()).z() > 0.0))
     return cv::Rect();  // seen from below: not drawn
   const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
-  auto image = [&](const Eigen::Vector2d& half, std::vector<Eigen::Vector2d>* polygon) {
-    for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector3d p =
-          plane_in_camera * Eigen::Vector3d(sx[i] * half.x(), sy[i] * half.y(), 0.0);
-      if (!(p.z() >= kNearPlaneM))
-        return false;  // crossing the near plane: drawn clipped, never assumed to cover
-      const Eigen::Vector3d h = view.intrinsics * p;
-      polygon->push_back(h.head<2>() / h.z());
-    }
-    return true;
-  };
   std::vector<Eigen::Vector2d> polygon;
-  if (!image(half_size_m, &polygon))
-    return cv::Rect();
-  // A textured quad writes only the pixels whose bilinear footprint lies inside its texture at
-  // the level drawPlanarQuad picks: keep two of that level's texels (and one more of the base)
-  // away from the plate's edge.
-  double margin_m = 0.0;
-  if (texture_levels) {
-    double area_px = 0.0;
-    for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector2d& a = polygon[i];
-      const Eigen::Vector2d& b = polygon[(i + 1) % 4];
-      area_px += a.x() * b.y() - b.x() * a.y();
-    }
-    margin_m =
-        (std::ldexp(2.0, mipLevel(*texture_levels, 0.5 * std::fabs(area_px))) + 1.0) * texel_m;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p =
+        plane_in_camera * Eigen::Vector3d(sx[i] * half_size_m.x(), sy[i] * half_size_m.y(), 0.0);
+    if (!(p.z() >= kNearPlaneM))
+      return cv::Rect();  // crossing the near plane: drawn clipped, never assumed to cover
+    const Eigen::Vector3d h = view.intrinsics * p;
+    polygon.push_back(h.head<2>() / h.z());
   }
-  const Eigen::Vector2d inner = half_size_m - Eigen::Vector2d::Constant(margin_m);
-  if (inner.minCoeff() <= 0.0)
-    return cv::Rect();
-  polygon.clear();
-  image(inner, &polygon);
+  // A filled quad (the pad's rim is part of the plate) covers all of its inside.
   // The largest rectangle found over a grid of rows: for a convex polygon, the span common to the
   // rows [ya, yb] is the intersection of the two end rows' spans. Two more pixels on every side
   // cover the anti-aliased edge of a filled quad.
@@ -402,88 +390,50 @@ cv::Rect CameraRenderer::coveredRect(const CameraView& view, const Eigen::Isomet
 }
 
 void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                                    const Eigen::Vector2d& half_size_m,
-                                    const std::vector<cv::Mat>* texture_levels,
-                                    const Eigen::Matrix3d& texture_to_plane,
-                                    const cv::Scalar& colour, cv::Mat* out) {
+                                    const Eigen::Vector2d& half_size_m, const cv::Scalar& colour,
+                                    cv::Mat* out) {
+  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  shape_m_.clear();
+  for (int i = 0; i < 4; ++i)
+    shape_m_.emplace_back(sx[i] * half_size_m.x(), sy[i] * half_size_m.y());
+  fillPlanarShape(view, plane_pose, shape_m_, false, colour, out);
+}
+
+void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                                     const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
+                                     const cv::Scalar& colour, cv::Mat* out) {
   const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
-  // Seen from below (the camera under the plane), the quad shows its underside: not drawn.
+  // Seen from below (the camera under the plane), the plane shows its underside: not drawn.
   if (!((plane_in_camera.inverse().translation()).z() > 0.0))
     return;
-  std::vector<Eigen::Vector3d> corners;
-  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
-  for (int i = 0; i < 4; ++i) {
-    corners.push_back(plane_in_camera *
-                      Eigen::Vector3d(sx[i] * half_size_m.x(), sy[i] * half_size_m.y(), 0.0));
+  shape_camera_.clear();
+  for (const Eigen::Vector2d& p : shape_m) {
+    shape_camera_.push_back(plane_in_camera *
+                            (pad_points ? padPointInDeck(p) : Eigen::Vector3d(p.x(), p.y(), 0.0)));
   }
-  const std::vector<Eigen::Vector3d> clipped = clipNear(corners);
+  // Straight edges stay straight under a pinhole: the shape is its corners' projections, cut at
+  // the near plane first where it crosses it.
+  const std::vector<Eigen::Vector3d> clipped = clipNear(shape_camera_);
   if (clipped.size() < 3)
     return;
-  const bool was_clipped = clipped.size() != 4 || corners[0].z() < kNearPlaneM ||
-                           corners[1].z() < kNearPlaneM || corners[2].z() < kNearPlaneM ||
-                           corners[3].z() < kNearPlaneM;
-  std::vector<cv::Point> polygon;
-  double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+  std::vector<cv::Point>& polygon = shape_px_.front();
+  polygon.clear();
   for (const Eigen::Vector3d& p : clipped) {
     const Eigen::Vector3d h = view.intrinsics * p;
-    const double u = h.x() / h.z(), v = h.y() / h.z();
-    u_min = std::min(u_min, u);
-    u_max = std::max(u_max, u);
-    v_min = std::min(v_min, v);
-    v_max = std::max(v_max, v);
-    polygon.emplace_back(static_cast<int>(std::lround(std::clamp(u, -1e5, 1e5) * kShiftScale)),
-                         static_cast<int>(std::lround(std::clamp(v, -1e5, 1e5) * kShiftScale)));
+    polygon.emplace_back(
+        static_cast<int>(std::lround(std::clamp(h.x() / h.z(), -1e5, 1e5) * kShiftScale)),
+        static_cast<int>(std::lround(std::clamp(h.y() / h.z(), -1e5, 1e5) * kShiftScale)));
   }
-  const cv::Rect image(0, 0, out->cols, out->rows);
-  const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(std::floor(std::max(u_min, -1.0))) - 1,
-                                          static_cast<int>(std::floor(std::max(v_min, -1.0))) - 1),
-                                cv::Point(static_cast<int>(std::ceil(std::min(u_max, 1e5))) + 2,
-                                          static_cast<int>(std::ceil(std::min(v_max, 1e5))) + 2)) &
-                       image;
-  if (roi.empty())
-    return;
-  if (!texture_levels) {
-    cv::fillConvexPoly(*out, polygon, colour, cv::LINE_AA, kShiftBits);
-    return;
-  }
-  // The mip level with about one texel per pixel.
-  double area_px = 0.0;
-  for (size_t i = 0; i < polygon.size(); ++i) {
-    const cv::Point& a = polygon[i];
-    const cv::Point& b = polygon[(i + 1) % polygon.size()];
-    area_px += (static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y);
-  }
-  area_px = std::fabs(0.5 * area_px) / (kShiftScale * kShiftScale);
-  const int level = mipLevel(*texture_levels, area_px);
-  const cv::Mat* texture = &(*texture_levels)[level];
-  Eigen::Matrix3d level_to_base = Eigen::Matrix3d::Identity();
-  level_to_base(0, 0) = level_to_base(1, 1) = std::ldexp(1.0, level);
-  // H = K [r1 r2 t] (texture -> plane), shifted to the region of interest.
-  Eigen::Matrix3d plane_to_camera;
-  plane_to_camera.col(0) = plane_in_camera.linear().col(0);
-  plane_to_camera.col(1) = plane_in_camera.linear().col(1);
-  plane_to_camera.col(2) = plane_in_camera.translation();
-  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-  shift(0, 2) = -roi.x;
-  shift(1, 2) = -roi.y;
-  const cv::Matx33d h =
-      toCv(shift * view.intrinsics * plane_to_camera * texture_to_plane * level_to_base);
-  cv::Mat target = (*out)(roi);
-  if (!was_clipped) {
-    // The whole quad is in front: pixels outside it map outside the texture and stay untouched.
-    cv::warpPerspective(*texture, target, h, roi.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-    return;
-  }
-  // Crossing the near plane: pixels beyond the plane's horizon would map to a mirrored texture, so
-  // only the clipped polygon is copied.
-  cv::Mat scratch = scratch_(cv::Rect(0, 0, roi.width, roi.height));
-  cv::Mat mask = mask_(cv::Rect(0, 0, roi.width, roi.height));
-  cv::warpPerspective(*texture, scratch, h, roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-  mask.setTo(0);
-  for (cv::Point& p : polygon)
-    p -= cv::Point(roi.x * (1 << kShiftBits), roi.y * (1 << kShiftBits));
-  cv::fillConvexPoly(mask, polygon, cv::Scalar(255), cv::LINE_8, kShiftBits);
-  scratch.copyTo(target, mask);
+  cv::fillPoly(*out, shape_px_, colour, cv::LINE_AA, kShiftBits);
+}
+
+void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                             cv::Mat* out) {
+  // The plate, its rim, the H and the LEDs' unlit discs as polygons, filled anti-aliased: the same
+  // picture as the pad texture (SceneTextures::pad()) warped into the view, exact at any distance
+  // and several times cheaper than resampling a texture over most of the frame.
+  for (const PadShape& shape : pad_shapes_)
+    fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out);
 }
 
 void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
@@ -566,23 +516,18 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
   const Eigen::Vector2d plate_half(half_plate, half_plate);
   // What the deck certainly covers needs no floor underneath; what the plate covers, no deck
   // surface either (the larger of the two rectangles is kept: the floor is the costly part).
-  const cv::Rect under_plate =
-      pad_visible ? coveredRect(view, deck_pose, plate_half, &textures_->padLevels(),
-                                1.0 / sp.pad_texture_pixels_per_m)
-                  : cv::Rect();
+  const cv::Rect under_plate = pad_visible ? coveredRect(view, deck_pose, plate_half) : cv::Rect();
   const cv::Rect under_surface =
-      deck_surface ? coveredRect(view, deck_pose, surface_half, nullptr, 0.0) : cv::Rect();
+      deck_surface ? coveredRect(view, deck_pose, surface_half) : cv::Rect();
   const cv::Rect frame(0, 0, width_px_, height_px_);
   floor_drawn_ = under_plate != frame && under_surface != frame;
   if (floor_drawn_)
     drawFloor(view, under_surface.area() > under_plate.area() ? under_surface : under_plate, out);
   if (deck_surface && under_plate != frame) {
-    drawPlanarQuad(view, deck_pose, surface_half, nullptr, Eigen::Matrix3d::Identity(),
-                   cv::Scalar(92, 96, 98), out);
+    drawPlanarQuad(view, deck_pose, surface_half, cv::Scalar(92, 96, 98), out);
   }
   if (pad_visible) {
-    drawPlanarQuad(view, deck_pose, plate_half, &textures_->padLevels(),
-                   textures_->padTextureToDeck(), cv::Scalar(), out);
+    drawPad(view, deck_pose, out);
     const Eigen::Vector3d normal = deck_pose.linear().col(2);
     for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
       drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
