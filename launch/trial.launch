@@ -9,7 +9,8 @@
   <arg name="lockstep_timeout" default="1.0"/>
   <arg name="land" default="true"/>      <!-- false: hover over the H (the hover experiments) -->
   <arg name="hover_s" default="0.0"/>    <!-- > 0: end after this long in the hover phase [sim s] -->
-  <arg name="bag" default="false"/>      <!-- record the non-image topics to OUT/trial.bag -->
+  <arg name="bag" default="false"/>      <!-- record the sensor inputs and the mission's outputs to
+                                              OUT/trial.bag (the truth and estimate: trial.csv) -->
   <!-- every nodelet in one nodelet_container process: no `nodelet load` process of its own, each
        registering with the master and following /clock -->
   <arg name="container" default="true"/>
@@ -34,6 +35,6 @@
     <param name="seed" value="$(arg seed)"/>
   </node>
   <node if="$(arg bag)" pkg="rosbag" type="record" name="trial_bag"
-        args="-O $(arg out)/trial.bag /mission_status /state_estimate /cmd /led_detection
-              /h_detection /imu /sonar /ground_truth/drone /ground_truth/deck /tf"/>
+        args="-O $(arg out)/trial.bag /mission_status /cmd /camera_channel /led_detection
+              /h_detection /imu /sonar"/>
 </launch>
