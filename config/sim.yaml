@@ -10,6 +10,8 @@ hold_until_connected: false # lockstep: hold the clock until cmd has a publisher
                              # the IMU and the sonar a subscriber (sim_landing.launch sets it: every run starts alike)
 hold_until_subscribed: []    # with hold_until_connected, these topics of the simulator too (trial.launch:
                              # the recorder's ground_truth/drone and ground_truth/deck)
+opencv_threads: 1            # cv::setNumThreads for the whole process (the nodelet manager): 1 keeps
+                             # OpenCV's pool from spinning beside the render thread; <= 0: OpenCV's default
 camera_channel: both         # video channel until camera_channel selects one: both, front or bottom
                              # (the AR.Drone streams one camera at a time; the mission selects it)
 duration_s: 0.0              # stop stepping after this much simulated time; 0 runs forever [s]

@@ -152,6 +152,13 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   stream_front_ = channel != "bottom";
   stream_bottom_ = channel != "front";
 
+  // OpenCV's threads, for the whole process: the simulator renders on a thread of its own beside
+  // the detectors (rendering ahead), and OpenCV's pool splitting each warp and blur over the cores
+  // as well only made the threads spin against each other (measured: loop_rtf 28 with the pool,
+  // 31 without; two campaign trials side by side, 2.9 s against 2.65 s each).
+  const int opencv_threads = private_nh_.param("opencv_threads", 1);
+  if (opencv_threads > 0)
+    cv::setNumThreads(opencv_threads);
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
       sim_->stepsPerCameraFrame(),

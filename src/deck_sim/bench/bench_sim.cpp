@@ -12,7 +12,7 @@
 //                     config/scenarios/landing_moving.yaml, with the paper's sensor envelope:
 //                     noise, blur, 0.1 s latency, so frames are rendered ahead on their thread),
 //                     the bottom camera alone streaming (the video channel of hover and landing),
-//                     OpenCV's default threads. Baseline: sim_rtf_rendering.
+//                     one OpenCV thread (as the nodelet sets it). Baseline: sim_rtf_rendering.
 //   render_ms_front   median milliseconds per 640x360 frame of the front camera over a moving deck.
 //   render_ms_bottom  the same for the bottom camera.
 //                     Baseline: a bare cv::warpPerspective of the pad texture into a 640x360 frame.
@@ -97,7 +97,6 @@ int main(int argc, char** argv) {
   const std::string scenario_path =
       argc > 2 ? argv[2] : std::string(DECK_SIM_SCENARIO_DIR) + "/landing_moving.yaml";
   const Scenario streaming_scenario = loadScenario(scenario_path);
-  const int default_threads = cv::getNumThreads();
   cv::setNumThreads(1);
 
   const double baseline_rtf = realTimeFactor(simulated_s, Cameras::kDropped);
@@ -109,10 +108,8 @@ int main(int argc, char** argv) {
   print("sim_rtf_rendering", rendering_rtf, "sim s / wall s",
         "both cameras rendered every frame (two consumers); baseline: sim_rtf, idle cameras", rtf,
         "none (issue 3's >= 200 is for no consumers)");
-  cv::setNumThreads(default_threads);  // as in the nodelet manager
   const double streaming_rtf =
       realTimeFactor(simulated_s, Cameras::kBottomOnly, streaming_scenario);
-  cv::setNumThreads(1);
   print("sim_rtf_streaming", streaming_rtf, "sim s / wall s",
         "the bottom camera alone streaming, the scenario's envelope; baseline: sim_rtf_rendering",
         rendering_rtf, "none (the ceiling of issue 6's loop_rtf)");
