@@ -7,9 +7,9 @@ publish_on_detections: false   # instead: one estimate per camera tick, once bot
                                # tick are in (sim_landing.launch sets it for lockstep runs)
 one_camera_per_tick: false     # with publish_on_detections: one camera streams at a time (the
                                # mission's camera switching), so a tick's first detection completes it
-clock_from_stamps: false       # the clock the filters see: the later of ROS time and the newest
-                               # input stamp within future_tolerance_s (ground.launch sets it:
-                               # under /clock a loaded machine's clock lags the sensors' stamps)
+clock_from_stamps: false       # the clock the filters see: the newest input stamp within
+                               # future_tolerance_s (on the timer: or ROS time, if later); ground.launch
+                               # sets it: under /clock a loaded machine's clock lags the sensors' stamps
 frame_id: L                    # header.frame_id of state_estimate
 imu_world_frame: enu           # the IMU's orientation is relative to: enu (REP-103) or ned (frame L)
 imu_body_frame: flu            # ... of its body frame: flu (REP-103 base_link) or frd (frame B)

@@ -556,6 +556,15 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
       header.stamp = stamp(f.stamp_s);
       header.seq = static_cast<std::uint32_t>(f.sequence);
       header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
+      // camera_info first: a node taking the camera model from it (the estimator) then has it
+      // before the detection of the same frame, whichever thread runs the detector.
+      ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
+      if (info_pub.getNumSubscribers() > 0) {
+        sensor_msgs::CameraInfoPtr info =
+            boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
+        info->header = header;
+        info_pub.publish(info);
+      }
       if (!f.image.empty()) {
         image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
         if (pub.getNumSubscribers() > 0) {
@@ -563,13 +572,6 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
           image->header = header;
           pub.publish(image);
         }
-      }
-      ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
-      if (info_pub.getNumSubscribers() > 0) {
-        sensor_msgs::CameraInfoPtr info =
-            boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
-        info->header = header;
-        info_pub.publish(info);
       }
     }
   }

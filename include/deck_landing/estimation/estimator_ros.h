@@ -33,9 +33,10 @@ struct EstimatorRosParams {
   /// the AR.Drone's single video channel), so a tick has one frame and its first detection
   /// completes it.
   bool one_camera_per_tick = false;
-  /// Take the clock the core sees as the later of ROS time and the newest input stamp within the
-  /// future tolerance: under /clock the sensors' stamps are the simulator's own time, and this
-  /// process's reading of /clock can fall seconds behind them on a loaded machine.
+  /// Take the clock the core sees from the newest input stamp within the future tolerance (with
+  /// the timer, the later of that and ROS time): under /clock the sensors' stamps are the
+  /// simulator's own time, and this process's reading of /clock can fall seconds behind them on a
+  /// loaded machine, or run ahead of them by a tick.
   bool clock_from_stamps = false;
   std::string frame_id = "L";  ///< header.frame_id of state_estimate
   /// How the IMU's orientation and vectors are expressed: world "enu" (REP-103) or "ned" (L);
@@ -72,6 +73,9 @@ class EstimatorRos {
   /// publish_on_detections: publishes once every detection stream has reached `stamp` (with
   /// one_camera_per_tick: once one has).
   void publishIfTickComplete(const ros::Time& stamp);
+  /// clock_from_stamps: the time the filters see [s] (the newest plausible stamp; on the timer,
+  /// ROS time if it is later). Called with mutex_ held.
+  double filterClock() const;
   /// The time [s] the core is given with an input stamped `stamp_s` (see clock_from_stamps);
   /// called with mutex_ held.
   double inputClock(double stamp_s);

@@ -306,8 +306,7 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
   double now_s;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    now_s = params_.clock_from_stamps ? std::max(ros::Time::now().toSec(), stamp_clock_s_)
-                                      : ros::Time::now().toSec();
+    now_s = params_.clock_from_stamps ? filterClock() : ros::Time::now().toSec();
   }
   ros::Time now;
   now.fromSec(now_s);
@@ -388,11 +387,20 @@ double EstimatorRos::inputClock(double stamp_s) {
     return clock_s;
   // Only a stamp within the tolerance of the time so far advances it: a wild stamp is still
   // rejected. It advances it before the input is given its time, so that an input is never given
-  // a time before its own stamp: whether this process's /clock thread has already taken the
-  // tick's /clock then makes no difference, and a lockstep run is the same every time.
+  // a time before its own stamp.
   if (std::isfinite(stamp_s) && stamp_s <= std::max(clock_s, stamp_clock_s_) + future_tolerance_s_)
     stamp_clock_s_ = std::max(stamp_clock_s_, stamp_s);
-  return std::max(clock_s, stamp_clock_s_);
+  return filterClock();
+}
+
+double EstimatorRos::filterClock() const {
+  // Publishing on detections, nothing here runs on ROS time: the stamps alone are the clock, so
+  // that whether this process's /clock thread has taken a tick's /clock yet (a lockstep simulator
+  // runs ahead over ticks without a frame) makes no difference, and a lockstep run is the same
+  // every time. On the timer, ROS time also counts: it must not run ahead of what the filters saw.
+  if (params_.publish_on_detections)
+    return stamp_clock_s_;
+  return std::max(ros::Time::now().toSec(), stamp_clock_s_);
 }
 
 void EstimatorRos::onTimer(const ros::TimerEvent&) {
