@@ -1,6 +1,8 @@
 #include "deck_sim/ros/simulator.h"
 
 #include <algorithm>
+
+#include <boost/make_shared.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -471,10 +473,14 @@ void SimulatorRos::loop() {
 }
 
 void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
+  // Every message of the loop goes out as a shared pointer: roscpp hands one to a subscriber in
+  // this process at once, in publish order, while a message published by value waits in the poll
+  // thread's publish queue, where the image published after it overtook it (the estimator saw a
+  // frame's detection before the IMU of its tick, and a lockstep run depended on thread timing).
   // The clock first, so that a node receiving a message stamped now_s already has that time.
   rosgraph_msgs::Clock clock;
   clock.clock = stamp(now_s);
-  clock_pub_.publish(clock);
+  clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
 
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (const TruthSample& truth : out.truth) {
@@ -491,12 +497,12 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     odom.twist.twist.angular.x = truth.drone.angular_velocity_body_radps.x();
     odom.twist.twist.angular.y = truth.drone.angular_velocity_body_radps.y();
     odom.twist.twist.angular.z = truth.drone.angular_velocity_body_radps.z();
-    odom_pub_.publish(odom);
+    odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(odom));
 
     geometry_msgs::PoseStamped deck;
     deck.header = odom.header;
     deck.pose = toPose(truth.deck.pose);
-    deck_pub_.publish(deck);
+    deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
 
     geometry_msgs::TransformStamped t;
     t.header = odom.header;
@@ -535,7 +541,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     imu.linear_acceleration.z = s.linear_acceleration_mps2.z();
     const double a2 = std::max(1e-6, std::pow(scenario.imu.accel_noise_std_mps2, 2));
     imu.linear_acceleration_covariance = {a2, 0, 0, 0, a2, 0, 0, 0, a2};
-    imu_pub_.publish(imu);
+    imu_pub_.publish(boost::make_shared<sensor_msgs::Imu>(imu));
   }
   for (const SonarSample& s : out.sonar) {
     sensor_msgs::Range range;
@@ -546,7 +552,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     range.min_range = scenario.sonar.min_range_m;
     range.max_range = scenario.sonar.max_range_m;
     range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
-    sonar_pub_.publish(range);
+    sonar_pub_.publish(boost::make_shared<sensor_msgs::Range>(range));
   }
   // camera_info for every tick, rendered or idle; the image only for a rendered frame.
   for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {

@@ -117,6 +117,26 @@ class CampaignQuick(unittest.TestCase):
         self.assertAlmostEqual(s["error"]["yaw_deg"]["max_abs"], max(map(abs, yaw_errors)),
                                places=6)
 
+    def test_a_trial_repeats_row_for_row(self):
+        """Lockstep: a trial run again alone, with another trial beside it no more, gives the same
+        truth and the same estimates at every stamp both recorded (the recorder's latest-value
+        columns, phase and detections, follow TCP arrival; wall_s is the wall clock)."""
+        first = os.path.join(self.out, "landing_stationary", "seed_1", "trial.csv")
+        again = tempfile.mkdtemp(prefix="campaign_repeat_")
+        scenario = os.path.join(PKG_DIR, "config", "scenarios", "landing_stationary.yaml")
+        subprocess.run([os.path.join(PKG_DIR, "scripts", "run_trial"), scenario, "1", again,
+                        "150", "300", "bag:=true"], check=True, timeout=400,
+                       capture_output=True)
+        a = {r["t"]: r for r in rows(first)}
+        b = {r["t"]: r for r in rows(os.path.join(again, "trial.csv"))}
+        common = sorted(set(a) & set(b))
+        self.assertGreater(len(common), 100)
+        columns = [c for c in a[common[0]] if c.startswith(("true_", "est_", "deck_"))]
+        self.assertIn("est_x_l", columns)
+        for t in common:
+            for c in columns:
+                self.assertEqual(a[t][c], b[t][c], "%s at t = %.2f s" % (c, t))
+
 
 if __name__ == "__main__":
     rostest.rosrun("deck_landing", "campaign_quick", CampaignQuick)

@@ -24,6 +24,7 @@
 #include <ros/ros.h>
 #include <std_msgs/UInt64.h>
 #include <boost/bind/bind.hpp>
+#include <boost/make_shared.hpp>
 #include <boost/thread/recursive_mutex.hpp>
 
 #include "deck_landing/vision/ros_image.h"
@@ -122,7 +123,8 @@ class DetectorRos {
         std::lock_guard<std::mutex> lock(detector_mutex_);
         fillRejected(detector_->params(), &detection);
       }
-      detection_pub_.publish(detection);
+      // Shared: delivered in this process at once, in order (the simulator's publish() says why).
+      detection_pub_.publish(boost::make_shared<Detection>(detection));
       return;
     }
     const cv::Mat frame = bgrView(*image, &rgb_buffer_);
@@ -136,7 +138,7 @@ class DetectorRos {
       result_ = {};
     }
     fillDetection(result_, &detection);
-    detection_pub_.publish(detection);
+    detection_pub_.publish(boost::make_shared<Detection>(detection));
 
     // Lazy: the annotated copy costs nothing while nobody listens.
     if (debug_pub_.getNumSubscribers() > 0) {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <boost/make_shared.hpp>
 #include <std_msgs/UInt64.h>
 #include <std_msgs/UInt64MultiArray.h>
 #include <Eigen/Geometry>
@@ -422,7 +423,8 @@ void EstimatorRos::publishEstimate(double now_s, const ros::Time& stamp) {
     ROS_ERROR_THROTTLE(5.0, "estimator: dropped a non-finite estimate (%lu so far)",
                        static_cast<unsigned long>(non_finite_outputs_));
   } else {
-    estimate_pub_.publish(msg);
+    // Shared: delivered in this process at once, in order (deck_sim's publish() says why).
+    estimate_pub_.publish(boost::make_shared<StateEstimate>(msg));
   }
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_report_).toSec() >= 1.0) {

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <boost/make_shared.hpp>
 #include <geometry_msgs/PointStamped.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/UInt64.h>
@@ -208,9 +209,9 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
   const mission::MissionOutput out = machine_.step(makeInput(now));
   last_step_time_ = now;
   if (out.send_takeoff)
-    takeoff_pub_.publish(std_msgs::Empty());
+    takeoff_pub_.publish(boost::make_shared<std_msgs::Empty>());
   if (out.send_land)
-    land_pub_.publish(std_msgs::Empty());
+    land_pub_.publish(boost::make_shared<std_msgs::Empty>());
 
   AttitudeCommand cmd;
   double altitude_setpoint_m = out.altitude_target_m;
@@ -272,9 +273,11 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
                       machine_.params().stale_timeout_s);
   }
   // The switch first: a lockstep simulator takes it before the command that answers its tick.
+  // Both go out as shared pointers, delivered in this process at once and in order (a message
+  // published by value waits in the poll thread's queue, where another topic's can overtake it).
   publishCamera(cmd_stamp);
   if (publish_cmd || out.estimate_stale)
-    cmd_pub_.publish(cmd);
+    cmd_pub_.publish(boost::make_shared<AttitudeCommand>(cmd));
   if (publish_cmd && std::isfinite(altitude_setpoint_m) && setpoint_pub_.getNumSubscribers() > 0) {
     geometry_msgs::PointStamped setpoint;  // lazy: for plots of altitude against its reference
     setpoint.header.stamp = cmd_stamp;
@@ -296,7 +299,7 @@ void Mission::publishHover(const ros::Time& stamp) {
   AttitudeCommand cmd;  // zero attitude and vertical speed: the inner loops hold
   cmd.header.stamp = stamp;
   cmd.header.frame_id = "B";
-  cmd_pub_.publish(cmd);
+  cmd_pub_.publish(boost::make_shared<AttitudeCommand>(cmd));
 }
 
 void Mission::publishCamera(const ros::Time& stamp) {
@@ -305,7 +308,7 @@ void Mission::publishCamera(const ros::Time& stamp) {
   CameraChannel channel;
   channel.header.stamp = stamp;
   channel.channel = static_cast<std::uint8_t>(machine_.camera());
-  camera_pub_.publish(channel);
+  camera_pub_.publish(boost::make_shared<CameraChannel>(channel));
   camera_published_ = true;
   published_camera_ = machine_.camera();
   ROS_INFO("mission: looking through the %s camera", mission::cameraName(published_camera_));
