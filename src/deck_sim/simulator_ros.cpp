@@ -81,6 +81,9 @@ sensor_msgs::CameraInfo cameraInfo(const CameraView& view, const std::string& fr
   return info;
 }
 
+// Publisher queues of the topics a slow subscriber over TCP may read.
+constexpr std::uint32_t kTcpQueue = 2000;
+
 // The topics ~hold_until_subscribed may name.
 const char* const kHoldableTopics[] = {"imu",
                                        "sonar",
@@ -189,10 +192,13 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       cameraInfo(bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity()),
                  bottom_optical_frame_);
   frames_rendered_pub_ = private_nh_.advertise<std_msgs::UInt64>("frames_rendered", 1, true);
-  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 50);
-  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 20);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/drone", 50);
-  deck_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("ground_truth/deck", 50);
+  // Deep queues: in lockstep the simulator outpaces a subscriber over TCP (a trial's Python
+  // recorder, rosbag) by far, and a publisher drops what such a subscriber has not read yet (seen:
+  // 7 simulated seconds of a trial's rows gone). In this process messages are handed over at once.
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", kTcpQueue);
+  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", kTcpQueue);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/drone", kTcpQueue);
+  deck_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("ground_truth/deck", kTcpQueue);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);

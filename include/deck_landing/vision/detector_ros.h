@@ -72,7 +72,8 @@ class DetectorRos {
   void start(std::unique_ptr<Detector> detector, const std::string& image_topic,
              const std::string& detection_topic) {
     detector_ = std::move(detector);
-    detection_pub_ = nh_.advertise<Detection>(detection_topic, 10);
+    // Deep: a lockstep run outpaces a subscriber over TCP (a trial's recorder).
+    detection_pub_ = nh_.advertise<Detection>(detection_topic, 2000);
     bad_images_pub_ = private_nh_.advertise<std_msgs::UInt64>("bad_images", 1, true);
     debug_pub_ = transport_.advertise(detection_topic + "/debug_image", 1);
     // The server starts from the parameters loaded (same names) and may retune them later.

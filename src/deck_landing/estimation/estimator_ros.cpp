@@ -5,10 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <boost/make_shared.hpp>
 #include <std_msgs/UInt64.h>
 #include <std_msgs/UInt64MultiArray.h>
 #include <Eigen/Geometry>
+#include <boost/make_shared.hpp>
 
 #include "deck_landing/geometry/frames.h"
 #include "deck_landing/ros/message_checks.h"
@@ -212,7 +212,9 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
       params.approach.gate_nis, params.kf1.sonar_gate_nis, params.kf2.gate_nis, params.horizon_s,
       params_.imu_world_frame.c_str(), params_.imu_body_frame.c_str(), params_.publish_rate_hz);
 
-  estimate_pub_ = nh.advertise<StateEstimate>("state_estimate", 10);
+  // Deep: a lockstep run outpaces a subscriber over TCP (a trial's recorder), and a publisher drops
+  // what such a subscriber has not read yet. In this process messages are handed over at once.
+  estimate_pub_ = nh.advertise<StateEstimate>("state_estimate", 2000);
   rejected_pub_ = private_nh.advertise<std_msgs::UInt64MultiArray>("rejected_inputs", 1, true);
   clock_resets_pub_ = private_nh.advertise<std_msgs::UInt64>("clock_resets", 1, true);
   reportRejections();  // latch the zeros so that the topics exist from the start

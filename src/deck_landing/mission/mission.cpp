@@ -4,11 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <boost/make_shared.hpp>
 #include <geometry_msgs/PointStamped.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/UInt64.h>
 #include <visualization_msgs/Marker.h>
+#include <boost/make_shared.hpp>
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/control/param_loading.h"
@@ -87,15 +87,17 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
       p.safe_end == mission::SafeEnd::kHover ? "hover" : "land in place",
       auto_start_ ? "on" : "off", camera_switching_ ? "on" : "off");
 
-  cmd_pub_ = nh_.advertise<AttitudeCommand>("cmd", 10);
+  // Deep queues: a lockstep run outpaces a subscriber over TCP (a trial's recorder, rosbag), and a
+  // publisher drops what such a subscriber has not read yet.
+  cmd_pub_ = nh_.advertise<AttitudeCommand>("cmd", 2000);
   takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1);
   land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
-  status_pub_ = nh_.advertise<MissionStatus>("mission_status", 10, true);
+  status_pub_ = nh_.advertise<MissionStatus>("mission_status", 2000, true);
   if (camera_switching_)
     camera_pub_ = nh_.advertise<CameraChannel>("camera_channel", 1, true);
   phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
-  setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 10);
+  setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 2000);
   start_srv_ = private_nh_.advertiseService("start", &Mission::onStart, this);
   abort_srv_ = private_nh_.advertiseService("abort", &Mission::onAbort, this);
   reset_srv_ = private_nh_.advertiseService("reset", &Mission::onReset, this);
