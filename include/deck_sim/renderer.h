@@ -87,21 +87,18 @@ class SceneTextures {
   /// Throws std::invalid_argument naming a bad parameter.
   explicit SceneTextures(const SceneParams& params);
   const SceneParams& params() const { return params_; }
-  const cv::Mat& pad() const { return pad_levels_.front(); }  ///< bgr8, the plate seen from above
-  /// The pad texture and its pyramid (cv::pyrDown): level k's pixel (c, r) is level 0's (2^k c, 2^k
-  /// r).
-  const std::vector<cv::Mat>& padLevels() const { return pad_levels_; }
+  /// bgr8, the plate seen from above: the pad the renderer draws as polygons, as a texture (a
+  /// reference picture, and bench_sim's baseline warp).
+  const cv::Mat& pad() const { return pad_; }
   const cv::Mat& floor() const { return floor_; }  ///< bgr8
-  /// Texture pixel (column, row, 1) -> deck-plane point (x_deck, y_deck, 1) [m].
-  const Eigen::Matrix3d& padTextureToDeck() const { return pad_to_deck_; }
   /// Texture pixel (column, row, 1) -> floor point (x_N, y_N, 1) [m].
   const Eigen::Matrix3d& floorTextureToPlane() const { return floor_to_plane_; }
 
  private:
   SceneParams params_;
-  std::vector<cv::Mat> pad_levels_;
+  cv::Mat pad_;
   cv::Mat floor_;
-  Eigen::Matrix3d pad_to_deck_, floor_to_plane_;
+  Eigen::Matrix3d floor_to_plane_;
 };
 
 /// Renders one camera's frames into buffers it owns; allocates nothing per frame (the buffers are
@@ -157,9 +154,9 @@ class CameraRenderer {
     std::vector<Eigen::Vector2d> corners_m;  // in the pad's frame [m]
     cv::Scalar colour;
   };
-  std::vector<PadShape> pad_shapes_;           // plate, plate inside its rim, H, LED discs
-  std::vector<Eigen::Vector2d> shape_m_;       // a quad being drawn, on its plane [m]
-  std::vector<Eigen::Vector3d> shape_camera_;  // and in the camera frame
+  std::vector<PadShape> pad_shapes_;      // plate, plate inside its rim, H, LED discs
+  std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
+  std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);
   std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
   double noise_bank_std_ = -1.0;

@@ -48,18 +48,18 @@ cv::Matx33d toCv(const Eigen::Matrix3d& m) {
 }
 
 // Sutherland-Hodgman against z >= kNearPlaneM, for a convex polygon in the camera frame.
-std::vector<Eigen::Vector3d> clipNear(const std::vector<Eigen::Vector3d>& polygon) {
-  std::vector<Eigen::Vector3d> out;
+// Into `out` (cleared first; its capacity is kept from frame to frame).
+void clipNear(const std::vector<Eigen::Vector3d>& polygon, std::vector<Eigen::Vector3d>* out) {
+  out->clear();
   for (size_t i = 0; i < polygon.size(); ++i) {
     const Eigen::Vector3d& a = polygon[i];
     const Eigen::Vector3d& b = polygon[(i + 1) % polygon.size()];
     const bool a_in = a.z() >= kNearPlaneM, b_in = b.z() >= kNearPlaneM;
     if (a_in)
-      out.push_back(a);
+      out->push_back(a);
     if (a_in != b_in)
-      out.push_back(a + (b - a) * ((kNearPlaneM - a.z()) / (b.z() - a.z())));
+      out->push_back(a + (b - a) * ((kNearPlaneM - a.z()) / (b.z() - a.z())));
   }
-  return out;
 }
 
 // Grey (equal in the three channels) Gaussian grain of `std_dev` grey levels, smooth over
@@ -189,19 +189,7 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
         plate, toTexture(led), static_cast<int>(std::lround(pad.led_radius_m * ppm * kShiftScale)),
         cv::Scalar(kLedCore[0], kLedCore[1], kLedCore[2]), cv::FILLED, cv::LINE_AA, kShiftBits);
   }
-  // Mip levels: a distant plate is drawn from a texture of about its size on screen, filtered
-  // rather than aliased (the H keeps its shape for the detector) and cheaper to read.
-  pad_levels_.push_back(plate);
-  while (pad_levels_.back().cols > 16) {
-    cv::Mat down;
-    cv::pyrDown(pad_levels_.back(), down);
-    pad_levels_.push_back(down);
-  }
-  // Texture (column, row) -> deck (x, y): x_deck = y_pad = (column - c) / ppm, y_deck = x_pad =
-  // (c - row) / ppm.
-  pad_to_deck_ << 1.0 / ppm, 0.0, -c / ppm,  //
-      0.0, -1.0 / ppm, c / ppm,              //
-      0.0, 0.0, 1.0;
+  pad_ = plate;
 
   // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves.
   const double fppm = params_.floor_texture_pixels_per_m;
@@ -413,7 +401,8 @@ void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isomet
   }
   // Straight edges stay straight under a pinhole: the shape is its corners' projections, cut at
   // the near plane first where it crosses it.
-  const std::vector<Eigen::Vector3d> clipped = clipNear(shape_camera_);
+  clipNear(shape_camera_, &shape_clipped_);
+  const std::vector<Eigen::Vector3d>& clipped = shape_clipped_;
   if (clipped.size() < 3)
     return;
   std::vector<cv::Point>& polygon = shape_px_.front();

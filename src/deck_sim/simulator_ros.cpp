@@ -1,6 +1,7 @@
 #include "deck_sim/ros/simulator.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include <boost/make_shared.hpp>
 #include <cmath>
@@ -129,14 +130,15 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       if (extra[i].getType() != XmlRpc::XmlRpcValue::TypeString)
         throw std::invalid_argument(bad);
       const std::string topic = static_cast<std::string>(extra[i]);
-      if (std::find(std::begin(kHoldableTopics), std::end(kHoldableTopics), topic) ==
-          std::end(kHoldableTopics)) {
+      const auto known = std::find(std::begin(kHoldableTopics), std::end(kHoldableTopics), topic);
+      if (known == std::end(kHoldableTopics)) {
+        std::string names;
+        for (const char* name : kHoldableTopics)
+          names += (names.empty() ? "" : ", ") + std::string(name);
         throw std::invalid_argument("parameter ~hold_until_subscribed: '" + topic +
-                                    "' is not one of imu, sonar, ground_truth/drone, "
-                                    "ground_truth/deck, front_camera/camera_info, "
-                                    "bottom_camera/camera_info");
+                                    "' is not one of " + names);
       }
-      hold_topics_.push_back(topic);
+      hold_topics_.push_back(static_cast<std::size_t>(known - std::begin(kHoldableTopics)));
     }
   }
   duration_s_ = private_nh_.param("duration_s", 0.0);
@@ -206,19 +208,12 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
   rejected_channels_pub_ =
       private_nh_.advertise<std_msgs::UInt64>("rejected_camera_channels", 1, true);
-  const std::pair<const char*, ros::Publisher*> holdable[] = {
-      {"imu", &imu_pub_},
-      {"sonar", &sonar_pub_},
-      {"ground_truth/drone", &odom_pub_},
-      {"ground_truth/deck", &deck_pub_},
-      {"front_camera/camera_info", &front_info_pub_},
-      {"bottom_camera/camera_info", &bottom_info_pub_}};
-  for (const std::string& topic : hold_topics_) {
-    for (const auto& h : holdable) {
-      if (topic == h.first)
-        hold_publishers_.push_back(h.second);
-    }
-  }
+  // In the order of kHoldableTopics.
+  const ros::Publisher* const holdable[] = {&imu_pub_,  &sonar_pub_,      &odom_pub_,
+                                            &deck_pub_, &front_info_pub_, &bottom_info_pub_};
+  static_assert(std::size(holdable) == std::size(kHoldableTopics), "one publisher per name");
+  for (const std::size_t index : hold_topics_)
+    hold_publishers_.push_back(holdable[index]);
   cmd_sub_ =
       nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
   takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);

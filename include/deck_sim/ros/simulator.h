@@ -81,7 +81,7 @@ class SimulatorRos {
   bool hold_until_connected_ = false;
   /// ~hold_until_subscribed: more topics of this node the hold waits for (e.g. a recorder's
   /// ground_truth/drone), and their publishers.
-  std::vector<std::string> hold_topics_;
+  std::vector<std::size_t> hold_topics_;  // indices into the holdable topics
   std::vector<const ros::Publisher*> hold_publishers_;
   double duration_s_ = 0.0;
   bool body_from_truth_ = false;
