@@ -14,6 +14,8 @@ frame_id: L                    # header.frame_id of state_estimate
 imu_world_frame: enu           # the IMU's orientation is relative to: enu (REP-103) or ned (frame L)
 imu_body_frame: flu            # ... of its body frame: flu (REP-103 base_link) or frd (frame B)
 use_camera_info: true          # take the camera models from front_/bottom_camera/camera_info
+max_clock_lead_s: 1.0          # an input stamped more than this ahead of this node's clock is rejected
+                               # (from_future) and never advances the stamp clock [s]
 
 # Approach stage (front camera, LEDs)
 approach_model: exact          # exact: tilted, rolled pinhole with roll and pitch; paper: Eqs. 14-18

@@ -7,6 +7,8 @@ camera_switching: true         # publish camera_channel: one camera at a time, f
                                # ends, then bottom (the AR.Drone's video channel; Sec. 4.4.2)
 status_rate_hz: 10.0           # mission_status also at this rate [Hz]
 watchdog_rate_hz: 20.0         # stale-estimate check and hover command rate [Hz]
+max_clock_lead_s: 1.0          # an estimate or detection stamped more than this ahead of this node's
+                               # clock is rejected (counted on ~rejected_estimates) [s]
 
 search_altitude_m: 2.0         # climb to and search at [m] (Sec. 4.4.2)
 hover_altitude_m: 1.0          # c of the altitude planner, and the go-around target [m]
@@ -30,6 +32,9 @@ safe_end: hover                # after too many go-arounds: "hover" where it is,
 land_in_place_speed_mps: 0.3   # safe_end land: descent speed until the commit height [m/s]
 stale_timeout_s: 0.2           # estimate older than this: hover command [s]
 detection_timeout_s: 0.3       # a detection older than this does not count [s]
+future_tolerance_s: 0.1        # an estimate or detection stamped this much ahead of the step is not fresh [s]
+min_plausible_altitude_m: -0.2 # an estimated height z_l outside [min, max] is no altitude: never
+max_plausible_altitude_m: 10.0 # commits a landing or counts as touchdown [m] (the sonar reads 0.02-6 m)
 takeoff_repeat_s: 1.0          # re-send takeoff this often until airborne [s]
 land_repeat_s: 1.0             # re-send land this often until touchdown [s]
 touchdown_height_m: 0.08       # after land: at or below this is touched down [m]

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "deck_landing/StateEstimate.h"
+#include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
 
@@ -22,7 +23,7 @@ class FrameBroadcaster {
   FrameBroadcaster(const FrameBroadcaster&) = delete;
   FrameBroadcaster& operator=(const FrameBroadcaster&) = delete;
 
-  /// Estimates rejected so far because a field was NaN or inf.
+  /// Estimates rejected so far: a field NaN or inf, or physically implausible.
   std::uint64_t rejectedCount() const { return rejected_count_; }
 
  private:
@@ -37,6 +38,7 @@ class FrameBroadcaster {
   ros::Publisher rejected_pub_;
   tf2_ros::TransformBroadcaster broadcaster_;
   std::uint64_t rejected_count_ = 0;
+  CallbackGuard guard_{"frame_broadcaster"};  ///< contains an exception in the callback
 };
 
 }  // namespace deck_landing

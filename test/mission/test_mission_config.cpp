@@ -16,7 +16,8 @@ TEST(MissionConfig, MatchesTheDefaults) {
   dm::MissionParams defaults;
   std::set<std::string> known = {
       "approach_controller", "landing_controller", "auto_start", "status_rate_hz",
-      "watchdog_rate_hz",    "max_go_arounds",     "safe_end",   "camera_switching"};
+      "watchdog_rate_hz",    "max_go_arounds",     "safe_end",   "camera_switching",
+      "max_clock_lead_s"};
   dm::visitFields(defaults, [&](const std::string& name, double& value) {
     known.insert(name);
     const YAML::Node entry = config[name];

@@ -14,8 +14,10 @@
 // starts from the approach stage's estimate (when recent), so the handover does not jump.
 //
 // Inputs are rejected (and counted by source and reason) when a field is NaN or inf, a range is
-// zero or negative or outside the sonar's limits, a stamp lies in the future or beyond the horizon,
-// or the innovation gate fails. A clock that goes backward (a simulator restart) resets the
+// zero or negative or outside the sonar's limits (never wider than the configured ones), a value
+// is physically impossible (a body rate beyond 35 rad/s, a specific force beyond 16 g, an angle
+// outside its range, a detection outside the image), a stamp lies in the future or beyond the
+// horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets the
 // filters. No estimate ever carries a NaN.
 //
 // Time: seconds on the caller's clock (sim time under /clock), passed in. ROS-free: Eigen and std.
@@ -70,6 +72,12 @@ struct EstimatorParams {
 
 // ---- inputs
 // --------------------------------------------------------------------------------------
+
+/// Physical limits of the inputs: beyond them a sample is no measurement (counted implausible).
+constexpr double kMaxBodyRateRadps = 35.0;       ///< 2000 deg/s, the widest MEMS gyro range
+constexpr double kMaxSpecificForceMps2 = 160.0;  ///< 16 g, the widest MEMS accelerometer range
+/// A detection may lie this far outside the image (sub-pixel fits at the border) [px].
+constexpr double kDetectionMarginPx = 2.0;
 
 /// One IMU sample. Angles are those of B relative to L (Eq. 6); vectors are in B.
 struct ImuSample {
@@ -155,6 +163,7 @@ enum class RejectReason {
   kGated,          ///< the innovation gate (chi-square) rejected it
   kGeometry,       ///< the pixel's ray does not reach the deck plane
   kNotReady,       ///< a filter it needs has no estimate yet (no sonar or IMU)
+  kImplausible,    ///< finite but physically impossible (see the add* calls)
   kCount
 };
 const char* inputSourceName(
@@ -194,6 +203,9 @@ class Estimator {
   bool addSonar(const SonarSample& sample, double now_s);
   bool addLedDetection(const LedDetectionSample& sample, double now_s);
   bool addHDetection(const HDetectionSample& sample, double now_s);
+  /// Counts an input that the caller rejected before it became a sample (e.g. an IMU message
+  /// whose quaternion is not a unit one), so that every rejection shows in one table.
+  void countRejection(InputSource source, RejectReason reason) { rejections_.add(source, reason); }
 
   /// The estimate at `now_s` (the filters are predicted to it). Never NaN.
   Estimate estimate(double now_s);

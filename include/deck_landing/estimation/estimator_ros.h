@@ -2,6 +2,10 @@
 // the sonar, both detections and both camera_infos, publishes deck_landing/StateEstimate on a timer
 // in ROS time (sim time under /clock). The tf N -> L -> B comes from the FrameBroadcaster nodelet
 // listening to the same state_estimate (see launch/estimator.launch).
+//
+// Private topics (all std_msgs, latched): ~rejected_inputs (UInt64MultiArray: inputs rejected, by
+// source and reason), ~clock_resets, ~implausible_estimates (estimates dropped as physically
+// impossible: the filters reset), ~callback_exceptions (exceptions contained in callbacks).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +23,7 @@
 #include "deck_landing/LedDetection.h"
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/estimation/estimator.h"
+#include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
 
@@ -44,7 +49,13 @@ struct EstimatorRosParams {
   std::string imu_world_frame = "enu";
   std::string imu_body_frame = "flu";
   bool use_camera_info = true;  ///< take the camera models from camera_info when it is valid
+  /// An input stamped later than this node's clock by more than this is from the future: it is
+  /// rejected, and it neither advances the stamp clock nor completes a tick [s].
+  double max_clock_lead_s = 1.0;
 };
+
+/// Why an IMU message gave no sample.
+enum class ImuRefusal { kNoOrientation, kNotUnitQuaternion };
 
 class EstimatorRos {
  public:
@@ -55,10 +66,10 @@ class EstimatorRos {
   EstimatorRos(const EstimatorRos&) = delete;
   EstimatorRos& operator=(const EstimatorRos&) = delete;
 
-  /// Converts an IMU message to the core's sample (B relative to L, vectors in B). False when the
-  /// message has no orientation.
+  /// Converts an IMU message to the core's sample (B relative to L, vectors in B). False (and
+  /// `refusal` says why) when the message has no orientation or its quaternion is not a unit one.
   static bool toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
-                       estimation::ImuSample* sample);
+                       estimation::ImuSample* sample, ImuRefusal* refusal = nullptr);
   /// The estimate as a message.
   static StateEstimate toMessage(const estimation::Estimate& estimate, const std::string& frame_id);
 
@@ -70,6 +81,14 @@ class EstimatorRos {
   void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
+  /// Subscribes `Handler` run inside guard_.
+  template <typename Message,
+            void (EstimatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
+  ros::Subscriber subscribeGuarded(ros::NodeHandle& nh, const std::string& topic,
+                                   std::uint32_t queue_size, const ros::TransportHints& hints);
+  static void publishCount(ros::Publisher& publisher, std::uint64_t count);
+  /// False for a stamp more than max_clock_lead_s ahead of this node's clock.
+  bool stampUsable(const ros::Time& stamp) const;
   /// publish_on_detections: publishes once every detection stream has reached `stamp` (with
   /// one_camera_per_tick: once one has).
   void publishIfTickComplete(const ros::Time& stamp);
@@ -92,6 +111,8 @@ class EstimatorRos {
   std::uint64_t reported_clock_resets_ = 0;
   std::uint64_t imu_without_orientation_ = 0;
   std::uint64_t non_finite_outputs_ = 0;
+  std::uint64_t implausible_outputs_ = 0;
+  CallbackGuard guard_;
   bool counters_published_ = false;
   ros::WallTime last_report_;
   bool front_info_applied_ = false;
@@ -101,7 +122,7 @@ class EstimatorRos {
   double future_tolerance_s_ = 0.02;  ///< the core's future tolerance [s]
 
   ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
-  ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_;
+  ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_, exceptions_pub_, implausible_pub_;
   ros::Timer timer_;
 };
 

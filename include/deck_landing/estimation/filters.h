@@ -164,6 +164,7 @@ class AttitudeAltitudeFilter {
   double heightAboveDeckRate() const;
 
  private:
+  void wrapRoll();
   void predictVertical(double dt_s);
 
   AttitudeAltitudeParams params_;

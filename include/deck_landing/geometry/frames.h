@@ -7,10 +7,17 @@
 // ROS-free: Eigen and std only.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace deck_landing {
 namespace geometry {
+
+/// Plausible cameras: a camera_info outside these is a wrong or hostile message, not a lens.
+constexpr int kMaxImageSidePx = 16384;             ///< width or height [px]
+constexpr double kMinFieldOfViewRad = M_PI / 180.0;  ///< 1 degree
+constexpr double kMaxFieldOfViewRad = 170.0 * M_PI / 180.0;
 
 /// Euler angles of B relative to L, in the order of Eq. 6 (yaw, then pitch, then roll).
 struct EulerAngles {

@@ -7,7 +7,9 @@
 // stale), takeoff, land (std_msgs/Empty), mission_status (on every change and at
 // status_rate_hz), camera_channel (deck_landing/CameraChannel, latched: the camera the phase looks
 // through, on every switch, when ~camera_switching is true). Private: ~rejected_estimates
-// (std_msgs/UInt64, latched), ~altitude_setpoint (geometry_msgs/PointStamped in L: the reference
+// (std_msgs/UInt64, latched: estimates with a NaN or inf, implausible, or stamped more than
+// ~max_clock_lead_s ahead of this node's clock), ~callback_exceptions (std_msgs/UInt64, latched:
+// exceptions contained in callbacks), ~altitude_setpoint (geometry_msgs/PointStamped in L: the reference
 // (0, 0, z_d) of the estimate's (x_l, y_l, z_l), published with each command that has an altitude
 // set-point), services ~start, ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml;
 // the controllers' under ~approach/ and ~landing/ (config/controllers.yaml).
@@ -27,6 +29,7 @@
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/control/flight_controller.h"
 #include "deck_landing/mission/state_machine.h"
+#include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
 
@@ -43,7 +46,7 @@ class Mission {
   Mission(const Mission&) = delete;
   Mission& operator=(const Mission&) = delete;
 
-  /// Estimates rejected so far because a field was NaN or inf.
+  /// Estimates rejected so far: a field NaN or inf, implausible, or stamped from the future.
   std::uint64_t rejectedCount() const { return rejected_count_; }
   mission::Phase phase() const { return machine_.phase(); }
 
@@ -70,6 +73,16 @@ class Mission {
   /// last published.
   void publishCamera(const ros::Time& stamp);
   bool estimateStale(const ros::Time& now) const;
+  /// Counts and reports a rejected estimate; the hover command, stamped `now`.
+  void rejectEstimate(const char* why, const ros::Time& now);
+  /// False (counted) for a detection stamped more than max_clock_lead_s_ ahead of `now`.
+  bool detectionStampUsable(const ros::Time& stamp, const ros::Time& now);
+  /// Runs `callback` inside guard_; publishes ~callback_exceptions when it threw.
+  template <typename Callback>
+  void guarded(const char* where, Callback&& callback);
+  template <bool (Mission::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
+  bool guardedService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  void publishExceptionCount();
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
@@ -100,6 +113,12 @@ class Mission {
   mission::MissionOutput last_output_;
   ros::Time last_step_time_;
   std::uint64_t rejected_count_ = 0;
+  std::uint64_t rejected_detections_ = 0;
+  /// ~max_clock_lead_s: a stamp later than this node's clock by more is from the future [s]. In
+  /// lockstep the steps follow the estimates' stamps, which may run a tick or two ahead of this
+  /// process's reading of /clock.
+  double max_clock_lead_s_ = 1.0;
+  CallbackGuard guard_;
 
   ros::Subscriber estimate_sub_;
   ros::Subscriber leds_sub_;
@@ -111,6 +130,7 @@ class Mission {
   ros::Publisher camera_pub_;
   ros::Publisher phase_marker_pub_;  ///< ~phase_marker: the phase as text above the drone (lazy)
   ros::Publisher rejected_pub_;
+  ros::Publisher exceptions_pub_;
   ros::Publisher setpoint_pub_;
   ros::ServiceServer start_srv_;
   ros::ServiceServer abort_srv_;

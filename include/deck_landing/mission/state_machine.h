@@ -21,7 +21,10 @@
 //   The mission never calls land above the commit height unless the H is in view (the landing
 //   controller may ask earlier while it sees the H), and never on a stale estimate.
 // - the estimate older than stale_timeout_s (0.2 s) in flight -> the hover command (zero attitude,
-//   zero vertical speed) whatever the phase; transitions that need the altitude wait.
+//   zero vertical speed) whatever the phase; transitions that need the altitude wait. An estimate
+//   or detection stamped more than future_tolerance_s ahead of the step is not fresh either, and
+//   an altitude outside [min_plausible_altitude_m, max_plausible_altitude_m] is not valid: land
+//   is never called on a garbage estimate.
 // - takeoff not airborne within takeoff_timeout_s, or the LEDs not found within
 //   search_timeout_s (> 0) -> aborted.
 // - requests: start (idle only), abort (in flight -> aborted, hover where it is), reset (any
@@ -113,6 +116,14 @@ struct MissionParams {
   double land_in_place_speed_mps = 0.3;  ///< safe end kLandInPlace descent speed [m/s], > 0
   double stale_timeout_s = 0.2;          ///< estimate older than this -> hover command [s]
   double detection_timeout_s = 0.3;      ///< a detection older than this does not count [s]
+  /// An estimate or detection stamped later than the step's time by more than this is not
+  /// fresh: a stamp from the future is a wrong clock or a hostile message, never news [s].
+  double future_tolerance_s = 0.1;
+  /// An altitude (z_l) outside [min_plausible_altitude_m, max_plausible_altitude_m] is not an
+  /// altitude: the mission treats the estimate's altitude as invalid (no commit, no touchdown,
+  /// no transition that needs it) [m]. The sonar reads 0.02-6 m.
+  double min_plausible_altitude_m = -0.2;
+  double max_plausible_altitude_m = 10.0;
   double takeoff_repeat_s = 1.0;         ///< re-send takeoff this often until airborne [s]
   double land_repeat_s = 1.0;            ///< re-send land this often until touchdown [s]
   double touchdown_height_m = 0.08;      ///< after land: at or below this is touched down [m]
@@ -205,6 +216,11 @@ class MissionStateMachine {
   void enter(Phase phase, const std::string& reason, double time_s);
   void transition(const MissionInput& in, bool estimate_fresh);
   bool fresh(const DetectionSample& sample, double time_s) const;
+  /// `stamp_s` at most `timeout_s` old at `time_s` and not from the future (see
+  /// future_tolerance_s); false for non-finite values.
+  bool recent(double stamp_s, double time_s, double timeout_s) const;
+  /// The estimate's altitude is valid and within the plausible range.
+  bool altitudePlausible(const EstimateSample& estimate) const;
   double unseenFor(double last_seen_s, double time_s) const;
   void goAroundOrSafeEnd(double time_s);
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);

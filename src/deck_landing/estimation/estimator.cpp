@@ -10,6 +10,12 @@ namespace deck_landing {
 namespace estimation {
 
 namespace {
+/// A detected pixel within the image (and kDetectionMarginPx around it).
+bool insideImage(double u_px, double v_px, int width_px, int height_px) {
+  return u_px >= -kDetectionMarginPx && u_px <= width_px + kDetectionMarginPx &&
+         v_px >= -kDetectionMarginPx && v_px <= height_px + kDetectionMarginPx;
+}
+
 
 constexpr double kGravity = 9.80665;         // [m/s^2]
 constexpr double kUnknownVariance = 1e4;     // reported for a component never estimated
@@ -104,6 +110,8 @@ const char* rejectReasonName(RejectReason reason) {
       return "geometry";
     case RejectReason::kNotReady:
       return "not_ready";
+    case RejectReason::kImplausible:
+      return "implausible";
     default:
       return "unknown";
   }
@@ -311,6 +319,15 @@ bool Estimator::addImu(const ImuSample& s, double now_s) {
     rejections_.add(InputSource::kImu, RejectReason::kNonFinite);
     return false;
   }
+  const bool plausible =
+      std::fabs(s.roll_rad) <= M_PI + 1e-9 && std::fabs(s.pitch_rad) <= M_PI_2 + 1e-9 &&
+      std::fabs(s.yaw_rad) <= M_PI + 1e-9 &&
+      (!s.has_rates || s.body_rates_radps.lpNorm<Eigen::Infinity>() <= kMaxBodyRateRadps) &&
+      (!s.has_specific_force || s.specific_force_mps2.norm() <= kMaxSpecificForceMps2);
+  if (!plausible) {
+    rejections_.add(InputSource::kImu, RejectReason::kImplausible);
+    return false;
+  }
   if (!admit(InputSource::kImu, s.stamp_s, now_s))
     return false;
   if (!imu_history_.empty() && s.stamp_s <= imu_history_.back().stamp_s) {
@@ -382,11 +399,13 @@ bool Estimator::addSonar(const SonarSample& s, double now_s) {
     rejections_.add(InputSource::kSonar, RejectReason::kBadRange);
     return false;
   }
+  // The sensor's own limits may narrow the configured ones, never widen them: a message claiming
+  // a 1e300 m range is not a sonar.
   double min_range = params_.sonar_min_range_m, max_range = params_.sonar_max_range_m;
   if (std::isfinite(s.min_range_m) && std::isfinite(s.max_range_m) && s.min_range_m >= 0.0 &&
       s.max_range_m > s.min_range_m) {
-    min_range = s.min_range_m;
-    max_range = s.max_range_m;
+    min_range = std::max(min_range, s.min_range_m);
+    max_range = std::min(max_range, s.max_range_m);
   }
   if (s.range_m < min_range || s.range_m > max_range) {
     rejections_.add(InputSource::kSonar, RejectReason::kOutOfRange);
@@ -408,6 +427,11 @@ bool Estimator::addSonar(const SonarSample& s, double now_s) {
 
 bool Estimator::addLedDetection(const LedDetectionSample& s, double now_s) {
   const bool finite = !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px));
+  if (finite && s.found &&
+      !insideImage(s.u_px, s.v_px, params_.front_camera.width_px, params_.front_camera.height_px)) {
+    rejections_.add(InputSource::kLed, RejectReason::kImplausible);
+    return false;
+  }
   if (!admitDetection(InputSource::kLed, s.stamp_s, finite, s.found, kf1_.verticalInitialised(),
                       now_s))
     return false;
@@ -489,6 +513,13 @@ PositionPrior Estimator::approachPrior() const {
 bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
   const bool finite =
       !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px) && std::isfinite(s.angle_rad));
+  if (finite && s.found &&
+      (!insideImage(s.u_px, s.v_px, params_.bottom_camera.width_px,
+                    params_.bottom_camera.height_px) ||
+       std::fabs(s.angle_rad) > 2.0 * M_PI)) {
+    rejections_.add(InputSource::kH, RejectReason::kImplausible);
+    return false;
+  }
   if (!admitDetection(InputSource::kH, s.stamp_s, finite, s.found,
                       kf1_.verticalInitialised() && kf1_.attitudeInitialised(), now_s))
     return false;

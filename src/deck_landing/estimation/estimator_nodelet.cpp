@@ -14,7 +14,7 @@ class EstimatorNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       impl_ = std::make_unique<EstimatorRos>(getNodeHandle(), getPrivateNodeHandle());
-    } catch (const std::invalid_argument& error) {
+    } catch (const std::exception& error) {
       NODELET_FATAL("%s", error.what());
       throw;
     }

@@ -12,6 +12,7 @@
 
 #include "deck_landing/geometry/frames.h"
 #include "deck_landing/ros/message_checks.h"
+#include "deck_landing/ros/safe_time.h"
 
 namespace deck_landing {
 
@@ -103,6 +104,7 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
   load(pnh, "imu_world_frame", &r->imu_world_frame);
   load(pnh, "imu_body_frame", &r->imu_body_frame);
   load(pnh, "use_camera_info", &r->use_camera_info);
+  load(pnh, "max_clock_lead_s", &r->max_clock_lead_s);
 
   std::string why;
   if (!p->isValid(&why)) {
@@ -115,6 +117,9 @@ void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParam
   if (!std::isfinite(r->publish_rate_hz) || r->publish_rate_hz < 20.0 ||
       r->publish_rate_hz > 1000.0)
     throw std::invalid_argument("estimator: parameter ~publish_rate_hz must lie in [20, 1000] Hz");
+  if (!std::isfinite(r->max_clock_lead_s) || r->max_clock_lead_s < p->future_tolerance_s)
+    throw std::invalid_argument(
+        "estimator: parameter ~max_clock_lead_s must be a number >= ~future_tolerance_s [s]");
   if (r->frame_id.empty())
     throw std::invalid_argument("estimator: parameter ~frame_id must not be empty");
   if (r->imu_world_frame != "enu" && r->imu_world_frame != "ned")
@@ -134,13 +139,24 @@ Eigen::Matrix3d bodyToImuBody(const std::string& body_frame) {
 }  // namespace
 
 bool EstimatorRos::toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
-                            est::ImuSample* sample) {
+                            est::ImuSample* sample, ImuRefusal* refusal) {
   // REP-145: a covariance starting with -1 means the field is not provided.
-  if (msg.orientation_covariance[0] == -1.0)
+  if (msg.orientation_covariance[0] == -1.0) {
+    if (refusal)
+      *refusal = ImuRefusal::kNoOrientation;
     return false;
+  }
   sample->stamp_s = msg.header.stamp.toSec();
   Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
-  q.normalize();  // a NaN stays NaN: the core rejects it
+  // An orientation is a unit quaternion; a zero one would read as roll pi, yaw pi/2. A NaN falls
+  // through to the core, which counts it as non-finite.
+  constexpr double kUnitTolerance = 0.01;
+  if (std::fabs(q.norm() - 1.0) > kUnitTolerance) {
+    if (refusal)
+      *refusal = ImuRefusal::kNotUnitQuaternion;
+    return false;
+  }
+  q.normalize();
   Eigen::Matrix3d world_to_local = Eigen::Matrix3d::Identity();
   if (params.imu_world_frame == "enu")
     world_to_local = geometry::rotationLocalToInertial().transpose();
@@ -170,7 +186,7 @@ bool EstimatorRos::toSample(const sensor_msgs::Imu& msg, const EstimatorRosParam
 
 StateEstimate EstimatorRos::toMessage(const est::Estimate& e, const std::string& frame_id) {
   StateEstimate msg;
-  msg.header.stamp.fromSec(std::max(0.0, e.stamp_s));
+  msg.header.stamp = ros_time::timeFromSeconds(e.stamp_s);
   msg.header.frame_id = frame_id;
   msg.stage = static_cast<std::uint8_t>(e.stage);
   msg.x_l = e.x_l_m;
@@ -197,7 +213,7 @@ StateEstimate EstimatorRos::toMessage(const est::Estimate& e, const std::string&
   return msg;
 }
 
-EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
+EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : guard_("estimator") {
   est::EstimatorParams params;
   loadParams(private_nh, &params, &params_);
   estimator_ = std::make_unique<est::Estimator>(params);
@@ -217,29 +233,66 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
   estimate_pub_ = nh.advertise<StateEstimate>("state_estimate", 2000);
   rejected_pub_ = private_nh.advertise<std_msgs::UInt64MultiArray>("rejected_inputs", 1, true);
   clock_resets_pub_ = private_nh.advertise<std_msgs::UInt64>("clock_resets", 1, true);
+  exceptions_pub_ = private_nh.advertise<std_msgs::UInt64>("callback_exceptions", 1, true);
+  implausible_pub_ = private_nh.advertise<std_msgs::UInt64>("implausible_estimates", 1, true);
   reportRejections();  // latch the zeros so that the topics exist from the start
 
+  // Every callback runs inside guard_: an exception is counted and reported, never the end of
+  // the nodelet manager.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  imu_sub_ = nh.subscribe("imu", 200, &EstimatorRos::onImu, this, hints);
-  sonar_sub_ = nh.subscribe("sonar", 20, &EstimatorRos::onSonar, this, hints);
-  led_sub_ = nh.subscribe("led_detection", 10, &EstimatorRos::onLed, this, hints);
-  h_sub_ = nh.subscribe("h_detection", 10, &EstimatorRos::onH, this, hints);
+  imu_sub_ = subscribeGuarded<sensor_msgs::Imu, &EstimatorRos::onImu>(nh, "imu", 200, hints);
+  sonar_sub_ = subscribeGuarded<sensor_msgs::Range, &EstimatorRos::onSonar>(nh, "sonar", 20, hints);
+  led_sub_ =
+      subscribeGuarded<LedDetection, &EstimatorRos::onLed>(nh, "led_detection", 10, hints);
+  h_sub_ = subscribeGuarded<HSignDetection, &EstimatorRos::onH>(nh, "h_detection", 10, hints);
   if (params_.use_camera_info) {
-    front_info_sub_ = nh.subscribe("front_camera/camera_info", 1, &EstimatorRos::onFrontInfo, this);
-    bottom_info_sub_ =
-        nh.subscribe("bottom_camera/camera_info", 1, &EstimatorRos::onBottomInfo, this);
+    front_info_sub_ = subscribeGuarded<sensor_msgs::CameraInfo, &EstimatorRos::onFrontInfo>(
+        nh, "front_camera/camera_info", 1, ros::TransportHints());
+    bottom_info_sub_ = subscribeGuarded<sensor_msgs::CameraInfo, &EstimatorRos::onBottomInfo>(
+        nh, "bottom_camera/camera_info", 1, ros::TransportHints());
   }
   // A timer in ROS time: under /clock it follows the simulator.
   if (!params_.publish_on_detections) {
-    timer_ =
-        nh.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &EstimatorRos::onTimer, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / params_.publish_rate_hz),
+                            [this](const ros::TimerEvent& event) {
+                              if (!guard_.run("timer", [&] { onTimer(event); }))
+                                publishCount(exceptions_pub_, guard_.count());
+                            });
   }
+}
+
+template <typename Message, void (EstimatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
+ros::Subscriber EstimatorRos::subscribeGuarded(ros::NodeHandle& nh, const std::string& topic,
+                                               std::uint32_t queue_size,
+                                               const ros::TransportHints& hints) {
+  const std::function<void(const boost::shared_ptr<const Message>&)> callback =
+      [this, topic](const boost::shared_ptr<const Message>& msg) {
+        if (!guard_.run(topic.c_str(), [&] { (this->*Handler)(msg); }))
+          publishCount(exceptions_pub_, guard_.count());
+      };
+  return nh.subscribe<Message>(topic, queue_size, callback, ros::VoidConstPtr(), hints);
+}
+
+void EstimatorRos::publishCount(ros::Publisher& publisher, std::uint64_t count) {
+  std_msgs::UInt64 msg;
+  msg.data = count;
+  publisher.publish(msg);
+}
+
+bool EstimatorRos::stampUsable(const ros::Time& stamp) const {
+  return ros_time::checkStamp(stamp, ros::Time::now(), params_.max_clock_lead_s, INFINITY) !=
+         ros_time::StampCheck::kFromFuture;
 }
 
 void EstimatorRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   est::ImuSample sample;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!toSample(*msg, params_, &sample)) {
+  ImuRefusal refusal = ImuRefusal::kNoOrientation;
+  if (!toSample(*msg, params_, &sample, &refusal)) {
+    if (refusal == ImuRefusal::kNotUnitQuaternion) {
+      estimator_->countRejection(est::InputSource::kImu, est::RejectReason::kImplausible);
+      return;  // reported with the other rejections
+    }
     ++imu_without_orientation_;
     ROS_WARN_THROTTLE(5.0,
                       "estimator: IMU message without orientation (covariance[0] = -1) "
@@ -266,12 +319,15 @@ void EstimatorRos::onLed(const LedDetection::ConstPtr& msg) {
   sample.found = msg->found;
   sample.u_px = msg->u;
   sample.v_px = msg->v;
+  const bool stamp_usable = stampUsable(msg->header.stamp);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     estimator_->addLedDetection(sample, inputClock(sample.stamp_s));
-    last_led_stamp_ = std::max(last_led_stamp_, msg->header.stamp);
+    if (stamp_usable)
+      last_led_stamp_ = std::max(last_led_stamp_, msg->header.stamp);
   }
-  if (params_.publish_on_detections)
+  // A stamp from the future (rejected by the core above) must not close the tick gate.
+  if (params_.publish_on_detections && stamp_usable)
     publishIfTickComplete(msg->header.stamp);
 }
 
@@ -282,12 +338,14 @@ void EstimatorRos::onH(const HSignDetection::ConstPtr& msg) {
   sample.u_px = msg->u;
   sample.v_px = msg->v;
   sample.angle_rad = msg->angle;
+  const bool stamp_usable = stampUsable(msg->header.stamp);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     estimator_->addHDetection(sample, inputClock(sample.stamp_s));
-    last_h_stamp_ = std::max(last_h_stamp_, msg->header.stamp);
+    if (stamp_usable)
+      last_h_stamp_ = std::max(last_h_stamp_, msg->header.stamp);
   }
-  if (params_.publish_on_detections)
+  if (params_.publish_on_detections && stamp_usable)
     publishIfTickComplete(msg->header.stamp);
 }
 
@@ -298,6 +356,12 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
     const bool h_done = h_sub_.getNumPublishers() == 0 || last_h_stamp_ >= stamp;
     // One camera per tick: the detection that calls this is the tick's only one.
     const bool complete = params_.one_camera_per_tick || (led_done && h_done);
+    if (ros_time::secondsBetween(last_published_tick_, stamp) >
+        estimator_->params().clock_jump_tolerance_s) {
+      // The clock went back (a simulator restart, a bag looped): the core resets on it, and the
+      // gate must open again too.
+      last_published_tick_ = last_led_stamp_ = last_h_stamp_ = ros::Time();
+    }
     if (!complete || stamp <= last_published_tick_)
       return;
     last_published_tick_ = stamp;
@@ -311,9 +375,7 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
     std::lock_guard<std::mutex> lock(mutex_);
     now_s = params_.clock_from_stamps ? filterClock() : ros::Time::now().toSec();
   }
-  ros::Time now;
-  now.fromSec(now_s);
-  publishEstimate(now_s, std::max(stamp, now));
+  publishEstimate(now_s, std::max(stamp, ros_time::timeFromSeconds(now_s)));
 }
 
 void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
@@ -343,8 +405,8 @@ void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
   }
   estimator_->setFrontCamera(camera);
   front_info_applied_ = true;
-  ROS_INFO(
-      "estimator: front camera from camera_info: %dx%d, fov %.1f x %.1f deg, centre (%.1f, %.1f)",
+  ROS_INFO_THROTTLE(
+      5.0, "estimator: front camera from camera_info: %dx%d, fov %.1f x %.1f deg, centre (%.1f, %.1f)",
       camera.width_px, camera.height_px, camera.fov_u_rad * 180.0 / M_PI,
       camera.fov_v_rad * 180.0 / M_PI, camera.u0_px, camera.v0_px);
 }
@@ -380,7 +442,7 @@ void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
   }
   estimator_->setBottomCamera(camera);
   bottom_info_applied_ = true;
-  ROS_INFO("estimator: bottom camera from camera_info: %dx%d, k/f %.5f, centre (%.1f, %.1f)",
+  ROS_INFO_THROTTLE(5.0, "estimator: bottom camera from camera_info: %dx%d, k/f %.5f, centre (%.1f, %.1f)",
            camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
 }
 
@@ -390,8 +452,12 @@ double EstimatorRos::inputClock(double stamp_s) {
     return clock_s;
   // Only a stamp within the tolerance of the time so far advances it: a wild stamp is still
   // rejected. It advances it before the input is given its time, so that an input is never given
-  // a time before its own stamp.
-  if (std::isfinite(stamp_s) && stamp_s <= std::max(clock_s, stamp_clock_s_) + future_tolerance_s_)
+  // a time before its own stamp. Nor may it lead this node's clock by more than max_clock_lead_s:
+  // stamps creeping ahead a little at a time would otherwise drag it anywhere, and every valid
+  // input after them would be too old.
+  const bool within_lead = clock_s == 0.0 || stamp_s <= clock_s + params_.max_clock_lead_s;
+  if (std::isfinite(stamp_s) && within_lead &&
+      stamp_s <= std::max(clock_s, stamp_clock_s_) + future_tolerance_s_)
     stamp_clock_s_ = std::max(stamp_clock_s_, stamp_s);
   return filterClock();
 }
@@ -418,12 +484,23 @@ void EstimatorRos::publishEstimate(double now_s, const ros::Time& stamp) {
     msg = toMessage(estimator_->estimate(now_s), params_.frame_id);
   }
   msg.header.stamp = stamp;
-  if (!ros_checks::allFinite(msg) || !std::isfinite(msg.deck_heave) ||
-      !std::isfinite(msg.deck_heave_rate)) {
+  std::string why;
+  if (!ros_checks::allFinite(msg)) {
     // The core never returns one; this is the last guard of the promise.
     ++non_finite_outputs_;
     ROS_ERROR_THROTTLE(5.0, "estimator: dropped a non-finite estimate (%lu so far)",
                        static_cast<unsigned long>(non_finite_outputs_));
+  } else if (!ros_checks::plausible(msg, ros_checks::EstimateBounds(), &why)) {
+    // Finite but impossible: inputs that passed every check still led the filters astray. What
+    // they hold is worthless, so they start again from the next valid inputs.
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      estimator_->reset();
+    }
+    ++implausible_outputs_;
+    publishCount(implausible_pub_, implausible_outputs_);
+    ROS_ERROR_THROTTLE(5.0, "estimator: dropped an implausible estimate (%s); filters reset (%lu so far)",
+                       why.c_str(), static_cast<unsigned long>(implausible_outputs_));
   } else {
     // Shared: delivered in this process at once, in order (deck_sim's publish() says why).
     estimate_pub_.publish(boost::make_shared<StateEstimate>(msg));

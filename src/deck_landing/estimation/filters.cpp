@@ -239,6 +239,7 @@ void AttitudeAltitudeFilter::predict(double time_s) {
     }
     attitude_.predict(Eigen::Matrix2d::Identity(), Eigen::Matrix2d::Identity() * sigma * sigma * dt,
                       rate * dt);
+    wrapRoll();
   }
   if (vertical_initialised_)
     predictVertical(dt);
@@ -283,6 +284,12 @@ void AttitudeAltitudeFilter::updateAttitude(double roll_rad, double pitch_rad) {
   Eigen::Vector2d innovation = z - attitude_.state();
   innovation(0) = geometry::wrapAngle(innovation(0));
   attitude_.updateWithInnovation<2>(innovation, Eigen::Matrix2d::Identity(), r, INFINITY);
+  wrapRoll();
+}
+
+void AttitudeAltitudeFilter::wrapRoll() {
+  // Roll is an angle: kept in [-pi, pi] so that it never wanders off by whole turns.
+  attitude_.mutableState()(0) = geometry::wrapAngle(attitude_.state()(0));
 }
 
 UpdateResult AttitudeAltitudeFilter::updateSonar(double range_m, bool over_deck, double lag_s) {

@@ -1,5 +1,6 @@
 #include "deck_landing/geometry/bottom_camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace deck_landing {
@@ -10,7 +11,7 @@ namespace {
 // away to be of use, and the division of Eq. 27 loses all precision.
 constexpr double kMinDownComponent = 1e-6;
 
-bool fail(std::string* why, const char* text) {
+bool fail(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
@@ -18,12 +19,16 @@ bool fail(std::string* why, const char* text) {
 }  // namespace
 
 bool BottomCameraModel::isValid(std::string* why) const {
-  if (width_px <= 0)
-    return fail(why, "width_px must be positive");
-  if (height_px <= 0)
-    return fail(why, "height_px must be positive");
+  if (width_px <= 0 || width_px > kMaxImageSidePx)
+    return fail(why, "width_px must lie in [1, " + std::to_string(kMaxImageSidePx) + "]");
+  if (height_px <= 0 || height_px > kMaxImageSidePx)
+    return fail(why, "height_px must lie in [1, " + std::to_string(kMaxImageSidePx) + "]");
   if (!std::isfinite(k_over_f) || k_over_f <= 0.0)
     return fail(why, "k_over_f must be finite and positive");
+  // The field of view across the longer side; a focal length of 1e300 px is no camera.
+  const double fov_rad = 2.0 * std::atan(0.5 * std::max(width_px, height_px) * k_over_f);
+  if (!(fov_rad >= kMinFieldOfViewRad && fov_rad <= kMaxFieldOfViewRad))
+    return fail(why, "k_over_f must give a field of view in [1, 170] degrees");
   if (!std::isfinite(u0_px) || u0_px < 0.0 || u0_px > width_px)
     return fail(why, "u0_px must lie in [0, width_px]");
   if (!std::isfinite(v0_px) || v0_px < 0.0 || v0_px > height_px)

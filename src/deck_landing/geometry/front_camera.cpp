@@ -8,7 +8,7 @@ namespace geometry {
 namespace {
 constexpr double kMinDownComponent = 1e-6;  // rays flatter than this never reach the deck plane
 
-bool fail(std::string* why, const char* text) {
+bool fail(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
@@ -16,17 +16,17 @@ bool fail(std::string* why, const char* text) {
 }  // namespace
 
 bool FrontCameraModel::isValid(std::string* why) const {
-  if (width_px <= 0)
-    return fail(why, "width_px must be positive");
-  if (height_px <= 0)
-    return fail(why, "height_px must be positive");
+  if (width_px <= 0 || width_px > kMaxImageSidePx)
+    return fail(why, "width_px must lie in [1, " + std::to_string(kMaxImageSidePx) + "]");
+  if (height_px <= 0 || height_px > kMaxImageSidePx)
+    return fail(why, "height_px must lie in [1, " + std::to_string(kMaxImageSidePx) + "]");
   if (!std::isfinite(axis_depression_rad) || axis_depression_rad < 0.0 ||
       axis_depression_rad > M_PI_2)
     return fail(why, "axis_depression_rad must lie in [0, pi/2]");
-  if (!std::isfinite(fov_u_rad) || fov_u_rad <= 0.0 || fov_u_rad >= M_PI)
-    return fail(why, "fov_u_rad must lie in (0, pi)");
-  if (!std::isfinite(fov_v_rad) || fov_v_rad <= 0.0 || fov_v_rad >= M_PI)
-    return fail(why, "fov_v_rad must lie in (0, pi)");
+  if (!(fov_u_rad >= kMinFieldOfViewRad && fov_u_rad <= kMaxFieldOfViewRad))
+    return fail(why, "fov_u_rad must lie in [1, 170] degrees");
+  if (!(fov_v_rad >= kMinFieldOfViewRad && fov_v_rad <= kMaxFieldOfViewRad))
+    return fail(why, "fov_v_rad must lie in [1, 170] degrees");
   if (!std::isfinite(u0_px) || u0_px < 0.0 || u0_px > width_px)
     return fail(why, "u0_px must lie in [0, width_px]");
   if (!std::isfinite(v0_px) || v0_px < 0.0 || v0_px > height_px)

@@ -13,8 +13,11 @@
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/control/param_loading.h"
 #include "deck_landing/ros/message_checks.h"
+#include "deck_landing/ros/safe_time.h"
 
 namespace deck_landing {
+
+using ros_time::secondsBetween;
 
 namespace {
 constexpr const char* kDefaultApproach = "deck_landing/PidApproachController";
@@ -71,13 +74,15 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       private_nh_(private_nh),
       loader_("deck_landing", "deck_landing::FlightController"),
-      machine_(loadMissionParams(private_nh)) {
+      machine_(loadMissionParams(private_nh)),
+      guard_("mission") {
   approach_ = loadController("approach_controller", kDefaultApproach, "approach", &approach_type_);
   landing_ = loadController("landing_controller", kDefaultLanding, "landing", &landing_type_);
   auto_start_ = private_nh_.param("auto_start", false);
   camera_switching_ = private_nh_.param("camera_switching", true);
   const double status_rate_hz = positiveParam(private_nh_, "status_rate_hz", 10.0);
   const double watchdog_rate_hz = positiveParam(private_nh_, "watchdog_rate_hz", 20.0);
+  max_clock_lead_s_ = positiveParam(private_nh_, "max_clock_lead_s", max_clock_lead_s_);
   const mission::MissionParams& p = machine_.params();
   ROS_INFO(
       "mission: approach %s, landing %s; search at %.2f m, hover at %.2f m, commit at "
@@ -97,17 +102,27 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
     camera_pub_ = nh_.advertise<CameraChannel>("camera_channel", 1, true);
   phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
+  exceptions_pub_ = private_nh_.advertise<std_msgs::UInt64>("callback_exceptions", 1, true);
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 2000);
-  start_srv_ = private_nh_.advertiseService("start", &Mission::onStart, this);
-  abort_srv_ = private_nh_.advertiseService("abort", &Mission::onAbort, this);
-  reset_srv_ = private_nh_.advertiseService("reset", &Mission::onReset, this);
-  estimate_sub_ = nh_.subscribe("state_estimate", 10, &Mission::onEstimate, this);
-  leds_sub_ = nh_.subscribe("led_detection", 10, &Mission::onLeds, this);
-  h_sub_ = nh_.subscribe("h_detection", 10, &Mission::onH, this);
-  watchdog_timer_ =
-      nh_.createTimer(ros::Duration(1.0 / watchdog_rate_hz), &Mission::onWatchdog, this);
-  status_timer_ =
-      nh_.createTimer(ros::Duration(1.0 / status_rate_hz), &Mission::onStatusTimer, this);
+  // Every callback runs inside guard_: an exception is counted and reported, never the end of
+  // the nodelet manager.
+  start_srv_ = private_nh_.advertiseService("start", &Mission::guardedService<&Mission::onStart>,
+                                            this);
+  abort_srv_ = private_nh_.advertiseService("abort", &Mission::guardedService<&Mission::onAbort>,
+                                            this);
+  reset_srv_ = private_nh_.advertiseService("reset", &Mission::guardedService<&Mission::onReset>,
+                                            this);
+  estimate_sub_ = nh_.subscribe<StateEstimate>(
+      "state_estimate", 10, [this](const StateEstimate::ConstPtr& m) { guarded("state_estimate", [&] { onEstimate(m); }); });
+  leds_sub_ = nh_.subscribe<LedDetection>(
+      "led_detection", 10, [this](const LedDetection::ConstPtr& m) { guarded("led_detection", [&] { onLeds(m); }); });
+  h_sub_ = nh_.subscribe<HSignDetection>(
+      "h_detection", 10, [this](const HSignDetection::ConstPtr& m) { guarded("h_detection", [&] { onH(m); }); });
+  watchdog_timer_ = nh_.createTimer(ros::Duration(1.0 / watchdog_rate_hz),
+                                    [this](const ros::TimerEvent& e) { guarded("watchdog", [&] { onWatchdog(e); }); });
+  status_timer_ = nh_.createTimer(ros::Duration(1.0 / status_rate_hz),
+                                  [this](const ros::TimerEvent& e) { guarded("status timer", [&] { onStatusTimer(e); }); });
+  publishExceptionCount();
   last_step_time_ = ros::Time::now();
   publishCamera(last_step_time_);
   publishStatus(last_step_time_);
@@ -130,23 +145,58 @@ pluginlib::UniquePtr<FlightController> Mission::loadController(const std::string
   return controller;
 }
 
+template <typename Callback>
+void Mission::guarded(const char* where, Callback&& callback) {
+  if (!guard_.run(where, callback))
+    publishExceptionCount();
+}
+
+template <bool (Mission::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
+bool Mission::guardedService(std_srvs::Trigger::Request& request,
+                             std_srvs::Trigger::Response& response) {
+  bool handled = false;
+  guarded("service", [&] { handled = (this->*Handler)(request, response); });
+  return handled;
+}
+
+void Mission::publishExceptionCount() {
+  std_msgs::UInt64 count;
+  count.data = guard_.count();
+  exceptions_pub_.publish(count);
+}
+
 bool Mission::estimateStale(const ros::Time& now) const {
-  return !has_estimate_ || (now - estimate_stamp_).toSec() > machine_.params().stale_timeout_s;
+  return !has_estimate_ ||
+         secondsBetween(now, estimate_stamp_) > machine_.params().stale_timeout_s;
+}
+
+void Mission::rejectEstimate(const char* why, const ros::Time& now) {
+  ++rejected_count_;
+  std_msgs::UInt64 count;
+  count.data = rejected_count_;
+  rejected_pub_.publish(count);
+  ROS_WARN_THROTTLE(1.0, "mission: rejected a state estimate (%s): hover command (%lu so far)",
+                    why, static_cast<unsigned long>(rejected_count_));
+  // Stamped at this node's clock: a hostile stamp never reaches a command.
+  publishHover(now);
 }
 
 void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
   const ros::Time now = ros::Time::now();
   const ros::Time stamp = stampOr(estimate->header.stamp, now);
+  std::string why;
   if (!ros_checks::allFinite(*estimate)) {
-    ++rejected_count_;
-    std_msgs::UInt64 count;
-    count.data = rejected_count_;
-    rejected_pub_.publish(count);
-    ROS_WARN_THROTTLE(1.0,
-                      "mission: a state estimate with a NaN or inf field: hover command "
-                      "(%lu so far)",
-                      static_cast<unsigned long>(rejected_count_));
-    publishHover(stamp);
+    rejectEstimate("a NaN or inf field", now);
+    return;
+  }
+  if (!ros_checks::plausible(*estimate, ros_checks::EstimateBounds(), &why)) {
+    rejectEstimate(why.c_str(), now);
+    return;
+  }
+  // The estimate's stamp drives the steps (below); one from the future would freeze them there.
+  if (ros_time::checkStamp(stamp, now, max_clock_lead_s_, INFINITY) ==
+      ros_time::StampCheck::kFromFuture) {
+    rejectEstimate("stamped ahead of this node's clock", now);
     return;
   }
   estimate_ = *estimate;
@@ -163,15 +213,31 @@ void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
   step(step_time, true, stamp);
 }
 
+bool Mission::detectionStampUsable(const ros::Time& stamp, const ros::Time& now) {
+  if (ros_time::checkStamp(stamp, now, max_clock_lead_s_, INFINITY) !=
+      ros_time::StampCheck::kFromFuture)
+    return true;
+  ++rejected_detections_;
+  ROS_WARN_THROTTLE(1.0, "mission: ignored a detection stamped %.3f s ahead (%lu so far)",
+                    secondsBetween(stamp, now), static_cast<unsigned long>(rejected_detections_));
+  return false;
+}
+
 void Mission::onLeds(const LedDetection::ConstPtr& detection) {
-  leds_.stamp_s = stampOr(detection->header.stamp, ros::Time::now()).toSec();
+  const ros::Time now = ros::Time::now();
+  if (!detectionStampUsable(detection->header.stamp, now))
+    return;
+  leds_.stamp_s = stampOr(detection->header.stamp, now).toSec();
   leds_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
   if (leds_.found)
     led_u_px_ = detection->u;
 }
 
 void Mission::onH(const HSignDetection::ConstPtr& detection) {
-  h_.stamp_s = stampOr(detection->header.stamp, ros::Time::now()).toSec();
+  const ros::Time now = ros::Time::now();
+  if (!detectionStampUsable(detection->header.stamp, now))
+    return;
+  h_.stamp_s = stampOr(detection->header.stamp, now).toSec();
   h_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
 }
 
@@ -232,7 +298,8 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
       // Engaged afresh (or resumed after a hover command): no stale integral, no dt across a gap.
       controller.reset();
     } else if (cmd_stamp > last_control_stamp_) {
-      dt = cmd_stamp - last_control_stamp_;
+      // Estimates are stale beyond stale_timeout_s: a longer step is a gap, not a dt.
+      dt.fromSec(std::min(secondsBetween(cmd_stamp, last_control_stamp_), 1.0));
     }
     ControlTarget target;
     target.descend = out.descend;
@@ -323,7 +390,7 @@ void Mission::publishStatus(const ros::Time& now) {
   status.phase_name = mission::phaseName(machine_.phase());
   status.time_in_phase =
       last_output_.phase == machine_.phase()
-          ? last_output_.time_in_phase_s + std::max((now - last_step_time_).toSec(), 0.0)
+          ? last_output_.time_in_phase_s + std::max(secondsBetween(now, last_step_time_), 0.0)
           : 0.0;
   switch (last_output_.source) {
     case mission::CommandSource::kApproach:

@@ -78,6 +78,7 @@ bool MissionParams::isValid(std::string* why) const {
                   {"land_in_place_speed_mps", land_in_place_speed_mps},
                   {"stale_timeout_s", stale_timeout_s},
                   {"detection_timeout_s", detection_timeout_s},
+                  {"future_tolerance_s", future_tolerance_s},
                   {"takeoff_repeat_s", takeoff_repeat_s},
                   {"land_repeat_s", land_repeat_s},
                   {"touchdown_height_m", touchdown_height_m},
@@ -103,6 +104,13 @@ bool MissionParams::isValid(std::string* why) const {
   }
   if (!std::isfinite(search_yaw_rate_radps) || search_yaw_rate_radps == 0.0) {
     return fail(why, "search_yaw_rate_radps must be a finite number other than 0");
+  }
+  if (!std::isfinite(min_plausible_altitude_m) || !std::isfinite(max_plausible_altitude_m) ||
+      min_plausible_altitude_m > 0.0 || max_plausible_altitude_m <= search_altitude_m ||
+      max_plausible_altitude_m < max_search_altitude_m) {
+    return fail(why,
+                "min_plausible_altitude_m must be <= 0 and max_plausible_altitude_m above "
+                "max_search_altitude_m (both finite)");
   }
   if (max_go_arounds < 0)
     return fail(why, "max_go_arounds must be >= 0");
@@ -147,6 +155,9 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("land_in_place_speed_mps", p.land_in_place_speed_mps);
   visit("stale_timeout_s", p.stale_timeout_s);
   visit("detection_timeout_s", p.detection_timeout_s);
+  visit("future_tolerance_s", p.future_tolerance_s);
+  visit("min_plausible_altitude_m", p.min_plausible_altitude_m);
+  visit("max_plausible_altitude_m", p.max_plausible_altitude_m);
   visit("takeoff_repeat_s", p.takeoff_repeat_s);
   visit("land_repeat_s", p.land_repeat_s);
   visit("touchdown_height_m", p.touchdown_height_m);
@@ -233,8 +244,17 @@ void MissionStateMachine::requestReset(double time_s) {
 }
 
 bool MissionStateMachine::fresh(const DetectionSample& sample, double time_s) const {
-  return sample.found && std::isfinite(sample.stamp_s) &&
-         time_s - sample.stamp_s <= params_.detection_timeout_s;
+  return sample.found && recent(sample.stamp_s, time_s, params_.detection_timeout_s);
+}
+
+bool MissionStateMachine::recent(double stamp_s, double time_s, double timeout_s) const {
+  const double age_s = time_s - stamp_s;  // NaN when either is not finite: not recent
+  return age_s <= timeout_s && age_s >= -params_.future_tolerance_s;
+}
+
+bool MissionStateMachine::altitudePlausible(const EstimateSample& estimate) const {
+  return estimate.altitude_valid && estimate.altitude_m >= params_.min_plausible_altitude_m &&
+         estimate.altitude_m <= params_.max_plausible_altitude_m;  // false for NaN
 }
 
 double MissionStateMachine::unseenFor(double last_seen_s, double time_s) const {
@@ -254,8 +274,7 @@ void MissionStateMachine::goAroundOrSafeEnd(double time_s) {
 
 void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh) {
   const double t = in.time_s;
-  const bool altitude_ok =
-      estimate_fresh && in.estimate.altitude_valid && std::isfinite(in.estimate.altitude_m);
+  const bool altitude_ok = estimate_fresh && altitudePlausible(in.estimate);
   const double altitude = in.estimate.altitude_m;
   const bool below_commit = altitude_ok && altitude <= params_.commit_height_m;
   const double time_in_phase = t - phase_entry_s_;
@@ -367,7 +386,7 @@ void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh
 
 double MissionStateMachine::altitudeHold(double target_m, const MissionInput& in,
                                          bool estimate_fresh) {
-  if (!estimate_fresh || !in.estimate.altitude_valid || !std::isfinite(in.estimate.altitude_m)) {
+  if (!estimate_fresh || !altitudePlausible(in.estimate)) {
     altitude_hold_.reset();
     return 0.0;
   }
@@ -388,8 +407,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
     last_leds_seen_s_ = std::max(last_leds_seen_s_, in.leds.stamp_s);
   if (fresh(in.h, t))
     last_h_seen_s_ = std::max(last_h_seen_s_, in.h.stamp_s);
-  const bool estimate_fresh =
-      std::isfinite(in.estimate.stamp_s) && t - in.estimate.stamp_s <= params_.stale_timeout_s;
+  const bool estimate_fresh = recent(in.estimate.stamp_s, t, params_.stale_timeout_s);
 
   transition(in, estimate_fresh);
 

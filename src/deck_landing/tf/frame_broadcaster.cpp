@@ -1,6 +1,7 @@
 #include "deck_landing/frame_broadcaster.h"
 
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -47,19 +48,23 @@ FrameBroadcaster::FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_n
            inertial_frame_.c_str(), h_centre[0], h_centre[1], h_centre[2]);
 
   rejected_pub_ = private_nh.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
-  estimate_sub_ = nh.subscribe("state_estimate", 10, &FrameBroadcaster::onEstimate, this);
+  estimate_sub_ = nh.subscribe<StateEstimate>(
+      "state_estimate", 10, [this](const StateEstimate::ConstPtr& estimate) {
+        guard_.run("state_estimate", [&] { onEstimate(estimate); });
+      });
 }
 
 void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
-  if (!ros_checks::allFinite(*estimate)) {
+  std::string why = "a NaN or inf field";
+  if (!ros_checks::allFinite(*estimate) ||
+      !ros_checks::plausible(*estimate, ros_checks::EstimateBounds(), &why)) {
+    // Nothing impossible reaches /tf: rviz and every tf listener would take it as the pose.
     ++rejected_count_;
     std_msgs::UInt64 count;
     count.data = rejected_count_;
     rejected_pub_.publish(count);
-    ROS_WARN_THROTTLE(1.0,
-                      "frame_broadcaster: ignored a state estimate with a NaN or inf field "
-                      "(%lu so far)",
-                      static_cast<unsigned long>(rejected_count_));
+    ROS_WARN_THROTTLE(1.0, "frame_broadcaster: ignored a state estimate (%s) (%lu so far)",
+                      why.c_str(), static_cast<unsigned long>(rejected_count_));
     return;
   }
   const ros::Time stamp =

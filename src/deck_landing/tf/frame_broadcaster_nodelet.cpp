@@ -14,7 +14,7 @@ class FrameBroadcasterNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       impl_ = std::make_unique<FrameBroadcaster>(getNodeHandle(), getPrivateNodeHandle());
-    } catch (const std::invalid_argument& error) {
+    } catch (const std::exception& error) {
       NODELET_FATAL("%s", error.what());
       throw;
     }
