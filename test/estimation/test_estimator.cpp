@@ -1014,6 +1014,77 @@ TEST_F(BadInput, SonarRangesOutsideTheSensorAreRejected) {
   expectHealthy();
 }
 
+TEST_F(BadInput, ASonarCannotWidenTheConfiguredLimits) {
+  warmUp();
+  de::SonarSample s = sensors_.sonar(trajectory_.at(now_));
+  s.min_range_m = 0.0;
+  s.max_range_m = 1e300;  // a message claiming any range at all
+  s.range_m = 458.0;
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  EXPECT_EQ(count(de::InputSource::kSonar, de::RejectReason::kOutOfRange), 1u);
+  expectHealthy();
+}
+
+TEST_F(BadInput, PhysicallyImpossibleValuesAreRejectedAsImplausible) {
+  warmUp();
+  using S = de::InputSource;
+  const auto implausible = de::RejectReason::kImplausible;
+  de::ImuSample imu = sensors_.imu(trajectory_.at(now_), kImuDt);
+  imu.stamp_s = now_ + 0.001;
+  for (int field = 0; field < 5; ++field) {
+    de::ImuSample bad = imu;
+    if (field == 0)
+      bad.roll_rad = 345.6;
+    if (field == 1)
+      bad.pitch_rad = 2.0;
+    if (field == 2)
+      bad.yaw_rad = 1e300;
+    if (field == 3)
+      bad.body_rates_radps.x() = 1e5;
+    if (field == 4)
+      bad.specific_force_mps2.z() = -1e308;
+    EXPECT_FALSE(estimator_.addImu(bad, now_ + 0.001)) << field;
+  }
+  EXPECT_EQ(count(S::kImu, implausible), 5u);
+
+  de::HDetectionSample h;
+  ASSERT_TRUE(sensors_.h(trajectory_.at(now_), &h));
+  for (int field = 0; field < 3; ++field) {
+    de::HDetectionSample bad = h;
+    if (field == 0)
+      bad.u_px = -500.0;
+    if (field == 1)
+      bad.v_px = 1e9;
+    if (field == 2)
+      bad.angle_rad = 1e12;
+    EXPECT_FALSE(estimator_.addHDetection(bad, now_)) << field;
+  }
+  EXPECT_EQ(count(S::kH, implausible), 3u);
+  de::LedDetectionSample led{now_, true, 641.0 + de::kDetectionMarginPx, 100.0};
+  EXPECT_FALSE(estimator_.addLedDetection(led, now_));
+  EXPECT_EQ(count(S::kLed, implausible), 1u);
+  estimator_.countRejection(S::kImu, implausible);  // a wrapper's own rejection joins the table
+  EXPECT_EQ(count(S::kImu, implausible), 6u);
+  expectHealthy();
+}
+
+TEST_F(BadInput, RollStaysWrappedThroughAFullTurn) {
+  // A roll past pi (a flip, or rates a sensor really reported) comes back wrapped, never as a
+  // number of whole turns.
+  warmUp();
+  de::ImuSample imu = sensors_.imu(trajectory_.at(now_), kImuDt);
+  double t = now_;
+  for (int i = 1; i <= 400; ++i) {
+    t += kImuDt;
+    imu.stamp_s = t;
+    imu.roll_rad = dg::wrapAngle(i * 2.0 * M_PI / 100.0);  // four turns in 4 s
+    imu.has_rates = true;
+    imu.body_rates_radps = Eigen::Vector3d(2.0 * M_PI, 0.0, 0.0);
+    estimator_.addImu(imu, t);
+    ASSERT_LE(std::fabs(estimator_.kf1().roll()), M_PI + 1e-9) << i;
+  }
+}
+
 TEST_F(BadInput, StampsFromTheFutureOrBeyondTheHorizonAreRejected) {
   warmUp();
   using S = de::InputSource;

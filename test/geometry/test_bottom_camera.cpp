@@ -112,3 +112,27 @@ TEST(BottomCamera, ValidationNamesTheField) {
   EXPECT_FALSE(camera.isValid(&why));
   EXPECT_NE(why.find("u0_px"), std::string::npos);
 }
+
+TEST(BottomCamera, ACameraInfoThatIsNoCameraIsInvalid) {
+  // What a fuzzer's camera_info once set: fx = 1e300, a 100000 x 100000 image, a 180 degree view.
+  std::string why;
+  dg::BottomCameraModel camera;
+  camera.k_over_f = 1.0 / 1e300;
+  EXPECT_FALSE(camera.isValid(&why));
+  EXPECT_NE(why.find("k_over_f"), std::string::npos) << why;
+  camera = dg::BottomCameraModel();
+  camera.width_px = camera.height_px = 100000;
+  camera.u0_px = camera.v0_px = 50000;
+  EXPECT_FALSE(camera.isValid(&why));
+  EXPECT_NE(why.find("width_px"), std::string::npos) << why;
+  camera = dg::BottomCameraModel();
+  camera.k_over_f = 1e6;  // a view of almost 180 degrees
+  EXPECT_FALSE(camera.isValid(&why));
+  camera = dg::BottomCameraModel();
+  camera.width_px = 1920;  // any real size is fine
+  camera.height_px = 1080;
+  camera.u0_px = 960;
+  camera.v0_px = 540;
+  camera.k_over_f = 1.0 / 1400.0;
+  EXPECT_TRUE(camera.isValid(&why)) << why;
+}

@@ -112,3 +112,19 @@ TEST(FrontCamera, RejectsBadInput) {
   EXPECT_FALSE(bad.isValid(&why));
   EXPECT_NE(why.find("fov_u_rad"), std::string::npos);
 }
+
+TEST(FrontCamera, ACameraInfoThatIsNoCameraIsInvalid) {
+  std::string why;
+  dg::FrontCameraModel camera;
+  camera.fov_u_rad = M_PI;  // 180 degrees
+  EXPECT_FALSE(camera.isValid(&why));
+  EXPECT_NE(why.find("fov_u_rad"), std::string::npos) << why;
+  camera = dg::FrontCameraModel();
+  camera.fov_v_rad = 2.0 * std::atan(0.5 * 360 / 1e300);  // fy = 1e300
+  EXPECT_FALSE(camera.isValid(&why));
+  EXPECT_NE(why.find("fov_v_rad"), std::string::npos) << why;
+  camera = dg::FrontCameraModel();
+  camera.height_px = 100000;
+  EXPECT_FALSE(camera.isValid(&why));
+  EXPECT_NE(why.find("height_px"), std::string::npos) << why;
+}

@@ -26,6 +26,8 @@ class Script {
   dm::MissionStateMachine machine;
   double t = 100.0;
   bool estimate_live = true;
+  double estimate_lead_s = 0.0;  ///< the estimate stamped this far ahead of the time [s]
+  double h_lead_s = 0.0;         ///< the H detection stamped this far ahead [s]
   double altitude_m = 0.0;
   bool approach_valid = false;
   bool position_valid = false;
@@ -41,7 +43,7 @@ class Script {
   dm::MissionOutput step() {
     t += kDt;
     if (estimate_live) {
-      input_.estimate.stamp_s = t;
+      input_.estimate.stamp_s = t + estimate_lead_s;
       input_.estimate.altitude_valid = true;
       input_.estimate.altitude_m = altitude_m;
       input_.estimate.approach_valid = approach_valid;
@@ -50,7 +52,7 @@ class Script {
     }
     input_.time_s = t;
     input_.leds = {t, leds_visible};  // the detectors publish every frame, found or not
-    input_.h = {t, h_visible};
+    input_.h = {t + h_lead_s, h_visible};
     input_.approach_finished = approach_finished;
     input_.land_requested = land_requested;
     last = machine.step(input_);
@@ -475,6 +477,52 @@ TEST(MissionStateMachine, HLostBelowTheCommitHeightWhileHoveringLands) {
   EXPECT_TRUE(s.last.send_land);
 }
 
+TEST(MissionStateMachine, AGarbageAltitudeNeverCommitsALanding) {
+  // Estimates a fuzzer got through the estimator once: finite, impossible, all below the commit
+  // height. Losing the H over them is a go-around, never land.
+  for (const double garbage_m : {-6.9e94, -458.0, -78.0, -0.25}) {
+    Script s;
+    s.toHover();
+    s.altitude_m = garbage_m;
+    s.h_visible = false;
+    ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 0.6)) << garbage_m;
+    EXPECT_EQ(s.lands_sent, 0) << garbage_m;
+  }
+  // Nor is an altitude beyond any sensor one: the drone is never taken to be airborne on it.
+  Script s;
+  ASSERT_TRUE(s.machine.requestStart(s.t));
+  s.altitude_m = 1e6;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, dm::MissionParams().takeoff_timeout_s + 1.0));
+  EXPECT_EQ(s.last.reason, "takeoff_timeout");
+}
+
+TEST(MissionStateMachine, AnEstimateFromTheFutureIsNotFresh) {
+  Script s;
+  s.toHover();
+  s.altitude_m = 0.2;  // below the commit height: with a fresh estimate, losing the H lands
+  s.estimate_lead_s = 9.3e8;
+  s.h_visible = false;
+  s.runFor(1.0, [&] { EXPECT_TRUE(s.last.estimate_stale); });
+  EXPECT_EQ(s.lands_sent, 0);
+  EXPECT_NE(s.last.phase, Phase::kLand);
+  // Within the tolerance it is the same estimate as any other.
+  Script near;
+  near.toHover();
+  near.altitude_m = 0.2;
+  near.estimate_lead_s = 0.5 * dm::MissionParams().future_tolerance_s;
+  near.h_visible = false;
+  ASSERT_TRUE(near.runUntilPhase(Phase::kLand, 0.6));
+  EXPECT_EQ(near.last.reason, "h_lost_below_commit_height");
+}
+
+TEST(MissionStateMachine, AnHDetectionFromTheFutureIsNotSeen) {
+  Script s;
+  s.toHover();
+  s.h_lead_s = 3600.0;  // "seen" an hour from now: not seen now
+  ASSERT_TRUE(s.runUntilPhase(Phase::kGoAround, 0.6));
+  EXPECT_EQ(s.lands_sent, 0);
+}
+
 TEST(MissionStateMachine, GoAroundWithoutTheHSearchesAgain) {
   Script s;
   s.toHover();
@@ -733,5 +781,15 @@ TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {
   p.stale_timeout_s = std::nan("");
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("stale_timeout_s", 0), 0u) << why;
+  p = params();
+  p.future_tolerance_s = -0.1;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("future_tolerance_s", 0), 0u) << why;
+  p = params();
+  p.min_plausible_altitude_m = 0.5;  // would call the ground under a landed drone no altitude
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("min_plausible_altitude_m", 0), 0u) << why;
+  p = params();
+  p.stale_timeout_s = std::nan("");
   EXPECT_THROW(dm::MissionStateMachine{p}, std::invalid_argument);
 }
