@@ -93,6 +93,8 @@ add_subdirectory(src/deck_landing/tools)
 add_subdirectory(test/closed_loop)
 if(CATKIN_ENABLE_TESTING)
   add_rostest(${PROJECT_SOURCE_DIR}/test/campaign/campaign.test)
+  # Hostile input at every input of the running mission (scripts/fuzz_inputs; `make fuzz` runs more).
+  add_rostest(${PROJECT_SOURCE_DIR}/test/fuzz/fuzz.test)
 endif()
 
 # The core must stay ROS-free: no core library may link roscpp.

@@ -9,7 +9,7 @@ export BUILD_DIR JOBS TEST_JOBS
 export PATH := /usr/bin:$(PATH)
 export ROS_IP := 127.0.0.1
 
-.PHONY: deps build test demo bench campaign format clean
+.PHONY: deps build test demo bench campaign fuzz format clean
 
 deps:
 	@scripts/install_deps
@@ -28,6 +28,10 @@ demo: build
 
 campaign: build
 	@scripts/campaign
+
+# SECONDS: wall time of the core harness (default 60); MESSAGES per mission input (default 10000).
+fuzz: build
+	@SECONDS_TO_FUZZ=$(SECONDS) MESSAGES=$(MESSAGES) SEED=$(SEED) scripts/fuzz
 
 format:
 	@find include src test -name '*.h' -o -name '*.cpp' | xargs clang-format -i

@@ -14,8 +14,10 @@ frame_id: L                    # header.frame_id of state_estimate
 imu_world_frame: enu           # the IMU's orientation is relative to: enu (REP-103) or ned (frame L)
 imu_body_frame: flu            # ... of its body frame: flu (REP-103 base_link) or frd (frame B)
 use_camera_info: true          # take the camera models from front_/bottom_camera/camera_info
-max_clock_lead_s: 1.0          # an input stamped more than this ahead of this node's clock is rejected
-                               # (from_future) and never advances the stamp clock [s]
+max_clock_lead_s: 5.0          # an input stamped more than this ahead of this node's clock is rejected
+                               # (from_future) and never advances the stamp clock [s]. Under load this
+                               # process's /clock lags the stamps by seconds; stamps creeping ahead can
+                               # silence valid input for at most this long
 
 # Approach stage (front camera, LEDs)
 approach_model: exact          # exact: tilted, rolled pinhole with roll and pitch; paper: Eqs. 14-18

@@ -7,8 +7,9 @@ camera_switching: true         # publish camera_channel: one camera at a time, f
                                # ends, then bottom (the AR.Drone's video channel; Sec. 4.4.2)
 status_rate_hz: 10.0           # mission_status also at this rate [Hz]
 watchdog_rate_hz: 20.0         # stale-estimate check and hover command rate [Hz]
-max_clock_lead_s: 1.0          # an estimate or detection stamped more than this ahead of this node's
-                               # clock is rejected (counted on ~rejected_estimates) [s]
+max_clock_lead_s: 5.0          # an estimate or detection stamped more than this ahead of this node's
+                               # clock is rejected (counted on ~rejected_estimates) [s]; under load
+                               # this process's /clock lags the stamps by seconds
 
 search_altitude_m: 2.0         # climb to and search at [m] (Sec. 4.4.2)
 hover_altitude_m: 1.0          # c of the altitude planner, and the go-around target [m]

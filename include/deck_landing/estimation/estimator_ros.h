@@ -50,8 +50,11 @@ struct EstimatorRosParams {
   std::string imu_body_frame = "flu";
   bool use_camera_info = true;  ///< take the camera models from camera_info when it is valid
   /// An input stamped later than this node's clock by more than this is from the future: it is
-  /// rejected, and it neither advances the stamp clock nor completes a tick [s].
-  double max_clock_lead_s = 1.0;
+  /// rejected, and it neither advances the stamp clock nor completes a tick [s]. Under load this
+  /// process's reading of /clock lags the simulator's stamps by seconds; stamps creeping ahead
+  /// within the tolerance can drag the stamp clock this far, and valid inputs are then too old
+  /// for at most this long.
+  double max_clock_lead_s = 5.0;
 };
 
 /// Why an IMU message gave no sample.

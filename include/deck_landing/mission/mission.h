@@ -115,9 +115,9 @@ class Mission {
   std::uint64_t rejected_count_ = 0;
   std::uint64_t rejected_detections_ = 0;
   /// ~max_clock_lead_s: a stamp later than this node's clock by more is from the future [s]. In
-  /// lockstep the steps follow the estimates' stamps, which may run a tick or two ahead of this
-  /// process's reading of /clock.
-  double max_clock_lead_s_ = 1.0;
+  /// lockstep the steps follow the estimates' stamps, which may run ahead of this
+  /// process's reading of /clock (by seconds on a loaded machine).
+  double max_clock_lead_s_ = 5.0;
   CallbackGuard guard_;
 
   ros::Subscriber estimate_sub_;
