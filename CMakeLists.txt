@@ -65,13 +65,16 @@ function(deck_landing_ros_library target)
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
-# A plain gtest on a core library (no roscore).
+# A plain gtest on a core library (no roscore). Listed in DECK_LANDING_CORE_GTESTS: the part of
+# the suite `make test SANITIZE=... SANITIZE_SCOPE=core` runs (scripts/run_tests).
+set(DECK_LANDING_CORE_GTESTS "" CACHE INTERNAL "")
 function(deck_landing_core_gtest target)
   if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${target} ${ARGN})
     if(TARGET ${target})
       target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/include)
       target_link_libraries(${target} GTest::gtest_main)
+      set(DECK_LANDING_CORE_GTESTS ${DECK_LANDING_CORE_GTESTS} ${target} CACHE INTERNAL "")
     endif()
   endif()
 endfunction()
@@ -96,6 +99,10 @@ if(CATKIN_ENABLE_TESTING)
   # Hostile input at every input of the running mission (scripts/fuzz_inputs; `make fuzz` runs more).
   add_rostest(${PROJECT_SOURCE_DIR}/test/fuzz/fuzz.test)
 endif()
+
+# The list of core gtests, for scripts/run_tests.
+string(REPLACE ";" "\n" core_gtest_lines "${DECK_LANDING_CORE_GTESTS}")
+file(WRITE ${CMAKE_BINARY_DIR}/core_gtests.txt "${core_gtest_lines}\n")
 
 # The core must stay ROS-free: no core library may link roscpp.
 foreach(core_target ${DECK_LANDING_CORE_LIBRARIES})

@@ -1,10 +1,14 @@
 # Entry points of deck_landing (see README.md). Each target installs what is missing and builds the
 # package in a catkin workspace of its own under $(BUILD_DIR) (git-ignored).
-BUILD_DIR ?= .build
+# SANITIZE=address,undefined builds and tests instrumented, in a workspace of its own;
+# SANITIZE_SCOPE=core limits `make test` to the core gtests (what CI runs instrumented).
+SANITIZE ?=
+SANITIZE_SCOPE ?= all
+BUILD_DIR ?= $(if $(SANITIZE),.build-sanitize,.build)
 JOBS ?= 2
 TEST_JOBS ?= 1
 
-export BUILD_DIR JOBS TEST_JOBS
+export BUILD_DIR JOBS TEST_JOBS SANITIZE SANITIZE_SCOPE
 # Debian's ROS runs on /usr/bin/python3; another python3 first on PATH breaks catkin.
 export PATH := /usr/bin:$(PATH)
 export ROS_IP := 127.0.0.1

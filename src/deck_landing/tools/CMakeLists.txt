@@ -25,10 +25,9 @@ add_executable(fuzz_core fuzz_core.cpp)
 target_link_libraries(fuzz_core deck_landing_estimation deck_landing_vision deck_sim_core)
 deck_landing_warnings(fuzz_core)
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_fuzz_core ${PROJECT_SOURCE_DIR}/test/tools/test_fuzz_core.cpp)
+  deck_landing_core_gtest(test_fuzz_core ${PROJECT_SOURCE_DIR}/test/tools/test_fuzz_core.cpp)
   if(TARGET test_fuzz_core)
     add_dependencies(test_fuzz_core fuzz_core)
-    target_link_libraries(test_fuzz_core GTest::gtest_main)
     target_compile_definitions(test_fuzz_core PRIVATE
       FUZZ_CORE_PATH="$<TARGET_FILE:fuzz_core>"
       DECK_LANDING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
