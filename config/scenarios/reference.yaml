@@ -3,6 +3,8 @@
 # out-of-range value stops the simulator with a message naming the key.
 # Frames: N is east-north-up with its origin at the H centre of the deck at rest; yaw angles are
 # the paper's Eq. 6 heading (from north, clockwise seen from above).
+include: []                   # scenario files read first, in order (a path or a list; relative to this
+                              # file): e.g. ../envelopes/paper_lab.yaml; this file's keys override theirs
 seed: 1                       # seeds every random draw (initial draw, noise, faults, gusts)
 physics_rate_hz: 400.0        # Bullet steps per second [Hz]; the sensor rates must divide it
 camera_rate_hz: 20.0          # both cameras; also the lockstep control period [Hz]

@@ -106,9 +106,17 @@ struct Scenario {
   SceneParams sceneParams() const;
 };
 
-/// Parses a scenario from YAML text over the defaults. Throws ScenarioError naming the key.
-Scenario parseScenario(const std::string& yaml_text);
+/// Parses a scenario from YAML text over the defaults. Throws ScenarioError naming the key. An
+/// `include:` (a path or a list of paths, relative to `include_dir`, or to the working directory
+/// when it is empty) is read as in loadScenario().
+Scenario parseScenario(const std::string& yaml_text, const std::string& include_dir = "");
 /// Reads and parses a file; the error names the file and the key.
+///
+/// `include: other.yaml` (or a list of files) reads those files first, in order, each path
+/// relative to the including file's directory (or absolute), and lays this file's own keys over
+/// them: maps merge key by key, anything else (a number, a list) replaces what the included file
+/// set. Included files may include others; a cycle, a missing file, an unknown key or a wrong type
+/// in an included file is an error naming that file.
 Scenario loadScenario(const std::string& path);
 
 /// The scenario as YAML with every key (the values in effect; parseScenario() reads it back).

@@ -1,5 +1,6 @@
 #include "deck_sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -645,29 +646,138 @@ std::string scenarioToYaml(const Scenario& s) {
   return out.c_str();
 }
 
-Scenario parseScenario(const std::string& yaml_text) {
-  YAML::Node root;
+namespace {
+
+YAML::Node loadYaml(const std::string& yaml_text) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::Exception& error) {
     throw ScenarioError(std::string("scenario: not valid YAML: ") + error.what());
   }
+}
+
+std::string readFile(const std::string& path, const std::string& included_from) {
+  std::ifstream file(path);
+  if (!file) {
+    throw ScenarioError("scenario file '" + path + "'" +
+                        (included_from.empty() ? "" : " (included from '" + included_from + "')") +
+                        " cannot be read");
+  }
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// `over` laid over `base`: maps merge key by key (recursively), anything else replaces.
+void mergeInto(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string key = entry.first.as<std::string>();
+    YAML::Node existing = base[key];
+    if (existing.IsMap() && entry.second.IsMap()) {
+      mergeInto(existing, entry.second);
+    } else {
+      base[key] = YAML::Clone(entry.second);
+    }
+  }
+}
+
+std::string directoryOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+// The paths an `include:` names (one path or a list), relative to `include_dir` unless absolute.
+std::vector<std::string> includedPaths(const YAML::Node& include, const std::string& include_dir,
+                                       const std::string& where) {
+  std::vector<std::string> names;
+  const std::string error = "scenario key 'include'" + where + ": expected a path or a list of paths";
+  if (include.IsScalar()) {
+    names.push_back(include.Scalar());
+  } else if (include.IsSequence()) {
+    for (const YAML::Node& item : include) {
+      if (!item.IsScalar())
+        throw ScenarioError(error);
+      names.push_back(item.Scalar());
+    }
+  } else {
+    throw ScenarioError(error);
+  }
+  for (std::string& name : names) {
+    if (name.empty())
+      throw ScenarioError(error);
+    if (name[0] != '/')
+      name = include_dir + name;
+  }
+  return names;
+}
+
+// The YAML of `root` with its includes resolved: each included file (its own includes resolved
+// first) in the order listed, then `root`'s own keys over them. `chain` holds the files being read,
+// outermost first, to refuse a cycle; `source` names `root` in messages ("" for text). Each file's
+// keys are checked on their own as well, so that an unknown key or a wrong type names its file.
+YAML::Node resolveIncludes(const YAML::Node& root, const std::string& include_dir,
+                           const std::string& source, std::vector<std::string>* chain) {
+  if (!root.IsMap() || !root["include"])
+    return root;
+  const std::string where = source.empty() ? "" : " in '" + source + "'";
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const std::string& path : includedPaths(root["include"], include_dir, where)) {
+    if (std::find(chain->begin(), chain->end(), path) != chain->end()) {
+      std::string cycle;
+      for (const std::string& file : *chain)
+        cycle += "'" + file + "' -> ";
+      throw ScenarioError("scenario file '" + path + "': include cycle " + cycle + "'" + path +
+                          "'");
+    }
+    const YAML::Node text = loadYaml(readFile(path, source));
+    chain->push_back(path);
+    YAML::Node included;
+    try {
+      included = resolveIncludes(text, directoryOf(path), path, chain);
+      Scenario unused;
+      parseInto(included, &unused);  // its own keys and types, named in its own file
+    } catch (const ScenarioError& error) {
+      const std::string what = error.what();
+      throw ScenarioError(what.rfind("scenario file '", 0) == 0 ? what : path + ": " + what);
+    }
+    chain->pop_back();
+    if (included.IsMap())
+      mergeInto(merged, included);
+  }
+  YAML::Node own = YAML::Clone(root);
+  own.remove("include");
+  mergeInto(merged, own);
+  return merged;
+}
+
+Scenario parseResolved(const YAML::Node& root, const std::string& include_dir,
+                       const std::string& source) {
+  std::vector<std::string> chain;
+  if (!source.empty())
+    chain.push_back(source);
   Scenario scenario;
-  parseInto(root, &scenario);
+  parseInto(resolveIncludes(root, include_dir, source, &chain), &scenario);
   scenario.validate();
   return scenario;
 }
 
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& include_dir) {
+  std::string dir = include_dir;
+  if (!dir.empty() && dir.back() != '/')
+    dir += '/';
+  return parseResolved(loadYaml(yaml_text), dir, "");
+}
+
 Scenario loadScenario(const std::string& path) {
-  std::ifstream file(path);
-  if (!file)
-    throw ScenarioError("scenario file '" + path + "' cannot be read");
-  std::stringstream text;
-  text << file.rdbuf();
+  const std::string text = readFile(path, "");
   try {
-    return parseScenario(text.str());
+    return parseResolved(loadYaml(text), directoryOf(path), path);
   } catch (const ScenarioError& error) {
-    throw ScenarioError(path + ": " + error.what());
+    const std::string what = error.what();
+    // An error of an included file names that file already.
+    throw ScenarioError(what.rfind("scenario file '", 0) == 0 ? what : path + ": " + what);
   }
 }
 

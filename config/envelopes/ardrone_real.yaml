@@ -1,0 +1,24 @@
+# A real AR.Drone 2.0 in the paper's setup, as far as published numbers go: the paper's own sensor
+# envelope (paper_lab.yaml) plus what a real drone does and the simulator's defaults leave out.
+# Every number names its source; "assumed" marks a number no source gives (a judgement, to be
+# replaced by a measurement). Sources:
+#   [paper]   Wang & Bai (2017), J Intell Robot Syst: the system this project reproduces.
+#   [sdk]     Parrot, AR.Drone SDK 2.0 Developer Guide, and the ardrone_autonomy driver's
+#             documented parameter defaults (euler_angle_max, control_vz_max, control_yaw).
+#   [tum]     Engel, Sturm, Cremers (2012/2014), "Camera-based navigation of a low-cost
+#             quadrocopter" / "Scale-aware navigation ...": the identified AR.Drone motion model of
+#             tum_ardrone's EKF (constants c1..c8) and its measured delays.
+#   [parrot]  Parrot's AR.Drone 2.0 specification: mass, cameras.
+# Use it as a scenario's include, after the experiment's own file:
+#   include: [landing_stationary.yaml, ../envelopes/ardrone_real.yaml]
+include: paper_lab.yaml
+
+drone:
+  mass_kg: 0.42                        # [parrot] 420 g with the indoor hull
+  max_tilt_rad: 0.21                   # [sdk] euler_angle_max default 0.21 rad (12 deg; range 0-0.52)
+  max_yaw_rate_radps: 1.75             # [sdk] control_yaw default 1.75 rad/s (100 deg/s)
+  max_vertical_speed_mps: 0.7          # [sdk] control_vz_max default 700 mm/s
+  attitude_time_constant_s: 0.1        # [tum] roll/pitch: d(phi)/dt = c3 (u - phi), c3 = 10 1/s
+  yaw_rate_time_constant_s: 0.1        # [tum] yaw rate: c5 = 10 1/s
+  vertical_speed_time_constant_s: 0.71 # [tum] vertical speed: c7 = 1.4 1/s
+  horizontal_drag_n_s_per_m: 0.244     # [tum] dv/dt = c1 (c2 F - v), c1 = 0.58 1/s: c1 x mass 0.42 kg
