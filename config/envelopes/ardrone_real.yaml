@@ -22,3 +22,18 @@ drone:
   yaw_rate_time_constant_s: 0.1        # [tum] yaw rate: c5 = 10 1/s
   vertical_speed_time_constant_s: 0.71 # [tum] vertical speed: c7 = 1.4 1/s
   horizontal_drag_n_s_per_m: 0.244     # [tum] dv/dt = c1 (c2 F - v), c1 = 0.58 1/s: c1 x mass 0.42 kg
+  # The firmware's hover: ardrone_autonomy documents that a cmd_vel of all zeros puts the drone in
+  # its hover mode, which holds the ground speed the bottom camera's optical flow estimates at zero
+  # [sdk]; the loop's time constants are assumed (the firmware's are not published).
+  hover_mode: true                     # [sdk]
+  hover_velocity_time_constant_s: 0.3  # assumed
+  hover_integral_time_s: 1.0           # assumed
+  optical_flow:
+    rate_hz: 60.0                      # [parrot] the bottom camera's 60 frames per second
+    noise_std_mps: 0.05                # assumed: a few cm/s of flow noise per frame
+    bias_walk_mps_per_sqrt_s: 0.001    # assumed: a hover drifts about 0.27 m (1 std) a minute
+  command_link:
+    latency_s: 0.1                     # [tum] the control delay tum_ardrone assumes: 50 ms + the
+                                       # navdata ping (about 50 ms over Wi-Fi)
+    latency_jitter_s: 0.02             # assumed: Wi-Fi's jitter
+    rate_hz: 33.3                      # [sdk] AT*PCMD commands are sent every 30 ms

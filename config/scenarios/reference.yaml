@@ -68,6 +68,22 @@ drone:                        # AR.Drone 2.0-like, indoor hull
   command_timeout_s: 0.5               # no command for this long -> hover [s]
   friction: 0.9                        # [-]
   restitution: 0.1                     # [-]
+  hover_mode: false                    # firmware hover: an all-zero command (or none: watchdog,
+                                       # takeoff, landing) holds the optical-flow velocity at zero;
+                                       # false: zero attitude, the drone drifts with the wind
+  hover_velocity_time_constant_s: 0.3  # the hover loop's velocity response [s]
+  hover_integral_time_s: 1.0           # its integral time [s]: in a steady wind w the drone settles
+                                       # downwind of where the hover began by
+                                       # horizontal_drag * w * (these two time constants) / mass_kg
+  optical_flow:                        # the hover mode's velocity estimate, its error per level-body axis
+    rate_hz: 60.0                      # estimates per second [Hz]
+    noise_std_mps: 0.0                 # white noise of each estimate [m/s]
+    bias_walk_mps_per_sqrt_s: 0.0      # random walk of its bias [m/s/sqrt(s)]: position drift
+                                       # std = walk * t^1.5 / sqrt(3) after t seconds of hover
+  command_link:                        # commands over Wi-Fi to the firmware
+    latency_s: 0.0                     # mean delay [s]
+    latency_jitter_s: 0.0              # std of the delay (normal, cut at 0, order kept) [s]
+    rate_hz: 0.0                       # the firmware takes the newest command this often; 0: at once [Hz]
 
 cameras:
   front:                      # Sec. 4.1: axis 75 deg below x_B, rolled 90 deg

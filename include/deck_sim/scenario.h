@@ -59,6 +59,18 @@ struct WindConfig {
   double gust_duration_s = 2.0;  ///< a gust rises and falls as sin^2 over this time [s]
 };
 
+/// The commands' way to the drone (Wi-Fi) and the firmware's command tick. All zero: a command
+/// takes effect at the next physics step, as it always did.
+struct CommandLinkConfig {
+  double latency_s = 0.0;  ///< mean delay from Simulation::command() to the drone [s]
+  /// Standard deviation of the delay (normal, cut at zero; a command never overtakes an earlier
+  /// one) [s].
+  double latency_jitter_s = 0.0;
+  /// The firmware picks up the newest command that has arrived this many times a second (the
+  /// others are superseded); 0: each command at once [Hz].
+  double rate_hz = 0.0;
+};
+
 enum class Camera : std::uint8_t { kFront, kBottom };
 
 /// A camera's view of the pad blocked for a while (a hand, a cloud of spray, the LEDs off): the
@@ -89,6 +101,8 @@ struct Scenario {
   DeckConfig deck;
   deck_landing::pad::LandingPad pad;
   DroneParams drone;
+  OpticalFlowParams optical_flow;  ///< the hover mode's velocity estimate (drone.optical_flow)
+  CommandLinkConfig command_link;  ///< drone.command_link
   ImuParams imu;
   SonarParams sonar;
   ImageEffects front_camera;

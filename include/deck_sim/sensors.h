@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 
@@ -63,6 +64,33 @@ class ImuModel {
   double yaw_drift_rad_ = 0.0;
   double last_stamp_s_ = 0.0;
   bool first_ = true;
+};
+
+/// The error of the drone's own optical-flow velocity estimate (the bottom camera's flow, which
+/// the firmware's hover mode holds at zero): a bias that walks and white noise, per axis of the
+/// level body frame. Zero by default (the hover mode, when on, sees the true velocity).
+struct OpticalFlowParams {
+  double rate_hz = 60.0;                  ///< estimates per second (the flow camera's frame rate) [Hz]
+  double noise_std_mps = 0.0;             ///< white noise of each estimate [m/s]
+  double bias_walk_mps_per_sqrt_s = 0.0;  ///< random-walk density of the bias [m/s/sqrt(s)]
+
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// Draws the flow estimate's error (bias and noise); a new estimate every 1 / rate_hz.
+class OpticalFlowErrorModel {
+ public:
+  OpticalFlowErrorModel(const OpticalFlowParams& params, std::mt19937_64* rng);
+  /// The error in effect at `time_s` (non-decreasing from call to call) [m/s].
+  const Eigen::Vector2d& errorAt(double time_s);
+  const Eigen::Vector2d& bias() const { return bias_mps_; }
+
+ private:
+  OpticalFlowParams params_;
+  std::mt19937_64* rng_;
+  std::int64_t last_index_ = 0;
+  Eigen::Vector2d bias_mps_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d error_mps_ = Eigen::Vector2d::Zero();
 };
 
 struct SonarParams {

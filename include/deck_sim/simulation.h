@@ -105,6 +105,8 @@ class Simulation {
   int stepsPerCameraFrame() const { return camera_divider_; }
 
   /// The four channels (clamped to the saturations; NaN/inf rejected). Counted in counters().
+  /// With a drone.command_link, the command reaches the drone after its delay and at the
+  /// firmware's next command tick; the result is what the drone will make of it.
   CommandResult command(const AttitudeSetpoint& setpoint);
   bool takeoff() { return world_->takeoff(); }
   bool land() { return world_->land(); }
@@ -141,6 +143,8 @@ class Simulation {
 
  private:
   void updateWind();
+  /// Hands the commands that have arrived (drone.command_link) to the drone.
+  void deliverCommands();
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
   /// A rendered frame into out->frames, an idle one (no image) into out->idle_frames.
   static void emit(CameraFrame frame, SensorOutputs* out);
@@ -151,12 +155,23 @@ class Simulation {
   std::int64_t latency_steps_;
   std::int64_t step_ = 0;
 
-  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_;
+  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_, rng_link_, rng_flow_;
   DroneStart start_;
   std::shared_ptr<const DeckMotionModel> deck_;
   std::unique_ptr<World> world_;
   std::unique_ptr<ImuModel> imu_;
   std::unique_ptr<SonarModel> sonar_;
+  std::unique_ptr<OpticalFlowErrorModel> flow_;
+  struct InFlightCommand {
+    std::int64_t arrival_step;
+    AttitudeSetpoint setpoint;
+  };
+  bool immediate_commands_ = true;  // no command link: command() sets the drone's at once
+  std::deque<InFlightCommand> commands_in_flight_;
+  std::int64_t last_arrival_step_ = 0;
+  bool command_arrived_ = false;  // arrived_command_ waits for the firmware's tick
+  AttitudeSetpoint arrived_command_;
+  std::int64_t last_command_tick_ = -1;
   std::shared_ptr<SceneTextures> textures_;
   std::unique_ptr<CameraRenderer> front_renderer_, bottom_renderer_;
 

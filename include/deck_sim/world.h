@@ -53,6 +53,16 @@ struct DroneParams {
   double command_timeout_s = 0.5;        ///< watchdog: no command for this long -> hover [s]
   double friction = 0.9;                 ///< Bullet friction of the drone's hull [-]
   double restitution = 0.1;              ///< Bullet restitution of the drone's hull [-]
+  /// The firmware's hover mode (ardrone_autonomy: an all-zero cmd_vel, the watchdog, takeoff and
+  /// landing): the roll and pitch set-points come from a loop that drives the optical-flow
+  /// velocity estimate (the truth over the surface below plus World::setFlowVelocityError) to
+  /// zero, with integral action so that it also holds against a steady wind. false: hover is zero
+  /// attitude (the drone drifts with the wind).
+  bool hover_mode = false;
+  double hover_velocity_time_constant_s = 0.3;  ///< the hover loop's velocity response [s]
+  /// Its integral time [s]. In a steady wind w the drone settles downwind of where the hover
+  /// began by drag * w * hover_velocity_time_constant_s * hover_integral_time_s / mass.
+  double hover_integral_time_s = 1.0;
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -129,6 +139,8 @@ class World {
 
   /// Sets the four channels (valid from now; the watchdog counts from now).
   CommandResult setCommand(const AttitudeSetpoint& setpoint);
+  /// What setCommand(setpoint) would answer now, without setting anything.
+  CommandResult checkCommand(const AttitudeSetpoint& setpoint) const;
   /// The set-point in effect after clamping (what the inner loops track while flying).
   const AttitudeSetpoint& commandInEffect() const { return command_; }
   /// Takeoff from kLanded; false (and nothing happens) in another mode.
@@ -144,6 +156,11 @@ class World {
 
   /// Steady wind plus gusts, in N [m/s]; acts through the drag.
   void setWind(const Eigen::Vector3d& wind_mps) { wind_mps_ = wind_mps; }
+  /// The optical-flow velocity estimate's error (bias and noise) in the level body frame (x
+  /// forward, y right) [m/s]; what the hover mode holds at zero is the true velocity plus this.
+  void setFlowVelocityError(const Eigen::Vector2d& error_mps) { flow_error_mps_ = error_mps; }
+  /// True when the last step's roll and pitch came from the hover mode's loop.
+  bool hoverEngaged() const { return hover_engaged_; }
 
   DroneState droneState() const;
   DeckState deckState() const { return deck_->stateAt(time_s_); }
@@ -161,6 +178,10 @@ class World {
 
  private:
   void applyInnerLoops(double dt_s);
+  /// The hover mode's roll and pitch set-points [rad] from the flow velocity estimate.
+  void hoverSetpoint(double dt_s, AttitudeSetpoint* sp);
+  /// The horizontal velocity of the surface below the drone (the deck's, or zero), in N [m/s].
+  Eigen::Vector2d surfaceVelocityBelow() const;
   void updateContact();
   void holdAtRest();
   double heightAboveSurface() const;
@@ -187,6 +208,9 @@ class World {
   double roll_state_rad_ = 0.0, pitch_state_rad_ = 0.0, yaw_rate_state_radps_ = 0.0;
   double yaw_target_rad_ = 0.0;
   Eigen::Vector3d wind_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d flow_error_mps_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d hover_integral_m_ = Eigen::Vector2d::Zero();  // integrated flow, level body axes
+  bool hover_engaged_ = false;
   Eigen::Vector3d last_velocity_mps_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration_mps2_ = Eigen::Vector3d::Zero();
   Surface contact_ = Surface::kNone;

@@ -21,6 +21,7 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario_include.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_ardrone.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)

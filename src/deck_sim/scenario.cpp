@@ -245,6 +245,19 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("command_timeout_s", &p.command_timeout_s);
     m.number("friction", &p.friction);
     m.number("restitution", &p.restitution);
+    m.boolean("hover_mode", &p.hover_mode);
+    m.number("hover_velocity_time_constant_s", &p.hover_velocity_time_constant_s);
+    m.number("hover_integral_time_s", &p.hover_integral_time_s);
+    m.section("optical_flow", [&](MapReader& f) {
+      f.number("rate_hz", &s->optical_flow.rate_hz);
+      f.number("noise_std_mps", &s->optical_flow.noise_std_mps);
+      f.number("bias_walk_mps_per_sqrt_s", &s->optical_flow.bias_walk_mps_per_sqrt_s);
+    });
+    m.section("command_link", [&](MapReader& c) {
+      c.number("latency_s", &s->command_link.latency_s);
+      c.number("latency_jitter_s", &s->command_link.latency_jitter_s);
+      c.number("rate_hz", &s->command_link.rate_hz);
+    });
   });
   top.section("cameras", [&](MapReader& m) {
     m.section("front", [&](MapReader& f) {
@@ -409,6 +422,14 @@ void Scenario::validate() const {
   checkStruct(deck.ship.isValid(&why), "deck.ship", why);
   checkStruct(pad.isValid(&why), "pad", why);
   checkStruct(drone.isValid(&why), "drone", why);
+  checkStruct(optical_flow.isValid(&why), "drone.optical_flow", why);
+  check(command_link.latency_s >= 0.0 && command_link.latency_s <= 2.0,
+        "drone.command_link.latency_s", "must lie in [0, 2] s");
+  check(command_link.latency_jitter_s >= 0.0 && command_link.latency_jitter_s <= 1.0,
+        "drone.command_link.latency_jitter_s", "must lie in [0, 1] s");
+  check(command_link.rate_hz == 0.0 ||
+            (command_link.rate_hz >= 1.0 && command_link.rate_hz <= physics_rate_hz),
+        "drone.command_link.rate_hz", "must be 0 (at once) or lie in [1, physics_rate_hz] Hz");
   checkStruct(imu.isValid(&why), "imu", why);
   if (!sonar.isValid(&why)) {
     // The outlier probability is set under faults.
@@ -579,6 +600,19 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "command_timeout_s", p.command_timeout_s);
     emit(&out, "friction", p.friction);
     emit(&out, "restitution", p.restitution);
+    emit(&out, "hover_mode", p.hover_mode);
+    emit(&out, "hover_velocity_time_constant_s", p.hover_velocity_time_constant_s);
+    emit(&out, "hover_integral_time_s", p.hover_integral_time_s);
+    emitSection(&out, "optical_flow", [&] {
+      emit(&out, "rate_hz", s.optical_flow.rate_hz);
+      emit(&out, "noise_std_mps", s.optical_flow.noise_std_mps);
+      emit(&out, "bias_walk_mps_per_sqrt_s", s.optical_flow.bias_walk_mps_per_sqrt_s);
+    });
+    emitSection(&out, "command_link", [&] {
+      emit(&out, "latency_s", s.command_link.latency_s);
+      emit(&out, "latency_jitter_s", s.command_link.latency_jitter_s);
+      emit(&out, "rate_hz", s.command_link.rate_hz);
+    });
   });
   emitSection(&out, "cameras", [&] {
     emitSection(&out, "front", [&] {

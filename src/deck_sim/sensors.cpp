@@ -78,6 +78,36 @@ ImuSample ImuModel::sample(const DroneState& truth, bool rotors_on, double stamp
   return s;
 }
 
+bool OpticalFlowParams::isValid(std::string* why) const {
+  if (!std::isfinite(rate_hz) || rate_hz <= 0.0 || rate_hz > 1000.0)
+    return fail(why, "rate_hz must lie in (0, 1000] Hz");
+  if (!nonNegative(noise_std_mps) || noise_std_mps > 5.0)
+    return fail(why, "noise_std_mps must lie in [0, 5] m/s");
+  if (!nonNegative(bias_walk_mps_per_sqrt_s) || bias_walk_mps_per_sqrt_s > 1.0)
+    return fail(why, "bias_walk_mps_per_sqrt_s must lie in [0, 1] m/s/sqrt(s)");
+  return true;
+}
+
+OpticalFlowErrorModel::OpticalFlowErrorModel(const OpticalFlowParams& params,
+                                             std::mt19937_64* rng)
+    : params_(params), rng_(rng) {
+  std::string why;
+  if (!params_.isValid(&why))
+    throw std::invalid_argument("optical_flow." + why);
+}
+
+const Eigen::Vector2d& OpticalFlowErrorModel::errorAt(double time_s) {
+  const auto index = static_cast<std::int64_t>(std::floor(time_s * params_.rate_hz));
+  const double walk = params_.bias_walk_mps_per_sqrt_s * std::sqrt(1.0 / params_.rate_hz);
+  for (; last_index_ < index; ++last_index_) {
+    for (int i = 0; i < 2; ++i) {
+      bias_mps_[i] += gaussian(rng_, walk);
+      error_mps_[i] = bias_mps_[i] + gaussian(rng_, params_.noise_std_mps);
+    }
+  }
+  return error_mps_;
+}
+
 bool SonarParams::isValid(std::string* why) const {
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
     return fail(why, "rate_hz must be positive");

@@ -13,7 +13,7 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
   return std::mt19937_64(seq);
 }
 
-// Stream ids 0-6 are the subsystems'; a camera frame's generator is keyed by its camera and
+// Stream ids 0-2 and 5-8 are the subsystems'; a camera frame's generator is keyed by its camera and
 // sequence number, so that it does not depend on which frames were rendered before.
 std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
   const std::uint32_t id = camera == Camera::kFront ? 3 : 4;
@@ -49,7 +49,9 @@ Simulation::Simulation(const Scenario& scenario)
       rng_imu_(stream(scenario.seed, 1)),
       rng_sonar_(stream(scenario.seed, 2)),
       rng_faults_(stream(scenario.seed, 5)),
-      rng_wind_(stream(scenario.seed, 6)) {
+      rng_wind_(stream(scenario.seed, 6)),
+      rng_link_(stream(scenario.seed, 7)),
+      rng_flow_(stream(scenario.seed, 8)) {
   scenario_.validate();
   physics_step_s_ = 1.0 / scenario_.physics_rate_hz;
   camera_divider_ = divider(scenario_.physics_rate_hz, scenario_.camera_rate_hz);
@@ -85,6 +87,10 @@ Simulation::Simulation(const Scenario& scenario)
   world_ = std::make_unique<World>(world, scenario_.drone, deck_, start_);
   imu_ = std::make_unique<ImuModel>(scenario_.imu, world.gravity_mps2, &rng_imu_);
   sonar_ = std::make_unique<SonarModel>(scenario_.sonar, &rng_sonar_);
+  flow_ = std::make_unique<OpticalFlowErrorModel>(scenario_.optical_flow, &rng_flow_);
+  const CommandLinkConfig& link = scenario_.command_link;
+  immediate_commands_ =
+      link.latency_s == 0.0 && link.latency_jitter_s == 0.0 && link.rate_hz == 0.0;
   textures_ = std::make_shared<SceneTextures>(scenario_.sceneParams());
   front_renderer_ = std::make_unique<CameraRenderer>(
       textures_, scenario_.front_camera_model.width_px, scenario_.front_camera_model.height_px,
@@ -106,7 +112,23 @@ Simulation::Simulation(const Scenario& scenario)
 }
 
 CommandResult Simulation::command(const AttitudeSetpoint& setpoint) {
-  const CommandResult result = world_->setCommand(setpoint);
+  CommandResult result;
+  if (immediate_commands_) {
+    result = world_->setCommand(setpoint);
+  } else {
+    result = world_->checkCommand(setpoint);
+    const CommandLinkConfig& link = scenario_.command_link;
+    double delay_s = link.latency_s;
+    if (link.latency_jitter_s > 0.0)
+      delay_s = std::max(0.0, delay_s + std::normal_distribution<double>(
+                                            0.0, link.latency_jitter_s)(rng_link_));
+    // One link, in order: a command never overtakes the one sent before it.
+    const std::int64_t arrival =
+        std::max<std::int64_t>(last_arrival_step_,
+                                    step_ + std::llround(delay_s * scenario_.physics_rate_hz));
+    last_arrival_step_ = arrival;
+    commands_in_flight_.push_back({arrival, setpoint});
+  }
   if (result == CommandResult::kRejected)
     ++counters_.commands_rejected;
   if (result == CommandResult::kClamped)
@@ -125,6 +147,26 @@ CameraView Simulation::frontView() const {
 
 CameraView Simulation::bottomView() const {
   return bottomCameraView(scenario_.bottom_camera_model, world_->droneState().pose);
+}
+
+void Simulation::deliverCommands() {
+  while (!commands_in_flight_.empty() && commands_in_flight_.front().arrival_step <= step_) {
+    arrived_command_ = commands_in_flight_.front().setpoint;
+    command_arrived_ = true;
+    commands_in_flight_.pop_front();
+  }
+  if (!command_arrived_)
+    return;
+  const double rate_hz = scenario_.command_link.rate_hz;
+  if (rate_hz > 0.0) {
+    // The firmware's command tick: only the newest command at each tick counts.
+    const auto tick = static_cast<std::int64_t>(std::floor(timeS() * rate_hz + 1e-9));
+    if (tick == last_command_tick_)
+      return;
+    last_command_tick_ = tick;
+  }
+  world_->setCommand(arrived_command_);
+  command_arrived_ = false;
 }
 
 void Simulation::updateWind() {
@@ -225,6 +267,10 @@ void Simulation::emit(CameraFrame frame, SensorOutputs* out) {
 void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
   for (std::int64_t i = 0; i < steps; ++i) {
     updateWind();
+    if (!immediate_commands_)
+      deliverCommands();
+    if (scenario_.drone.hover_mode)
+      world_->setFlowVelocityError(flow_->errorAt(timeS()));
     world_->step(physics_step_s_);
     ++step_;
     ++counters_.physics_steps;

@@ -136,6 +136,10 @@ bool DroneParams::isValid(std::string* why) const {
     return fail(why, "friction must not be negative");
   if (!std::isfinite(restitution) || restitution < 0.0 || restitution > 1.0)
     return fail(why, "restitution must lie in [0, 1]");
+  if (!positive(hover_velocity_time_constant_s) || hover_velocity_time_constant_s > 10.0)
+    return fail(why, "hover_velocity_time_constant_s must lie in (0, 10] s");
+  if (!positive(hover_integral_time_s) || hover_integral_time_s > 100.0)
+    return fail(why, "hover_integral_time_s must lie in (0, 100] s");
   return true;
 }
 
@@ -252,15 +256,12 @@ bool World::rotorsOn() const {
          mode_ == FlightMode::kLanding;
 }
 
-CommandResult World::setCommand(const AttitudeSetpoint& sp) {
-  if (!std::isfinite(sp.roll_rad) || !std::isfinite(sp.pitch_rad) ||
-      !std::isfinite(sp.yaw_rate_radps) || !std::isfinite(sp.vertical_speed_mps)) {
-    // The safe answer to a broken controller: hover now rather than keep its last command.
-    command_ = AttitudeSetpoint();
-    command_time_s_ = time_s_;
-    return CommandResult::kRejected;
-  }
-  const DroneParams& p = drone_params_;
+namespace {
+bool finiteCommand(const AttitudeSetpoint& sp) {
+  return std::isfinite(sp.roll_rad) && std::isfinite(sp.pitch_rad) &&
+         std::isfinite(sp.yaw_rate_radps) && std::isfinite(sp.vertical_speed_mps);
+}
+AttitudeSetpoint clampCommand(const AttitudeSetpoint& sp, const DroneParams& p) {
   AttitudeSetpoint clamped;
   clamped.roll_rad = std::clamp(sp.roll_rad, -p.max_tilt_rad, p.max_tilt_rad);
   clamped.pitch_rad = std::clamp(sp.pitch_rad, -p.max_tilt_rad, p.max_tilt_rad);
@@ -268,14 +269,31 @@ CommandResult World::setCommand(const AttitudeSetpoint& sp) {
       std::clamp(sp.yaw_rate_radps, -p.max_yaw_rate_radps, p.max_yaw_rate_radps);
   clamped.vertical_speed_mps =
       std::clamp(sp.vertical_speed_mps, -p.max_vertical_speed_mps, p.max_vertical_speed_mps);
-  const bool was_clamped = clamped.roll_rad != sp.roll_rad || clamped.pitch_rad != sp.pitch_rad ||
-                           clamped.yaw_rate_radps != sp.yaw_rate_radps ||
-                           clamped.vertical_speed_mps != sp.vertical_speed_mps;
-  command_ = clamped;
-  command_time_s_ = time_s_;
+  return clamped;
+}
+bool sameCommand(const AttitudeSetpoint& a, const AttitudeSetpoint& b) {
+  return a.roll_rad == b.roll_rad && a.pitch_rad == b.pitch_rad &&
+         a.yaw_rate_radps == b.yaw_rate_radps && a.vertical_speed_mps == b.vertical_speed_mps;
+}
+}  // namespace
+
+CommandResult World::checkCommand(const AttitudeSetpoint& sp) const {
+  if (!finiteCommand(sp))
+    return CommandResult::kRejected;
   if (mode_ != FlightMode::kFlying)
     return CommandResult::kNotFlying;
-  return was_clamped ? CommandResult::kClamped : CommandResult::kAccepted;
+  return sameCommand(clampCommand(sp, drone_params_), sp) ? CommandResult::kAccepted
+                                                          : CommandResult::kClamped;
+}
+
+CommandResult World::setCommand(const AttitudeSetpoint& sp) {
+  const CommandResult result = checkCommand(sp);
+  // A NaN or inf: the safe answer to a broken controller is to hover now rather than keep its
+  // last command.
+  command_ = result == CommandResult::kRejected ? AttitudeSetpoint()
+                                                : clampCommand(sp, drone_params_);
+  command_time_s_ = time_s_;
+  return result;
 }
 
 bool World::takeoff() {
@@ -338,8 +356,20 @@ void World::applyInnerLoops(double dt_s) {
       }
       break;
     default:
+      hover_engaged_ = false;
       return;  // rotors off
   }
+  // The firmware's hover: an all-zero command (or none: the watchdog, takeoff, landing) holds the
+  // flow's velocity at zero instead of flying level.
+  const bool hover_now = p.hover_mode && sp.roll_rad == 0.0 && sp.pitch_rad == 0.0 &&
+                         sp.yaw_rate_radps == 0.0 &&
+                         (mode_ != FlightMode::kFlying || sp.vertical_speed_mps == 0.0);
+  if (hover_now) {
+    if (!hover_engaged_)
+      hover_integral_m_.setZero();  // the hold starts where the drone is
+    hoverSetpoint(dt_s, &sp);
+  }
+  hover_engaged_ = hover_now;
 
   // First-order responses of the attitude and yaw-rate loops to their set-points.
   const double a_att = firstOrderGain(dt_s, p.attitude_time_constant_s);
@@ -376,6 +406,43 @@ void World::applyInnerLoops(double dt_s) {
   force.y() -= p.horizontal_drag_n_s_per_m * v_air.y();
   force.z() -= p.vertical_drag_n_s_per_m * v_air.z();
   drone_body_->applyCentralForce(toBt(force));
+}
+
+Eigen::Vector2d World::surfaceVelocityBelow() const {
+  double distance = 0.0;
+  Surface surface = Surface::kNone;
+  const Eigen::Vector3d origin = toEigen(drone_body_->getWorldTransform().getOrigin());
+  if (rayTest(origin, -Eigen::Vector3d::UnitZ(), 100.0, &distance, &surface) &&
+      surface == Surface::kDeck) {
+    return deck_->stateAt(time_s_).linear_velocity_mps.head<2>();
+  }
+  return Eigen::Vector2d::Zero();
+}
+
+void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
+  const DroneParams& p = drone_params_;
+  // The flow camera sees the velocity over the surface below, in the level body frame (x along
+  // the heading, y to the right): N's east-north components turned by the Eq. 6 yaw.
+  const double yaw = yaw_target_rad_;
+  const Eigen::Vector2d v_n =
+      toEigen(drone_body_->getLinearVelocity()).head<2>() - surfaceVelocityBelow();
+  const Eigen::Vector2d north_east(v_n.y(), v_n.x());
+  const Eigen::Vector2d v_level(std::cos(yaw) * north_east.x() + std::sin(yaw) * north_east.y(),
+                                -std::sin(yaw) * north_east.x() + std::cos(yaw) * north_east.y());
+  const Eigen::Vector2d v_est = v_level + flow_error_mps_;
+  // A PI velocity loop: the acceleration that brings the estimate (and its integral) to zero.
+  const double g = world_params_.gravity_mps2;
+  const double max_accel = g * std::tan(p.max_tilt_rad);
+  hover_integral_m_ += v_est * dt_s;
+  // Anti-windup: the integral alone never asks more than the tilt limit.
+  const double max_integral = max_accel * p.hover_velocity_time_constant_s * p.hover_integral_time_s;
+  for (int i = 0; i < 2; ++i)
+    hover_integral_m_[i] = std::clamp(hover_integral_m_[i], -max_integral, max_integral);
+  const Eigen::Vector2d accel =
+      -(v_est + hover_integral_m_ / p.hover_integral_time_s) / p.hover_velocity_time_constant_s;
+  // Roll right (positive) accelerates toward +y_B, pitch up (positive) toward -x_B.
+  sp->roll_rad = std::clamp(std::atan(accel.y() / g), -p.max_tilt_rad, p.max_tilt_rad);
+  sp->pitch_rad = std::clamp(-std::atan(accel.x() / g), -p.max_tilt_rad, p.max_tilt_rad);
 }
 
 void World::updateContact() {
