@@ -37,3 +37,7 @@ drone:
                                        # navdata ping (about 50 ms over Wi-Fi)
     latency_jitter_s: 0.02             # assumed: Wi-Fi's jitter
     rate_hz: 33.3                      # [sdk] AT*PCMD commands are sent every 30 ms
+
+# Wind: none. The paper flew indoors [paper, Sec. 6] and so does this envelope; over a real deck,
+# add e.g. wind: {steady_mps: [0.9, 0, 0], turbulence: {model: dryden}} (MIL-F-8785C, deck_sim/wind.h)
+# and faults.gusts.

@@ -117,16 +117,20 @@ sonar:
   field_of_view_rad: 0.35     # for sensor_msgs/Range [rad]
 
 wind:
-  steady_mps: [0.0, 0.0, 0.0] # in N [m/s]
+  steady_mps: [0.0, 0.0, 0.0] # in N [m/s]; the drag acts on the velocity relative to the air
+  turbulence:                 # continuous turbulence (deck_sim/wind.h)
+    model: none               # none | dryden (MIL-F-8785C low altitude, carried at the mean wind
+                              # speed, at least 0.5 m/s; u along the mean wind, v across, w up)
+    wind_speed_20ft_mps: 0.0  # W20: sigma_w = 0.1 W20 [m/s]; 0: the speed of steady_mps
 
 faults:
   frame_drop_probability: 0.0     # a tick's frames (both cameras together) lost with this probability [-]
   latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
   sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
-  gusts:
+  gusts:                          # discrete gusts, MIL-F-8785C's 1-cosine shape
     rate_per_s: 0.0               # mean gusts per second [1/s]; 0 for none
     speed_mps: 1.0                # peak horizontal speed, random direction [m/s]
-    duration_s: 2.0               # rises and falls as sin^2 over this [s]
+    duration_s: 2.0               # rises and falls as sin^2 = (1 - cos) / 2 over this [s]
   distractor_lights: []           # [{position_m: [x, y, z], radius_m: r}] red lights in N
   occlusions: []                  # [{camera: front|bottom, start_s: t, duration_s: d}]: that camera's
                                   # frames captured in [t, t + d) of simulated time [s] show no pad

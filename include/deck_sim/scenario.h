@@ -52,8 +52,21 @@ struct DeckConfig {
   ShipParams ship;
 };
 
+enum class TurbulenceModel : std::uint8_t { kNone, kDryden };
+
 struct WindConfig {
   Eigen::Vector3d steady_mps = Eigen::Vector3d::Zero();  ///< in N [m/s]
+  /// Continuous turbulence on top of the steady wind (deck_sim/wind.h); kNone for still air.
+  TurbulenceModel turbulence = TurbulenceModel::kNone;
+  /// W20, which sets the turbulence's intensity (sigma_w = 0.1 W20); 0: |steady_mps| [m/s].
+  double turbulence_wind_speed_20ft_mps = 0.0;
+  /// W20 in effect: the key, or the steady wind's speed when it is 0 [m/s].
+  double turbulenceW20() const {
+    return turbulence_wind_speed_20ft_mps > 0.0 ? turbulence_wind_speed_20ft_mps
+                                                : steady_mps.norm();
+  }
+  // Discrete gusts (faults.gusts): MIL-F-8785C's 1-cosine shape, v = V_m (1 - cos(2 pi t / d)) / 2
+  // = V_m sin^2(pi t / d) over a duration d, Poisson in time, horizontal in a random direction.
   double gust_rate_per_s = 0.0;                          ///< mean gusts per second (Poisson) [1/s]
   double gust_speed_mps = 1.0;   ///< peak speed of a gust, horizontal, random direction [m/s]
   double gust_duration_s = 2.0;  ///< a gust rises and falls as sin^2 over this time [s]

@@ -42,6 +42,7 @@
 #include "deck_sim/renderer.h"
 #include "deck_sim/scenario.h"
 #include "deck_sim/sensors.h"
+#include "deck_sim/wind.h"
 #include "deck_sim/world.h"
 
 namespace deck_sim {
@@ -120,7 +121,7 @@ class Simulation {
   /// The initial conditions actually drawn.
   const DroneStart& start() const { return start_; }
   const SimulationCounters& counters() const { return counters_; }
-  /// The current wind, steady plus gust, in N [m/s].
+  /// The current wind, steady plus turbulence plus gust, in N [m/s].
   const Eigen::Vector3d& windMps() const { return wind_mps_; }
 
   /// A disabled camera renders nothing and draws nothing: its ticks come out as idle_frames (its
@@ -155,7 +156,9 @@ class Simulation {
   std::int64_t latency_steps_;
   std::int64_t step_ = 0;
 
-  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_, rng_link_, rng_flow_;
+  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_, rng_link_, rng_flow_,
+      rng_turbulence_;
+  std::unique_ptr<DrydenTurbulence> turbulence_;  // null in still air
   DroneStart start_;
   std::shared_ptr<const DeckMotionModel> deck_;
   std::unique_ptr<World> world_;

@@ -7,7 +7,8 @@ deck_landing_core_library(deck_sim_core
   renderer.cpp
   render_queue.cpp
   scenario.cpp
-  simulation.cpp)
+  simulation.cpp
+  wind.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
@@ -22,6 +23,7 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario_include.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_ardrone.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_wind.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)

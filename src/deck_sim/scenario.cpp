@@ -294,7 +294,22 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("max_range_m", &p.max_range_m);
     m.number("field_of_view_rad", &p.field_of_view_rad);
   });
-  top.section("wind", [&](MapReader& m) { m.vector<3>("steady_mps", &s->wind.steady_mps); });
+  top.section("wind", [&](MapReader& m) {
+    m.vector<3>("steady_mps", &s->wind.steady_mps);
+    m.section("turbulence", [&](MapReader& t) {
+      std::string model = s->wind.turbulence == TurbulenceModel::kDryden ? "dryden" : "none";
+      t.text("model", &model);
+      if (model == "none") {
+        s->wind.turbulence = TurbulenceModel::kNone;
+      } else if (model == "dryden") {
+        s->wind.turbulence = TurbulenceModel::kDryden;
+      } else {
+        throw ScenarioError("scenario key 'wind.turbulence.model': '" + model +
+                            "' is not none or dryden");
+      }
+      t.number("wind_speed_20ft_mps", &s->wind.turbulence_wind_speed_20ft_mps);
+    });
+  });
   top.section("faults", [&](MapReader& m) {
     m.number("frame_drop_probability", &s->faults.frame_drop_probability);
     m.number("latency_s", &s->faults.latency_s);
@@ -444,6 +459,11 @@ void Scenario::validate() const {
   check(front_camera_lens_in_body_m.norm() < 1.0, "cameras.front.lens_in_body_m",
         "must lie within 1 m of B");
   check(wind.steady_mps.norm() <= 20.0, "wind.steady_mps", "must be at most 20 m/s");
+  check(wind.turbulence_wind_speed_20ft_mps >= 0.0 && wind.turbulence_wind_speed_20ft_mps <= 30.0,
+        "wind.turbulence.wind_speed_20ft_mps", "must lie in [0, 30] m/s");
+  check(wind.turbulence == TurbulenceModel::kNone || wind.turbulenceW20() > 0.0,
+        "wind.turbulence.wind_speed_20ft_mps",
+        "dryden needs a wind speed: set it, or a non-zero wind.steady_mps");
   check(wind.gust_rate_per_s >= 0.0 && wind.gust_rate_per_s <= 10.0, "faults.gusts.rate_per_s",
         "must lie in [0, 10] per second");
   check(wind.gust_speed_mps >= 0.0 && wind.gust_speed_mps <= 20.0, "faults.gusts.speed_mps",
@@ -645,7 +665,13 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "max_range_m", p.max_range_m);
     emit(&out, "field_of_view_rad", p.field_of_view_rad);
   });
-  emitSection(&out, "wind", [&] { emitVector(&out, "steady_mps", s.wind.steady_mps); });
+  emitSection(&out, "wind", [&] {
+    emitVector(&out, "steady_mps", s.wind.steady_mps);
+    emitSection(&out, "turbulence", [&] {
+      emit(&out, "model", s.wind.turbulence == TurbulenceModel::kDryden ? "dryden" : "none");
+      emit(&out, "wind_speed_20ft_mps", s.wind.turbulence_wind_speed_20ft_mps);
+    });
+  });
   emitSection(&out, "faults", [&] {
     emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
     emit(&out, "latency_s", s.faults.latency_s);

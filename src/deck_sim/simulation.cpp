@@ -13,7 +13,7 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
   return std::mt19937_64(seq);
 }
 
-// Stream ids 0-2 and 5-8 are the subsystems'; a camera frame's generator is keyed by its camera and
+// Stream ids 0-2 and 5-9 are the subsystems'; a camera frame's generator is keyed by its camera and
 // sequence number, so that it does not depend on which frames were rendered before.
 std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
   const std::uint32_t id = camera == Camera::kFront ? 3 : 4;
@@ -51,7 +51,8 @@ Simulation::Simulation(const Scenario& scenario)
       rng_faults_(stream(scenario.seed, 5)),
       rng_wind_(stream(scenario.seed, 6)),
       rng_link_(stream(scenario.seed, 7)),
-      rng_flow_(stream(scenario.seed, 8)) {
+      rng_flow_(stream(scenario.seed, 8)),
+      rng_turbulence_(stream(scenario.seed, 9)) {
   scenario_.validate();
   physics_step_s_ = 1.0 / scenario_.physics_rate_hz;
   camera_divider_ = divider(scenario_.physics_rate_hz, scenario_.camera_rate_hz);
@@ -88,6 +89,10 @@ Simulation::Simulation(const Scenario& scenario)
   imu_ = std::make_unique<ImuModel>(scenario_.imu, world.gravity_mps2, &rng_imu_);
   sonar_ = std::make_unique<SonarModel>(scenario_.sonar, &rng_sonar_);
   flow_ = std::make_unique<OpticalFlowErrorModel>(scenario_.optical_flow, &rng_flow_);
+  if (scenario_.wind.turbulence == TurbulenceModel::kDryden) {
+    turbulence_ = std::make_unique<DrydenTurbulence>(scenario_.wind.turbulenceW20(),
+                                                     scenario_.wind.steady_mps, &rng_turbulence_);
+  }
   const CommandLinkConfig& link = scenario_.command_link;
   immediate_commands_ =
       link.latency_s == 0.0 && link.latency_jitter_s == 0.0 && link.rate_hz == 0.0;
@@ -189,6 +194,11 @@ void Simulation::updateWind() {
     }
   }
   wind_mps_ = w.steady_mps + gust;
+  if (turbulence_) {
+    const double height_m =
+        world_->droneState().pose.translation().z() - scenario_.deck.floor_height_m;
+    wind_mps_ += turbulence_->step(physics_step_s_, height_m);
+  }
   world_->setWind(wind_mps_);
 }
 
