@@ -38,6 +38,48 @@ drone:
     latency_jitter_s: 0.02             # assumed: Wi-Fi's jitter
     rate_hz: 33.3                      # [sdk] AT*PCMD commands are sent every 30 ms
 
+
+imu:
+  # [parrot] AR.Drone 2.0: 3-axis gyroscope (2000 deg/s), 3-axis accelerometer (+-50 mg precision);
+  # the firmware's flat trim before takeoff removes most of the turn-on bias: what is left is assumed.
+  gyro_bias_std_radps: 0.005               # assumed: 0.3 deg/s left after calibration
+  gyro_bias_walk_radps_per_sqrt_s: 0.0005  # assumed: MEMS-class bias instability
+  accel_bias_std_mps2: 0.05                # assumed: 5 mg after flat trim (the raw spec is 50 mg)
+  accel_bias_walk_mps2_per_sqrt_s: 0.002   # assumed
+  misalignment_std_rad: 0.0087             # assumed: 0.5 deg between the IMU board and the hull
+sonar:
+  beam_cone: true                          # [parrot] an ultrasound altimeter (40 kHz) hears the
+                                           # nearest echo in its beam, not along a line
+  field_of_view_rad: 0.35                  # assumed: a 20 deg beam (the simulator's default)
+faults:
+  sonar_dropout_probability: 0.01          # assumed: 1 reading in 100 without echo
+
+
+cameras:
+  # Neither camera is calibrated in the paper: the estimator uses the nominal model (Sec. 4.1,
+  # Eqs. 7-12). How far a real AR.Drone 2.0 camera is from it is assumed, at magnitudes typical
+  # of calibrating these cameras: a few % of focal length, a few pixels of principal point, the
+  # front camera's wide lens visibly barrel-distorted, the bottom one less.
+  front:
+    focal_error: 0.03                      # assumed
+    principal_point_offset_px: [4.0, -3.0] # assumed
+    distortion_k1: -0.25                   # assumed: the 92 deg wide-angle lens [parrot]
+    distortion_k2: 0.05                    # assumed
+    misalignment_rad: [0.0087, -0.0087, 0.0] # assumed: 0.5 deg
+    exposure_s: 0.008                      # assumed: indoor exposure of a small sensor
+    jpeg_quality: 60                       # JPEG fallback for the 720p H.264 stream [parrot]; assumed quality
+  bottom:
+    focal_error: -0.02                     # assumed
+    principal_point_offset_px: [-3.0, 2.0] # assumed
+    distortion_k1: -0.08                   # assumed: the 64 deg bottom lens [parrot]
+    distortion_k2: 0.0
+    misalignment_rad: [0.0087, 0.0087, 0.0052] # assumed: 0.5, 0.5, 0.3 deg
+    exposure_s: 0.008                      # assumed
+    jpeg_quality: 60                       # JPEG fallback, as the front
+faults:
+  latency_jitter_s: 0.02                   # assumed: the video's Wi-Fi tail, mean 20 ms beyond 0.1 s
+  frame_time_jitter_s: 0.002               # assumed: 2 ms of capture-clock jitter
+
 # Wind: none. The paper flew indoors [paper, Sec. 6] and so does this envelope; over a real deck,
 # add e.g. wind: {steady_mps: [0.9, 0, 0], turbulence: {model: dryden}} (MIL-F-8785C, deck_sim/wind.h)
 # and faults.gusts.

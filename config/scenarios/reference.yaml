@@ -94,11 +94,25 @@ cameras:
     fov_u_rad: 1.0471975511965976           # across the 640-pixel side [rad] (60 deg)
     fov_v_rad: 0.5235987755982988           # across the 360-pixel side [rad] (30 deg)
     lens_in_body_m: [0.0, 0.0, 0.0]         # [m]; the estimator's geometry assumes B's origin
+    focal_error: 0.0          # the true focal length is the model's (camera_info's) x (1 + this) [-]
+    principal_point_offset_px: [0.0, 0.0]  # the true principal point minus the model's [px]
+    distortion_k1: 0.0        # radial distortion of the true lens, x_d = x (1 + k1 r^2 + k2 r^4) [-]
+    distortion_k2: 0.0        # [-]
+    misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
+    exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
+    jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
   bottom:                     # Eqs. 7-12
     noise_std: 2.0            # [grey levels]
     blur_sigma_px: 0.0        # [px]
     exposure_gain: 1.0        # [-]
     k_over_f: 0.00146         # pixel size over focal length [1/px]
+    focal_error: 0.0          # the true focal length is the model's (camera_info's) x (1 + this) [-]
+    principal_point_offset_px: [0.0, 0.0]  # the true principal point minus the model's [px]
+    distortion_k1: 0.0        # radial distortion of the true lens, x_d = x (1 + k1 r^2 + k2 r^4) [-]
+    distortion_k2: 0.0        # [-]
+    misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
+    exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
+    jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
 
 imu:
   rate_hz: 100.0                         # [Hz]
@@ -108,13 +122,21 @@ imu:
   yaw_drift_ground_radps: 0.0011635528346628863  # [rad/s] (4 deg/min)
   gyro_noise_std_radps: 0.005            # [rad/s]
   accel_noise_std_mps2: 0.05             # [m/s^2]
+  gyro_bias_std_radps: 0.0               # turn-on bias, drawn per axis [rad/s]
+  gyro_bias_walk_radps_per_sqrt_s: 0.0   # its random walk: var(b(t) - b(0)) = walk^2 t [rad/s/sqrt(s)]
+  accel_bias_std_mps2: 0.0               # turn-on bias, drawn per axis [m/s^2]
+  accel_bias_walk_mps2_per_sqrt_s: 0.0   # [m/s^2/sqrt(s)]
+  misalignment_std_rad: 0.0              # the IMU frame turned from B, each axis drawn once [rad];
+                                         # attitude, rates and force are reported in that frame
 
 sonar:
   rate_hz: 25.0               # [Hz]
   noise_std_m: 0.005          # [m]
   min_range_m: 0.05           # shorter readings are reported as -inf (REP 117) [m]
   max_range_m: 6.0            # no echo beyond: +inf [m]
-  field_of_view_rad: 0.35     # for sensor_msgs/Range [rad]
+  field_of_view_rad: 0.35     # the beam's full opening (also sensor_msgs/Range's) [rad]
+  beam_cone: false            # true: the nearest surface anywhere in the beam (a deck's edge
+                              # included); false: the surface straight along z_B
 
 wind:
   steady_mps: [0.0, 0.0, 0.0] # in N [m/s]; the drag acts on the velocity relative to the air
@@ -126,7 +148,10 @@ wind:
 faults:
   frame_drop_probability: 0.0     # a tick's frames (both cameras together) lost with this probability [-]
   latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
+  latency_jitter_s: 0.0           # plus an exponential delay of this mean per frame, order kept [s]
+  frame_time_jitter_s: 0.0        # a frame shows the scene this far (std) off its stamp [s]
   sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
+  sonar_dropout_probability: 0.0  # a sonar reading without echo: +inf, as beyond max_range_m [-]
   gusts:                          # discrete gusts, MIL-F-8785C's 1-cosine shape
     rate_per_s: 0.0               # mean gusts per second [1/s]; 0 for none
     speed_mps: 1.0                # peak horizontal speed, random direction [m/s]

@@ -49,12 +49,29 @@ struct SceneParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Per-frame image effects.
+/// Per-frame image effects, and how the real camera differs from the model the estimator is given
+/// (the camera_info): none of it by default.
 struct ImageEffects {
   double noise_std = 2.0;      ///< additive Gaussian noise [grey levels]
   double blur_sigma_px = 0.0;  ///< Gaussian blur; 0 for none [px]
   double exposure_gain = 1.0;  ///< multiplies every channel [-]
+  /// The true focal length is the model's times (1 + focal_error) [-].
+  double focal_error = 0.0;
+  /// The true principal point is the model's plus this (u, v) [px].
+  Eigen::Vector2d principal_point_offset_px = Eigen::Vector2d::Zero();
+  /// Radial distortion of the true lens (Brown: x_d = x (1 + k1 r^2 + k2 r^4), normalised
+  /// coordinates, OpenCV's convention) [-].
+  double distortion_k1 = 0.0, distortion_k2 = 0.0;
+  /// The true optical frame turned from the model's by these angles about its x, y, z [rad].
+  Eigen::Vector3d misalignment_rad = Eigen::Vector3d::Zero();
+  /// The exposure: the image integrates the scene's motion over this time before the capture
+  /// (motion blur) [s]; 0 for an instantaneous exposure.
+  double exposure_s = 0.0;
+  /// JPEG compression at this quality (1-100) as a stand-in for the drone's H.264 video (the JPEG
+  /// fallback: block artefacts and ringing, not H.264's motion-compensated ones); 0 for none.
+  int jpeg_quality = 0;
 
+  bool distorted() const { return distortion_k1 != 0.0 || distortion_k2 != 0.0; }
   bool isValid(std::string* why = nullptr) const;
 };
 
@@ -70,7 +87,16 @@ struct CameraView {
   Eigen::Isometry3d optical_in_n = Eigen::Isometry3d::Identity();  ///< REP-103 optical frame in N
   int width_px = 640;
   int height_px = 360;
+  /// How far the image moved during the exposure (end minus start) [px]: drawn as a line blur.
+  Eigen::Vector2d motion_blur_px = Eigen::Vector2d::Zero();
 };
+
+/// The intrinsics and optical frame of the real camera: `model` changed by `effects`'s focal
+/// error, principal-point offset and misalignment.
+CameraView trueCameraView(const CameraView& model, const ImageEffects& effects);
+
+/// The normalised line kernel of a blur along `motion_px` (CV_32F, odd square side).
+cv::Mat motionBlurKernel(const Eigen::Vector2d& motion_px);
 
 /// The bottom camera's view with the drone (B) at `body_in_n`: lens at B's origin.
 CameraView bottomCameraView(const deck_landing::geometry::BottomCameraModel& camera,
@@ -145,6 +171,14 @@ class CameraRenderer {
   void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
                 const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
   void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
+  /// The scene's pixels (floor, deck, pad, lights) seen through `view`'s pinhole into `out`.
+  void drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                 const std::vector<RedLight>& distractors, bool pad_visible, cv::Mat* out);
+  /// The maps from the distorted image to a pinhole image of `*render_view` (its focal shrunk so
+  /// that the whole distorted view fits), made once per distortion and intrinsics.
+  void prepareDistortion(const CameraView& view, const ImageEffects& effects,
+                         CameraView* render_view);
+  void compressJpeg(int quality, cv::Mat* out);
 
   std::shared_ptr<const SceneTextures> textures_;
   int width_px_, height_px_;
@@ -162,6 +196,12 @@ class CameraRenderer {
   double noise_bank_std_ = -1.0;
   bool floor_drawn_ = true;
   std::uint64_t noise_seed_;
+  // Distortion: the pinhole frame, the remap into the distorted one, what they were made for.
+  cv::Mat pinhole_, distort_map_x_, distort_map_y_;
+  Eigen::Matrix3d distort_intrinsics_ = Eigen::Matrix3d::Zero();
+  double distort_k1_ = 0.0, distort_k2_ = 0.0, distort_scale_ = 1.0;
+  std::vector<uchar> jpeg_bytes_;
+  cv::Mat jpeg_decoded_;
 };
 
 }  // namespace deck_sim

@@ -102,6 +102,11 @@ struct OcclusionWindow {
 struct FaultConfig {
   double frame_drop_probability = 0.0;      ///< each camera frame is lost with this probability [-]
   double latency_s = 0.0;                   ///< frames are delivered this long after capture [s]
+  /// Each frame waits a further exponential delay of this mean (Wi-Fi's tail); frames keep their
+  /// order [s].
+  double latency_jitter_s = 0.0;
+  /// A frame shows the scene this much (std, normal) off its stamp: the capture clock's jitter [s].
+  double frame_time_jitter_s = 0.0;
   std::vector<RedLight> distractor_lights;  ///< red lights that are not the pad's
   std::vector<OcclusionWindow> occlusions;  ///< windows in which a camera sees no pad
 };

@@ -29,6 +29,15 @@ struct ImuParams {
       4.0 * M_PI / 180.0 / 60.0;        ///< with the rotors off [rad/s] (4 deg/min)
   double gyro_noise_std_radps = 0.005;  ///< [rad/s]
   double accel_noise_std_mps2 = 0.05;   ///< [m/s^2]
+  // Biases (per axis of B, none by default): a turn-on value drawn once, then a random walk,
+  // b(t + dt) = b(t) + walk sqrt(dt) n, so that var(b(t) - b(0)) = walk^2 t.
+  double gyro_bias_std_radps = 0.0;               ///< turn-on bias [rad/s]
+  double gyro_bias_walk_radps_per_sqrt_s = 0.0;   ///< [rad/s/sqrt(s)]
+  double accel_bias_std_mps2 = 0.0;               ///< turn-on bias [m/s^2]
+  double accel_bias_walk_mps2_per_sqrt_s = 0.0;   ///< [m/s^2/sqrt(s)]
+  /// The IMU's frame turned from B by a fixed small rotation, each axis drawn once with this std:
+  /// the attitude, rates and specific force are reported in that frame [rad].
+  double misalignment_std_rad = 0.0;
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -48,16 +57,29 @@ struct ImuSample {
 
 class ImuModel {
  public:
-  /// Draws the drift's direction from `rng`. Throws std::invalid_argument on bad parameters.
-  ImuModel(const ImuParams& params, double gravity_mps2, std::mt19937_64* rng);
+  /// Draws the drift's direction from `rng`. Throws std::invalid_argument on bad parameters. The
+  /// biases and the misalignment draw from `bias_rng` (needed only when they are on), so that
+  /// switching them on leaves the noise's draws alone.
+  ImuModel(const ImuParams& params, double gravity_mps2, std::mt19937_64* rng,
+           std::mt19937_64* bias_rng = nullptr);
   /// A reading of `truth` at `stamp_s`; the yaw drift grows since the previous reading at the
   /// flying or standing rate.
   ImuSample sample(const DroneState& truth, bool rotors_on, double stamp_s);
   /// The drift accumulated so far [rad].
   double yawDriftRad() const { return yaw_drift_rad_; }
+  const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }    ///< [rad/s]
+  const Eigen::Vector3d& accelBias() const { return accel_bias_; }  ///< [m/s^2]
+  /// The IMU frame in B.
+  const Eigen::Matrix3d& misalignment() const { return misalignment_; }
 
  private:
+  void walkBiases(double dt_s);
+
   ImuParams params_;
+  std::mt19937_64* bias_rng_;
+  bool biased_ = false, misaligned_ = false;
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d misalignment_ = Eigen::Matrix3d::Identity();
   double gravity_mps2_;
   std::mt19937_64* rng_;
   double drift_sign_ = 1.0;
@@ -99,7 +121,11 @@ struct SonarParams {
   double min_range_m = 0.05;         ///< shorter readings are invalid (-inf, REP 117) [m]
   double max_range_m = 6.0;          ///< no echo beyond (+inf, REP 117) [m]
   double outlier_probability = 0.0;  ///< chance that a reading is a uniform draw in the range [-]
-  double field_of_view_rad = 0.35;   ///< the cone's opening, for sensor_msgs/Range only [rad]
+  double field_of_view_rad = 0.35;   ///< the cone's full opening [rad] (sensor_msgs/Range's)
+  /// true: the echo of the nearest surface anywhere in the cone of field_of_view_rad (a deck's
+  /// edge included), from rays over it; false: the surface straight along z_B.
+  bool beam_cone = false;
+  double dropout_probability = 0.0;  ///< chance that a reading has no echo (+inf) [-]
 
   bool isValid(std::string* why = nullptr) const;
 };
@@ -110,6 +136,7 @@ struct SonarSample {
   double true_range_m = 0.0;         ///< geometry along z_B (NaN when the ray hit nothing)
   bool valid = false;                ///< range_m within [min_range_m, max_range_m]
   bool outlier = false;              ///< range_m is an injected outlier
+  bool dropout = false;              ///< no echo was returned (range_m +inf)
   Surface surface = Surface::kNone;  ///< what the ray hit
 };
 
@@ -120,6 +147,10 @@ class SonarModel {
   SonarSample sample(const World& world, double stamp_s);
 
  private:
+  /// The nearest surface in the cone around `axis` (N) from `origin`: false when none.
+  bool nearestInCone(const World& world, const Eigen::Vector3d& origin, const Eigen::Matrix3d& body,
+                     double max_range_m, double* distance_m, Surface* surface) const;
+
   SonarParams params_;
   std::mt19937_64* rng_;
 };

@@ -147,6 +147,10 @@ class Simulation {
   /// Hands the commands that have arrived (drone.command_link) to the drone.
   void deliverCommands();
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
+  /// What the real camera sees now (its errors, the capture jitter, the exposure's motion), and
+  /// the deck's pose at the moment it shows.
+  void trueView(Camera camera, const ImageEffects& effects, CameraView* view,
+                Eigen::Isometry3d* deck_pose) const;
   /// A rendered frame into out->frames, an idle one (no image) into out->idle_frames.
   static void emit(CameraFrame frame, SensorOutputs* out);
 
@@ -157,7 +161,7 @@ class Simulation {
   std::int64_t step_ = 0;
 
   std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_, rng_link_, rng_flow_,
-      rng_turbulence_;
+      rng_turbulence_, rng_imu_bias_;
   std::unique_ptr<DrydenTurbulence> turbulence_;  // null in still air
   DroneStart start_;
   std::shared_ptr<const DeckMotionModel> deck_;
@@ -191,6 +195,7 @@ class Simulation {
   };
   std::deque<Pending> pending_;
   bool render_ahead_ = true;
+  std::int64_t last_release_step_ = 0;  // faults.latency_jitter_s keeps the frames in order
   std::uint64_t last_render_ticket_ = 0;  ///< the newest job submitted
   // Last: destroyed first, so that a job still queued finds its renderer and scenario alive.
   std::unique_ptr<RenderQueue> render_queue_;

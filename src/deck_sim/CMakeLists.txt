@@ -10,6 +10,8 @@ deck_landing_core_library(deck_sim_core
   simulation.cpp
   wind.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# calib3d: the real camera's lens distortion (cv::undistortPoints) and the tests' projections.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
 install(TARGETS deck_sim_core
@@ -24,6 +26,8 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario_include.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_ardrone.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_wind.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sensor_faults.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_camera_errors.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)

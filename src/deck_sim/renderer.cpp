@@ -5,7 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include "deck_sim/deck_motion.h"
 
@@ -127,7 +130,55 @@ bool ImageEffects::isValid(std::string* why) const {
     return fail(why, "blur_sigma_px must lie in [0, 10]");
   if (!std::isfinite(exposure_gain) || exposure_gain <= 0.0 || exposure_gain > 4.0)
     return fail(why, "exposure_gain must lie in (0, 4]");
+  if (!std::isfinite(focal_error) || std::fabs(focal_error) > 0.2)
+    return fail(why, "focal_error must lie in [-0.2, 0.2]");
+  if (!principal_point_offset_px.allFinite() || principal_point_offset_px.cwiseAbs().maxCoeff() > 50)
+    return fail(why, "principal_point_offset_px must lie within 50 px");
+  if (!std::isfinite(distortion_k1) || std::fabs(distortion_k1) > 1.0)
+    return fail(why, "distortion_k1 must lie in [-1, 1]");
+  if (!std::isfinite(distortion_k2) || std::fabs(distortion_k2) > 1.0)
+    return fail(why, "distortion_k2 must lie in [-1, 1]");
+  if (!misalignment_rad.allFinite() || misalignment_rad.cwiseAbs().maxCoeff() > 0.2)
+    return fail(why, "misalignment_rad must lie within 0.2 rad");
+  if (!std::isfinite(exposure_s) || exposure_s < 0.0 || exposure_s > 0.05)
+    return fail(why, "exposure_s must lie in [0, 0.05] s");
+  if (jpeg_quality < 0 || jpeg_quality > 100)
+    return fail(why, "jpeg_quality must lie in [0, 100] (0: none)");
   return true;
+}
+
+CameraView trueCameraView(const CameraView& model, const ImageEffects& effects) {
+  CameraView view = model;
+  view.intrinsics(0, 0) *= 1.0 + effects.focal_error;
+  view.intrinsics(1, 1) *= 1.0 + effects.focal_error;
+  view.intrinsics(0, 2) += effects.principal_point_offset_px.x();
+  view.intrinsics(1, 2) += effects.principal_point_offset_px.y();
+  const Eigen::Vector3d& a = effects.misalignment_rad;
+  if (!a.isZero()) {
+    view.optical_in_n.linear() = view.optical_in_n.linear() *
+                                 Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
+  }
+  return view;
+}
+
+cv::Mat motionBlurKernel(const Eigen::Vector2d& motion_px) {
+  const double length = motion_px.norm();
+  const int half = static_cast<int>(std::ceil(0.5 * length)) + 1;
+  cv::Mat kernel = cv::Mat::zeros(2 * half + 1, 2 * half + 1, CV_32F);
+  // The segment sampled densely, each sample spread bilinearly over its four pixels: a box of the
+  // motion's length along its direction.
+  const int samples = std::max(2, static_cast<int>(std::ceil(8.0 * length)));
+  for (int i = 0; i < samples; ++i) {
+    const Eigen::Vector2d p = motion_px * ((i + 0.5) / samples - 0.5);
+    const double x = p.x() + half, y = p.y() + half;
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    kernel.at<float>(y0, x0) += static_cast<float>((1 - fx) * (1 - fy));
+    kernel.at<float>(y0, x0 + 1) += static_cast<float>(fx * (1 - fy));
+    kernel.at<float>(y0 + 1, x0) += static_cast<float>((1 - fx) * fy);
+    kernel.at<float>(y0 + 1, x0 + 1) += static_cast<float>(fx * fy);
+  }
+  return kernel / cv::sum(kernel)[0];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -492,10 +543,89 @@ void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out
   cv::subtract(*out, noise_minus_[bank](window), *out);
 }
 
+void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffects& effects,
+                                       CameraView* render_view) {
+  if (distort_map_x_.empty() || view.intrinsics != distort_intrinsics_ ||
+      effects.distortion_k1 != distort_k1_ || effects.distortion_k2 != distort_k2_) {
+    // Every pixel of the distorted image, undistorted to normalised coordinates.
+    std::vector<cv::Point2f> pixels, normalised;
+    for (int v = 0; v < height_px_; ++v)
+      for (int u = 0; u < width_px_; ++u)
+        pixels.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    cv::Mat k;
+    cv::eigen2cv(view.intrinsics, k);
+    const cv::Mat d = (cv::Mat_<double>(1, 4) << effects.distortion_k1, effects.distortion_k2, 0, 0);
+    cv::undistortPoints(pixels, normalised, k, d);
+    // The pinhole frame's focal, shrunk so that every pixel's source lies inside it.
+    const double fx = view.intrinsics(0, 0), fy = view.intrinsics(1, 1);
+    const double cx = view.intrinsics(0, 2), cy = view.intrinsics(1, 2);
+    double scale = 1.0;
+    for (const cv::Point2f& n : normalised) {
+      const double su = fx * n.x, sv = fy * n.y;
+      if (su > 0) scale = std::min(scale, (width_px_ - 1 - cx) / su);
+      if (su < 0) scale = std::min(scale, -cx / su);
+      if (sv > 0) scale = std::min(scale, (height_px_ - 1 - cy) / sv);
+      if (sv < 0) scale = std::min(scale, -cy / sv);
+    }
+    distort_map_x_.create(height_px_, width_px_, CV_32F);
+    distort_map_y_.create(height_px_, width_px_, CV_32F);
+    for (int i = 0; i < static_cast<int>(normalised.size()); ++i) {
+      distort_map_x_.at<float>(i / width_px_, i % width_px_) =
+          static_cast<float>(cx + scale * fx * normalised[i].x);
+      distort_map_y_.at<float>(i / width_px_, i % width_px_) =
+          static_cast<float>(cy + scale * fy * normalised[i].y);
+    }
+    distort_intrinsics_ = view.intrinsics;
+    distort_k1_ = effects.distortion_k1;
+    distort_k2_ = effects.distortion_k2;
+    distort_scale_ = scale;
+  }
+  *render_view = view;
+  render_view->intrinsics(0, 0) *= distort_scale_;
+  render_view->intrinsics(1, 1) *= distort_scale_;
+}
+
+void CameraRenderer::compressJpeg(int quality, cv::Mat* out) {
+  cv::imencode(".jpg", *out, jpeg_bytes_, {cv::IMWRITE_JPEG_QUALITY, quality});
+  jpeg_decoded_ = cv::imdecode(jpeg_bytes_, cv::IMREAD_COLOR);
+  jpeg_decoded_.copyTo(*out);  // into the frame's own buffer, which others may share
+}
+
 void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
                             const std::vector<RedLight>& distractors, const ImageEffects& effects,
                             std::mt19937_64* rng, cv::Mat* out, bool pad_visible) {
   out->create(height_px_, width_px_, CV_8UC3);
+  if (effects.distorted()) {
+    // A pinhole frame of the scene, then each distorted pixel looks up where its ray lands in it.
+    CameraView pinhole_view;
+    prepareDistortion(view, effects, &pinhole_view);
+    pinhole_.create(height_px_, width_px_, CV_8UC3);
+    drawScene(pinhole_view, deck_pose, distractors, pad_visible, &pinhole_);
+    cv::remap(pinhole_, *out, distort_map_x_, distort_map_y_, cv::INTER_LINEAR,
+              cv::BORDER_REPLICATE);
+  } else {
+    drawScene(view, deck_pose, distractors, pad_visible, out);
+  }
+  if (view.motion_blur_px.norm() >= 0.5)
+    cv::filter2D(*out, *out, -1, motionBlurKernel(view.motion_blur_px), cv::Point(-1, -1), 0,
+                 cv::BORDER_REPLICATE);
+
+  if (effects.exposure_gain != 1.0)
+    out->convertTo(*out, CV_8UC3, effects.exposure_gain);
+  if (effects.blur_sigma_px > 0.0) {
+    // A kernel to 2.5 sigma each side: the tail it cuts holds under 0.2% of the weight (less than
+    // half a grey level), where OpenCV's default of 3 sigma costs 7 taps for 0.8 px instead of 5.
+    const int radius = static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px));
+    cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
+  }
+  addNoise(effects.noise_std, rng, out);
+  if (effects.jpeg_quality > 0)
+    compressJpeg(effects.jpeg_quality, out);
+}
+
+void CameraRenderer::drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                               const std::vector<RedLight>& distractors, bool pad_visible,
+                               cv::Mat* out) {
   const SceneParams& sp = textures_->params();
   // The deck frame's x is the pad's y (deck_motion.h): half sizes along the deck's x and y.
   const bool deck_surface = sp.deck_surface_size_m.minCoeff() > 0.0;
@@ -524,16 +654,6 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
   }
   for (const RedLight& light : distractors)
     drawGlow(view, light.position_m, light.radius_m, nullptr, out);
-
-  if (effects.exposure_gain != 1.0)
-    out->convertTo(*out, CV_8UC3, effects.exposure_gain);
-  if (effects.blur_sigma_px > 0.0) {
-    // A kernel to 2.5 sigma each side: the tail it cuts holds under 0.2% of the weight (less than
-    // half a grey level), where OpenCV's default of 3 sigma costs 7 taps for 0.8 px instead of 5.
-    const int radius = static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px));
-    cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
-  }
-  addNoise(effects.noise_std, rng, out);
 }
 
 }  // namespace deck_sim

@@ -156,6 +156,21 @@ std::vector<Sinusoid> readSinusoids(MapReader* parent, const std::string& name,
   });
 }
 
+// The real camera's errors and the frame's effects beyond noise, blur and gain (ImageEffects).
+void readCameraErrors(MapReader* m, ImageEffects* e) {
+  m->number("focal_error", &e->focal_error);
+  m->vector<2>("principal_point_offset_px", &e->principal_point_offset_px);
+  m->number("distortion_k1", &e->distortion_k1);
+  m->number("distortion_k2", &e->distortion_k2);
+  m->vector<3>("misalignment_rad", &e->misalignment_rad);
+  m->number("exposure_s", &e->exposure_s);
+  if (m->has("jpeg_quality")) {
+    std::uint64_t quality = 0;
+    m->integer("jpeg_quality", &quality);
+    e->jpeg_quality = static_cast<int>(std::min<std::uint64_t>(quality, 1000));
+  }
+}
+
 void parseInto(const YAML::Node& root, Scenario* s) {
   if (root.IsNull())
     return;  // an empty file: all defaults
@@ -268,12 +283,14 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       f.number("fov_u_rad", &s->front_camera_model.fov_u_rad);
       f.number("fov_v_rad", &s->front_camera_model.fov_v_rad);
       f.vector<3>("lens_in_body_m", &s->front_camera_lens_in_body_m);
+      readCameraErrors(&f, &s->front_camera);
     });
     m.section("bottom", [&](MapReader& b) {
       b.number("noise_std", &s->bottom_camera.noise_std);
       b.number("blur_sigma_px", &s->bottom_camera.blur_sigma_px);
       b.number("exposure_gain", &s->bottom_camera.exposure_gain);
       b.number("k_over_f", &s->bottom_camera_model.k_over_f);
+      readCameraErrors(&b, &s->bottom_camera);
     });
   });
   top.section("imu", [&](MapReader& m) {
@@ -285,6 +302,11 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("yaw_drift_ground_radps", &p.yaw_drift_ground_radps);
     m.number("gyro_noise_std_radps", &p.gyro_noise_std_radps);
     m.number("accel_noise_std_mps2", &p.accel_noise_std_mps2);
+    m.number("gyro_bias_std_radps", &p.gyro_bias_std_radps);
+    m.number("gyro_bias_walk_radps_per_sqrt_s", &p.gyro_bias_walk_radps_per_sqrt_s);
+    m.number("accel_bias_std_mps2", &p.accel_bias_std_mps2);
+    m.number("accel_bias_walk_mps2_per_sqrt_s", &p.accel_bias_walk_mps2_per_sqrt_s);
+    m.number("misalignment_std_rad", &p.misalignment_std_rad);
   });
   top.section("sonar", [&](MapReader& m) {
     SonarParams& p = s->sonar;
@@ -293,6 +315,7 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("min_range_m", &p.min_range_m);
     m.number("max_range_m", &p.max_range_m);
     m.number("field_of_view_rad", &p.field_of_view_rad);
+    m.boolean("beam_cone", &p.beam_cone);
   });
   top.section("wind", [&](MapReader& m) {
     m.vector<3>("steady_mps", &s->wind.steady_mps);
@@ -313,7 +336,10 @@ void parseInto(const YAML::Node& root, Scenario* s) {
   top.section("faults", [&](MapReader& m) {
     m.number("frame_drop_probability", &s->faults.frame_drop_probability);
     m.number("latency_s", &s->faults.latency_s);
+    m.number("latency_jitter_s", &s->faults.latency_jitter_s);
+    m.number("frame_time_jitter_s", &s->faults.frame_time_jitter_s);
     m.number("sonar_outlier_probability", &s->sonar.outlier_probability);
+    m.number("sonar_dropout_probability", &s->sonar.dropout_probability);
     m.section("gusts", [&](MapReader& g) {
       g.number("rate_per_s", &s->wind.gust_rate_per_s);
       g.number("speed_mps", &s->wind.gust_speed_mps);
@@ -450,6 +476,8 @@ void Scenario::validate() const {
     // The outlier probability is set under faults.
     if (why.rfind("outlier_probability", 0) == 0)
       throw ScenarioError("scenario key 'faults.sonar_outlier_probability': must lie in [0, 1]");
+    if (why.rfind("dropout_probability", 0) == 0)
+      throw ScenarioError("scenario key 'faults.sonar_dropout_probability': must lie in [0, 1]");
     checkStruct(false, "sonar", why);
   }
   checkStruct(front_camera.isValid(&why), "cameras.front", why);
@@ -474,6 +502,10 @@ void Scenario::validate() const {
         "faults.frame_drop_probability", "must lie in [0, 1]");
   check(faults.latency_s >= 0.0 && faults.latency_s <= 2.0, "faults.latency_s",
         "must lie in [0, 2] s");
+  check(faults.latency_jitter_s >= 0.0 && faults.latency_jitter_s <= 1.0,
+        "faults.latency_jitter_s", "must lie in [0, 1] s");
+  check(faults.frame_time_jitter_s >= 0.0 && faults.frame_time_jitter_s <= 0.05,
+        "faults.frame_time_jitter_s", "must lie in [0, 0.05] s");
   for (size_t i = 0; i < faults.distractor_lights.size(); ++i) {
     check(faults.distractor_lights[i].radius_m > 0.0 && faults.distractor_lights[i].radius_m <= 1.0,
           "faults.distractor_lights[" + std::to_string(i) + "].radius_m", "must lie in (0, 1] m");
@@ -547,6 +579,16 @@ void emitEffects(YAML::Emitter* out, const ImageEffects& e) {
   emit(out, "noise_std", e.noise_std);
   emit(out, "blur_sigma_px", e.blur_sigma_px);
   emit(out, "exposure_gain", e.exposure_gain);
+}
+
+void emitCameraErrors(YAML::Emitter* out, const ImageEffects& e) {
+  emit(out, "focal_error", e.focal_error);
+  emitVector(out, "principal_point_offset_px", e.principal_point_offset_px);
+  emit(out, "distortion_k1", e.distortion_k1);
+  emit(out, "distortion_k2", e.distortion_k2);
+  emitVector(out, "misalignment_rad", e.misalignment_rad);
+  emit(out, "exposure_s", e.exposure_s);
+  emit(out, "jpeg_quality", e.jpeg_quality);
 }
 
 }  // namespace
@@ -641,10 +683,12 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "fov_u_rad", s.front_camera_model.fov_u_rad);
       emit(&out, "fov_v_rad", s.front_camera_model.fov_v_rad);
       emitVector(&out, "lens_in_body_m", s.front_camera_lens_in_body_m);
+      emitCameraErrors(&out, s.front_camera);
     });
     emitSection(&out, "bottom", [&] {
       emitEffects(&out, s.bottom_camera);
       emit(&out, "k_over_f", s.bottom_camera_model.k_over_f);
+      emitCameraErrors(&out, s.bottom_camera);
     });
   });
   emitSection(&out, "imu", [&] {
@@ -656,6 +700,11 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "yaw_drift_ground_radps", p.yaw_drift_ground_radps);
     emit(&out, "gyro_noise_std_radps", p.gyro_noise_std_radps);
     emit(&out, "accel_noise_std_mps2", p.accel_noise_std_mps2);
+    emit(&out, "gyro_bias_std_radps", p.gyro_bias_std_radps);
+    emit(&out, "gyro_bias_walk_radps_per_sqrt_s", p.gyro_bias_walk_radps_per_sqrt_s);
+    emit(&out, "accel_bias_std_mps2", p.accel_bias_std_mps2);
+    emit(&out, "accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s);
+    emit(&out, "misalignment_std_rad", p.misalignment_std_rad);
   });
   emitSection(&out, "sonar", [&] {
     const SonarParams& p = s.sonar;
@@ -664,6 +713,7 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "min_range_m", p.min_range_m);
     emit(&out, "max_range_m", p.max_range_m);
     emit(&out, "field_of_view_rad", p.field_of_view_rad);
+    emit(&out, "beam_cone", p.beam_cone);
   });
   emitSection(&out, "wind", [&] {
     emitVector(&out, "steady_mps", s.wind.steady_mps);
@@ -675,7 +725,10 @@ std::string scenarioToYaml(const Scenario& s) {
   emitSection(&out, "faults", [&] {
     emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
     emit(&out, "latency_s", s.faults.latency_s);
+    emit(&out, "latency_jitter_s", s.faults.latency_jitter_s);
+    emit(&out, "frame_time_jitter_s", s.faults.frame_time_jitter_s);
     emit(&out, "sonar_outlier_probability", s.sonar.outlier_probability);
+    emit(&out, "sonar_dropout_probability", s.sonar.dropout_probability);
     emitSection(&out, "gusts", [&] {
       emit(&out, "rate_per_s", s.wind.gust_rate_per_s);
       emit(&out, "speed_mps", s.wind.gust_speed_mps);

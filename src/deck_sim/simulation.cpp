@@ -13,7 +13,7 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
   return std::mt19937_64(seq);
 }
 
-// Stream ids 0-2 and 5-9 are the subsystems'; a camera frame's generator is keyed by its camera and
+// Stream ids 0-2 and 5-10 are the subsystems'; a camera frame's generator is keyed by its camera and
 // sequence number, so that it does not depend on which frames were rendered before.
 std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
   const std::uint32_t id = camera == Camera::kFront ? 3 : 4;
@@ -21,6 +21,25 @@ std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t seq
                     static_cast<std::uint32_t>(sequence),
                     static_cast<std::uint32_t>(sequence >> 32)};
   return std::mt19937_64(seq);
+}
+
+// A frame's timing draws (its capture jitter and its extra delay), keyed like frameStream.
+std::mt19937_64 timingStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
+  const std::uint32_t id = camera == Camera::kFront ? 11 : 12;
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), id,
+                    static_cast<std::uint32_t>(sequence),
+                    static_cast<std::uint32_t>(sequence >> 32)};
+  return std::mt19937_64(seq);
+}
+
+// The drone's pose `dt_s` from `truth`'s moment, at its current velocity and body rates.
+Eigen::Isometry3d extrapolate(const DroneState& truth, double dt_s) {
+  Eigen::Isometry3d pose = truth.pose;
+  pose.translation() += truth.velocity_mps * dt_s;
+  const Eigen::Vector3d turn = truth.angular_velocity_body_radps * dt_s;
+  if (turn.norm() > 0.0)
+    pose.linear() = pose.linear() * Eigen::AngleAxisd(turn.norm(), turn.normalized()).matrix();
+  return pose;
 }
 
 int divider(double physics_hz, double rate_hz) {
@@ -52,7 +71,8 @@ Simulation::Simulation(const Scenario& scenario)
       rng_wind_(stream(scenario.seed, 6)),
       rng_link_(stream(scenario.seed, 7)),
       rng_flow_(stream(scenario.seed, 8)),
-      rng_turbulence_(stream(scenario.seed, 9)) {
+      rng_turbulence_(stream(scenario.seed, 9)),
+      rng_imu_bias_(stream(scenario.seed, 10)) {
   scenario_.validate();
   physics_step_s_ = 1.0 / scenario_.physics_rate_hz;
   camera_divider_ = divider(scenario_.physics_rate_hz, scenario_.camera_rate_hz);
@@ -86,7 +106,7 @@ Simulation::Simulation(const Scenario& scenario)
                           ? Eigen::Vector2d(d.ship.deck_length_m, d.ship.deck_width_m)
                           : Eigen::Vector2d(scenario_.pad.plate_size_m, scenario_.pad.plate_size_m);
   world_ = std::make_unique<World>(world, scenario_.drone, deck_, start_);
-  imu_ = std::make_unique<ImuModel>(scenario_.imu, world.gravity_mps2, &rng_imu_);
+  imu_ = std::make_unique<ImuModel>(scenario_.imu, world.gravity_mps2, &rng_imu_, &rng_imu_bias_);
   sonar_ = std::make_unique<SonarModel>(scenario_.sonar, &rng_sonar_);
   flow_ = std::make_unique<OpticalFlowErrorModel>(scenario_.optical_flow, &rng_flow_);
   if (scenario_.wind.turbulence == TurbulenceModel::kDryden) {
@@ -223,14 +243,15 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
     // A buffer still held by a consumer (or a delayed frame) is left to it; render into a new one.
     if (buffer.u && buffer.u->refcount > 1)
       buffer = cv::Mat();
-    const CameraView view = front ? frontView() : bottomView();
     CameraRenderer& renderer = front ? *front_renderer_ : *bottom_renderer_;
     const double t = frame.stamp_s;
     const bool occluded =
         std::any_of(scenario_.faults.occlusions.begin(), scenario_.faults.occlusions.end(),
                     [&](const OcclusionWindow& w) { return w.covers(camera, t); });
     const ImageEffects& effects = front ? scenario_.front_camera : scenario_.bottom_camera;
-    const Eigen::Isometry3d deck_pose = world_->deckState().pose;
+    CameraView view;
+    Eigen::Isometry3d deck_pose;
+    trueView(camera, effects, &view, &deck_pose);
     const int rows =
         front ? scenario_.front_camera_model.height_px : scenario_.bottom_camera_model.height_px;
     const int cols =
@@ -263,10 +284,75 @@ void Simulation::captureFrame(Camera camera, bool dropped, SensorOutputs* out) {
   }
   if (render_ticket != 0)
     last_render_ticket_ = render_ticket;
-  if (latency_steps_ == 0) {
+  const double jitter_s = scenario_.faults.latency_jitter_s;
+  if (latency_steps_ == 0 && jitter_s == 0.0) {
     emit(std::move(frame), out);
   } else {
-    pending_.push_back({step_ + latency_steps_, std::move(frame), render_ticket});
+    std::int64_t release = step_ + latency_steps_;
+    if (jitter_s > 0.0) {
+      std::mt19937_64 rng = timingStream(scenario_.seed, camera, sequence);
+      rng.discard(1);  // the first draw is the capture jitter's
+      release += std::llround(std::exponential_distribution<double>(1.0 / jitter_s)(rng) *
+                              scenario_.physics_rate_hz);
+      release = std::max(release, last_release_step_);  // one video link: frames keep their order
+      last_release_step_ = release;
+    }
+    pending_.push_back({release, std::move(frame), render_ticket});
+  }
+}
+
+void Simulation::trueView(Camera camera, const ImageEffects& effects, CameraView* view,
+                          Eigen::Isometry3d* deck_pose) const {
+  const bool front = camera == Camera::kFront;
+  auto modelView = [&](const Eigen::Isometry3d& body) {
+    return front ? frontCameraView(scenario_.front_camera_model, body,
+                                   scenario_.front_camera_lens_in_body_m)
+                 : bottomCameraView(scenario_.bottom_camera_model, body);
+  };
+  const FaultConfig& faults = scenario_.faults;
+  if (faults.frame_time_jitter_s == 0.0 && effects.exposure_s == 0.0) {
+    *view = trueCameraView(modelView(world_->droneState().pose), effects);
+    *deck_pose = world_->deckState().pose;
+    return;
+  }
+  // The scene at the moment the frame really shows (its stamp plus the clock's jitter), the drone
+  // carried there at its velocity and rates.
+  const DroneState truth = world_->droneState();
+  double shown_offset_s = 0.0;
+  if (faults.frame_time_jitter_s > 0.0) {
+    std::mt19937_64 rng = timingStream(scenario_.seed, camera, camera == Camera::kFront
+                                                                   ? front_sequence_
+                                                                   : bottom_sequence_);
+    shown_offset_s = std::normal_distribution<double>(0.0, faults.frame_time_jitter_s)(rng);
+  }
+  const double t = timeS();
+  *view = trueCameraView(modelView(extrapolate(truth, shown_offset_s)), effects);
+  *deck_pose = shown_offset_s == 0.0 ? world_->deckState().pose : deck_->poseAt(t + shown_offset_s);
+  if (effects.exposure_s > 0.0) {
+    // Motion blur: how far the scene point on the optical axis moved in the image during the
+    // exposure (a point of the deck moves with the deck; of the floor, not at all).
+    const double start_s = shown_offset_s - effects.exposure_s;
+    const CameraView start = trueCameraView(modelView(extrapolate(truth, start_s)), effects);
+    const Eigen::Isometry3d deck_start = deck_->poseAt(t + start_s);
+    const Eigen::Vector3d c = view->optical_in_n.translation();
+    const Eigen::Vector3d axis = view->optical_in_n.linear().col(2);
+    const Eigen::Vector3d n = deck_pose->linear().col(2);
+    const double along = n.dot(axis);
+    double reach = along != 0.0 ? n.dot(deck_pose->translation() - c) / along : -1.0;
+    Eigen::Vector3d point_start;
+    if (reach > 0.0 && (deck_pose->inverse() * (c + reach * axis)).head<2>().cwiseAbs().maxCoeff() <
+                           0.5 * std::max(world_->worldParams().deck_size_m.maxCoeff(), 0.0)) {
+      point_start = deck_start * (deck_pose->inverse() * (c + reach * axis));
+    } else if (axis.z() < 0.0) {
+      reach = (scenario_.deck.floor_height_m - c.z()) / axis.z();
+      point_start = c + reach * axis;
+    } else {
+      return;  // looking at the sky: nothing to smear
+    }
+    Eigen::Vector2d uv_end, uv_start;
+    if (CameraRenderer::project(*view, c + reach * axis, &uv_end) &&
+        CameraRenderer::project(start, point_start, &uv_start))
+      view->motion_blur_px = uv_end - uv_start;
   }
 }
 
