@@ -76,6 +76,8 @@ cameras:
     misalignment_rad: [0.0087, 0.0087, 0.0052] # assumed: 0.5, 0.5, 0.3 deg
     exposure_s: 0.008                      # assumed
     jpeg_quality: 60                       # JPEG fallback, as the front
+    sensor_scale: 0.5                      # [parrot] the bottom camera is QVGA (320x240, 60 fps),
+                                           # carried scaled up in the 640x360 stream
 faults:
   latency_jitter_s: 0.02                   # assumed: the video's Wi-Fi tail, mean 20 ms beyond 0.1 s
   frame_time_jitter_s: 0.002               # assumed: 2 ms of capture-clock jitter

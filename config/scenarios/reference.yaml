@@ -101,6 +101,8 @@ cameras:
     misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
     exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
     jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
+    sensor_scale: 1.0         # the sensor's resolution over the frame's: averaged down, compressed
+                              # there, scaled back up (a QVGA sensor in a 640x360 stream: 0.5) [-]
   bottom:                     # Eqs. 7-12
     noise_std: 2.0            # [grey levels]
     blur_sigma_px: 0.0        # [px]
@@ -113,6 +115,8 @@ cameras:
     misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
     exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
     jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
+    sensor_scale: 1.0         # the sensor's resolution over the frame's: averaged down, compressed
+                              # there, scaled back up (a QVGA sensor in a 640x360 stream: 0.5) [-]
 
 imu:
   rate_hz: 100.0                         # [Hz]

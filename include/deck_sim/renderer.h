@@ -70,6 +70,9 @@ struct ImageEffects {
   /// JPEG compression at this quality (1-100) as a stand-in for the drone's H.264 video (the JPEG
   /// fallback: block artefacts and ringing, not H.264's motion-compensated ones); 0 for none.
   int jpeg_quality = 0;
+  /// The sensor's resolution over the frame's (a QVGA sensor streamed at 640x360: 0.5): the
+  /// frame is averaged down to it, compressed there (jpeg_quality) and scaled back up [-].
+  double sensor_scale = 1.0;
 
   bool distorted() const { return distortion_k1 != 0.0 || distortion_k2 != 0.0; }
   bool isValid(std::string* why = nullptr) const;
@@ -201,7 +204,7 @@ class CameraRenderer {
   Eigen::Matrix3d distort_intrinsics_ = Eigen::Matrix3d::Zero();
   double distort_k1_ = 0.0, distort_k2_ = 0.0, distort_scale_ = 1.0;
   std::vector<uchar> jpeg_bytes_;
-  cv::Mat jpeg_decoded_;
+  cv::Mat jpeg_decoded_, sensor_;
 };
 
 }  // namespace deck_sim

@@ -144,6 +144,8 @@ bool ImageEffects::isValid(std::string* why) const {
     return fail(why, "exposure_s must lie in [0, 0.05] s");
   if (jpeg_quality < 0 || jpeg_quality > 100)
     return fail(why, "jpeg_quality must lie in [0, 100] (0: none)");
+  if (!std::isfinite(sensor_scale) || sensor_scale < 0.1 || sensor_scale > 1.0)
+    return fail(why, "sensor_scale must lie in [0.1, 1]");
   return true;
 }
 
@@ -575,6 +577,9 @@ void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffect
       distort_map_y_.at<float>(i / width_px_, i % width_px_) =
           static_cast<float>(cy + scale * fy * normalised[i].y);
     }
+    // Fixed-point maps: remap about twice as fast, to 1/32 px.
+    cv::convertMaps(distort_map_x_.clone(), distort_map_y_.clone(), distort_map_x_, distort_map_y_,
+                    CV_16SC2);
     distort_intrinsics_ = view.intrinsics;
     distort_k1_ = effects.distortion_k1;
     distort_k2_ = effects.distortion_k2;
@@ -619,8 +624,16 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
     cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
   }
   addNoise(effects.noise_std, rng, out);
-  if (effects.jpeg_quality > 0)
+  if (effects.sensor_scale < 1.0) {
+    const cv::Size sensor(std::max(8, static_cast<int>(std::lround(width_px_ * effects.sensor_scale))),
+                          std::max(8, static_cast<int>(std::lround(height_px_ * effects.sensor_scale))));
+    cv::resize(*out, sensor_, sensor, 0, 0, cv::INTER_AREA);
+    if (effects.jpeg_quality > 0)
+      compressJpeg(effects.jpeg_quality, &sensor_);
+    cv::resize(sensor_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+  } else if (effects.jpeg_quality > 0) {
     compressJpeg(effects.jpeg_quality, out);
+  }
 }
 
 void CameraRenderer::drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,

@@ -164,6 +164,7 @@ void readCameraErrors(MapReader* m, ImageEffects* e) {
   m->number("distortion_k2", &e->distortion_k2);
   m->vector<3>("misalignment_rad", &e->misalignment_rad);
   m->number("exposure_s", &e->exposure_s);
+  m->number("sensor_scale", &e->sensor_scale);
   if (m->has("jpeg_quality")) {
     std::uint64_t quality = 0;
     m->integer("jpeg_quality", &quality);
@@ -588,6 +589,7 @@ void emitCameraErrors(YAML::Emitter* out, const ImageEffects& e) {
   emit(out, "distortion_k2", e.distortion_k2);
   emitVector(out, "misalignment_rad", e.misalignment_rad);
   emit(out, "exposure_s", e.exposure_s);
+  emit(out, "sensor_scale", e.sensor_scale);
   emit(out, "jpeg_quality", e.jpeg_quality);
 }
 

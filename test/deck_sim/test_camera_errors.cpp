@@ -245,6 +245,8 @@ TEST(CameraErrors, BadValuesNameTheKey) {
             std::string::npos);
   EXPECT_NE(errorOf("cameras: {bottom: {jpeg_quality: 7.5}}").find("'cameras.bottom.jpeg_quality'"),
             std::string::npos);
+  EXPECT_NE(errorOf("cameras: {front: {sensor_scale: 0}}").find("'cameras.front.sensor_scale'"),
+            std::string::npos);
   EXPECT_NE(errorOf("faults: {latency_jitter_s: -1}").find("'faults.latency_jitter_s'"),
             std::string::npos);
   EXPECT_NE(errorOf("faults: {frame_time_jitter_s: 1}").find("'faults.frame_time_jitter_s'"),

@@ -128,3 +128,21 @@ TEST(Envelopes, ExperimentFilesCarryThePaperLabEnvelope) {
     EXPECT_EQ(s.front_camera.blur_sigma_px, 0.8);
   }
 }
+
+TEST(Envelopes, RealExperimentFilesLayTheArdroneEnvelopeOverTheExperiment) {
+  const Scenario real = deck_sim::loadScenario(kDir + "/../envelopes/ardrone_real.yaml");
+  EXPECT_TRUE(real.drone.hover_mode);
+  EXPECT_EQ(real.imu.rate_hz, 20.0);  // its own include: the paper's envelope under it
+  for (const char* name : {"hover_stationary", "hover_moving", "landing_stationary",
+                           "landing_moving"}) {
+    SCOPED_TRACE(name);
+    const Scenario experiment = deck_sim::loadScenario(kDir + "/" + name + ".yaml");
+    const Scenario s = deck_sim::loadScenario(kDir + "/" + name + "_real.yaml");
+    EXPECT_EQ(s.deck.model, experiment.deck.model);
+    EXPECT_EQ(s.initial.position_m, experiment.initial.position_m);
+    EXPECT_TRUE(s.drone.hover_mode);
+    EXPECT_EQ(s.drone.attitude_time_constant_s, real.drone.attitude_time_constant_s);
+    EXPECT_EQ(s.bottom_camera.jpeg_quality, real.bottom_camera.jpeg_quality);
+    EXPECT_EQ(s.command_link.latency_s, real.command_link.latency_s);
+  }
+}

@@ -13,9 +13,14 @@
 //                     noise, blur, 0.1 s latency, so frames are rendered ahead on their thread),
 //                     the bottom camera alone streaming (the video channel of hover and landing),
 //                     one OpenCV thread (as the nodelet sets it). Baseline: sim_rtf_rendering.
+//   sim_rtf_streaming_real  the same with landing_moving_real.yaml (the ardrone_real envelope:
+//                     hover mode, command link, biases, lens distortion, motion blur, JPEG).
+//                     Baseline: sim_rtf_streaming.
 //   render_ms_front   median milliseconds per 640x360 frame of the front camera over a moving deck.
 //   render_ms_bottom  the same for the bottom camera.
 //                     Baseline: a bare cv::warpPerspective of the pad texture into a 640x360 frame.
+//   render_ms_bottom_real  the bottom camera with ardrone_real's camera (its true intrinsics,
+//                     distortion, 2 px of motion blur, JPEG). Baseline: render_ms_bottom.
 //
 //   bench_sim [simulated_seconds [scenario.yaml]]
 #include <algorithm>
@@ -113,6 +118,12 @@ int main(int argc, char** argv) {
   print("sim_rtf_streaming", streaming_rtf, "sim s / wall s",
         "the bottom camera alone streaming, the scenario's envelope; baseline: sim_rtf_rendering",
         rendering_rtf, "none (the ceiling of issue 6's loop_rtf)");
+  const Scenario real_scenario =
+      loadScenario(std::string(DECK_SIM_SCENARIO_DIR) + "/landing_moving_real.yaml");
+  const double real_rtf = realTimeFactor(simulated_s, Cameras::kBottomOnly, real_scenario);
+  print("sim_rtf_streaming_real", real_rtf, "sim s / wall s",
+        "sim_rtf_streaming under the ardrone_real envelope; baseline: sim_rtf_streaming",
+        streaming_rtf, ">= 30");
 
   // Rendering: frames of a drone circling the moving deck.
   Scenario scenario;
@@ -121,7 +132,8 @@ int main(int argc, char** argv) {
   const EmulatorDeck deck(scenario.deck.emulator, Eigen::Vector3d::Zero(), 0.0);
   std::mt19937_64 rng(1);
   cv::Mat image(360, 640, CV_8UC3), baseline_image(360, 640, CV_8UC3);
-  std::vector<double> front_ms, bottom_ms, warp_ms;
+  CameraRenderer bottom_real(textures, 640, 360, 3);
+  std::vector<double> front_ms, bottom_ms, warp_ms, bottom_real_ms;
   const int frames = 400;
   for (int i = 0; i < frames; ++i) {
     const double t = 0.05 * i;
@@ -142,6 +154,11 @@ int main(int argc, char** argv) {
     s = Clock::now();
     bottom.render(bottom_view, deck_pose, {}, scenario.bottom_camera, &rng, &image);
     bottom_ms.push_back(1e3 * seconds(Clock::now() - s));
+    CameraView real_view = trueCameraView(bottom_view, real_scenario.bottom_camera);
+    real_view.motion_blur_px = Eigen::Vector2d(0.0, 2.0);
+    s = Clock::now();
+    bottom_real.render(real_view, deck_pose, {}, real_scenario.bottom_camera, &rng, &image);
+    bottom_real_ms.push_back(1e3 * seconds(Clock::now() - s));
     // The baseline: one bare warp of the same texture into a whole frame.
     const cv::Matx33d h(0.5, 0.1, 10.0, -0.05, 0.45, 5.0, 1e-5, 2e-5, 1.0);
     s = Clock::now();
@@ -152,5 +169,7 @@ int main(int argc, char** argv) {
   const double warp = median(warp_ms);
   print("render_ms_front", median(front_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
   print("render_ms_bottom", median(bottom_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
+  print("render_ms_bottom_real", median(bottom_real_ms), "ms", "render_ms_bottom",
+        median(bottom_ms), "<= 1.5");
   return 0;
 }
