@@ -38,6 +38,15 @@ deck:
     forward_speed_mps: 0.0    # along the pad's +x [m/s]
     deck_length_m: 20.0       # along the pad's +x [m]
     deck_width_m: 10.0        # along the pad's +y [m]
+    sea:                      # a sea state's motion added to the lists above (deck_sim/sea_state.h)
+      sea_state: 0            # WMO sea state 2-6 (Hs 0.3, 0.875, 1.875, 3.25, 5 m); 0: no sea
+      spectrum: pierson_moskowitz  # pierson_moskowitz | jonswap
+      jonswap_gamma: 3.3      # JONSWAP's peak enhancement [-]
+      wave_heading_rad: 0.0   # the waves' direction from the bow: 0 head seas, pi/2 beam seas [rad]
+      components: 40          # sinusoids, phases seeded [-]
+      ship_length_m: 30.0     # sets the heave and pitch transfer functions [m]
+      roll_period_s: 8.0      # natural roll period [s]
+      roll_damping: 0.1       # damping ratio of the roll resonance [-]
 
 pad:                          # the landing pad (deck_landing/pad/landing_pad.h)
   plate_size_m: 0.60          # [m]

@@ -19,6 +19,7 @@
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_sim/deck_motion.h"
 #include "deck_sim/renderer.h"
+#include "deck_sim/sea_state.h"
 #include "deck_sim/sensors.h"
 #include "deck_sim/world.h"
 
@@ -50,6 +51,8 @@ struct DeckConfig {
   double floor_height_m = -0.15;  ///< the floor (or the sea) in N [m]
   EmulatorParams emulator;
   ShipParams ship;
+  /// A sea state whose motion is added to the ship's own sinusoids (deck.ship.sea).
+  SeaStateParams sea;
 };
 
 enum class TurbulenceModel : std::uint8_t { kNone, kDryden };

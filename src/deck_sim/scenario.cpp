@@ -228,6 +228,31 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       sh.number("forward_speed_mps", &p.forward_speed_mps);
       sh.number("deck_length_m", &p.deck_length_m);
       sh.number("deck_width_m", &p.deck_width_m);
+      sh.section("sea", [&](MapReader& sea) {
+        SeaStateParams& q = s->deck.sea;
+        std::uint64_t value = static_cast<std::uint64_t>(q.sea_state);
+        sea.integer("sea_state", &value);
+        q.sea_state = static_cast<int>(std::min<std::uint64_t>(value, 100));
+        std::string spectrum =
+            q.spectrum == WaveSpectrum::kJonswap ? "jonswap" : "pierson_moskowitz";
+        sea.text("spectrum", &spectrum);
+        if (spectrum == "pierson_moskowitz") {
+          q.spectrum = WaveSpectrum::kPiersonMoskowitz;
+        } else if (spectrum == "jonswap") {
+          q.spectrum = WaveSpectrum::kJonswap;
+        } else {
+          throw ScenarioError("scenario key 'deck.ship.sea.spectrum': '" + spectrum +
+                              "' is not pierson_moskowitz or jonswap");
+        }
+        sea.number("jonswap_gamma", &q.jonswap_gamma);
+        sea.number("wave_heading_rad", &q.wave_heading_rad);
+        value = static_cast<std::uint64_t>(q.components);
+        sea.integer("components", &value);
+        q.components = static_cast<int>(std::min<std::uint64_t>(value, 100000));
+        sea.number("ship_length_m", &q.ship_length_m);
+        sea.number("roll_period_s", &q.roll_period_s);
+        sea.number("roll_damping", &q.roll_damping);
+      });
     });
   });
   top.section("pad", [&](MapReader& m) {
@@ -462,6 +487,7 @@ void Scenario::validate() const {
         "must lie in [-2 pi, 2 pi]");
   checkStruct(deck.emulator.isValid(&why), "deck.emulator", why);
   checkStruct(deck.ship.isValid(&why), "deck.ship", why);
+  checkStruct(deck.sea.isValid(&why), "deck.ship.sea", why);
   checkStruct(pad.isValid(&why), "pad", why);
   checkStruct(drone.isValid(&why), "drone", why);
   checkStruct(optical_flow.isValid(&why), "drone.optical_flow", why);
@@ -631,6 +657,18 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "forward_speed_mps", p.forward_speed_mps);
       emit(&out, "deck_length_m", p.deck_length_m);
       emit(&out, "deck_width_m", p.deck_width_m);
+      emitSection(&out, "sea", [&] {
+        const SeaStateParams& q = s.deck.sea;
+        emit(&out, "sea_state", q.sea_state);
+        emit(&out, "spectrum",
+             q.spectrum == WaveSpectrum::kJonswap ? "jonswap" : "pierson_moskowitz");
+        emit(&out, "jonswap_gamma", q.jonswap_gamma);
+        emit(&out, "wave_heading_rad", q.wave_heading_rad);
+        emit(&out, "components", q.components);
+        emit(&out, "ship_length_m", q.ship_length_m);
+        emit(&out, "roll_period_s", q.roll_period_s);
+        emit(&out, "roll_damping", q.roll_damping);
+      });
     });
   });
   emitSection(&out, "pad", [&] {

@@ -13,7 +13,7 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint32_t id) {
   return std::mt19937_64(seq);
 }
 
-// Stream ids 0-2 and 5-10 are the subsystems'; a camera frame's generator is keyed by its camera and
+// Stream ids 0-2, 5-10 and 13 are the subsystems'; a camera frame's generator is keyed by its camera and
 // sequence number, so that it does not depend on which frames were rendered before.
 std::mt19937_64 frameStream(std::uint64_t seed, Camera camera, std::uint64_t sequence) {
   const std::uint32_t id = camera == Camera::kFront ? 3 : 4;
@@ -96,9 +96,13 @@ Simulation::Simulation(const Scenario& scenario)
     case DeckModelType::kEmulator:
       deck_ = std::make_shared<EmulatorDeck>(d.emulator, d.position_m, d.pad_angle_rad);
       break;
-    case DeckModelType::kShip:
-      deck_ = std::make_shared<ShipDeck>(d.ship, d.position_m, d.pad_angle_rad);
+    case DeckModelType::kShip: {
+      ShipParams ship = d.ship;
+      std::mt19937_64 sea_rng = stream(scenario_.seed, 13);
+      addSeaStateMotion(d.sea, ship.forward_speed_mps, &sea_rng, &ship);
+      deck_ = std::make_shared<ShipDeck>(ship, d.position_m, d.pad_angle_rad);
       break;
+    }
   }
   WorldParams world;
   world.floor_height_m = d.floor_height_m;
