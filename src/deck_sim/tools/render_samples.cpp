@@ -1,9 +1,13 @@
-// Writes sample frames of both cameras to a directory (default results/sim), so that a person can
-// check that they look plausible: the bottom camera over the tilted emulator deck at 1 m and 0.4 m,
-// the front camera during the approach (1.5 m and 5 m from the pad), and a ship deck at sea.
+// Writes sample frames of both cameras to a directory (default results/sim, made if missing), so
+// that a person can check that they look plausible: the bottom camera over the tilted emulator
+// deck at 1 m and 0.4 m, the front camera during the approach (1.5 m and 5 m from the pad), a ship
+// deck at sea, and each of the real camera's effects (docs/simulator.md): a distorted,
+// mis-calibrated front lens, motion blur, JPEG at low quality, the QVGA bottom sensor with
+// ardrone_real's JPEG, and a ship's deck in a sea state.
 //
 //   render_samples [output_directory]
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -12,6 +16,7 @@
 
 #include "deck_sim/deck_motion.h"
 #include "deck_sim/renderer.h"
+#include "deck_sim/sea_state.h"
 #include "deck_sim/world.h"
 
 namespace dg = deck_landing::geometry;
@@ -32,6 +37,13 @@ Eigen::Isometry3d bodyPose(const Eigen::Vector3d& position, double roll, double 
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "results/sim";
+  std::error_code made;
+  std::filesystem::create_directories(dir, made);
+  if (made) {
+    std::fprintf(stderr, "render_samples: cannot make %s: %s\n", dir.c_str(),
+                 made.message().c_str());
+    return 1;
+  }
   SceneParams scene;
   auto textures = std::make_shared<SceneTextures>(scene);
   CameraRenderer bottom_renderer(textures, 640, 360, 1), front_renderer(textures, 640, 360, 2);
@@ -92,5 +104,48 @@ int main(int argc, char** argv) {
       frontCameraView(front, bodyPose(Eigen::Vector3d(0.2, -0.9, 3.0), 0.0, 0.0, -0.2)),
       ship.poseAt(2.0), {}, effects, &rng, &image);
   save("front_ship_at_sea");
-  return written == 6 ? 0 : 1;
+
+  // The real camera's effects, one at a time (the pad at 1.5 m, the bottom camera at 0.8 m).
+  const Eigen::Isometry3d level_deck = deck.poseAt(0.0);
+  const CameraView front_model =
+      frontCameraView(front, bodyPose(Eigen::Vector3d(0.3, -1.5, 2.0), 0.0, 0.0, -0.1));
+  ImageEffects lens;
+  lens.focal_error = 0.03;
+  lens.principal_point_offset_px = Eigen::Vector2d(4.0, -3.0);
+  lens.distortion_k1 = -0.25;
+  lens.distortion_k2 = 0.05;
+  lens.misalignment_rad = Eigen::Vector3d(0.0087, -0.0087, 0.0);
+  front_renderer.render(trueCameraView(front_model, lens), level_deck, {}, lens, &rng, &image);
+  save("front_distorted_miscalibrated");
+  const CameraView bottom_model =
+      bottomCameraView(bottom, bodyPose(Eigen::Vector3d(0.03, -0.02, 0.8), 0.0, 0.0, 0.3));
+  CameraView blurred = bottom_model;
+  blurred.motion_blur_px = Eigen::Vector2d(0.0, 8.0);  // 0.6 m/s for 10 ms at 0.8 m
+  bottom_renderer.render(blurred, level_deck, {}, ImageEffects(), &rng, &image);
+  save("bottom_motion_blur_8px");
+  ImageEffects jpeg;
+  jpeg.jpeg_quality = 15;
+  bottom_renderer.render(bottom_model, level_deck, {}, jpeg, &rng, &image);
+  save("bottom_jpeg_q15");
+  ImageEffects qvga;
+  qvga.noise_std = 4.0;
+  qvga.blur_sigma_px = 0.8;
+  qvga.sensor_scale = 0.5;
+  qvga.jpeg_quality = 60;
+  qvga.distortion_k1 = -0.08;
+  bottom_renderer.render(trueCameraView(bottom_model, qvga), level_deck, {}, qvga, &rng, &image);
+  save("bottom_ardrone_real");
+
+  ShipParams sea_ship;
+  SeaStateParams sea_state;
+  sea_state.sea_state = 5;
+  sea_state.wave_heading_rad = 1.0;
+  std::mt19937_64 sea_rng(1);
+  addSeaStateMotion(sea_state, 5.0, &sea_rng, &sea_ship);
+  const ShipDeck rough(sea_ship, Eigen::Vector3d::Zero(), 0.0);
+  ship_renderer.render(
+      frontCameraView(front, bodyPose(Eigen::Vector3d(0.2, -0.9, 3.0), 0.0, 0.0, -0.2)),
+      rough.poseAt(11.0), {}, ImageEffects(), &rng, &image);
+  save("front_ship_sea_state_5");
+  return written == 11 ? 0 : 1;
 }
