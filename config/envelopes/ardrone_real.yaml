@@ -79,7 +79,8 @@ cameras:
     sensor_scale: 0.5                      # [parrot] the bottom camera is QVGA (320x240, 60 fps),
                                            # carried scaled up in the 640x360 stream
 faults:
-  latency_jitter_s: 0.02                   # assumed: the video's Wi-Fi tail, mean 20 ms beyond 0.1 s
+  # faults.latency_jitter_s stays 0 here: with it, a control period may release no frame or two,
+  # which the ROS simulator's lockstep cannot wait on, and a trial would no longer repeat row for row.
   frame_time_jitter_s: 0.002               # assumed: 2 ms of capture-clock jitter
 
 # Wind: none. The paper flew indoors [paper, Sec. 6] and so does this envelope; over a real deck,

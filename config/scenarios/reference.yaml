@@ -161,7 +161,9 @@ wind:
 faults:
   frame_drop_probability: 0.0     # a tick's frames (both cameras together) lost with this probability [-]
   latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
-  latency_jitter_s: 0.0           # plus an exponential delay of this mean per frame, order kept [s]
+  latency_jitter_s: 0.0           # plus an exponential delay of this mean per frame, order kept [s];
+                                  # some control periods then release no frame or two: a lockstep
+                                  # ROS run no longer repeats row for row (the core still does)
   frame_time_jitter_s: 0.0        # a frame shows the scene this far (std) off its stamp [s]
   sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
   sonar_dropout_probability: 0.0  # a sonar reading without echo: +inf, as beyond max_range_m [-]
