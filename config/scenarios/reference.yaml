@@ -3,6 +3,8 @@
 # out-of-range value stops the simulator with a message naming the key.
 # Frames: N is east-north-up with its origin at the H centre of the deck at rest; yaw angles are
 # the paper's Eq. 6 heading (from north, clockwise seen from above).
+include: []                   # scenario files read first, in order (a path or a list; relative to this
+                              # file): e.g. ../envelopes/paper_lab.yaml; this file's keys override theirs
 seed: 1                       # seeds every random draw (initial draw, noise, faults, gusts)
 physics_rate_hz: 400.0        # Bullet steps per second [Hz]; the sensor rates must divide it
 camera_rate_hz: 20.0          # both cameras; also the lockstep control period [Hz]
@@ -36,6 +38,15 @@ deck:
     forward_speed_mps: 0.0    # along the pad's +x [m/s]
     deck_length_m: 20.0       # along the pad's +x [m]
     deck_width_m: 10.0        # along the pad's +y [m]
+    sea:                      # a sea state's motion added to the lists above (deck_sim/sea_state.h)
+      sea_state: 0            # WMO sea state 2-6 (Hs 0.3, 0.875, 1.875, 3.25, 5 m); 0: no sea
+      spectrum: pierson_moskowitz  # pierson_moskowitz | jonswap
+      jonswap_gamma: 3.3      # JONSWAP's peak enhancement [-]
+      wave_heading_rad: 0.0   # the waves' direction from the bow: 0 head seas, pi/2 beam seas [rad]
+      components: 40          # sinusoids, phases seeded [-]
+      ship_length_m: 30.0     # sets the heave and pitch transfer functions [m]
+      roll_period_s: 8.0      # natural roll period [s]
+      roll_damping: 0.1       # damping ratio of the roll resonance [-]
 
 pad:                          # the landing pad (deck_landing/pad/landing_pad.h)
   plate_size_m: 0.60          # [m]
@@ -66,6 +77,22 @@ drone:                        # AR.Drone 2.0-like, indoor hull
   command_timeout_s: 0.5               # no command for this long -> hover [s]
   friction: 0.9                        # [-]
   restitution: 0.1                     # [-]
+  hover_mode: false                    # firmware hover: an all-zero command (or none: watchdog,
+                                       # takeoff, landing) holds the optical-flow velocity at zero;
+                                       # false: zero attitude, the drone drifts with the wind
+  hover_velocity_time_constant_s: 0.3  # the hover loop's velocity response [s]
+  hover_integral_time_s: 1.0           # its integral time [s]: in a steady wind w the drone settles
+                                       # downwind of where the hover began by
+                                       # horizontal_drag * w * (these two time constants) / mass_kg
+  optical_flow:                        # the hover mode's velocity estimate, its error per level-body axis
+    rate_hz: 60.0                      # estimates per second [Hz]
+    noise_std_mps: 0.0                 # white noise of each estimate [m/s]
+    bias_walk_mps_per_sqrt_s: 0.0      # random walk of its bias [m/s/sqrt(s)]: position drift
+                                       # std = walk * t^1.5 / sqrt(3) after t seconds of hover
+  command_link:                        # commands over Wi-Fi to the firmware
+    latency_s: 0.0                     # mean delay [s]
+    latency_jitter_s: 0.0              # std of the delay (normal, cut at 0, order kept) [s]
+    rate_hz: 0.0                       # the firmware takes the newest command this often; 0: at once [Hz]
 
 cameras:
   front:                      # Sec. 4.1: axis 75 deg below x_B, rolled 90 deg
@@ -76,11 +103,29 @@ cameras:
     fov_u_rad: 1.0471975511965976           # across the 640-pixel side [rad] (60 deg)
     fov_v_rad: 0.5235987755982988           # across the 360-pixel side [rad] (30 deg)
     lens_in_body_m: [0.0, 0.0, 0.0]         # [m]; the estimator's geometry assumes B's origin
+    focal_error: 0.0          # the true focal length is the model's (camera_info's) x (1 + this) [-]
+    principal_point_offset_px: [0.0, 0.0]  # the true principal point minus the model's [px]
+    distortion_k1: 0.0        # radial distortion of the true lens, x_d = x (1 + k1 r^2 + k2 r^4) [-]
+    distortion_k2: 0.0        # [-]
+    misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
+    exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
+    jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
+    sensor_scale: 1.0         # the sensor's resolution over the frame's: averaged down, compressed
+                              # there, scaled back up (a QVGA sensor in a 640x360 stream: 0.5) [-]
   bottom:                     # Eqs. 7-12
     noise_std: 2.0            # [grey levels]
     blur_sigma_px: 0.0        # [px]
     exposure_gain: 1.0        # [-]
     k_over_f: 0.00146         # pixel size over focal length [1/px]
+    focal_error: 0.0          # the true focal length is the model's (camera_info's) x (1 + this) [-]
+    principal_point_offset_px: [0.0, 0.0]  # the true principal point minus the model's [px]
+    distortion_k1: 0.0        # radial distortion of the true lens, x_d = x (1 + k1 r^2 + k2 r^4) [-]
+    distortion_k2: 0.0        # [-]
+    misalignment_rad: [0.0, 0.0, 0.0]  # the true optical frame turned about its x, y, z [rad]
+    exposure_s: 0.0           # motion blur: the scene's image motion over this exposure [s]
+    jpeg_quality: 0           # JPEG at this quality (1-100), the fallback for H.264 video; 0: none
+    sensor_scale: 1.0         # the sensor's resolution over the frame's: averaged down, compressed
+                              # there, scaled back up (a QVGA sensor in a 640x360 stream: 0.5) [-]
 
 imu:
   rate_hz: 100.0                         # [Hz]
@@ -90,25 +135,42 @@ imu:
   yaw_drift_ground_radps: 0.0011635528346628863  # [rad/s] (4 deg/min)
   gyro_noise_std_radps: 0.005            # [rad/s]
   accel_noise_std_mps2: 0.05             # [m/s^2]
+  gyro_bias_std_radps: 0.0               # turn-on bias, drawn per axis [rad/s]
+  gyro_bias_walk_radps_per_sqrt_s: 0.0   # its random walk: var(b(t) - b(0)) = walk^2 t [rad/s/sqrt(s)]
+  accel_bias_std_mps2: 0.0               # turn-on bias, drawn per axis [m/s^2]
+  accel_bias_walk_mps2_per_sqrt_s: 0.0   # [m/s^2/sqrt(s)]
+  misalignment_std_rad: 0.0              # the IMU frame turned from B, each axis drawn once [rad];
+                                         # attitude, rates and force are reported in that frame
 
 sonar:
   rate_hz: 25.0               # [Hz]
   noise_std_m: 0.005          # [m]
   min_range_m: 0.05           # shorter readings are reported as -inf (REP 117) [m]
   max_range_m: 6.0            # no echo beyond: +inf [m]
-  field_of_view_rad: 0.35     # for sensor_msgs/Range [rad]
+  field_of_view_rad: 0.35     # the beam's full opening (also sensor_msgs/Range's) [rad]
+  beam_cone: false            # true: the nearest surface anywhere in the beam (a deck's edge
+                              # included); false: the surface straight along z_B
 
 wind:
-  steady_mps: [0.0, 0.0, 0.0] # in N [m/s]
+  steady_mps: [0.0, 0.0, 0.0] # in N [m/s]; the drag acts on the velocity relative to the air
+  turbulence:                 # continuous turbulence (deck_sim/wind.h)
+    model: none               # none | dryden (MIL-F-8785C low altitude, carried at the mean wind
+                              # speed, at least 0.5 m/s; u along the mean wind, v across, w up)
+    wind_speed_20ft_mps: 0.0  # W20: sigma_w = 0.1 W20 [m/s]; 0: the speed of steady_mps
 
 faults:
   frame_drop_probability: 0.0     # a tick's frames (both cameras together) lost with this probability [-]
   latency_s: 0.0                  # frames delivered this long after capture (Wi-Fi) [s]
+  latency_jitter_s: 0.0           # plus an exponential delay of this mean per frame, order kept [s];
+                                  # some control periods then release no frame or two: a lockstep
+                                  # ROS run no longer repeats row for row (the core still does)
+  frame_time_jitter_s: 0.0        # a frame shows the scene this far (std) off its stamp [s]
   sonar_outlier_probability: 0.0  # a sonar reading replaced by a uniform draw in range [-]
-  gusts:
+  sonar_dropout_probability: 0.0  # a sonar reading without echo: +inf, as beyond max_range_m [-]
+  gusts:                          # discrete gusts, MIL-F-8785C's 1-cosine shape
     rate_per_s: 0.0               # mean gusts per second [1/s]; 0 for none
     speed_mps: 1.0                # peak horizontal speed, random direction [m/s]
-    duration_s: 2.0               # rises and falls as sin^2 over this [s]
+    duration_s: 2.0               # rises and falls as sin^2 = (1 - cos) / 2 over this [s]
   distractor_lights: []           # [{position_m: [x, y, z], radius_m: r}] red lights in N
   occlusions: []                  # [{camera: front|bottom, start_s: t, duration_s: d}]: that camera's
                                   # frames captured in [t, t + d) of simulated time [s] show no pad

@@ -19,6 +19,7 @@
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_sim/deck_motion.h"
 #include "deck_sim/renderer.h"
+#include "deck_sim/sea_state.h"
 #include "deck_sim/sensors.h"
 #include "deck_sim/world.h"
 
@@ -50,13 +51,40 @@ struct DeckConfig {
   double floor_height_m = -0.15;  ///< the floor (or the sea) in N [m]
   EmulatorParams emulator;
   ShipParams ship;
+  /// A sea state whose motion is added to the ship's own sinusoids (deck.ship.sea).
+  SeaStateParams sea;
 };
+
+enum class TurbulenceModel : std::uint8_t { kNone, kDryden };
 
 struct WindConfig {
   Eigen::Vector3d steady_mps = Eigen::Vector3d::Zero();  ///< in N [m/s]
+  /// Continuous turbulence on top of the steady wind (deck_sim/wind.h); kNone for still air.
+  TurbulenceModel turbulence = TurbulenceModel::kNone;
+  /// W20, which sets the turbulence's intensity (sigma_w = 0.1 W20); 0: |steady_mps| [m/s].
+  double turbulence_wind_speed_20ft_mps = 0.0;
+  /// W20 in effect: the key, or the steady wind's speed when it is 0 [m/s].
+  double turbulenceW20() const {
+    return turbulence_wind_speed_20ft_mps > 0.0 ? turbulence_wind_speed_20ft_mps
+                                                : steady_mps.norm();
+  }
+  // Discrete gusts (faults.gusts): MIL-F-8785C's 1-cosine shape, v = V_m (1 - cos(2 pi t / d)) / 2
+  // = V_m sin^2(pi t / d) over a duration d, Poisson in time, horizontal in a random direction.
   double gust_rate_per_s = 0.0;                          ///< mean gusts per second (Poisson) [1/s]
   double gust_speed_mps = 1.0;   ///< peak speed of a gust, horizontal, random direction [m/s]
   double gust_duration_s = 2.0;  ///< a gust rises and falls as sin^2 over this time [s]
+};
+
+/// The commands' way to the drone (Wi-Fi) and the firmware's command tick. All zero: a command
+/// takes effect at the next physics step, as it always did.
+struct CommandLinkConfig {
+  double latency_s = 0.0;  ///< mean delay from Simulation::command() to the drone [s]
+  /// Standard deviation of the delay (normal, cut at zero; a command never overtakes an earlier
+  /// one) [s].
+  double latency_jitter_s = 0.0;
+  /// The firmware picks up the newest command that has arrived this many times a second (the
+  /// others are superseded); 0: each command at once [Hz].
+  double rate_hz = 0.0;
 };
 
 enum class Camera : std::uint8_t { kFront, kBottom };
@@ -77,6 +105,11 @@ struct OcclusionWindow {
 struct FaultConfig {
   double frame_drop_probability = 0.0;      ///< each camera frame is lost with this probability [-]
   double latency_s = 0.0;                   ///< frames are delivered this long after capture [s]
+  /// Each frame waits a further exponential delay of this mean (Wi-Fi's tail); frames keep their
+  /// order [s].
+  double latency_jitter_s = 0.0;
+  /// A frame shows the scene this much (std, normal) off its stamp: the capture clock's jitter [s].
+  double frame_time_jitter_s = 0.0;
   std::vector<RedLight> distractor_lights;  ///< red lights that are not the pad's
   std::vector<OcclusionWindow> occlusions;  ///< windows in which a camera sees no pad
 };
@@ -89,6 +122,8 @@ struct Scenario {
   DeckConfig deck;
   deck_landing::pad::LandingPad pad;
   DroneParams drone;
+  OpticalFlowParams optical_flow;  ///< the hover mode's velocity estimate (drone.optical_flow)
+  CommandLinkConfig command_link;  ///< drone.command_link
   ImuParams imu;
   SonarParams sonar;
   ImageEffects front_camera;
@@ -106,9 +141,17 @@ struct Scenario {
   SceneParams sceneParams() const;
 };
 
-/// Parses a scenario from YAML text over the defaults. Throws ScenarioError naming the key.
-Scenario parseScenario(const std::string& yaml_text);
+/// Parses a scenario from YAML text over the defaults. Throws ScenarioError naming the key. An
+/// `include:` (a path or a list of paths, relative to `include_dir`, or to the working directory
+/// when it is empty) is read as in loadScenario().
+Scenario parseScenario(const std::string& yaml_text, const std::string& include_dir = "");
 /// Reads and parses a file; the error names the file and the key.
+///
+/// `include: other.yaml` (or a list of files) reads those files first, in order, each path
+/// relative to the including file's directory (or absolute), and lays this file's own keys over
+/// them: maps merge key by key, anything else (a number, a list) replaces what the included file
+/// set. Included files may include others; a cycle, a missing file, an unknown key or a wrong type
+/// in an included file is an error naming that file.
 Scenario loadScenario(const std::string& path);
 
 /// The scenario as YAML with every key (the values in effect; parseScenario() reads it back).

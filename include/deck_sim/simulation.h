@@ -42,6 +42,7 @@
 #include "deck_sim/renderer.h"
 #include "deck_sim/scenario.h"
 #include "deck_sim/sensors.h"
+#include "deck_sim/wind.h"
 #include "deck_sim/world.h"
 
 namespace deck_sim {
@@ -105,6 +106,8 @@ class Simulation {
   int stepsPerCameraFrame() const { return camera_divider_; }
 
   /// The four channels (clamped to the saturations; NaN/inf rejected). Counted in counters().
+  /// With a drone.command_link, the command reaches the drone after its delay and at the
+  /// firmware's next command tick; the result is what the drone will make of it.
   CommandResult command(const AttitudeSetpoint& setpoint);
   bool takeoff() { return world_->takeoff(); }
   bool land() { return world_->land(); }
@@ -118,7 +121,7 @@ class Simulation {
   /// The initial conditions actually drawn.
   const DroneStart& start() const { return start_; }
   const SimulationCounters& counters() const { return counters_; }
-  /// The current wind, steady plus gust, in N [m/s].
+  /// The current wind, steady plus turbulence plus gust, in N [m/s].
   const Eigen::Vector3d& windMps() const { return wind_mps_; }
 
   /// A disabled camera renders nothing and draws nothing: its ticks come out as idle_frames (its
@@ -141,7 +144,13 @@ class Simulation {
 
  private:
   void updateWind();
+  /// Hands the commands that have arrived (drone.command_link) to the drone.
+  void deliverCommands();
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
+  /// What the real camera sees now (its errors, the capture jitter, the exposure's motion), and
+  /// the deck's pose at the moment it shows.
+  void trueView(Camera camera, const ImageEffects& effects, CameraView* view,
+                Eigen::Isometry3d* deck_pose) const;
   /// A rendered frame into out->frames, an idle one (no image) into out->idle_frames.
   static void emit(CameraFrame frame, SensorOutputs* out);
 
@@ -151,12 +160,25 @@ class Simulation {
   std::int64_t latency_steps_;
   std::int64_t step_ = 0;
 
-  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_;
+  std::mt19937_64 rng_initial_, rng_imu_, rng_sonar_, rng_faults_, rng_wind_, rng_link_, rng_flow_,
+      rng_turbulence_, rng_imu_bias_;
+  std::unique_ptr<DrydenTurbulence> turbulence_;  // null in still air
   DroneStart start_;
   std::shared_ptr<const DeckMotionModel> deck_;
   std::unique_ptr<World> world_;
   std::unique_ptr<ImuModel> imu_;
   std::unique_ptr<SonarModel> sonar_;
+  std::unique_ptr<OpticalFlowErrorModel> flow_;
+  struct InFlightCommand {
+    std::int64_t arrival_step;
+    AttitudeSetpoint setpoint;
+  };
+  bool immediate_commands_ = true;  // no command link: command() sets the drone's at once
+  std::deque<InFlightCommand> commands_in_flight_;
+  std::int64_t last_arrival_step_ = 0;
+  bool command_arrived_ = false;  // arrived_command_ waits for the firmware's tick
+  AttitudeSetpoint arrived_command_;
+  std::int64_t last_command_tick_ = -1;
   std::shared_ptr<SceneTextures> textures_;
   std::unique_ptr<CameraRenderer> front_renderer_, bottom_renderer_;
 
@@ -173,6 +195,7 @@ class Simulation {
   };
   std::deque<Pending> pending_;
   bool render_ahead_ = true;
+  std::int64_t last_release_step_ = 0;  // faults.latency_jitter_s keeps the frames in order
   std::uint64_t last_render_ticket_ = 0;  ///< the newest job submitted
   // Last: destroyed first, so that a job still queued finds its renderer and scenario alive.
   std::unique_ptr<RenderQueue> render_queue_;

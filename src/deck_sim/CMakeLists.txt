@@ -7,8 +7,12 @@ deck_landing_core_library(deck_sim_core
   renderer.cpp
   render_queue.cpp
   scenario.cpp
-  simulation.cpp)
+  simulation.cpp
+  wind.cpp
+  sea_state.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# calib3d: the real camera's lens distortion (cv::undistortPoints) and the tests' projections.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
 install(TARGETS deck_sim_core
@@ -20,6 +24,12 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_drone.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_renderer.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_scenario_include.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_ardrone.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_wind.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sensor_faults.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_camera_errors.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sea_state.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)

@@ -1,5 +1,6 @@
 #include "deck_sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -155,6 +156,22 @@ std::vector<Sinusoid> readSinusoids(MapReader* parent, const std::string& name,
   });
 }
 
+// The real camera's errors and the frame's effects beyond noise, blur and gain (ImageEffects).
+void readCameraErrors(MapReader* m, ImageEffects* e) {
+  m->number("focal_error", &e->focal_error);
+  m->vector<2>("principal_point_offset_px", &e->principal_point_offset_px);
+  m->number("distortion_k1", &e->distortion_k1);
+  m->number("distortion_k2", &e->distortion_k2);
+  m->vector<3>("misalignment_rad", &e->misalignment_rad);
+  m->number("exposure_s", &e->exposure_s);
+  m->number("sensor_scale", &e->sensor_scale);
+  if (m->has("jpeg_quality")) {
+    std::uint64_t quality = 0;
+    m->integer("jpeg_quality", &quality);
+    e->jpeg_quality = static_cast<int>(std::min<std::uint64_t>(quality, 1000));
+  }
+}
+
 void parseInto(const YAML::Node& root, Scenario* s) {
   if (root.IsNull())
     return;  // an empty file: all defaults
@@ -211,6 +228,31 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       sh.number("forward_speed_mps", &p.forward_speed_mps);
       sh.number("deck_length_m", &p.deck_length_m);
       sh.number("deck_width_m", &p.deck_width_m);
+      sh.section("sea", [&](MapReader& sea) {
+        SeaStateParams& q = s->deck.sea;
+        std::uint64_t value = static_cast<std::uint64_t>(q.sea_state);
+        sea.integer("sea_state", &value);
+        q.sea_state = static_cast<int>(std::min<std::uint64_t>(value, 100));
+        std::string spectrum =
+            q.spectrum == WaveSpectrum::kJonswap ? "jonswap" : "pierson_moskowitz";
+        sea.text("spectrum", &spectrum);
+        if (spectrum == "pierson_moskowitz") {
+          q.spectrum = WaveSpectrum::kPiersonMoskowitz;
+        } else if (spectrum == "jonswap") {
+          q.spectrum = WaveSpectrum::kJonswap;
+        } else {
+          throw ScenarioError("scenario key 'deck.ship.sea.spectrum': '" + spectrum +
+                              "' is not pierson_moskowitz or jonswap");
+        }
+        sea.number("jonswap_gamma", &q.jonswap_gamma);
+        sea.number("wave_heading_rad", &q.wave_heading_rad);
+        value = static_cast<std::uint64_t>(q.components);
+        sea.integer("components", &value);
+        q.components = static_cast<int>(std::min<std::uint64_t>(value, 100000));
+        sea.number("ship_length_m", &q.ship_length_m);
+        sea.number("roll_period_s", &q.roll_period_s);
+        sea.number("roll_damping", &q.roll_damping);
+      });
     });
   });
   top.section("pad", [&](MapReader& m) {
@@ -244,6 +286,19 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("command_timeout_s", &p.command_timeout_s);
     m.number("friction", &p.friction);
     m.number("restitution", &p.restitution);
+    m.boolean("hover_mode", &p.hover_mode);
+    m.number("hover_velocity_time_constant_s", &p.hover_velocity_time_constant_s);
+    m.number("hover_integral_time_s", &p.hover_integral_time_s);
+    m.section("optical_flow", [&](MapReader& f) {
+      f.number("rate_hz", &s->optical_flow.rate_hz);
+      f.number("noise_std_mps", &s->optical_flow.noise_std_mps);
+      f.number("bias_walk_mps_per_sqrt_s", &s->optical_flow.bias_walk_mps_per_sqrt_s);
+    });
+    m.section("command_link", [&](MapReader& c) {
+      c.number("latency_s", &s->command_link.latency_s);
+      c.number("latency_jitter_s", &s->command_link.latency_jitter_s);
+      c.number("rate_hz", &s->command_link.rate_hz);
+    });
   });
   top.section("cameras", [&](MapReader& m) {
     m.section("front", [&](MapReader& f) {
@@ -254,12 +309,14 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       f.number("fov_u_rad", &s->front_camera_model.fov_u_rad);
       f.number("fov_v_rad", &s->front_camera_model.fov_v_rad);
       f.vector<3>("lens_in_body_m", &s->front_camera_lens_in_body_m);
+      readCameraErrors(&f, &s->front_camera);
     });
     m.section("bottom", [&](MapReader& b) {
       b.number("noise_std", &s->bottom_camera.noise_std);
       b.number("blur_sigma_px", &s->bottom_camera.blur_sigma_px);
       b.number("exposure_gain", &s->bottom_camera.exposure_gain);
       b.number("k_over_f", &s->bottom_camera_model.k_over_f);
+      readCameraErrors(&b, &s->bottom_camera);
     });
   });
   top.section("imu", [&](MapReader& m) {
@@ -271,6 +328,11 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("yaw_drift_ground_radps", &p.yaw_drift_ground_radps);
     m.number("gyro_noise_std_radps", &p.gyro_noise_std_radps);
     m.number("accel_noise_std_mps2", &p.accel_noise_std_mps2);
+    m.number("gyro_bias_std_radps", &p.gyro_bias_std_radps);
+    m.number("gyro_bias_walk_radps_per_sqrt_s", &p.gyro_bias_walk_radps_per_sqrt_s);
+    m.number("accel_bias_std_mps2", &p.accel_bias_std_mps2);
+    m.number("accel_bias_walk_mps2_per_sqrt_s", &p.accel_bias_walk_mps2_per_sqrt_s);
+    m.number("misalignment_std_rad", &p.misalignment_std_rad);
   });
   top.section("sonar", [&](MapReader& m) {
     SonarParams& p = s->sonar;
@@ -279,12 +341,31 @@ void parseInto(const YAML::Node& root, Scenario* s) {
     m.number("min_range_m", &p.min_range_m);
     m.number("max_range_m", &p.max_range_m);
     m.number("field_of_view_rad", &p.field_of_view_rad);
+    m.boolean("beam_cone", &p.beam_cone);
   });
-  top.section("wind", [&](MapReader& m) { m.vector<3>("steady_mps", &s->wind.steady_mps); });
+  top.section("wind", [&](MapReader& m) {
+    m.vector<3>("steady_mps", &s->wind.steady_mps);
+    m.section("turbulence", [&](MapReader& t) {
+      std::string model = s->wind.turbulence == TurbulenceModel::kDryden ? "dryden" : "none";
+      t.text("model", &model);
+      if (model == "none") {
+        s->wind.turbulence = TurbulenceModel::kNone;
+      } else if (model == "dryden") {
+        s->wind.turbulence = TurbulenceModel::kDryden;
+      } else {
+        throw ScenarioError("scenario key 'wind.turbulence.model': '" + model +
+                            "' is not none or dryden");
+      }
+      t.number("wind_speed_20ft_mps", &s->wind.turbulence_wind_speed_20ft_mps);
+    });
+  });
   top.section("faults", [&](MapReader& m) {
     m.number("frame_drop_probability", &s->faults.frame_drop_probability);
     m.number("latency_s", &s->faults.latency_s);
+    m.number("latency_jitter_s", &s->faults.latency_jitter_s);
+    m.number("frame_time_jitter_s", &s->faults.frame_time_jitter_s);
     m.number("sonar_outlier_probability", &s->sonar.outlier_probability);
+    m.number("sonar_dropout_probability", &s->sonar.dropout_probability);
     m.section("gusts", [&](MapReader& g) {
       g.number("rate_per_s", &s->wind.gust_rate_per_s);
       g.number("speed_mps", &s->wind.gust_speed_mps);
@@ -406,13 +487,24 @@ void Scenario::validate() const {
         "must lie in [-2 pi, 2 pi]");
   checkStruct(deck.emulator.isValid(&why), "deck.emulator", why);
   checkStruct(deck.ship.isValid(&why), "deck.ship", why);
+  checkStruct(deck.sea.isValid(&why), "deck.ship.sea", why);
   checkStruct(pad.isValid(&why), "pad", why);
   checkStruct(drone.isValid(&why), "drone", why);
+  checkStruct(optical_flow.isValid(&why), "drone.optical_flow", why);
+  check(command_link.latency_s >= 0.0 && command_link.latency_s <= 2.0,
+        "drone.command_link.latency_s", "must lie in [0, 2] s");
+  check(command_link.latency_jitter_s >= 0.0 && command_link.latency_jitter_s <= 1.0,
+        "drone.command_link.latency_jitter_s", "must lie in [0, 1] s");
+  check(command_link.rate_hz == 0.0 ||
+            (command_link.rate_hz >= 1.0 && command_link.rate_hz <= physics_rate_hz),
+        "drone.command_link.rate_hz", "must be 0 (at once) or lie in [1, physics_rate_hz] Hz");
   checkStruct(imu.isValid(&why), "imu", why);
   if (!sonar.isValid(&why)) {
     // The outlier probability is set under faults.
     if (why.rfind("outlier_probability", 0) == 0)
       throw ScenarioError("scenario key 'faults.sonar_outlier_probability': must lie in [0, 1]");
+    if (why.rfind("dropout_probability", 0) == 0)
+      throw ScenarioError("scenario key 'faults.sonar_dropout_probability': must lie in [0, 1]");
     checkStruct(false, "sonar", why);
   }
   checkStruct(front_camera.isValid(&why), "cameras.front", why);
@@ -422,6 +514,11 @@ void Scenario::validate() const {
   check(front_camera_lens_in_body_m.norm() < 1.0, "cameras.front.lens_in_body_m",
         "must lie within 1 m of B");
   check(wind.steady_mps.norm() <= 20.0, "wind.steady_mps", "must be at most 20 m/s");
+  check(wind.turbulence_wind_speed_20ft_mps >= 0.0 && wind.turbulence_wind_speed_20ft_mps <= 30.0,
+        "wind.turbulence.wind_speed_20ft_mps", "must lie in [0, 30] m/s");
+  check(wind.turbulence == TurbulenceModel::kNone || wind.turbulenceW20() > 0.0,
+        "wind.turbulence.wind_speed_20ft_mps",
+        "dryden needs a wind speed: set it, or a non-zero wind.steady_mps");
   check(wind.gust_rate_per_s >= 0.0 && wind.gust_rate_per_s <= 10.0, "faults.gusts.rate_per_s",
         "must lie in [0, 10] per second");
   check(wind.gust_speed_mps >= 0.0 && wind.gust_speed_mps <= 20.0, "faults.gusts.speed_mps",
@@ -432,6 +529,10 @@ void Scenario::validate() const {
         "faults.frame_drop_probability", "must lie in [0, 1]");
   check(faults.latency_s >= 0.0 && faults.latency_s <= 2.0, "faults.latency_s",
         "must lie in [0, 2] s");
+  check(faults.latency_jitter_s >= 0.0 && faults.latency_jitter_s <= 1.0,
+        "faults.latency_jitter_s", "must lie in [0, 1] s");
+  check(faults.frame_time_jitter_s >= 0.0 && faults.frame_time_jitter_s <= 0.05,
+        "faults.frame_time_jitter_s", "must lie in [0, 0.05] s");
   for (size_t i = 0; i < faults.distractor_lights.size(); ++i) {
     check(faults.distractor_lights[i].radius_m > 0.0 && faults.distractor_lights[i].radius_m <= 1.0,
           "faults.distractor_lights[" + std::to_string(i) + "].radius_m", "must lie in (0, 1] m");
@@ -507,6 +608,17 @@ void emitEffects(YAML::Emitter* out, const ImageEffects& e) {
   emit(out, "exposure_gain", e.exposure_gain);
 }
 
+void emitCameraErrors(YAML::Emitter* out, const ImageEffects& e) {
+  emit(out, "focal_error", e.focal_error);
+  emitVector(out, "principal_point_offset_px", e.principal_point_offset_px);
+  emit(out, "distortion_k1", e.distortion_k1);
+  emit(out, "distortion_k2", e.distortion_k2);
+  emitVector(out, "misalignment_rad", e.misalignment_rad);
+  emit(out, "exposure_s", e.exposure_s);
+  emit(out, "sensor_scale", e.sensor_scale);
+  emit(out, "jpeg_quality", e.jpeg_quality);
+}
+
 }  // namespace
 
 std::string scenarioToYaml(const Scenario& s) {
@@ -545,6 +657,18 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "forward_speed_mps", p.forward_speed_mps);
       emit(&out, "deck_length_m", p.deck_length_m);
       emit(&out, "deck_width_m", p.deck_width_m);
+      emitSection(&out, "sea", [&] {
+        const SeaStateParams& q = s.deck.sea;
+        emit(&out, "sea_state", q.sea_state);
+        emit(&out, "spectrum",
+             q.spectrum == WaveSpectrum::kJonswap ? "jonswap" : "pierson_moskowitz");
+        emit(&out, "jonswap_gamma", q.jonswap_gamma);
+        emit(&out, "wave_heading_rad", q.wave_heading_rad);
+        emit(&out, "components", q.components);
+        emit(&out, "ship_length_m", q.ship_length_m);
+        emit(&out, "roll_period_s", q.roll_period_s);
+        emit(&out, "roll_damping", q.roll_damping);
+      });
     });
   });
   emitSection(&out, "pad", [&] {
@@ -578,6 +702,19 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "command_timeout_s", p.command_timeout_s);
     emit(&out, "friction", p.friction);
     emit(&out, "restitution", p.restitution);
+    emit(&out, "hover_mode", p.hover_mode);
+    emit(&out, "hover_velocity_time_constant_s", p.hover_velocity_time_constant_s);
+    emit(&out, "hover_integral_time_s", p.hover_integral_time_s);
+    emitSection(&out, "optical_flow", [&] {
+      emit(&out, "rate_hz", s.optical_flow.rate_hz);
+      emit(&out, "noise_std_mps", s.optical_flow.noise_std_mps);
+      emit(&out, "bias_walk_mps_per_sqrt_s", s.optical_flow.bias_walk_mps_per_sqrt_s);
+    });
+    emitSection(&out, "command_link", [&] {
+      emit(&out, "latency_s", s.command_link.latency_s);
+      emit(&out, "latency_jitter_s", s.command_link.latency_jitter_s);
+      emit(&out, "rate_hz", s.command_link.rate_hz);
+    });
   });
   emitSection(&out, "cameras", [&] {
     emitSection(&out, "front", [&] {
@@ -586,10 +723,12 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "fov_u_rad", s.front_camera_model.fov_u_rad);
       emit(&out, "fov_v_rad", s.front_camera_model.fov_v_rad);
       emitVector(&out, "lens_in_body_m", s.front_camera_lens_in_body_m);
+      emitCameraErrors(&out, s.front_camera);
     });
     emitSection(&out, "bottom", [&] {
       emitEffects(&out, s.bottom_camera);
       emit(&out, "k_over_f", s.bottom_camera_model.k_over_f);
+      emitCameraErrors(&out, s.bottom_camera);
     });
   });
   emitSection(&out, "imu", [&] {
@@ -601,6 +740,11 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "yaw_drift_ground_radps", p.yaw_drift_ground_radps);
     emit(&out, "gyro_noise_std_radps", p.gyro_noise_std_radps);
     emit(&out, "accel_noise_std_mps2", p.accel_noise_std_mps2);
+    emit(&out, "gyro_bias_std_radps", p.gyro_bias_std_radps);
+    emit(&out, "gyro_bias_walk_radps_per_sqrt_s", p.gyro_bias_walk_radps_per_sqrt_s);
+    emit(&out, "accel_bias_std_mps2", p.accel_bias_std_mps2);
+    emit(&out, "accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s);
+    emit(&out, "misalignment_std_rad", p.misalignment_std_rad);
   });
   emitSection(&out, "sonar", [&] {
     const SonarParams& p = s.sonar;
@@ -609,12 +753,22 @@ std::string scenarioToYaml(const Scenario& s) {
     emit(&out, "min_range_m", p.min_range_m);
     emit(&out, "max_range_m", p.max_range_m);
     emit(&out, "field_of_view_rad", p.field_of_view_rad);
+    emit(&out, "beam_cone", p.beam_cone);
   });
-  emitSection(&out, "wind", [&] { emitVector(&out, "steady_mps", s.wind.steady_mps); });
+  emitSection(&out, "wind", [&] {
+    emitVector(&out, "steady_mps", s.wind.steady_mps);
+    emitSection(&out, "turbulence", [&] {
+      emit(&out, "model", s.wind.turbulence == TurbulenceModel::kDryden ? "dryden" : "none");
+      emit(&out, "wind_speed_20ft_mps", s.wind.turbulence_wind_speed_20ft_mps);
+    });
+  });
   emitSection(&out, "faults", [&] {
     emit(&out, "frame_drop_probability", s.faults.frame_drop_probability);
     emit(&out, "latency_s", s.faults.latency_s);
+    emit(&out, "latency_jitter_s", s.faults.latency_jitter_s);
+    emit(&out, "frame_time_jitter_s", s.faults.frame_time_jitter_s);
     emit(&out, "sonar_outlier_probability", s.sonar.outlier_probability);
+    emit(&out, "sonar_dropout_probability", s.sonar.dropout_probability);
     emitSection(&out, "gusts", [&] {
       emit(&out, "rate_per_s", s.wind.gust_rate_per_s);
       emit(&out, "speed_mps", s.wind.gust_speed_mps);
@@ -645,29 +799,138 @@ std::string scenarioToYaml(const Scenario& s) {
   return out.c_str();
 }
 
-Scenario parseScenario(const std::string& yaml_text) {
-  YAML::Node root;
+namespace {
+
+YAML::Node loadYaml(const std::string& yaml_text) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::Exception& error) {
     throw ScenarioError(std::string("scenario: not valid YAML: ") + error.what());
   }
+}
+
+std::string readFile(const std::string& path, const std::string& included_from) {
+  std::ifstream file(path);
+  if (!file) {
+    throw ScenarioError("scenario file '" + path + "'" +
+                        (included_from.empty() ? "" : " (included from '" + included_from + "')") +
+                        " cannot be read");
+  }
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// `over` laid over `base`: maps merge key by key (recursively), anything else replaces.
+void mergeInto(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string key = entry.first.as<std::string>();
+    YAML::Node existing = base[key];
+    if (existing.IsMap() && entry.second.IsMap()) {
+      mergeInto(existing, entry.second);
+    } else {
+      base[key] = YAML::Clone(entry.second);
+    }
+  }
+}
+
+std::string directoryOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+// The paths an `include:` names (one path or a list), relative to `include_dir` unless absolute.
+std::vector<std::string> includedPaths(const YAML::Node& include, const std::string& include_dir,
+                                       const std::string& where) {
+  std::vector<std::string> names;
+  const std::string error = "scenario key 'include'" + where + ": expected a path or a list of paths";
+  if (include.IsScalar()) {
+    names.push_back(include.Scalar());
+  } else if (include.IsSequence()) {
+    for (const YAML::Node& item : include) {
+      if (!item.IsScalar())
+        throw ScenarioError(error);
+      names.push_back(item.Scalar());
+    }
+  } else {
+    throw ScenarioError(error);
+  }
+  for (std::string& name : names) {
+    if (name.empty())
+      throw ScenarioError(error);
+    if (name[0] != '/')
+      name = include_dir + name;
+  }
+  return names;
+}
+
+// The YAML of `root` with its includes resolved: each included file (its own includes resolved
+// first) in the order listed, then `root`'s own keys over them. `chain` holds the files being read,
+// outermost first, to refuse a cycle; `source` names `root` in messages ("" for text). Each file's
+// keys are checked on their own as well, so that an unknown key or a wrong type names its file.
+YAML::Node resolveIncludes(const YAML::Node& root, const std::string& include_dir,
+                           const std::string& source, std::vector<std::string>* chain) {
+  if (!root.IsMap() || !root["include"])
+    return root;
+  const std::string where = source.empty() ? "" : " in '" + source + "'";
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const std::string& path : includedPaths(root["include"], include_dir, where)) {
+    if (std::find(chain->begin(), chain->end(), path) != chain->end()) {
+      std::string cycle;
+      for (const std::string& file : *chain)
+        cycle += "'" + file + "' -> ";
+      throw ScenarioError("scenario file '" + path + "': include cycle " + cycle + "'" + path +
+                          "'");
+    }
+    const YAML::Node text = loadYaml(readFile(path, source));
+    chain->push_back(path);
+    YAML::Node included;
+    try {
+      included = resolveIncludes(text, directoryOf(path), path, chain);
+      Scenario unused;
+      parseInto(included, &unused);  // its own keys and types, named in its own file
+    } catch (const ScenarioError& error) {
+      const std::string what = error.what();
+      throw ScenarioError(what.rfind("scenario file '", 0) == 0 ? what : path + ": " + what);
+    }
+    chain->pop_back();
+    if (included.IsMap())
+      mergeInto(merged, included);
+  }
+  YAML::Node own = YAML::Clone(root);
+  own.remove("include");
+  mergeInto(merged, own);
+  return merged;
+}
+
+Scenario parseResolved(const YAML::Node& root, const std::string& include_dir,
+                       const std::string& source) {
+  std::vector<std::string> chain;
+  if (!source.empty())
+    chain.push_back(source);
   Scenario scenario;
-  parseInto(root, &scenario);
+  parseInto(resolveIncludes(root, include_dir, source, &chain), &scenario);
   scenario.validate();
   return scenario;
 }
 
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& include_dir) {
+  std::string dir = include_dir;
+  if (!dir.empty() && dir.back() != '/')
+    dir += '/';
+  return parseResolved(loadYaml(yaml_text), dir, "");
+}
+
 Scenario loadScenario(const std::string& path) {
-  std::ifstream file(path);
-  if (!file)
-    throw ScenarioError("scenario file '" + path + "' cannot be read");
-  std::stringstream text;
-  text << file.rdbuf();
+  const std::string text = readFile(path, "");
   try {
-    return parseScenario(text.str());
+    return parseResolved(loadYaml(text), directoryOf(path), path);
   } catch (const ScenarioError& error) {
-    throw ScenarioError(path + ": " + error.what());
+    const std::string what = error.what();
+    // An error of an included file names that file already.
+    throw ScenarioError(what.rfind("scenario file '", 0) == 0 ? what : path + ": " + what);
   }
 }
 
