@@ -5,6 +5,7 @@
 
 #include <boost/make_shared.hpp>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -214,14 +215,17 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   static_assert(std::size(holdable) == std::size(kHoldableTopics), "one publisher per name");
   for (const std::size_t index : hold_topics_)
     hold_publishers_.push_back(holdable[index]);
-  cmd_sub_ =
-      nh_.subscribe("cmd", 10, &SimulatorRos::onCommand, this, ros::TransportHints().tcpNoDelay());
-  takeoff_sub_ = nh_.subscribe("takeoff", 5, &SimulatorRos::onTakeoff, this);
-  land_sub_ = nh_.subscribe("land", 5, &SimulatorRos::onLand, this);
-  reset_sub_ = nh_.subscribe("reset", 5, &SimulatorRos::onReset, this);
+  // Every input callback runs inside guard_: an exception is counted and logged, never the end of
+  // the nodelet manager.
+  cmd_sub_ = subscribeGuarded<deck_landing::AttitudeCommand, &SimulatorRos::onCommand>(
+      "cmd", 10, ros::TransportHints().tcpNoDelay());
+  takeoff_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onTakeoff>("takeoff", 5);
+  land_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onLand>("land", 5);
+  reset_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onReset>("reset", 5);
   // On the same (single-threaded) queue as cmd: a switch published before a command is in effect
   // when that command answers the tick, so a lockstep run does not depend on thread timing.
-  channel_sub_ = nh_.subscribe("camera_channel", 5, &SimulatorRos::onCameraChannel, this);
+  channel_sub_ = subscribeGuarded<deck_landing::CameraChannel, &SimulatorRos::onCameraChannel>(
+      "camera_channel", 5);
   publishStatic();
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
@@ -267,6 +271,16 @@ void SimulatorRos::publishStatic() {
   static_tf_.sendTransform(transforms);
 }
 
+template <typename Message, void (SimulatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
+ros::Subscriber SimulatorRos::subscribeGuarded(const std::string& topic, std::uint32_t queue_size,
+                                               const ros::TransportHints& hints) {
+  const std::function<void(const boost::shared_ptr<const Message>&)> callback =
+      [this, topic](const boost::shared_ptr<const Message>& msg) {
+        guard_.run(topic.c_str(), [&] { (this->*Handler)(msg); });
+      };
+  return nh_.subscribe<Message>(topic, queue_size, callback, ros::VoidConstPtr(), hints);
+}
+
 void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg) {
   AttitudeSetpoint sp;
   sp.roll_rad = msg->roll;
@@ -309,25 +323,28 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
 void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   if (!sim_->takeoff()) {
-    ROS_WARN("simulator: takeoff ignored in mode '%s'", flightModeName(sim_->flightMode()));
+    ROS_WARN_THROTTLE(1.0, "simulator: takeoff ignored in mode '%s'",
+                      flightModeName(sim_->flightMode()));
   } else {
-    ROS_INFO("simulator: takeoff");
+    ROS_INFO_THROTTLE(1.0, "simulator: takeoff");  // any sender can repeat it at any rate
   }
 }
 
 void SimulatorRos::onLand(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   if (!sim_->land()) {
-    ROS_WARN("simulator: land ignored in mode '%s'", flightModeName(sim_->flightMode()));
+    ROS_WARN_THROTTLE(1.0, "simulator: land ignored in mode '%s'",
+                      flightModeName(sim_->flightMode()));
   } else {
-    ROS_INFO("simulator: land");
+    ROS_INFO_THROTTLE(1.0, "simulator: land");
   }
 }
 
 void SimulatorRos::onReset(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   sim_->toggleEmergency();
-  ROS_WARN("simulator: reset -> %s", flightModeName(sim_->flightMode()));
+  ROS_WARN_THROTTLE(1.0, "simulator: reset -> %s (the mode is on ~flight_mode)",
+                    flightModeName(sim_->flightMode()));
 }
 
 void SimulatorRos::onCameraChannel(const deck_landing::CameraChannel::ConstPtr& msg) {
@@ -350,7 +367,7 @@ void SimulatorRos::onCameraChannel(const deck_landing::CameraChannel::ConstPtr& 
     return;
   stream_front_ = front;
   stream_bottom_ = !front;
-  ROS_INFO("simulator: streaming the %s camera", front ? "front" : "bottom");
+  ROS_INFO_THROTTLE(1.0, "simulator: streaming the %s camera", front ? "front" : "bottom");
   publishActiveCamera();
 }
 
