@@ -374,6 +374,10 @@ bool Estimator::addImu(const ImuSample& s, double now_s) {
 }
 
 bool Estimator::addSonar(const SonarSample& s, double now_s) {
+  // REP 117: -inf (nearer than min_range) and +inf (nothing within max_range) are what a working
+  // sonar reads on the ground or high up: no height to fuse, and no bad input either.
+  if (std::isinf(s.range_m) && std::isfinite(s.stamp_s))
+    return false;
   if (!std::isfinite(s.stamp_s) || !std::isfinite(s.range_m)) {
     rejections_.add(InputSource::kSonar, RejectReason::kNonFinite);
     return false;
