@@ -1014,6 +1014,23 @@ TEST_F(BadInput, SonarRangesOutsideTheSensorAreRejected) {
   expectHealthy();
 }
 
+// REP 117: a sonar reads -inf nearer than its min_range (the drone on the deck) and +inf with
+// nothing within max_range. Neither is a height to fuse, and neither is bad input to count.
+TEST_F(BadInput, SonarInfinitiesOfRep117AreNoReadingAndNoBadInput) {
+  warmUp();
+  de::SonarSample s = sensors_.sonar(trajectory_.at(now_));
+  const std::uint64_t before = estimator_.rejections().total();
+  s.range_m = -INFINITY;
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  s.range_m = INFINITY;
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  EXPECT_EQ(estimator_.rejections().total(), before);
+  s.stamp_s = NAN;  // a NaN stamp is bad input still, whatever the range
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  EXPECT_EQ(count(de::InputSource::kSonar, de::RejectReason::kNonFinite), 1u);
+  expectHealthy();
+}
+
 TEST_F(BadInput, StampsFromTheFutureOrBeyondTheHorizonAreRejected) {
   warmUp();
   using S = de::InputSource;
