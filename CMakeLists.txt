@@ -37,8 +37,8 @@ function(deck_landing_warnings target)
 endfunction()
 
 # A ROS-free core library: Eigen, OpenCV, Bullet and std only. The check at the end of this file
-# fails the configure step if such a library links roscpp; test/core_is_ros_free.sh checks the
-# sources for ros/ includes.
+# fails the configure step if such a library links roscpp; test/test_core_is_ros_free.cpp checks
+# that no ROS header reaches the library's sources, following their includes.
 set(DECK_LANDING_CORE_LIBRARIES "" CACHE INTERNAL "")
 function(deck_landing_core_library target)
   add_library(${target} ${ARGN})
@@ -93,6 +93,7 @@ add_subdirectory(src/deck_landing/tools)
 add_subdirectory(test/closed_loop)
 if(CATKIN_ENABLE_TESTING)
   add_rostest(${PROJECT_SOURCE_DIR}/test/campaign/campaign.test)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/docs/doc_commands.test)
 endif()
 
 # The core must stay ROS-free: no core library may link roscpp.

@@ -4,6 +4,7 @@
 //
 //   render_samples [output_directory]
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -32,6 +33,8 @@ Eigen::Isometry3d bodyPose(const Eigen::Vector3d& position, double roll, double 
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "results/sim";
+  std::error_code unmade;  // a folder that cannot be made shows below, as "cannot write"
+  std::filesystem::create_directories(dir, unmade);
   SceneParams scene;
   auto textures = std::make_shared<SceneTextures>(scene);
   CameraRenderer bottom_renderer(textures, 640, 360, 1), front_renderer(textures, 640, 360, 2);
