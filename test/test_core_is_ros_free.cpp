@@ -1,6 +1,7 @@
 // The core libraries are ROS-free: no source of theirs, nor any project header they include
 // (followed transitively), includes a ROS header or a generated message header, or names ros::.
 // CMake writes the core sources to DECK_LANDING_CORE_SOURCES_FILE and passes the include root.
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -36,7 +37,7 @@ bool readFile(const std::string& path, std::string* text) {
 // Headers of ROS packages that must never reach the core.
 const std::regex kRosInclude(
     R"re(#\s*include\s*[<"](ros|nodelet|pluginlib|tf2_ros|tf2_eigen|tf2_geometry_msgs|image_transport|cv_bridge|dynamic_reconfigure|std_msgs|sensor_msgs|geometry_msgs|nav_msgs|rosgraph_msgs|visualization_msgs)/)re");
-const std::regex kProjectInclude(R"re(#\s*include\s*"((deck_landing|deck_sim)/[^"]+)")re");
+const std::regex kProjectInclude(R"re(#\s*include\s*["<]((deck_landing|deck_sim)/[^">]+)[">])re");
 const std::regex kRosNamespace(R"(\bros::)");
 
 void check(const std::string& path, const std::string& include_root, std::set<std::string>* seen,
@@ -70,7 +71,36 @@ TEST(CoreIsRosFree, NoRosHeaderReachesACoreLibrary) {
     check(source, DECK_LANDING_INCLUDE_ROOT, &seen, &problems);
   for (const std::string& problem : problems)
     ADD_FAILURE() << problem;
-  EXPECT_GE(seen.size(), sources.size());
+  // `seen` holds the sources and the project headers reached from them: none beyond the sources
+  // means the include walk followed nothing, and the check above proved nothing about headers.
+  EXPECT_GT(seen.size(), sources.size()) << "no project header was followed from the sources";
+}
+
+// The walk itself: a ROS header two includes away from a source is found, and so is one reached
+// through an angle-bracket project include.
+TEST(CoreIsRosFree, TheWalkFindsARosHeaderIncludedIndirectly) {
+  const std::string root = testing::TempDir() + "core_is_ros_free_include";
+  const std::string dir = root + "/deck_landing/fake";
+  std::filesystem::create_directories(dir);
+  const auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream(path) << text;
+  };
+  write(dir + "/inner.h", "#pragma once\n#include <sensor_msgs/Image.h>\n");
+  write(dir + "/outer.h", "#pragma once\n#include <deck_landing/fake/inner.h>\n");
+  write(dir + "/clean.h", "#pragma once\n#include <vector>\n");
+  write(root + "/core.cpp", "#include \"deck_landing/fake/outer.h\"\n");
+  write(root + "/clean.cpp", "#include \"deck_landing/fake/clean.h\"\n");
+
+  std::set<std::string> seen;
+  std::vector<std::string> problems;
+  check(root + "/core.cpp", root, &seen, &problems);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0], dir + "/inner.h: includes a ROS header");
+  EXPECT_EQ(seen.size(), 3u);
+
+  problems.clear();
+  check(root + "/clean.cpp", root, &seen, &problems);
+  EXPECT_TRUE(problems.empty());
 }
 
 TEST(CoreIsRosFree, TheCheckCatchesARosInclude) {

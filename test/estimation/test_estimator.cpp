@@ -105,7 +105,9 @@ bool allFinite(const de::Estimate& e) {
                            e.approach_heading_rad,
                            e.approach_distance_m,
                            e.deck_heave_m,
-                           e.drone_altitude_m};
+                           e.deck_heave_rate_mps,
+                           e.drone_altitude_m,
+                           e.drone_climb_rate_mps};
   for (double v : values)
     if (!std::isfinite(v))
       return false;
@@ -444,8 +446,11 @@ TEST(Estimator, NeesCheckFailsForOverOrUnderConfidentFilters) {
   for (const Case& c : cases) {
     const NeesStudy study = neesStudy(c.params, 42);
     printNees(c.name, study);
-    EXPECT_FALSE(study.kf2.consistent() && study.height.consistent() && study.attitude.consistent())
-        << c.name << " passed the consistency check";
+    // Each case scales the noise of all three filters: each of them must trip.
+    EXPECT_FALSE(study.kf2.consistent()) << c.name << " kf2 passed the consistency check";
+    EXPECT_FALSE(study.height.consistent()) << c.name << " kf1_height passed the consistency check";
+    EXPECT_FALSE(study.attitude.consistent())
+        << c.name << " kf1_attitude passed the consistency check";
   }
 }
 
