@@ -111,7 +111,9 @@ struct AttitudeAltitudeParams {
   /// Sonar innovation gate (chi-square 1 dof; 99.9%: 10.83). A gate drops the largest
   /// innovations of good readings too, which makes the filter overconfident: 99% measurably so.
   double sonar_gate_nis = 10.83;
-  int sonar_reinit_after_gated = 5;  ///< gated sonar readings in a row that re-initialise a
+  /// Gated sonar readings in a row that re-initialise the vertical state: readings the model
+  /// cannot explain, that many times over, mean a new surface below (a step onto the deck) [-].
+  int sonar_reinit_after_gated = 5;
   /// Noise of the IMU's vertical acceleration [m/s^2/sqrt(Hz)].
   double acceleration_sigma_mps2 = 0.05;
   double acceleration_sigma_no_imu_mps2 = 1.5;  ///< the drone's white vertical acceleration when

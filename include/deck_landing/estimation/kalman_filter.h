@@ -17,8 +17,10 @@
 namespace deck_landing {
 namespace estimation {
 
-/// The 95% quantile of the chi-square distribution with `dof` degrees of freedom (1 to 6), the
-/// innovation gate of the filters. Returns +inf for other `dof` (no gate).
+/// The 95% quantile of the chi-square distribution with `dof` degrees of freedom (1 to 6), a 95%
+/// NIS gate for a caller that wants one; +inf for other `dof` (no gate). The estimator's filters
+/// do not use it: each gates at its own `gate_nis` parameter (99% or 99.9%), since a 95% gate
+/// drops the largest innovations of 1 good measurement in 20 and makes the filter overconfident.
 inline double chiSquare95(int dof) {
   static constexpr double kQuantiles[] = {3.841458820694124,  5.991464547107979,
                                           7.814727903251178,  9.487729036781154,
@@ -56,8 +58,8 @@ class LinearKalmanFilter {
   }
 
   /// Measurement z = H x + v, v ~ N(0, R). `innovation` is z - H x, passed in so that angles can
-  /// be wrapped by the caller. `gate` is the NIS threshold (chiSquare95(M) for a 95% gate, +inf
-  /// for none).
+  /// be wrapped by the caller. `gate` is the NIS threshold (e.g. chiSquare95(M) for a 95% gate,
+  /// +inf for none).
   template <int M>
   UpdateResult updateWithInnovation(const Eigen::Matrix<double, M, 1>& innovation,
                                     const Eigen::Matrix<double, M, N>& h,
