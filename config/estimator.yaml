@@ -1,6 +1,6 @@
 # deck_landing/Estimator: the shared estimator (paper Secs. 4.3 and 5.2). Every noise is a standard
 # deviation; "/sqrt(Hz)" marks a noise density (continuous white noise). Defaults match the
-# simulator's sensor envelope (AR.Drone-like); see README_parts/estimator.md for the models.
+# simulator's sensor envelope (AR.Drone-like); see docs/estimator.md for the models.
 
 publish_rate_hz: 30.0          # state_estimate rate, ROS time (sim time under /clock) [Hz], >= 20
 publish_on_detections: false   # instead: one estimate per camera tick, once both detections of the

@@ -1,4 +1,4 @@
-# deck_landing/Mission: the mission state machine (see README_parts/control.md). Load
+# deck_landing/Mission: the mission state machine (see docs/control-and-mission.md). Load
 # config/controllers.yaml into the same private namespace for the controllers' parameters.
 approach_controller: deck_landing/PidApproachController  # plugin for the approach stage
 landing_controller: deck_landing/PidLandingController    # plugin for hovering and landing

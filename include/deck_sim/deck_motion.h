@@ -1,4 +1,4 @@
-// Deck motion models of the simulator (DESIGN.md Sec. 4; paper Secs. 3.1-3.2, Eq. 13, Figs. 6-9).
+// Deck motion models of the simulator (paper Secs. 3.1-3.2, Eq. 13, Figs. 6-9).
 //
 // A model is a pure function of time: poseAt(t) gives the pose of the deck frame in N. The deck
 // frame has its origin at the H centre on the plate's top surface and its z axis along the plate's

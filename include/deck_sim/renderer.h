@@ -1,4 +1,4 @@
-// The cameras' renderer (DESIGN.md Sec. 4): a planar deck under a pinhole camera is exactly a
+// The cameras' renderer: a planar deck under a pinhole camera is exactly a
 // plane-induced homography, so each frame is the floor (or sea) texture warped with
 // cv::warpPerspective into a preallocated 640x360 bgr8 buffer, the pad's shapes (plate, rim, H,
 // LED discs, from the one pad description, deck_landing/pad/landing_pad.h) projected corner by

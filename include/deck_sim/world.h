@@ -1,4 +1,4 @@
-// The simulator's physics (DESIGN.md Sec. 4): a btDiscreteDynamicsWorld with the floor, the
+// The simulator's physics: a btDiscreteDynamicsWorld with the floor, the
 // kinematic deck driven by a DeckMotionModel, and the drone, a rigid body whose AR.Drone-like inner
 // loops (paper Sec. 2.1.1, Eqs. 1-4) turn attitude, yaw-rate and vertical-speed set-points into
 // thrust and body rates. Touchdown, bouncing and resting on the moving deck come from Bullet's

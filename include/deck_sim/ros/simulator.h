@@ -1,5 +1,5 @@
 // ROS wrapper of deck_sim::Simulation: owns the simulated clock (/clock), publishes the sensors,
-// ground truth and tf, and takes ardrone_autonomy-like commands. See README_parts/sim.md.
+// ground truth and tf, and takes ardrone_autonomy-like commands. See docs/simulator.md.
 //
 // Modes: lockstep (default) stops after each published camera frame (the sensor tick) until a
 // `cmd` answering it has arrived (header.stamp >= the frame's capture stamp, or a zero stamp), or
