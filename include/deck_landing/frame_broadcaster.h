@@ -37,6 +37,9 @@ class FrameBroadcaster {
   ros::Publisher rejected_pub_;
   tf2_ros::TransformBroadcaster broadcaster_;
   std::uint64_t rejected_count_ = 0;
+  // tf holds one transform per frame and stamp: a second estimate of the same stamp (two camera
+  // ticks' estimates at once) is not broadcast, which a listener would reject with a warning.
+  ros::Time last_local_stamp_, last_body_stamp_;
 };
 
 }  // namespace deck_landing

@@ -1,12 +1,14 @@
 // rostest: the FrameBroadcaster nodelet turns StateEstimate into tf N -> L -> B and rejects
 // estimates with NaN or inf, counting them and warning.
 #include <cmath>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <std_msgs/UInt64.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <Eigen/Geometry>
@@ -129,6 +131,36 @@ TEST(FrameBroadcaster, RejectsNonFiniteEstimatesCountsAndWarns) {
     const auto t = buffer.lookupTransform("N", "L", ros::Time(0));
     EXPECT_LT(std::fabs(t.transform.translation.y), 10.0);
   }
+}
+
+// Two estimates of one stamp (the estimator publishes one per camera tick, and both cameras can
+// tick at once): tf takes one transform per frame and stamp, so the second is not broadcast;
+// rviz and every tf listener would warn TF_REPEATED_DATA about it.
+TEST(FrameBroadcaster, BroadcastsOneTransformPerStamp) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<deck_landing::StateEstimate>("state_estimate", 10);
+  std::map<ros::Time, int> body_transforms_by_stamp;
+  ros::Subscriber tf_sub = nh.subscribe<tf2_msgs::TFMessage>(
+      "/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& msg) {
+        for (const auto& t : msg->transforms)
+          if (t.child_frame_id == "B")
+            ++body_transforms_by_stamp[t.header.stamp];
+      });
+  ASSERT_TRUE(waitFor(
+      [] {}, [&] { return pub.getNumSubscribers() > 0 && tf_sub.getNumPublishers() > 0; }, 20.0));
+
+  deck_landing::StateEstimate e = validEstimate();
+  e.header.stamp = ros::Time(1000.0);
+  pub.publish(e);
+  e.yaw = 0.5;  // the second estimate of the same instant
+  pub.publish(e);
+  deck_landing::StateEstimate later = validEstimate();
+  later.header.stamp = ros::Time(1000.05);
+  pub.publish(later);
+  ASSERT_TRUE(waitFor([] {}, [&] { return body_transforms_by_stamp.count(later.header.stamp); },
+                      20.0));
+  EXPECT_EQ(body_transforms_by_stamp[ros::Time(1000.0)], 1);
+  EXPECT_EQ(body_transforms_by_stamp[later.header.stamp], 1);
 }
 
 int main(int argc, char** argv) {

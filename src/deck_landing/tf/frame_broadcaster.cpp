@@ -66,7 +66,8 @@ void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
       estimate->header.stamp.isZero() ? ros::Time::now() : estimate->header.stamp;
   std::vector<geometry_msgs::TransformStamped> transforms;
 
-  if (estimate->position_valid && estimate->altitude_valid) {
+  if (estimate->position_valid && estimate->altitude_valid && stamp != last_local_stamp_) {
+    last_local_stamp_ = stamp;
     // N -> L: L's origin is the drone, its rotation the constant C_L^N of Eq. 5.
     const Eigen::Vector3d h_in_local(estimate->x_l, estimate->y_l, estimate->z_l);
     const Eigen::Vector3d drone_in_inertial =
@@ -81,7 +82,8 @@ void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
     t.transform.rotation = toMsg(geometry::rotationLocalToInertial());
     transforms.push_back(t);
   }
-  if (estimate->attitude_valid) {
+  if (estimate->attitude_valid && stamp != last_body_stamp_) {
+    last_body_stamp_ = stamp;
     // L -> B: C_B^L of Eq. 6. Without a yaw estimate the yaw is taken as 0 (x_B north).
     geometry::EulerAngles angles;
     angles.roll_rad = estimate->roll;
