@@ -2,7 +2,7 @@
 """Counts the test cases in catkin's JUnit results once each and prints 'N passed, N failed'.
 
 catkin_test_results double-counts gtest cases and passes when there are no results at all, so the
-counting is done here (see shared/ROS_ON_DEBIAN.md, trap 6):
+counting is done here (docs/building-and-testing.md, "Debian 12 and its ROS packages"):
   gtest-*.xml     a gtest binary: its <testcase> elements
   rosunit-*.xml   the real cases of a rostest
   rostest-*.xml   the rostest wrapper: counts only when it failed (launch error, time-out)

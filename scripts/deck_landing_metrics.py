@@ -1,6 +1,6 @@
 """Frame conversions and error statistics shared by the trial recorder, the demo and the campaign.
 
-Conventions are the paper's (Sec. 2.2) and the package's (README, Frames):
+Conventions are the paper's (Sec. 2.2) and the package's (docs/design.md, Frames):
   N  east-north-up, L north-east-down at the drone, B x forward, y right, z down.
 Ground truth comes as poses in N (the simulator's Vicon analogue); the estimate is the H centre
 relative to the drone in L and the Euler angles of B relative to L (Eq. 6).

@@ -6,8 +6,8 @@ How each kind of command is run, briefly:
   rosrun deck_landing campaign ...   with --list appended: every argument is parsed and checked, the
                                      trials' commands are printed, none is run
   other rosrun lines                 as written, in a fresh folder (they finish in seconds)
-  roslaunch lines                    as written, with a master of their own on a free port (rviz on
-                                     a virtual display), until every node of the launch has
+  roslaunch lines                    as written, with a master of their own on a free port and a
+                                     virtual display (rviz), until every node of the launch has
                                      registered and every nodelet is loaded in its manager; then
                                      stopped with SIGINT, as a user's Ctrl-C, which must end it
                                      cleanly
@@ -145,13 +145,13 @@ class DocCommands(unittest.TestCase):
     def setUpClass(cls):
         cls.work = tempfile.mkdtemp(prefix="doc_commands_")
         cls.env = dict(os.environ, ROS_HOME=os.path.join(cls.work, "ros_home"))
-        cls.env.pop("DISPLAY", None)
-        if any("rviz:=true" in c for c, _ in COMMANDS):
-            display = ":%d" % (100 + free_port() % 400)
-            cls.display = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x800x24",
-                                            "-nolisten", "tcp"], stdout=subprocess.DEVNULL,
-                                           stderr=subprocess.DEVNULL)
-            cls.env["DISPLAY"] = display
+        # A display, as a newcomer at a desktop has: the launch files that start rviz when
+        # DISPLAY is set (sim_landing.launch, split_landing.launch) start it here too.
+        # -displayfd: Xvfb takes a free display number and writes it once it accepts clients.
+        cls.display = subprocess.Popen(["Xvfb", "-displayfd", "1", "-screen", "0", "1280x800x24",
+                                        "-nolisten", "tcp"], stdout=subprocess.PIPE,
+                                       stderr=subprocess.DEVNULL, text=True)
+        cls.env["DISPLAY"] = ":" + cls.display.stdout.readline().strip()
 
     @classmethod
     def tearDownClass(cls):
@@ -167,8 +167,9 @@ class DocCommands(unittest.TestCase):
     def check(self, command, where):
         output = self.run_launch(command) if command.startswith("roslaunch") \
             else self.run_rosrun(command)
-        self.assertIsNone(WARNING.search(output), "%s: `%s` printed a warning:\n%s" % (
-            where, command, output[-3000:]))
+        warnings = [line for line in output.splitlines() if WARNING.search(line)]
+        self.assertEqual(warnings, [], "%s: `%s` printed warnings:\n%s" % (
+            where, command, "\n".join(warnings[:20])))
 
     def folder(self):
         return tempfile.mkdtemp(dir=self.work)
