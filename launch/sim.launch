@@ -44,5 +44,7 @@
     <param name="camera_channel" value="$(arg camera_channel)"/>
     <rosparam param="hold_until_subscribed" subst_value="true">$(arg hold_until_subscribed)</rosparam>
   </group>
+  <!-- the pad and the drone drawn in the truth frames (rviz moves them with tf) -->
+  <node if="$(arg rviz)" pkg="deck_landing" type="scene_markers" name="scene_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find deck_landing)/rviz/sim.rviz"/>
 </launch>

@@ -57,6 +57,8 @@
     <arg name="container" value="$(arg container)"/>
   </include>
 
+  <!-- the pad and the drone drawn in the truth frames (rviz moves them with tf) -->
+  <node if="$(arg rviz)" pkg="deck_landing" type="scene_markers" name="scene_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find deck_landing)/rviz/deck_landing.rviz"/>
 </launch>

@@ -29,6 +29,8 @@
     <arg name="machine" value="ground"/>
     <arg name="land" value="$(arg land)"/>
   </include>
+  <!-- the pad and the drone drawn in the truth frames (rviz moves them with tf) -->
+  <node if="$(arg rviz)" machine="ground" pkg="deck_landing" type="scene_markers" name="scene_markers"/>
   <node if="$(arg rviz)" machine="ground" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find deck_landing)/rviz/deck_landing.rviz"/>
 </launch>

@@ -8,8 +8,8 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <std_msgs/UInt64.h>
-#include <tf2_msgs/TFMessage.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/transform_listener.h>
 #include <Eigen/Geometry>
 
@@ -140,8 +140,8 @@ TEST(FrameBroadcaster, BroadcastsOneTransformPerStamp) {
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<deck_landing::StateEstimate>("state_estimate", 10);
   std::map<ros::Time, int> body_transforms_by_stamp;
-  ros::Subscriber tf_sub = nh.subscribe<tf2_msgs::TFMessage>(
-      "/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& msg) {
+  ros::Subscriber tf_sub =
+      nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, [&](const tf2_msgs::TFMessage::ConstPtr& msg) {
         for (const auto& t : msg->transforms)
           if (t.child_frame_id == "B")
             ++body_transforms_by_stamp[t.header.stamp];
@@ -157,8 +157,8 @@ TEST(FrameBroadcaster, BroadcastsOneTransformPerStamp) {
   deck_landing::StateEstimate later = validEstimate();
   later.header.stamp = ros::Time(1000.05);
   pub.publish(later);
-  ASSERT_TRUE(waitFor([] {}, [&] { return body_transforms_by_stamp.count(later.header.stamp); },
-                      20.0));
+  ASSERT_TRUE(
+      waitFor([] {}, [&] { return body_transforms_by_stamp.count(later.header.stamp); }, 20.0));
   EXPECT_EQ(body_transforms_by_stamp[ros::Time(1000.0)], 1);
   EXPECT_EQ(body_transforms_by_stamp[later.header.stamp], 1);
 }

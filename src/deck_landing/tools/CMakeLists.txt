@@ -19,3 +19,18 @@ if(CATKIN_ENABLE_TESTING)
       NODELET_CONTAINER_PATH="$<TARGET_FILE:nodelet_container>")
   endif()
 endif()
+
+# scene_markers: the pad and the drone drawn for rviz, in the truth frames.
+deck_landing_ros_library(deck_landing_scene_markers scene_markers.cpp)
+target_link_libraries(deck_landing_scene_markers deck_landing_pad)
+add_executable(scene_markers scene_markers_node.cpp)
+target_link_libraries(scene_markers deck_landing_scene_markers)
+deck_landing_warnings(scene_markers)
+install(TARGETS scene_markers RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_scene_markers ${PROJECT_SOURCE_DIR}/test/tools/test_scene_markers.cpp)
+  if(TARGET test_scene_markers)
+    target_link_libraries(test_scene_markers deck_landing_scene_markers GTest::gtest_main)
+  endif()
+endif()
