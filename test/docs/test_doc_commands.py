@@ -16,7 +16,7 @@ A command that does not come up within DEADLINE_S fails, naming what it was stil
 import glob
 import os
 import re
-import shlex
+import shutil
 import signal
 import socket
 import subprocess
@@ -158,6 +158,7 @@ class DocCommands(unittest.TestCase):
         if cls.display:
             cls.display.terminate()
             cls.display.wait()
+        shutil.rmtree(cls.work, ignore_errors=True)  # a failure's message carries its output
 
     def test_the_documents_have_commands(self):
         # The extraction itself can fail: the docs have roslaunch and rosrun lines.
