@@ -39,6 +39,9 @@ class FrameBroadcaster {
   tf2_ros::TransformBroadcaster broadcaster_;
   std::uint64_t rejected_count_ = 0;
   CallbackGuard guard_{"frame_broadcaster"};  ///< contains an exception in the callback
+  // tf holds one transform per frame and stamp: a second estimate of the same stamp (two camera
+  // ticks' estimates at once) is not broadcast, which a listener would reject with a warning.
+  ros::Time last_local_stamp_, last_body_stamp_;
 };
 
 }  // namespace deck_landing

@@ -105,7 +105,9 @@ bool allFinite(const de::Estimate& e) {
                            e.approach_heading_rad,
                            e.approach_distance_m,
                            e.deck_heave_m,
-                           e.drone_altitude_m};
+                           e.deck_heave_rate_mps,
+                           e.drone_altitude_m,
+                           e.drone_climb_rate_mps};
   for (double v : values)
     if (!std::isfinite(v))
       return false;
@@ -444,8 +446,11 @@ TEST(Estimator, NeesCheckFailsForOverOrUnderConfidentFilters) {
   for (const Case& c : cases) {
     const NeesStudy study = neesStudy(c.params, 42);
     printNees(c.name, study);
-    EXPECT_FALSE(study.kf2.consistent() && study.height.consistent() && study.attitude.consistent())
-        << c.name << " passed the consistency check";
+    // Each case scales the noise of all three filters: each of them must trip.
+    EXPECT_FALSE(study.kf2.consistent()) << c.name << " kf2 passed the consistency check";
+    EXPECT_FALSE(study.height.consistent()) << c.name << " kf1_height passed the consistency check";
+    EXPECT_FALSE(study.attitude.consistent())
+        << c.name << " kf1_attitude passed the consistency check";
   }
 }
 
@@ -1083,6 +1088,23 @@ TEST_F(BadInput, RollStaysWrappedThroughAFullTurn) {
     estimator_.addImu(imu, t);
     ASSERT_LE(std::fabs(estimator_.kf1().roll()), M_PI + 1e-9) << i;
   }
+}
+
+// REP 117: a sonar reads -inf nearer than its min_range (the drone on the deck) and +inf with
+// nothing within max_range. Neither is a height to fuse, and neither is bad input to count.
+TEST_F(BadInput, SonarInfinitiesOfRep117AreNoReadingAndNoBadInput) {
+  warmUp();
+  de::SonarSample s = sensors_.sonar(trajectory_.at(now_));
+  const std::uint64_t before = estimator_.rejections().total();
+  s.range_m = -INFINITY;
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  s.range_m = INFINITY;
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  EXPECT_EQ(estimator_.rejections().total(), before);
+  s.stamp_s = NAN;  // a NaN stamp is bad input still, whatever the range
+  EXPECT_FALSE(estimator_.addSonar(s, now_));
+  EXPECT_EQ(count(de::InputSource::kSonar, de::RejectReason::kNonFinite), 1u);
+  expectHealthy();
 }
 
 TEST_F(BadInput, StampsFromTheFutureOrBeyondTheHorizonAreRejected) {
