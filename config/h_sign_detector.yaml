@@ -1,15 +1,24 @@
 # deck_landing/HSignDetector (paper Sec. 5.1). Every key is also live-tunable (cfg/HSignDetector.cfg).
-# reference_image: not set here; the default is $(find deck_landing)/data/h_reference.png.
-threshold_mode: 1                 # binarisation: 0 fixed (the paper's), 1 otsu (default), 2 adaptive
+# reference_image: not set here; the default is $(find deck_landing)/data/h_reference.png. It gives
+# match_score only: any common H is found (docs/vision.md).
+threshold_mode: 1                 # first pass: 0 fixed (the paper's), 1 otsu (default), 2 adaptive
 fixed_threshold: 100              # fixed mode: gray levels below this are H [gray level, 1-255]
 adaptive_block_px: 151            # adaptive mode: neighbourhood side, odd [px]
 adaptive_offset: 10.0             # adaptive mode: a pixel darker than mean - offset is H [gray level]
-morph_kernel_px: 3                # de-noising opening kernel side, odd; 1 disables [px]
-min_contour_area_px: 150.0        # smaller contours cannot be the H [px^2] (2 m up the H is ~1100)
+morph_kernel_px: 3                # first pass's de-noising opening, odd; 1 disables [px]
+search_all_passes: true           # no H in the first pass: light H, local thresholds, line removal
+min_contour_area_px: 40.0         # smaller contours cannot be the H [px^2] (a 15 px tall H is ~90)
 max_contour_area_fraction: 0.5    # larger contours (over the frame's area) cannot be the H [-]
-match_threshold: 0.5              # cv::matchShapes (I1) distance to the reference for a match [-]
-max_corner_error_fraction: 0.04   # largest corner residual of the H's homography fit over the H's
-                                  # diagonal [-]; rejects 12-cornered clutter (E, X, +)
 border_margin_px: 1               # a candidate this close to the image border is cut [px]
+# What is still an H, measured in the H's plane (fractions of its own width or height):
+min_bar_fraction: 0.06            # each bar's width over the H's width, least [-]
+max_bar_fraction: 0.45            # ... most [-]
+min_crossbar_fraction: 0.03       # the crossbar's height over the H's height, least [-]
+max_crossbar_fraction: 0.42       # ... most [-]
+max_crossbar_offset: 0.3          # crossbar centre from the H's middle over its height [-]
+max_bar_ratio: 2.0                # wider bar over narrower [-]
+min_aspect: 0.6                   # bar length over H width in the image (1.0-1.8 foreshortened) [-]
+max_aspect: 2.8                   # [-]
+max_shape_residual: 0.1           # largest corner distance from the H model over the H's size [-]
 image_width: 640                  # frames of another width are rejected as bad input [px]
 image_height: 360                 # frames of another height are rejected as bad input [px]

@@ -117,8 +117,6 @@ TEST(HSignDetector, ParamsNameTheBadField) {
       vt::badParams("morph_kernel_px", &P::morph_kernel_px, 2),
       vt::badParams("min_contour_area_px", &P::min_contour_area_px, std::nan("")),
       vt::badParams("max_contour_area_fraction", &P::max_contour_area_fraction, 0.0),
-      vt::badParams("match_threshold", &P::match_threshold, -1.0),
-      vt::badParams("max_corner_error_fraction", &P::max_corner_error_fraction, INFINITY),
       vt::badParams("threshold_mode", &P::threshold_mode, static_cast<ThresholdMode>(7)),
   };
   HSignDetector detector(kReference);
@@ -143,7 +141,7 @@ TEST(HSignDetector, LevelPadStraightBelow) {
   EXPECT_NEAR(result.u_px, truth.h_centre_px.x(), 0.5);
   EXPECT_NEAR(result.v_px, truth.h_centre_px.y(), 0.5);
   EXPECT_LT(angleErrorDeg(result.angle_rad, truth.h_angle_rad), 0.5);
-  EXPECT_LT(result.match_score, 0.5);
+  EXPECT_LT(result.match_score, 0.5);  // the reference is this pad's H
   // At 1 m the H is 0.12 m / 0.00146 = 82 px long and 55 px wide.
   EXPECT_NEAR(result.rect_length_px, 0.12 / 0.00146, 3.0);
   EXPECT_NEAR(result.rect_width_px, 0.08 / 0.00146, 3.0);

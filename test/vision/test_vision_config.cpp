@@ -33,12 +33,20 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_EQ(c["morph_kernel_px"].as<int>(), d.morph_kernel_px);
   EXPECT_DOUBLE_EQ(c["min_contour_area_px"].as<double>(), d.min_contour_area_px);
   EXPECT_DOUBLE_EQ(c["max_contour_area_fraction"].as<double>(), d.max_contour_area_fraction);
-  EXPECT_DOUBLE_EQ(c["match_threshold"].as<double>(), d.match_threshold);
-  EXPECT_DOUBLE_EQ(c["max_corner_error_fraction"].as<double>(), d.max_corner_error_fraction);
+  EXPECT_EQ(c["search_all_passes"].as<bool>(), d.search_all_passes);
   EXPECT_EQ(c["border_margin_px"].as<int>(), d.border_margin_px);
+  EXPECT_DOUBLE_EQ(c["min_bar_fraction"].as<double>(), d.shape.min_bar_fraction);
+  EXPECT_DOUBLE_EQ(c["max_bar_fraction"].as<double>(), d.shape.max_bar_fraction);
+  EXPECT_DOUBLE_EQ(c["min_crossbar_fraction"].as<double>(), d.shape.min_crossbar_fraction);
+  EXPECT_DOUBLE_EQ(c["max_crossbar_fraction"].as<double>(), d.shape.max_crossbar_fraction);
+  EXPECT_DOUBLE_EQ(c["max_crossbar_offset"].as<double>(), d.shape.max_crossbar_offset);
+  EXPECT_DOUBLE_EQ(c["max_bar_ratio"].as<double>(), d.shape.max_bar_ratio);
+  EXPECT_DOUBLE_EQ(c["min_aspect"].as<double>(), d.shape.min_aspect);
+  EXPECT_DOUBLE_EQ(c["max_aspect"].as<double>(), d.shape.max_aspect);
+  EXPECT_DOUBLE_EQ(c["max_shape_residual"].as<double>(), d.shape.max_residual);
   EXPECT_EQ(c["image_width"].as<int>(), 640);
   EXPECT_EQ(c["image_height"].as<int>(), 360);
-  EXPECT_EQ(keys(c).size(), 12u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 20u) << "a key without a check here";
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {

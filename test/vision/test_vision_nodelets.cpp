@@ -254,21 +254,21 @@ TEST_F(VisionNodelets, BadFramesAreCountedAndNeverFound) {
 TEST_F(VisionNodelets, ThresholdsAreLiveTunable) {
   vt::GroundTruth truth;
   const cv::Mat bottom = bottomFrame(&truth);
-  auto setMatchThreshold = [&](double value) {
+  auto setShapeResidual = [&](double value) {
     dynamic_reconfigure::Reconfigure srv;
     dynamic_reconfigure::DoubleParameter p;
-    p.name = "match_threshold";
+    p.name = "max_shape_residual";
     p.value = value;
     srv.request.config.doubles.push_back(p);
     return ros::service::call("h_sign_detector/set_parameters", srv);
   };
   ASSERT_TRUE(ros::service::waitForService("h_sign_detector/set_parameters", 10000));
-  // A threshold no real contour meets: nothing is found.
-  ASSERT_TRUE(setMatchThreshold(0.0001));
+  // A shape residual no real contour meets: nothing is found.
+  ASSERT_TRUE(setShapeResidual(0.001));
   deck_landing::HSignDetection h;
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 300), &h_, &h));
   EXPECT_FALSE(h.found);
-  ASSERT_TRUE(setMatchThreshold(0.5));
+  ASSERT_TRUE(setShapeResidual(0.1));
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 301), &h_, &h));
   EXPECT_TRUE(h.found);
 }

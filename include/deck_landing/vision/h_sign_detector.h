@@ -1,19 +1,26 @@
-// The 'H'-sign detector of the landing stage (paper Sec. 5.1, Fig. 15): finds the pad's black H in
-// a bottom-camera frame and reports its centre (u, v) and its axis angle gamma.
+// The 'H'-sign detector of the landing stage (paper Sec. 5.1, Fig. 15): finds an H landing sign in
+// a bottom-camera frame and reports its centre (u, v) and its bar direction gamma.
 //
-// Per frame, as the paper: gray -> binarise (fixed threshold as the paper; Otsu by default so that
-// lighting changes do not break it) -> de-noise (opening) -> findContours -> drop contours
-// too small to be the H -> matchShapes against the reference H (threshold 0.5; the smallest score
-// wins) -> minAreaRect. Cheap additions reject H-like clutter and make the result exact:
-//   - a candidate touching the image border is cut (its centre would be wrong) and is skipped;
-//   - each candidate is re-extracted at its own Otsu level, where only ink and plate are seen (the
-//     frame's level also splits plate from background and may fatten the H), and must have no
-//     hole (A, B, D, O, ...);
-//   - its 12 corners (lines fitted to the edges at sub-pixel gray-level crossings, intersected) must
-//     map onto the pad's H outline by a homography that keeps every corner convex or reflex as in
-//     the H, with a small residual (E, X, +, T, ... fail);
-//   - (u, v) is the image of the H centre under that homography and gamma the direction of the
-//     image of the H's axis: under a 20 degree tilt the rectangle's centre is several pixels off.
+// The paper binarises at a fixed level, takes the contours and keeps the one cv::matchShapes finds
+// closest to a reference H. That finds only the reference's H, dark on light, and loses it as soon
+// as a seam crosses the plate. Here, per frame:
+//   1. Binarisations (passes), the configured one first (the paper's fixed level, Otsu's level of
+//      the frame by default, or an adaptive one; dark H on a light plate, as the configured pad):
+//      when it finds no H, the same level for a light H on a dark pad, local-mean thresholds for
+//      uneven light, and Otsu's level with an opening and a closing that cut off thin lines
+//      crossing the pad or bridge the gaps they cut into the H. The first pass that finds an H ends
+//      the search, so the configured pad costs one pass.
+//   2. Candidates: outer contours of a plausible size, clear of the image border (a cut H would be
+//      misplaced: it is not reported), without large holes, as solid as an H (no rectangle).
+//   3. Each candidate is re-extracted around itself at its own Otsu level (only ink and plate are
+//      seen there), magnified when small, and must be an H by shape (vision/h_shape.h): 12 corners
+//      whose convex/reflex sequence is an H's (perspective keeps it; E, F, T, U, X, + fail), and,
+//      measured in the H's plane, bars, crossbar and outline within HShapeLimits. The corners are
+//      sub-pixel: lines fitted to each edge's gray-level crossings, intersected.
+//   4. (u, v) is where the diagonals of the H's outer quadrilateral cross, gamma the direction to
+//      the vanishing point of the bars' outer edges: exact under perspective, and independent of
+//      the H's proportions. Of several H's, the one closest to the model, and to the configured
+//      pad's proportions (the prior), wins.
 //
 // ROS-free: OpenCV, Eigen and std only.
 #pragma once
@@ -25,6 +32,7 @@
 #include <opencv2/core.hpp>
 
 #include "deck_landing/pad/landing_pad.h"
+#include "deck_landing/vision/h_shape.h"
 
 namespace deck_landing {
 namespace vision {
@@ -37,17 +45,17 @@ enum class ThresholdMode {
 };
 
 struct HSignDetectorParams {
-  ThresholdMode threshold_mode = ThresholdMode::kOtsu;
+  ThresholdMode threshold_mode = ThresholdMode::kOtsu;  ///< the first pass's binarisation
   int fixed_threshold = 100;      ///< kFixed: gray levels below this are H [0-255]
   int adaptive_block_px = 151;    ///< kAdaptive: neighbourhood side, odd, >= 3 [px]
   double adaptive_offset = 10.0;  ///< kAdaptive: a pixel is H when darker than mean - offset [gray]
-  int morph_kernel_px = 3;        ///< side of the opening's square kernel; 1 disables it [px]
-  double min_contour_area_px = 150.0;      ///< contours smaller than this cannot be the H [px^2]
+  int morph_kernel_px = 3;        ///< side of the first pass's opening; 1 disables it [px]
+  /// Search the other passes (light H, local thresholds, line removal) when the first finds no H.
+  bool search_all_passes = true;
+  double min_contour_area_px = 40.0;       ///< contours smaller than this cannot be the H [px^2]
   double max_contour_area_fraction = 0.5;  ///< nor larger than this fraction of the frame [0-1]
-  double match_threshold = 0.5;  ///< matchShapes (CONTOURS_MATCH_I1) distance for a match [-]
-  double max_corner_error_fraction = 0.04;  ///< largest corner reprojection error of the H's
-                                            ///< homography fit over the H's rectangle diagonal [-]
   int border_margin_px = 1;  ///< a candidate closer than this to the border is cut [px]
+  HShapeLimits shape;        ///< what is still an H (vision/h_shape.h)
 
   /// True when every field is in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
@@ -61,13 +69,24 @@ struct HSignResult {
   /// gamma: angle from the image's v axis to the H's axis (its bars), positive toward +u, in
   /// (-pi/2, pi/2] [rad]. The H is symmetric: gamma + pi is equally valid.
   double angle_rad = 0.0;
-  double match_score = 0.0;          ///< matchShapes distance of the chosen contour [-]
+  bool light_on_dark = false;        ///< the H is lighter than its surround
+  double match_score = 0.0;          ///< matchShapes distance to the reference H (informative) [-]
   double contour_area_px2 = 0.0;     ///< area of the chosen contour [px^2]
   double rect_length_px = 0.0;       ///< minAreaRect side along the H's axis [px]
   double rect_width_px = 0.0;        ///< minAreaRect side across the H's axis [px]
+  HShape shape;                      ///< the H's measured proportions
   cv::RotatedRect rect;              ///< the chosen contour's minimum-area rectangle [px]
   std::vector<cv::Point> contour;    ///< the chosen contour [px]
   std::vector<cv::Point2f> corners;  ///< its 12 refined corners, in hOutline() order [px]
+};
+
+/// One binarisation of the frame: which level, which polarity, which clean-up.
+struct HPass {
+  enum class Level { kConfigured, kOtsu, kLocalWide, kLocalNarrow } level = Level::kConfigured;
+  bool light = false;  ///< look for a light H on a dark surround
+  /// > 1: an opening of this side (cuts thin lines of the H's polarity off it); < -1: a closing
+  /// of side -morph (bridges thin lines of the other polarity across it); else none [px].
+  int morph_px = 0;
 };
 
 class HSignDetector {
@@ -75,9 +94,10 @@ class HSignDetector {
   using Params = HSignDetectorParams;
   using Result = HSignResult;
 
-  /// Extracts the reference contour from the image file `reference_path` (black H on white, as
-  /// data/h_reference.png). Throws std::runtime_error naming the path when the file is missing,
-  /// unreadable or holds no H; std::invalid_argument when `params` or `pad` is invalid.
+  /// Reads the reference H from the image file `reference_path` (black H on white, as
+  /// data/h_reference.png): it gives match_score. Throws std::runtime_error naming the path when
+  /// the file is missing, unreadable or holds no H; std::invalid_argument when `params` or `pad`
+  /// is invalid. `pad` is the prior: of several H's, the one of its proportions wins.
   HSignDetector(const std::string& reference_path, const HSignDetectorParams& params = {},
                 const pad::LandingPad& pad = {});
   /// The same from an image in memory (8-bit gray or BGR).
@@ -89,48 +109,70 @@ class HSignDetector {
   const HSignDetectorParams& params() const { return params_; }
 
   /// Detects the H in `image` (CV_8UC3 BGR or CV_8UC1 gray, any size). Returns result->found.
-  /// Throws std::invalid_argument for an empty image or another type. Reuses internal buffers:
-  /// after the first frames of a size it allocates nothing but the result's vectors' growth.
+  /// Throws std::invalid_argument for an empty image or another type. Reuses internal buffers.
   bool detect(const cv::Mat& image, HSignResult* result);
+
+  /// The passes detect() runs on a frame of `size`, in order.
+  std::vector<HPass> passes(const cv::Size& size) const;
+
+  /// Examines one candidate region (an outer contour of a pass's binary image of `gray`): true
+  /// and `result` filled when it is an H. Public for the tests of the steps.
+  bool examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
+                        const HPass& pass, HSignResult* result);
 
   /// The reference H contour [px of the reference image].
   const std::vector<cv::Point>& referenceContour() const { return reference_contour_; }
-  /// The last frame's binary image (255 = dark, H candidates) for debug displays.
+  /// The last pass's binary image (255 = H candidates) for debug displays.
   const cv::Mat& binaryImage() const { return binary_; }
+  /// Passes the last detect() ran.
+  int lastPassCount() const { return last_pass_count_; }
 
   /// Draws `result` (contour, rectangle, centre and axis) onto the BGR image `canvas`.
   static void drawResult(const HSignResult& result, cv::Mat* canvas);
 
  private:
   void setReference(const cv::Mat& reference);
-  bool refineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                       std::vector<cv::Point>* refined, double* level);
-  bool fitHomography(const cv::Mat& gray, const std::vector<cv::Point>& contour, double level,
-                     HSignResult* result);
+  void binarise(const cv::Mat& gray, const HPass& pass);
+  bool plausibleCandidate(int index, const cv::Size& size) const;
+  bool searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best, double* best_score);
+  bool extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
+                     const HPass& pass, bool pass_level, double* level);
+  bool examineRegion(const HPass& pass, double level, HSignResult* result);
+  bool globalLevel(const HPass& pass, double* level) const;
+  double regionLevel(const cv::Mat& gray, const cv::Rect& box, const cv::Rect2d& scaled,
+                     const HPass& pass, bool pass_level);
+  bool refineCorners(const std::vector<cv::Point>& outline, const std::vector<int>& vertices,
+                     double level);
+  double priorScore(const HShape& shape) const;
+  void fillResult(const HPass& pass, HSignResult* result) const;
 
   HSignDetectorParams params_;
   pad::LandingPad pad_;
   std::vector<cv::Point> reference_contour_;
-  std::vector<cv::Point2f> outline_m_;  // the pad's H outline, hOutline() order [m]
+  double otsu_level_ = 0.0;  // the frame's Otsu level [gray]
+  int last_pass_count_ = 0;
 
-  // Per-frame buffers, kept so that a frame allocates nothing once sizes settle.
+  // Per-frame buffers, kept so that a frame allocates little once sizes settle.
   cv::Mat gray_, binary_, kernel_;
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Vec4i> hierarchy_;
-  std::vector<std::pair<double, int>> candidates_;  // (match score, contour index)
-  cv::Mat roi_binary_;
+  std::vector<cv::Point> hull_;
+  std::vector<std::pair<bool, cv::Rect>> examined_;  // (light, box) of candidates already seen
+  // The candidate being examined, in its region's (magnified) pixels.
+  cv::Rect roi_;
+  double roi_scale_ = 1.0;  // region pixels per image pixel
+  cv::Mat roi_gray_, roi_binary_;
   std::vector<std::vector<cv::Point>> local_contours_;
   std::vector<cv::Vec4i> local_hierarchy_;
-  std::vector<std::vector<cv::Point>> refined_;  // candidates re-extracted at their own level
-  std::vector<double> refined_levels_;           // their Otsu levels [gray]
-  int refined_count_ = 0;
-  std::vector<cv::Point> polygon_;
+  std::vector<cv::Point> outline_;
   std::vector<int> vertex_index_;
   std::vector<cv::Vec4f> lines_;
   std::vector<cv::Point> edge_points_;
   std::vector<cv::Point2f> edge_subpixel_;
   std::vector<cv::Point2f> corners_;
   std::vector<cv::Point2f> ordered_;
+  HPose pose_;
+  HShape shape_;
 };
 
 }  // namespace vision

@@ -1,7 +1,8 @@
 # Vision (paper Secs. 4.2 and 5.1): the H-sign detector and the red-LED detector.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
-deck_landing_core_library(deck_landing_vision h_sign_detector.cpp led_detector.cpp)
+deck_landing_core_library(deck_landing_vision h_shape.cpp h_sign_detector.cpp led_detector.cpp
+  detector_eval.cpp)
 target_include_directories(deck_landing_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(deck_landing_vision deck_landing_pad deck_landing_geometry ${OpenCV_LIBS})
 install(TARGETS deck_landing_vision
@@ -20,6 +21,20 @@ if(TARGET test_h_sign_detector)
   target_link_libraries(test_h_sign_detector deck_landing_vision deck_landing_vision_render)
   target_compile_definitions(test_h_sign_detector PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
+deck_landing_core_gtest(test_h_shape ${PROJECT_SOURCE_DIR}/test/vision/test_h_shape.cpp)
+if(TARGET test_h_shape)
+  target_link_libraries(test_h_shape deck_landing_vision)
+endif()
+
+# The real photographs of ../shared/data/real-h-dev (beside the repository; skipped when absent).
+deck_landing_core_gtest(test_h_real_dev ${PROJECT_SOURCE_DIR}/test/vision/test_h_real_dev.cpp)
+if(TARGET test_h_real_dev)
+  target_link_libraries(test_h_real_dev deck_landing_vision)
+  target_compile_definitions(test_h_real_dev PRIVATE
+    DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    DECK_LANDING_REAL_H_DEV_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real-h-dev")
 endif()
 
 deck_landing_core_gtest(test_led_detector ${PROJECT_SOURCE_DIR}/test/vision/test_led_detector.cpp)
@@ -59,6 +74,15 @@ target_compile_definitions(detect_image PRIVATE
   DECK_LANDING_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/data")
 deck_landing_warnings(detect_image)
 install(TARGETS detect_image RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Command-line tool: the H detector's recall, precision and centre errors on labelled images.
+add_executable(eval_detector eval_detector.cpp)
+target_link_libraries(eval_detector deck_landing_vision ${OpenCV_LIBS})
+target_compile_definitions(eval_detector PRIVATE
+  DECK_LANDING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  DECK_LANDING_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/data")
+deck_landing_warnings(eval_detector)
+install(TARGETS eval_detector RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 deck_landing_core_gtest(test_detect_image ${PROJECT_SOURCE_DIR}/test/vision/test_detect_image.cpp)
 if(TARGET test_detect_image)

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,9 +17,11 @@
 
 #include "deck_landing/vision/h_sign_detector.h"
 #include "deck_landing/vision/led_detector.h"
+#include "tool_support.h"
 
-namespace fs = std::filesystem;
 namespace dv = deck_landing::vision;
+using deck_landing::vision::tools::jsonNumber;
+using deck_landing::vision::tools::jsonString;
 
 namespace {
 void usage() {
@@ -30,53 +31,12 @@ void usage() {
                "  prints one JSON line per image: file, found, u, v, angle, score, time_ms\n");
 }
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value))
-    return "null";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", value);
-  return text;
-}
-
-bool isImageFile(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm", ".tif", ".tiff"})
-    if (ext == known)
-      return true;
-  return false;
-}
-
-std::string defaultReference() {
-  for (const char* dir : {DECK_LANDING_SOURCE_DATA_DIR, DECK_LANDING_INSTALL_DATA_DIR}) {
-    const fs::path candidate = fs::path(dir) / "h_reference.png";
-    if (fs::exists(candidate))
-      return candidate.string();
-  }
-  return (fs::path(DECK_LANDING_INSTALL_DATA_DIR) / "h_reference.png").string();
-}
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string detector_name, reference = defaultReference(), mode = "pattern";
+  std::string detector_name, mode = "pattern";
+  std::string reference = dv::tools::defaultReference(DECK_LANDING_SOURCE_DATA_DIR,
+                                                      DECK_LANDING_INSTALL_DATA_DIR);
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -114,20 +74,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::vector<std::string> files;
-  for (const std::string& input : inputs) {
-    std::error_code error;
-    if (fs::is_directory(input, error)) {
-      std::vector<std::string> found;
-      for (const fs::directory_entry& entry : fs::directory_iterator(input, error))
-        if (entry.is_regular_file() && isImageFile(entry.path()))
-          found.push_back(entry.path().string());
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else {
-      files.push_back(input);
-    }
-  }
+  const std::vector<std::string> files = dv::tools::imageFiles(inputs);
 
   int status = 0;
   dv::HSignResult h_result;

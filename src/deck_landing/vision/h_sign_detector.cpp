@@ -4,11 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "deck_landing/geometry/frames.h"
 
 namespace deck_landing {
 namespace vision {
@@ -19,10 +17,6 @@ bool fail(std::string* why, const char* text) {
     *why = text;
   return false;
 }
-
-constexpr int kCorners = 12;  // vertices of LandingPad::hOutline()
-// hOutline() indices of the H's four outer corners, used for the first homography guess.
-constexpr int kOuterCorners[4] = {0, 1, 6, 7};
 
 // Gray level at a sub-pixel position, bilinear; the nearest edge pixel outside the image.
 double bilinear(const cv::Mat& gray, const cv::Point2f& p) {
@@ -69,11 +63,8 @@ double otsuLevel(const cv::Mat& gray, int stride) {
   return best_level;  // pixels above this level are background, as cv::THRESH_OTSU
 }
 
-cv::Point2d apply(const cv::Matx33d& h, const cv::Point2f& p) {
-  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
-  return {q[0] / q[2], q[1] / q[2]};
-}
 }  // namespace
+
 
 bool HSignDetectorParams::isValid(std::string* why) const {
   if (threshold_mode != ThresholdMode::kFixed && threshold_mode != ThresholdMode::kOtsu &&
@@ -91,13 +82,9 @@ bool HSignDetectorParams::isValid(std::string* why) const {
     return fail(why, "min_contour_area_px must be finite and not negative");
   if (!(max_contour_area_fraction > 0.0 && max_contour_area_fraction <= 1.0))
     return fail(why, "max_contour_area_fraction must be in (0, 1]");
-  if (!(match_threshold > 0.0) || !std::isfinite(match_threshold))
-    return fail(why, "match_threshold must be finite and positive");
-  if (!(max_corner_error_fraction > 0.0 && max_corner_error_fraction <= 1.0))
-    return fail(why, "max_corner_error_fraction must be in (0, 1]");
   if (border_margin_px < 0)
     return fail(why, "border_margin_px must not be negative");
-  return true;
+  return shape.isValid(why);
 }
 
 HSignDetector::HSignDetector(const std::string& reference_path, const HSignDetectorParams& params,
@@ -132,9 +119,6 @@ void HSignDetector::setParams(const HSignDetectorParams& params) {
   params_ = params;
   kernel_ = cv::getStructuringElement(cv::MORPH_RECT,
                                       cv::Size(params_.morph_kernel_px, params_.morph_kernel_px));
-  outline_m_.clear();
-  for (const Eigen::Vector2d& p : pad_.hOutline())
-    outline_m_.emplace_back(p.x(), p.y());
 }
 
 void HSignDetector::setReference(const cv::Mat& reference) {
@@ -163,215 +147,275 @@ void HSignDetector::setReference(const cv::Mat& reference) {
     throw std::runtime_error("HSignDetector: the reference image holds no H");
 }
 
+std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
+  using Level = HPass::Level;
+  std::vector<HPass> list{{Level::kConfigured, false, params_.morph_kernel_px}};
+  if (!params_.search_all_passes)
+    return list;
+  // Thin lines (seams, ropes, markings) are a few pixels wide whatever the frame's size, the H's
+  // strokes wider: a kernel of about 1/60 of the short side (7 px at 360 rows) separates them
+  // for an H over about 60 px; smaller H's are found by the other passes.
+  const int line_px = std::max(5, (std::min(size.width, size.height) / 60) | 1);
+  list.push_back({Level::kConfigured, true, params_.morph_kernel_px});
+  list.push_back({Level::kLocalWide, false, 3});
+  list.push_back({Level::kLocalWide, true, 3});
+  list.push_back({Level::kOtsu, false, line_px});
+  list.push_back({Level::kOtsu, true, line_px});
+  list.push_back({Level::kOtsu, false, -line_px});
+  list.push_back({Level::kOtsu, true, -line_px});
+  list.push_back({Level::kLocalNarrow, false, 1});
+  list.push_back({Level::kLocalNarrow, true, 1});
+  return list;
+}
+
+void HSignDetector::binarise(const cv::Mat& gray, const HPass& pass) {
+  // 255 marks the polarity looked for: dark (THRESH_BINARY_INV) or light.
+  const int type = pass.light ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV;
+  const int short_side = std::min(gray.cols, gray.rows);
+  HPass::Level level = pass.level;
+  if (level == HPass::Level::kConfigured) {
+    if (params_.threshold_mode == ThresholdMode::kFixed) {
+      cv::threshold(gray, binary_, params_.fixed_threshold - 1, 255, type);
+    } else if (params_.threshold_mode == ThresholdMode::kAdaptive) {
+      const double offset = pass.light ? -params_.adaptive_offset : params_.adaptive_offset;
+      cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, type,
+                            params_.adaptive_block_px, offset);
+    } else {
+      level = HPass::Level::kOtsu;
+    }
+  }
+  if (level == HPass::Level::kOtsu) {
+    cv::threshold(gray, binary_, otsu_level_, 255, type);
+  } else if (level == HPass::Level::kLocalWide || level == HPass::Level::kLocalNarrow) {
+    // Local means over a quarter and a sixteenth of the short side: the pad against its nearby
+    // ground under uneven light; a small offset keeps flat areas out.
+    const int divisor = level == HPass::Level::kLocalWide ? 4 : 16;
+    const int block = std::max(15, (short_side / divisor) | 1);
+    cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, type, block,
+                          pass.light ? -6.0 : 6.0);
+  }
+  const int side = std::abs(pass.morph_px);
+  if (side > 1) {
+    const cv::Mat kernel = side == params_.morph_kernel_px
+                               ? kernel_
+                               : cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side));
+    cv::morphologyEx(binary_, binary_, pass.morph_px > 0 ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
+                     kernel);
+  }
+}
+
 bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
     throw std::invalid_argument("HSignDetector::detect: need a non-empty 8-bit BGR or gray image");
-  result->found = false;
-  result->contour.clear();
-  result->corners.clear();
-
+  *result = HSignResult();
   // gray_ is only written by cvtColor; a gray input is read in place.
   if (image.channels() == 3)
     cv::cvtColor(image, gray_, cv::COLOR_BGR2GRAY);
   const cv::Mat& gray = image.channels() == 3 ? gray_ : image;
-
-  // Binarise: the H is dark on the white plate, so it becomes the foreground (255).
-  switch (params_.threshold_mode) {
-    case ThresholdMode::kFixed:
-      cv::threshold(gray, binary_, params_.fixed_threshold - 1, 255, cv::THRESH_BINARY_INV);
-      break;
-    case ThresholdMode::kOtsu:
-      // Otsu's level from every second pixel of every second row: the same level within a gray
-      // step or so, at a fraction of OpenCV's full-frame histogram time.
-      cv::threshold(gray, binary_, otsuLevel(gray, 2), 255, cv::THRESH_BINARY_INV);
-      break;
-    case ThresholdMode::kAdaptive:
-      cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY_INV,
-                            params_.adaptive_block_px, params_.adaptive_offset);
-      break;
+  // Otsu's level from every second pixel of every second row: the same level within a gray step
+  // or so, at a fraction of OpenCV's full-frame histogram time.
+  otsu_level_ = otsuLevel(gray, 2);
+  examined_.clear();
+  last_pass_count_ = 0;
+  double best_score = 1e18;
+  for (const HPass& pass : passes(gray.size())) {
+    ++last_pass_count_;
+    binarise(gray, pass);
+    // Two levels: outer boundaries and their holes. An H inside a ring's hole is again an outer
+    // boundary.
+    cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    if (searchPass(gray, pass, result, &best_score))
+      break;  // the first pass to find an H ends the search
   }
-  // De-noise: an opening removes dark specks. (Bright specks inside the H do not matter: each
-  // candidate is re-extracted below at its own level.)
-  if (params_.morph_kernel_px > 1)
-    cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
-  // Two levels: outer boundaries and their holes (the H has none).
-  cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  return result->found;
+}
 
-  const double max_area = params_.max_contour_area_fraction * image.cols * image.rows;
+bool HSignDetector::plausibleCandidate(int index, const cv::Size& size) const {
+  if (hierarchy_[index][3] >= 0)
+    return false;  // a hole, not an outer boundary
+  const std::vector<cv::Point>& contour = contours_[index];
+  const double area = cv::contourArea(contour);
+  if (area < params_.min_contour_area_px ||
+      area > params_.max_contour_area_fraction * size.width * size.height)
+    return false;
+  // A candidate touching the border is cut: its centre and shape would be wrong.
+  const cv::Rect box = cv::boundingRect(contour);
   const int margin = params_.border_margin_px;
-  candidates_.clear();
-  refined_count_ = 0;
-  if (refined_.empty()) {
-    refined_.resize(8);
-    refined_levels_.resize(8);
-  }
+  if (box.x <= margin || box.y <= margin || box.x + box.width >= size.width - margin ||
+      box.y + box.height >= size.height - margin || std::min(box.width, box.height) < 4)
+    return false;
+  // A region with large holes (a tag, an O, a frame) is not the H.
+  double hole_area = 0.0;
+  for (int child = hierarchy_[index][2]; child >= 0; child = hierarchy_[child][0])
+    hole_area += cv::contourArea(contours_[child]);
+  return hole_area <= 0.2 * area;
+}
+
+bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best,
+                               double* best_score) {
+  HSignResult candidate;
+  bool found = false;
   for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
-    if (hierarchy_[i][3] >= 0)
-      continue;  // a hole, not an outer boundary
-    const std::vector<cv::Point>& contour = contours_[i];
-    const double area = cv::contourArea(contour);
-    if (area < params_.min_contour_area_px || area > max_area)
+    if (!plausibleCandidate(i, gray.size()))
       continue;
-    // A candidate touching the border is cut: its centre and shape would be wrong.
-    const cv::Rect box = cv::boundingRect(contour);
-    if (box.x <= margin || box.y <= margin || box.x + box.width >= image.cols - margin ||
-        box.y + box.height >= image.rows - margin)
+    // An H fills 37-79% of its convex hull (bars 15-35% of its width, crossbar 10-30% of its
+    // height): a solid blob or a thin line is none.
+    cv::convexHull(contours_[i], hull_);
+    const double solidity = cv::contourArea(contours_[i]) / std::max(1.0, cv::contourArea(hull_));
+    if (solidity < 0.15 || solidity > 0.92)
       continue;
-    // A region with large holes (a tag, a letter O, a frame) cannot be the H: skip it before the
-    // finer look. The exact hole test is on the re-extracted contour.
-    double hole_area = 0.0;
-    for (int child = hierarchy_[i][2]; child >= 0; child = hierarchy_[child][0])
-      hole_area += cv::contourArea(contours_[child]);
-    if (hole_area > 0.1 * area)
+    // The same region, seen by an earlier pass of the same polarity, was examined already.
+    const cv::Rect box = cv::boundingRect(contours_[i]);
+    bool seen = false;
+    for (const auto& [light, other] : examined_)
+      seen = seen || (light == pass.light &&
+                      (box & other).area() > 0.8 * std::max(box.area(), other.area()));
+    if (seen)
       continue;
-    // Re-extract the candidate at its own level, then compare it with the reference.
-    std::vector<cv::Point>& refined = refined_[refined_count_];
-    double level = 0.0;
-    if (!refineCandidate(gray, contour, &refined, &level))
+    examined_.push_back({pass.light, box});
+    if (!examineCandidate(gray, contours_[i], pass, &candidate))
       continue;
-    const double score = cv::matchShapes(refined, reference_contour_, cv::CONTOURS_MATCH_I1, 0.0);
-    if (score >= params_.match_threshold)
-      continue;
-    candidates_.push_back({score, refined_count_});
-    refined_levels_[refined_count_] = level;
-    if (++refined_count_ == static_cast<int>(refined_.size())) {
-      refined_.emplace_back();
-      refined_levels_.push_back(0.0);
+    const double score = candidate.shape.residual + priorScore(candidate.shape);
+    if (score < *best_score) {
+      *best_score = score;
+      *best = candidate;
+      found = true;
     }
   }
-  // Smallest score wins, as the paper; a candidate must also fit an H by a homography.
-  std::sort(candidates_.begin(), candidates_.end());
-  for (const std::pair<double, int>& candidate : candidates_) {
-    const std::vector<cv::Point>& contour = refined_[candidate.second];
-    if (!fitHomography(gray, contour, refined_levels_[candidate.second], result))
-      continue;
-    result->found = true;
-    result->match_score = candidate.first;
-    result->contour_area_px2 = cv::contourArea(contour);
-    result->contour.assign(contour.begin(), contour.end());
-    result->rect = cv::minAreaRect(contour);
-    // The rectangle's side closer to the H's axis is its length.
-    cv::Point2f p[4];
-    result->rect.points(p);
-    const cv::Point2f side_a = p[1] - p[0], side_b = p[2] - p[1];
-    const cv::Point2f axis(static_cast<float>(std::sin(result->angle_rad)),
-                           static_cast<float>(std::cos(result->angle_rad)));
-    const double along_a = std::abs(side_a.dot(axis)) / std::max(1e-9, cv::norm(side_a));
-    const double along_b = std::abs(side_b.dot(axis)) / std::max(1e-9, cv::norm(side_b));
-    result->rect_length_px = along_a >= along_b ? cv::norm(side_a) : cv::norm(side_b);
-    result->rect_width_px = along_a >= along_b ? cv::norm(side_b) : cv::norm(side_a);
+  return found;
+}
+
+double HSignDetector::priorScore(const HShape& shape) const {
+  // Distance of the measured proportions to the configured pad's, weighted below the model's
+  // residual: the pad's own H wins among several H's, any H is still found.
+  const double bar = pad_.h_bar_width_m / pad_.h_width_m;
+  const double crossbar = pad_.h_crossbar_height_m / pad_.h_length_m;
+  return 0.25 * (std::abs(shape.bar_fraction[0] - bar) + std::abs(shape.bar_fraction[1] - bar) +
+                 std::abs(shape.crossbar_fraction - crossbar));
+}
+
+bool HSignDetector::globalLevel(const HPass& pass, double* level) const {
+  // The gray level a pass splits the whole frame at, when it has one [gray].
+  const bool configured = pass.level == HPass::Level::kConfigured;
+  if (configured && params_.threshold_mode == ThresholdMode::kFixed) {
+    *level = params_.fixed_threshold - 0.5;
+    return true;
+  }
+  if (pass.level == HPass::Level::kOtsu ||
+      (configured && params_.threshold_mode == ThresholdMode::kOtsu)) {
+    *level = otsu_level_ + 0.5;
     return true;
   }
   return false;
 }
 
-bool HSignDetector::refineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                                    std::vector<cv::Point>* refined, double* level) {
-  // Around the candidate, only ink and plate are seen, so Otsu's level there sits in the middle of
-  // the H's blurred edges. The frame's level also splits plate from background and so may sit
-  // near the plate's white, fattening the H and merging it with the LEDs' glow.
+double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
+                                  const cv::Rect2d& scaled, const HPass& pass, bool pass_level) {
+  // The level from the candidate's own box: the margin may hold a ring or the ground beyond the
+  // pad, which would pull the level toward them and merge the H with its ring. First Otsu's;
+  // second the pass's own (a thin, blurred H is fainter than its surround is dark, and Otsu's
+  // level there may break it), or, for a local pass, halfway between the means of what it took
+  // for H and for surround. In the region's polarity (the H dark) [gray].
+  if (!pass_level) {
+    const cv::Rect inner = cv::Rect(scaled) & cv::Rect(0, 0, roi_gray_.cols, roi_gray_.rows);
+    return cv::threshold(roi_gray_(inner), roi_binary_, 0, 255,
+                         cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  }
+  double level = 0.0;
+  if (!globalLevel(pass, &level)) {
+    const cv::Scalar ink = cv::mean(gray(box), binary_(box));
+    const cv::Scalar surround = cv::mean(gray(box), ~binary_(box));
+    level = 0.5 * (ink[0] + surround[0]);
+  }
+  return pass.light ? 255.0 - level : level;
+}
+
+bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
+                                  const HPass& pass, bool pass_level, double* level) {
+  // Around the candidate only ink and plate are seen, so Otsu's level there sits in the middle of
+  // the H's blurred edges. A small candidate is magnified (bilinear) to about 64 px first, so
+  // that its 12 corners stand out from the pixel steps.
   const cv::Rect box = cv::boundingRect(contour);
-  const int pad_px = std::max(4, std::max(box.width, box.height) / 4);
-  const cv::Rect roi =
-      cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px, box.height + 2 * pad_px) &
-      cv::Rect(0, 0, gray.cols, gray.rows);
-  *level = cv::threshold(gray(roi), roi_binary_, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  const int pad_px = std::max(3, std::max(box.width, box.height) / 4);
+  roi_ = cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px, box.height + 2 * pad_px) &
+         cv::Rect(0, 0, gray.cols, gray.rows);
+  roi_scale_ = std::min(6.0, std::max(1.0, 64.0 / std::max(box.width, box.height)));
+  if (roi_scale_ > 1.0)
+    cv::resize(gray(roi_), roi_gray_, cv::Size(), roi_scale_, roi_scale_, cv::INTER_LINEAR);
+  else
+    gray(roi_).copyTo(roi_gray_);
+  if (pass.light)
+    cv::bitwise_not(roi_gray_, roi_gray_);  // from here on the H is dark
+  const cv::Rect2d scaled((box.x - roi_.x) * roi_scale_, (box.y - roi_.y) * roi_scale_,
+                          box.width * roi_scale_, box.height * roi_scale_);
+  *level = regionLevel(gray, box, scaled, pass, pass_level);
+  cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
+  const int side = static_cast<int>(std::lround(std::abs(pass.morph_px) * roi_scale_)) | 1;
+  if (std::abs(pass.morph_px) > 1)
+    cv::morphologyEx(roi_binary_, roi_binary_, pass.morph_px > 0 ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)));
   cv::findContours(roi_binary_, local_contours_, local_hierarchy_, cv::RETR_CCOMP,
-                   cv::CHAIN_APPROX_NONE, roi.tl());
-  int largest = -1;
-  double largest_area = 0.0;
+                   cv::CHAIN_APPROX_NONE);
+  // The region is the outer contour that covers the candidate's box best, and stays inside the
+  // region (else it has merged with its surround at this level).
+  int chosen = -1;
+  double chosen_overlap = 0.5;
   for (int i = 0; i < static_cast<int>(local_contours_.size()); ++i) {
     if (local_hierarchy_[i][3] >= 0)
       continue;
-    const double area = cv::contourArea(local_contours_[i]);
-    if (area > largest_area) {
-      largest_area = area;
-      largest = i;
+    const cv::Rect2d own(cv::boundingRect(local_contours_[i]));
+    const double overlap = (own & scaled).area() / std::max(own.area(), scaled.area());
+    if (overlap > chosen_overlap) {
+      chosen_overlap = overlap;
+      chosen = i;
     }
   }
-  if (largest < 0 || largest_area < params_.min_contour_area_px)
+  if (chosen < 0)
     return false;
-  // The H is solid: no hole larger than a speck (letters like A, B, D, O have one).
+  const cv::Rect own = cv::boundingRect(local_contours_[chosen]);
+  if (own.x <= 0 || own.y <= 0 || own.x + own.width >= roi_gray_.cols ||
+      own.y + own.height >= roi_gray_.rows)
+    return false;
+  // The H is solid: holes no larger than the cracks of worn paint.
+  const double area = cv::contourArea(local_contours_[chosen]);
   double hole_area = 0.0;
-  for (int child = local_hierarchy_[largest][2]; child >= 0; child = local_hierarchy_[child][0])
+  for (int child = local_hierarchy_[chosen][2]; child >= 0; child = local_hierarchy_[child][0])
     hole_area += cv::contourArea(local_contours_[child]);
-  if (hole_area > 0.02 * largest_area)
+  if (hole_area > 0.15 * area)
     return false;
-  refined->assign(local_contours_[largest].begin(), local_contours_[largest].end());
+  outline_.swap(local_contours_[chosen]);
   return true;
 }
 
-bool HSignDetector::fitHomography(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                                  double level, HSignResult* result) {
-  const std::vector<cv::Point>& outline = contour;
+bool HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
+                                  const std::vector<int>& vertices, double level) {
+  // Each edge: a line through the middle of its contour points (the ends are rounded by blur),
+  // then each point moved along the line's normal to where the gray profile crosses the
+  // ink/plate level (the contour steps pixel by pixel along a slanted edge), and a robust fit
+  // again (a line crossing the edge pulls single points away).
   const int n = static_cast<int>(outline.size());
-
-  // The H's 12 corners: a fine polygon approximation, then the least significant vertices are
-  // dropped while they sit near the line through their neighbours (Douglas-Peucker keeps its start
-  // point on a closed curve even on a straight edge).
-  const double perimeter = cv::arcLength(outline, true);
-  cv::approxPolyDP(outline, polygon_, 0.008 * perimeter, true);
-  while (static_cast<int>(polygon_.size()) > kCorners) {
-    const int m = static_cast<int>(polygon_.size());
-    int weakest = -1;
-    double weakest_offset = 0.03 * perimeter;
-    for (int k = 0; k < m; ++k) {
-      const cv::Point2d prev(polygon_[(k + m - 1) % m]), next(polygon_[(k + 1) % m]);
-      const cv::Point2d here(polygon_[k]);
-      const cv::Point2d chord = next - prev;
-      const double length = cv::norm(chord);
-      const double offset =
-          length < 1e-9 ? cv::norm(here - prev) : std::abs(chord.cross(here - prev)) / length;
-      if (offset < weakest_offset) {
-        weakest_offset = offset;
-        weakest = k;
-      }
-    }
-    if (weakest < 0)
-      break;
-    polygon_.erase(polygon_.begin() + weakest);
-  }
-  if (static_cast<int>(polygon_.size()) != kCorners)
-    return false;
-
-  // Sub-pixel corners: a line through the middle of each edge's contour points (their ends are
-  // rounded by blur), intersected with the next edge's line.
-  vertex_index_.assign(kCorners, -1);
-  for (int k = 0; k < kCorners; ++k) {
-    for (int i = 0; i < n; ++i) {
-      if (outline[i] == polygon_[k]) {
-        vertex_index_[k] = i;
-        break;
-      }
-    }
-    if (vertex_index_[k] < 0)
-      return false;
-  }
-  lines_.resize(kCorners);
-  for (int k = 0; k < kCorners; ++k) {
-    const int first = vertex_index_[k];
-    int count = vertex_index_[(k + 1) % kCorners] - first;
+  lines_.resize(kHCorners);
+  for (int k = 0; k < kHCorners; ++k) {
+    const int first = vertices[k];
+    int count = vertices[(k + 1) % kHCorners] - first;
     if (count <= 0)
       count += n;
     const int trim = std::max(1, count / 5);
     edge_points_.clear();
     for (int j = trim; j <= count - trim; ++j)
       edge_points_.push_back(outline[(first + j) % n]);
-    if (edge_points_.size() < 2) {
-      edge_points_.assign({polygon_[k], polygon_[(k + 1) % kCorners]});
-    }
+    if (edge_points_.size() < 2)
+      edge_points_.assign({outline[first], outline[(first + count) % n]});
     cv::fitLine(edge_points_, lines_[k], cv::DIST_L2, 0, 0.01, 0.01);
-    // The contour's pixels step along a slanted edge; move each point along the line's normal to
-    // where the gray profile crosses the ink/plate level, then fit again.
     const cv::Point2f direction(lines_[k][0], lines_[k][1]), base(lines_[k][2], lines_[k][3]);
     const cv::Point2f normal(-direction.y, direction.x);
     edge_subpixel_.clear();
     for (const cv::Point& point : edge_points_) {
       const cv::Point2f on_line = base + direction * (cv::Point2f(point) - base).dot(direction);
-      double previous = bilinear(gray, on_line - 3.0f * normal) - level;
+      double previous = bilinear(roi_gray_, on_line - 3.0f * normal) - level;
       for (int step = -5; step <= 6; ++step) {
         const float t = 0.5f * static_cast<float>(step);
-        const double value = bilinear(gray, on_line + t * normal) - level;
+        const double value = bilinear(roi_gray_, on_line + t * normal) - level;
         if ((previous < 0.0) != (value < 0.0)) {
           const double fraction = previous / (previous - value);
           edge_subpixel_.push_back(on_line +
@@ -381,120 +425,96 @@ bool HSignDetector::fitHomography(const cv::Mat& gray, const std::vector<cv::Poi
         previous = value;
       }
     }
-    if (edge_subpixel_.size() >= 2)
-      cv::fitLine(edge_subpixel_, lines_[k], cv::DIST_L2, 0, 0.01, 0.01);
+    if (edge_subpixel_.size() >= 3)
+      cv::fitLine(edge_subpixel_, lines_[k], cv::DIST_HUBER, 0, 0.01, 0.01);
   }
-  corners_.resize(kCorners);
-  for (int k = 0; k < kCorners; ++k) {
-    // Corner k joins edge k-1 and edge k: p1 + t d1 = p2 + s d2.
-    const cv::Vec4f& a = lines_[(k + kCorners - 1) % kCorners];
+  corners_.resize(kHCorners);
+  for (int k = 0; k < kHCorners; ++k) {
+    // Corner k joins edge k-1 and edge k.
+    const cv::Vec4f& a = lines_[(k + kHCorners - 1) % kHCorners];
     const cv::Vec4f& b = lines_[k];
-    const double cross = a[0] * b[1] - a[1] * b[0];
-    if (std::abs(cross) < 1e-3) {
-      corners_[k] = cv::Point2f(polygon_[k]);
-      continue;
-    }
-    const double t = ((b[2] - a[2]) * b[1] - (b[3] - a[3]) * b[0]) / cross;
-    corners_[k] =
-        cv::Point2f(static_cast<float>(a[2] + t * a[0]), static_cast<float>(a[3] + t * a[1]));
+    cv::Point2d crossing;
+    if (!intersectLines({a[2], a[3]}, {a[2] + a[0], a[3] + a[1]}, {b[2], b[3]},
+                        {b[2] + b[0], b[3] + b[1]}, &crossing))
+      crossing = cv::Point2d(outline[vertices[k]]);
+    // A corner far from its contour vertex means two nearly parallel edges: keep the vertex.
+    if (cv::norm(crossing - cv::Point2d(outline[vertices[k]])) > 4.0 * roi_scale_ + 3.0)
+      crossing = cv::Point2d(outline[vertices[k]]);
+    corners_[k] = cv::Point2f(crossing);
   }
+  return true;
+}
 
-  // Which vertex is outline corner 0: the H's two longest edges are its outer bar edges (outline
-  // edges 0 and 6, 2.4 times longer than any other), so outline edge 0 is one of the two longest
-  // polygon edges, run either way. Of these four assignments keep the one whose homography from
-  // the four outer corners best places all twelve.
-  int longest[2] = {-1, -1};
-  double longest_length[2] = {-1.0, -1.0};
-  for (int k = 0; k < kCorners; ++k) {
-    const double length = cv::norm(corners_[(k + 1) % kCorners] - corners_[k]);
-    if (length > longest_length[0]) {
-      longest[1] = longest[0];
-      longest_length[1] = longest_length[0];
-      longest[0] = k;
-      longest_length[0] = length;
-    } else if (length > longest_length[1]) {
-      longest[1] = k;
-      longest_length[1] = length;
-    }
-  }
-  cv::Point2f pad_quad[4], image_quad[4];
-  for (int j = 0; j < 4; ++j)
-    pad_quad[j] = outline_m_[kOuterCorners[j]];
-  double best_error = 1e18;
-  int best_start = 0, best_step = 1;
-  for (int edge : longest) {
-    for (int step : {1, -1}) {
-      // Forward, outline vertex 0 is the edge's first vertex; backward, its second.
-      const int start = step > 0 ? edge : (edge + 1) % kCorners;
-      for (int j = 0; j < 4; ++j)
-        image_quad[j] =
-            corners_[((start + step * kOuterCorners[j]) % kCorners + kCorners) % kCorners];
-      const cv::Matx33d h(cv::getPerspectiveTransform(pad_quad, image_quad));
-      double error = 0.0;
-      for (int k = 0; k < kCorners && error < best_error; ++k) {
-        const cv::Point2f& seen = corners_[((start + step * k) % kCorners + kCorners) % kCorners];
-        error = std::max(error, cv::norm(apply(h, outline_m_[k]) - cv::Point2d(seen)));
-      }
-      if (error < best_error) {
-        best_error = error;
-        best_start = start;
-        best_step = step;
-      }
-    }
-  }
-  ordered_.resize(kCorners);
-  for (int k = 0; k < kCorners; ++k)
-    ordered_[k] = corners_[((best_start + best_step * k) % kCorners + kCorners) % kCorners];
+bool HSignDetector::examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
+                                     const HPass& pass, HSignResult* result) {
+  double level = 0.0;
+  for (const bool pass_level : {false, true})
+    if (extractRegion(gray, contour, pass, pass_level, &level) &&
+        examineRegion(pass, level, result))
+      return true;
+  return false;
+}
 
-  // A homography of a plane in front of the camera keeps every corner convex or reflex (or flips
-  // them all, seen from behind): letters such as X or a plus sign have 12 corners in another order.
-  int agree = 0;
-  for (int k = 0; k < kCorners; ++k) {
-    const int prev = (k + kCorners - 1) % kCorners, next = (k + 1) % kCorners;
-    const double pad_turn =
-        (outline_m_[k] - outline_m_[prev]).cross(outline_m_[next] - outline_m_[k]);
-    const double image_turn = (ordered_[k] - ordered_[prev]).cross(ordered_[next] - ordered_[k]);
-    agree += (pad_turn > 0.0) == (image_turn > 0.0) ? 1 : -1;
-  }
-  if (std::abs(agree) != kCorners)
+bool HSignDetector::examineRegion(const HPass& pass, double level, HSignResult* result) {
+  // Topology first (cheap), on the contour's own vertices; then again on the sub-pixel corners.
+  if (!twelveVertices(outline_, &vertex_index_))
     return false;
+  if (!refineCorners(outline_, vertex_index_, level))
+    return false;
+  const int start = labelHCorners(corners_);
+  if (start < 0)
+    return false;
+  ordered_ = inHOrder(corners_, start);
+  if (!measureH(ordered_, &shape_) || !withinLimits(shape_, params_.shape))
+    return false;
+  // The polygon must cover the region: a ragged blob whose 12 strongest vertices happen to
+  // alternate like an H's does not.
+  const double region_area = cv::contourArea(outline_);
+  const double polygon_area = std::abs(cv::contourArea(ordered_));
+  if (!(polygon_area > 0.8 * region_area && polygon_area < 1.25 * region_area))
+    return false;
+  if (!hPose(shape_, &pose_))
+    return false;
+  fillResult(pass, result);
+  return true;
+}
 
-  // Least squares over all twelve corners, then the same test on its residuals.
-  const cv::Mat h_mat = cv::findHomography(outline_m_, ordered_, 0);
-  if (h_mat.empty())
-    return false;
-  const cv::Matx33d h(h_mat);
-  const double diagonal = cv::norm(ordered_[0] - ordered_[6]);
-  double max_error = 0.0;
-  for (int k = 0; k < kCorners; ++k)
-    max_error = std::max(max_error, cv::norm(apply(h, outline_m_[k]) - cv::Point2d(ordered_[k])));
-  if (!(max_error <= params_.max_corner_error_fraction * diagonal))
-    return false;
-
-  // Centre: the image of the H centre. Axis: the image of the pad's x axis through it, that is the
-  // line from the centre to the vanishing point of the two long outer edges (hOutline() edges 0
-  // and 6), whose fitted lines are better determined than the homography's perspective terms.
-  const cv::Point2d centre = apply(h, cv::Point2f(0.0f, 0.0f));
-  cv::Vec3d edge_lines[2];
-  for (int j = 0; j < 2; ++j) {
-    const int outline_edge = 6 * j;
-    const int polygon_edge =
-        best_step > 0 ? (best_start + outline_edge) % kCorners
-                      : ((best_start - outline_edge - 1) % kCorners + kCorners) % kCorners;
-    const cv::Vec4f& line = lines_[polygon_edge];
-    edge_lines[j] = cv::Vec3d(line[2], line[3], 1.0)
-                        .cross(cv::Vec3d(line[2] + line[0], line[3] + line[1], 1.0));
-  }
-  const cv::Vec3d vanishing = edge_lines[0].cross(edge_lines[1]);
-  cv::Point2d axis(vanishing[0] - vanishing[2] * centre.x, vanishing[1] - vanishing[2] * centre.y);
-  if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || cv::norm(axis) < 1e-6)
-    return false;
+void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
+  // Region pixels back to image pixels: the pixel centres of both grids line up under
+  // cv::resize's INTER_LINEAR, (x + 0.5) / scale - 0.5.
+  const double s = roi_scale_;
+  const auto toImage = [&](const cv::Point2d& p) {
+    return cv::Point2d((p.x + 0.5) / s - 0.5 + roi_.x, (p.y + 0.5) / s - 0.5 + roi_.y);
+  };
+  *result = HSignResult();
+  result->found = true;
+  const cv::Point2d centre = toImage(pose_.centre_px);
   result->u_px = centre.x;
   result->v_px = centre.y;
-  // gamma from the image's v axis toward +u (msg/HSignDetection.msg).
-  result->angle_rad = geometry::wrapHalfTurn(std::atan2(axis.x, axis.y));
-  result->corners.assign(ordered_.begin(), ordered_.end());
-  return true;
+  result->angle_rad = pose_.angle_rad;
+  result->light_on_dark = pass.light;
+  result->shape = shape_;
+  result->match_score = cv::matchShapes(outline_, reference_contour_, cv::CONTOURS_MATCH_I1, 0.0);
+  result->contour_area_px2 = cv::contourArea(outline_) / (s * s);
+  result->contour.reserve(outline_.size());
+  for (const cv::Point& p : outline_) {
+    const cv::Point2d q = toImage(p);
+    result->contour.emplace_back(static_cast<int>(std::lround(q.x)),
+                                 static_cast<int>(std::lround(q.y)));
+  }
+  for (const cv::Point2f& p : ordered_)
+    result->corners.emplace_back(toImage(p));
+  result->rect = cv::minAreaRect(result->contour);
+  // The rectangle's side closer to the H's axis is its length.
+  cv::Point2f p[4];
+  result->rect.points(p);
+  const cv::Point2f side_a = p[1] - p[0], side_b = p[2] - p[1];
+  const cv::Point2f axis(static_cast<float>(std::sin(result->angle_rad)),
+                         static_cast<float>(std::cos(result->angle_rad)));
+  const double along_a = std::abs(side_a.dot(axis)) / std::max(1e-9, cv::norm(side_a));
+  const double along_b = std::abs(side_b.dot(axis)) / std::max(1e-9, cv::norm(side_b));
+  result->rect_length_px = along_a >= along_b ? cv::norm(side_a) : cv::norm(side_b);
+  result->rect_width_px = along_a >= along_b ? cv::norm(side_b) : cv::norm(side_a);
 }
 
 void HSignDetector::drawResult(const HSignResult& result, cv::Mat* canvas) {

@@ -22,9 +22,18 @@ HSignDetectorParams loadParams(ros::NodeHandle& nh) {
   nh.param("morph_kernel_px", p.morph_kernel_px, p.morph_kernel_px);
   nh.param("min_contour_area_px", p.min_contour_area_px, p.min_contour_area_px);
   nh.param("max_contour_area_fraction", p.max_contour_area_fraction, p.max_contour_area_fraction);
-  nh.param("match_threshold", p.match_threshold, p.match_threshold);
-  nh.param("max_corner_error_fraction", p.max_corner_error_fraction, p.max_corner_error_fraction);
+  nh.param("search_all_passes", p.search_all_passes, p.search_all_passes);
   nh.param("border_margin_px", p.border_margin_px, p.border_margin_px);
+  HShapeLimits& s = p.shape;
+  nh.param("min_bar_fraction", s.min_bar_fraction, s.min_bar_fraction);
+  nh.param("max_bar_fraction", s.max_bar_fraction, s.max_bar_fraction);
+  nh.param("min_crossbar_fraction", s.min_crossbar_fraction, s.min_crossbar_fraction);
+  nh.param("max_crossbar_fraction", s.max_crossbar_fraction, s.max_crossbar_fraction);
+  nh.param("max_crossbar_offset", s.max_crossbar_offset, s.max_crossbar_offset);
+  nh.param("max_bar_ratio", s.max_bar_ratio, s.max_bar_ratio);
+  nh.param("min_aspect", s.min_aspect, s.min_aspect);
+  nh.param("max_aspect", s.max_aspect, s.max_aspect);
+  nh.param("max_shape_residual", s.max_residual, s.max_residual);
   std::string why;
   if (!p.isValid(&why))
     throw std::invalid_argument("h_sign_detector: parameter ~" + why);
@@ -45,9 +54,9 @@ HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_n
     throw std::runtime_error(std::string("h_sign_detector: parameter ~reference_image: ") +
                              error.what());
   }
-  ROS_INFO("h_sign_detector: reference %s, threshold mode %d, match threshold %.3f, %dx%d frames",
-           reference.c_str(), static_cast<int>(params.threshold_mode), params.match_threshold,
-           widthPx(), heightPx());
+  ROS_INFO("h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f",
+           reference.c_str(), static_cast<int>(params.threshold_mode),
+           params.search_all_passes ? "yes" : "no", params.shape.max_residual);
   start(std::move(detector), "bottom_camera/image_raw", "h_detection");
 }
 
@@ -60,9 +69,17 @@ HSignDetectorParams HSignDetectorRos::paramsFromConfig(const HSignDetectorConfig
   p.morph_kernel_px = c.morph_kernel_px;
   p.min_contour_area_px = c.min_contour_area_px;
   p.max_contour_area_fraction = c.max_contour_area_fraction;
-  p.match_threshold = c.match_threshold;
-  p.max_corner_error_fraction = c.max_corner_error_fraction;
+  p.search_all_passes = c.search_all_passes;
   p.border_margin_px = c.border_margin_px;
+  p.shape.min_bar_fraction = c.min_bar_fraction;
+  p.shape.max_bar_fraction = c.max_bar_fraction;
+  p.shape.min_crossbar_fraction = c.min_crossbar_fraction;
+  p.shape.max_crossbar_fraction = c.max_crossbar_fraction;
+  p.shape.max_crossbar_offset = c.max_crossbar_offset;
+  p.shape.max_bar_ratio = c.max_bar_ratio;
+  p.shape.min_aspect = c.min_aspect;
+  p.shape.max_aspect = c.max_aspect;
+  p.shape.max_residual = c.max_shape_residual;
   return p;
 }
 
