@@ -96,7 +96,7 @@ TEST(HShape, TwelveVerticesOfADrawnH) {
     const auto image = project(view(turn, 3e-4, -2e-4), hPolygon(30, 20, 5, 4));
     const std::vector<cv::Point> contour = drawnContour(image);
     std::vector<int> vertices;
-    ASSERT_TRUE(dv::twelveVertices(contour, &vertices)) << turn;
+    ASSERT_TRUE(dv::twelveVertices(contour, 0.005, &vertices)) << turn;
     // Each vertex is one of the H's corners, to the drawing's pixel.
     for (const int index : vertices) {
       double nearest = 1e9;
@@ -108,7 +108,8 @@ TEST(HShape, TwelveVerticesOfADrawnH) {
   // A rectangle has four.
   std::vector<int> vertices;
   EXPECT_FALSE(dv::twelveVertices(
-      drawnContour(project(view(0.3, 0, 0), {{-10, -6}, {10, -6}, {10, 6}, {-10, 6}})), &vertices));
+      drawnContour(project(view(0.3, 0, 0), {{-10, -6}, {10, -6}, {10, 6}, {-10, 6}})), 0.005,
+      &vertices));
 }
 
 TEST(HShape, LabelsAnHFromAnyStartEitherWay) {
@@ -214,4 +215,18 @@ TEST(HShape, IntersectsLines) {
   EXPECT_NEAR(crossing.x, 1.0, 1e-12);
   EXPECT_NEAR(crossing.y, 1.0, 1e-12);
   EXPECT_FALSE(dv::intersectLines({0, 0}, {1, 0}, {0, 1}, {1, 1}, &crossing));
+}
+
+TEST(HShape, TwoNotchesTellAnHFromBlobs) {
+  const cv::Matx33d h = view(0.8, 4e-4, -3e-4);
+  const auto depth = [&](const std::vector<cv::Point2d>& plane) {
+    return dv::secondNotchDepth(drawnContour(project(h, plane)));
+  };
+  EXPECT_GT(depth(hPolygon(30, 20, 5, 4)), 0.2);
+  EXPECT_GT(depth(hPolygon(30, 18, 3, 9, 3)), 0.15);
+  // A rectangle, a paving stone, a U: no notch or one.
+  EXPECT_LT(depth({{-10, -6}, {10, -6}, {10, 6}, {-10, 6}}), 0.02);
+  EXPECT_LT(depth({{-10, -6}, {0, -7}, {10, -6}, {9, 0}, {10, 6}, {-10, 6}}), 0.05);
+  EXPECT_LT(depth({{-10, -6}, {10, -6}, {10, -2}, {-6, -2}, {-6, 2}, {10, 2}, {10, 6}, {-10, 6}}),
+            0.05);
 }

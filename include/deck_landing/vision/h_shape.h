@@ -69,11 +69,20 @@ struct HPose {
   double width_px = 0.0;   ///< mean image distance between the bars' outer ends [px]
 };
 
-/// Indices into `contour` of its 12 most significant vertices, in contour order: a fine
-/// Douglas-Peucker polygon, then the vertex closest to the chord of its neighbours is dropped until
-/// 12 are left. False when fewer remain, or when a vertex still to drop stands out from its chord
-/// by more than 4% of the perimeter (a shape with more corners than an H).
-bool twelveVertices(const std::vector<cv::Point>& contour, std::vector<int>* vertex_index);
+/// Indices into `contour` of its 12 most significant vertices, in contour order: a Douglas-Peucker
+/// polygon within `tolerance_fraction` of the perimeter, then the vertex closest to the chord of
+/// its neighbours is dropped until 12 are left. False when fewer remain, or when a vertex still to
+/// drop stands out from its chord by more than 4% of the perimeter (more corners than an H has).
+/// A fine tolerance keeps the corners of a sharp H; a coarse one sees through the rounded corners
+/// of a small, blurred one.
+bool twelveVertices(const std::vector<cv::Point>& contour, double tolerance_fraction,
+                    std::vector<int>* vertex_index);
+
+/// A cheap first look at a candidate outline (image pixels): the depth of its second-deepest
+/// notch (convexity defect) over its larger bounding-box side [-]. An H has two deep notches, above
+/// and below its crossbar (0.29 of its height or more, about 0.15 of the box foreshortened and
+/// turned); blobs, rectangles, paving stones and a U (one notch) have less.
+double secondNotchDepth(const std::vector<cv::Point>& outline);
 
 /// True at vertex k when the polygon turns there the way it turns overall (convex corner).
 std::vector<bool> convexCorners(const std::vector<cv::Point2f>& polygon);

@@ -25,6 +25,7 @@
 // ROS-free: OpenCV, Eigen and std only.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,13 +85,26 @@ struct HSignResult {
 struct HPass {
   enum class Level { kConfigured, kOtsu, kLocalWide, kLocalNarrow } level = Level::kConfigured;
   bool light = false;  ///< look for a light H on a dark surround
-  /// > 1: an opening of this side (cuts thin lines of the H's polarity off it); < -1: a closing
-  /// of side -morph (bridges thin lines of the other polarity across it); else none [px].
-  int morph_px = 0;
+  /// > 1: an opening of this side: removes specks, and thin lines of the H's polarity that
+  /// would join it to its surround; else none [px].
+  int open_px = 0;
+  /// > 1: also a closing of this side: bridges thin lines of the other polarity that cut the H;
+  /// else none [px].
+  int close_px = 0;
+  bool close_first = false;  ///< the closing before the opening
 };
+
+/// Applies `pass`'s opening and closing to `binary` in place, their sides times `scale`.
+void applyMorphology(const HPass& pass, double scale, cv::Mat* binary);
 
 class HSignDetector {
  public:
+  /// Where a candidate's region is re-extracted from (examineCandidate() tries them in order).
+  enum class RegionSource {
+    kBoxOtsu,    ///< Otsu's level of the candidate's box
+    kPassLevel,  ///< the pass's level (a local pass: between its H and surround means)
+    kPassMask,   ///< a local pass's own binary image
+  };
   using Params = HSignDetectorParams;
   using Result = HSignResult;
 
@@ -126,6 +140,9 @@ class HSignDetector {
   const cv::Mat& binaryImage() const { return binary_; }
   /// Passes the last detect() ran.
   int lastPassCount() const { return last_pass_count_; }
+  /// Receives one line per candidate examined: the pass, the candidate's box and why it is no H
+  /// (or that it is one). Empty (the default) costs nothing. For `detect_image --explain`.
+  void setTrace(std::function<void(const std::string&)> trace) { trace_ = std::move(trace); }
 
   /// Draws `result` (contour, rectangle, centre and axis) onto the BGR image `canvas`.
   static void drawResult(const HSignResult& result, cv::Mat* canvas);
@@ -136,13 +153,15 @@ class HSignDetector {
   bool plausibleCandidate(int index, const cv::Size& size) const;
   bool searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best, double* best_score);
   bool extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                     const HPass& pass, bool pass_level, double* level);
+                     const HPass& pass, RegionSource source, double* level);
   bool examineRegion(const HPass& pass, double level, HSignResult* result);
+  bool examineCorners(const HPass& pass, double level);
   bool globalLevel(const HPass& pass, double* level) const;
   double regionLevel(const cv::Mat& gray, const cv::Rect& box, const cv::Rect2d& scaled,
-                     const HPass& pass, bool pass_level);
-  bool refineCorners(const std::vector<cv::Point>& outline, const std::vector<int>& vertices,
+                     const HPass& pass, RegionSource source);
+  void refineCorners(const std::vector<cv::Point>& outline, const std::vector<int>& vertices,
                      double level);
+  void note(const HPass& pass, const std::string& what) const;
   double priorScore(const HShape& shape) const;
   void fillResult(const HPass& pass, HSignResult* result) const;
 
@@ -153,10 +172,13 @@ class HSignDetector {
   int last_pass_count_ = 0;
 
   // Per-frame buffers, kept so that a frame allocates little once sizes settle.
-  cv::Mat gray_, binary_, kernel_;
+  std::function<void(const std::string&)> trace_;
+  cv::Rect current_box_;  // the candidate being examined [px]
+  cv::Mat gray_, binary_;
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Vec4i> hierarchy_;
   std::vector<cv::Point> hull_;
+  std::vector<std::pair<double, int>> ranked_;  // (notch depth, contour index) of a pass
   std::vector<std::pair<bool, cv::Rect>> examined_;  // (light, box) of candidates already seen
   // The candidate being examined, in its region's (magnified) pixels.
   cv::Rect roi_;

@@ -37,6 +37,16 @@ if(TARGET test_h_real_dev)
     DECK_LANDING_REAL_H_DEV_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real-h-dev")
 endif()
 
+# The hard synthetic set, drawn by a generator of its own (test/vision/h_scene_generator.h).
+deck_landing_core_gtest(test_h_synthetic ${PROJECT_SOURCE_DIR}/test/vision/test_h_synthetic.cpp
+  ${PROJECT_SOURCE_DIR}/test/vision/h_scene_generator.cpp)
+if(TARGET test_h_synthetic)
+  target_include_directories(test_h_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/test/vision)
+  target_link_libraries(test_h_synthetic deck_landing_vision ${OpenCV_LIBS})
+  target_compile_definitions(test_h_synthetic PRIVATE
+    DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
 deck_landing_core_gtest(test_led_detector ${PROJECT_SOURCE_DIR}/test/vision/test_led_detector.cpp)
 if(TARGET test_led_detector)
   target_link_libraries(test_led_detector deck_landing_vision deck_landing_vision_render)

@@ -1,7 +1,9 @@
 // detect_image: runs the H or the LED detector on image files and prints one JSON line per image:
 //   {"file": "...", "found": true, "u": 320.1, "v": 180.4, "angle": 0.12, "score": 0.05,
 //    "time_ms": 0.8}
-// Usage: detect_image --detector h|led [--reference H.png] [--mode pattern|paper] FILE_OR_DIR...
+// Usage: detect_image --detector h|led [--reference H.png] [--mode pattern|paper] [--explain]
+//        FILE_OR_DIR...
+// --explain (H only): one line per candidate on stderr, saying why it is no H.
 // A directory contributes its image files (png, jpg, jpeg, bmp, ppm, pgm, tif, tiff), sorted.
 // Exit status: 0 when every image was read, 1 when one could not be, 2 for a usage error.
 #include <algorithm>
@@ -27,7 +29,7 @@ namespace {
 void usage() {
   std::fprintf(stderr,
                "usage: detect_image --detector h|led [--reference H_IMAGE] [--mode pattern|paper] "
-               "FILE_OR_DIR...\n"
+               "[--explain] FILE_OR_DIR...\n"
                "  prints one JSON line per image: file, found, u, v, angle, score, time_ms\n");
 }
 
@@ -38,10 +40,13 @@ int main(int argc, char** argv) {
   std::string reference = dv::tools::defaultReference(DECK_LANDING_SOURCE_DATA_DIR,
                                                       DECK_LANDING_INSTALL_DATA_DIR);
   std::vector<std::string> inputs;
+  bool explain = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "--detector" || arg == "--reference" || arg == "--mode") && i + 1 < argc) {
       (arg == "--detector" ? detector_name : arg == "--reference" ? reference : mode) = argv[++i];
+    } else if (arg == "--explain") {
+      explain = true;
     } else if (arg == "-h" || arg == "--help") {
       usage();
       return 0;
@@ -64,6 +69,9 @@ int main(int argc, char** argv) {
   try {
     if (detector_name == "h") {
       h_detector = std::make_unique<dv::HSignDetector>(reference);
+      if (explain)
+        h_detector->setTrace(
+            [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); });
     } else {
       dv::LedDetectorParams params;
       params.mode = mode == "paper" ? dv::LedMode::kPaper : dv::LedMode::kPattern;
@@ -87,6 +95,8 @@ int main(int argc, char** argv) {
       status = 1;
       continue;
     }
+    if (explain)
+      std::fprintf(stderr, "%s:\n", file.c_str());
     const auto start = std::chrono::steady_clock::now();
     bool found = false;
     double u = 0.0, v = 0.0, angle = NAN, score = 0.0;

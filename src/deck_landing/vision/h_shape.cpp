@@ -67,7 +67,8 @@ bool HShapeLimits::isValid(std::string* why) const {
   return true;
 }
 
-bool twelveVertices(const std::vector<cv::Point>& contour, std::vector<int>* vertex_index) {
+bool twelveVertices(const std::vector<cv::Point>& contour, double tolerance_fraction,
+                    std::vector<int>* vertex_index) {
   vertex_index->clear();
   if (contour.size() < static_cast<size_t>(kHCorners))
     return false;
@@ -75,7 +76,7 @@ bool twelveVertices(const std::vector<cv::Point>& contour, std::vector<int>* ver
   // approxPolyDP gives points, not indices, and may start anywhere on a closed curve: find each
   // vertex on the contour and sort the indices into the contour's order.
   std::vector<cv::Point> polygon;
-  cv::approxPolyDP(contour, polygon, 0.005 * perimeter, true);
+  cv::approxPolyDP(contour, polygon, tolerance_fraction * perimeter, true);
   for (const cv::Point& vertex : polygon) {
     const auto at = std::find(contour.begin(), contour.end(), vertex);
     if (at == contour.end())
@@ -104,6 +105,35 @@ bool twelveVertices(const std::vector<cv::Point>& contour, std::vector<int>* ver
     vertex_index->erase(vertex_index->begin() + weakest);
   }
   return vertex_index->size() == static_cast<size_t>(kHCorners);
+}
+
+double secondNotchDepth(const std::vector<cv::Point>& outline) {
+  if (outline.size() < 8)
+    return 0.0;
+  std::vector<int> hull;
+  cv::convexHull(outline, hull, false, false);
+  if (hull.size() < 4)
+    return 0.0;
+  // convexityDefects wants the hull's indices in the contour's order.
+  std::sort(hull.begin(), hull.end());
+  std::vector<cv::Vec4i> defects;
+  try {
+    cv::convexityDefects(outline, hull, defects);
+  } catch (const cv::Exception&) {
+    return 0.0;  // a self-touching outline: no H
+  }
+  double deepest[2] = {0.0, 0.0};
+  for (const cv::Vec4i& defect : defects) {
+    const double depth = defect[3] / 256.0;  // fixed point, 8 fractional bits
+    if (depth > deepest[0]) {
+      deepest[1] = deepest[0];
+      deepest[0] = depth;
+    } else if (depth > deepest[1]) {
+      deepest[1] = depth;
+    }
+  }
+  const cv::Rect box = cv::boundingRect(outline);
+  return deepest[1] / std::max(1, std::max(box.width, box.height));
 }
 
 std::vector<bool> convexCorners(const std::vector<cv::Point2f>& polygon) {

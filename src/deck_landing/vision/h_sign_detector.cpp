@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -117,8 +118,6 @@ void HSignDetector::setParams(const HSignDetectorParams& params) {
   if (!pad_.isValid(&why))
     throw std::invalid_argument("HSignDetector: pad: " + why);
   params_ = params;
-  kernel_ = cv::getStructuringElement(cv::MORPH_RECT,
-                                      cv::Size(params_.morph_kernel_px, params_.morph_kernel_px));
 }
 
 void HSignDetector::setReference(const cv::Mat& reference) {
@@ -156,15 +155,20 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
   // strokes wider: a kernel of about 1/60 of the short side (7 px at 360 rows) separates them
   // for an H over about 60 px; smaller H's are found by the other passes.
   const int line_px = std::max(5, (std::min(size.width, size.height) / 60) | 1);
-  list.push_back({Level::kConfigured, true, params_.morph_kernel_px});
+  const int denoise = params_.morph_kernel_px;
+  list.push_back({Level::kConfigured, true, denoise});
   list.push_back({Level::kLocalWide, false, 3});
   list.push_back({Level::kLocalWide, true, 3});
-  list.push_back({Level::kOtsu, false, line_px});
-  list.push_back({Level::kOtsu, true, line_px});
-  list.push_back({Level::kOtsu, false, -line_px});
-  list.push_back({Level::kOtsu, true, -line_px});
-  list.push_back({Level::kLocalNarrow, false, 1});
-  list.push_back({Level::kLocalNarrow, true, 1});
+  // A line of the H's polarity joins it to its ring (an opening cuts it off), one of the other
+  // cuts it (a closing bridges it), both may cross it at once (both, the closing first). Alone,
+  // each spares a small H the other would erase.
+  for (const bool light : {false, true}) {
+    list.push_back({Level::kOtsu, light, 0, line_px});
+    list.push_back({Level::kOtsu, light, line_px, 0});
+    list.push_back({Level::kOtsu, light, line_px, line_px, true});
+  }
+  list.push_back({Level::kLocalNarrow, false, 3});
+  list.push_back({Level::kLocalNarrow, true, 3});
   return list;
 }
 
@@ -194,14 +198,21 @@ void HSignDetector::binarise(const cv::Mat& gray, const HPass& pass) {
     cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, type, block,
                           pass.light ? -6.0 : 6.0);
   }
-  const int side = std::abs(pass.morph_px);
-  if (side > 1) {
-    const cv::Mat kernel = side == params_.morph_kernel_px
-                               ? kernel_
-                               : cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side));
-    cv::morphologyEx(binary_, binary_, pass.morph_px > 0 ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
-                     kernel);
-  }
+  applyMorphology(pass, 1.0, &binary_);
+}
+
+void applyMorphology(const HPass& pass, double scale, cv::Mat* binary) {
+  const auto apply = [&](int side_px, int operation) {
+    const int side = static_cast<int>(std::lround(side_px * scale)) | 1;
+    if (side_px > 1)
+      cv::morphologyEx(*binary, *binary, operation,
+                       cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)));
+  };
+  if (pass.close_first)
+    apply(pass.close_px, cv::MORPH_CLOSE);
+  apply(pass.open_px, cv::MORPH_OPEN);
+  if (!pass.close_first)
+    apply(pass.close_px, cv::MORPH_CLOSE);
 }
 
 bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
@@ -253,17 +264,27 @@ bool HSignDetector::plausibleCandidate(int index, const cv::Size& size) const {
 
 bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best,
                                double* best_score) {
-  HSignResult candidate;
-  bool found = false;
+  // Rank the plausible candidates by their notches and examine the most H-like first, at most
+  // kMaxCandidates of them: a textured frame (paving, grass) holds thousands of blobs.
+  constexpr int kMaxCandidates = 40;
+  ranked_.clear();
   for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
     if (!plausibleCandidate(i, gray.size()))
       continue;
     // An H fills 37-79% of its convex hull (bars 15-35% of its width, crossbar 10-30% of its
-    // height): a solid blob or a thin line is none.
+    // height): a solid blob or a thin line is none. And it has two deep notches.
     cv::convexHull(contours_[i], hull_);
     const double solidity = cv::contourArea(contours_[i]) / std::max(1.0, cv::contourArea(hull_));
-    if (solidity < 0.15 || solidity > 0.92)
-      continue;
+    const double notch = solidity < 0.15 || solidity > 0.92 ? 0.0 : secondNotchDepth(contours_[i]);
+    if (notch >= 0.12)
+      ranked_.push_back({notch, i});
+  }
+  std::sort(ranked_.begin(), ranked_.end(), std::greater<>());
+  if (ranked_.size() > static_cast<size_t>(kMaxCandidates))
+    ranked_.resize(kMaxCandidates);
+  HSignResult candidate;
+  bool found = false;
+  for (const auto& [notch, i] : ranked_) {
     // The same region, seen by an earlier pass of the same polarity, was examined already.
     const cv::Rect box = cv::boundingRect(contours_[i]);
     bool seen = false;
@@ -310,13 +331,14 @@ bool HSignDetector::globalLevel(const HPass& pass, double* level) const {
 }
 
 double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
-                                  const cv::Rect2d& scaled, const HPass& pass, bool pass_level) {
+                                  const cv::Rect2d& scaled, const HPass& pass,
+                                  RegionSource source) {
   // The level from the candidate's own box: the margin may hold a ring or the ground beyond the
   // pad, which would pull the level toward them and merge the H with its ring. First Otsu's;
-  // second the pass's own (a thin, blurred H is fainter than its surround is dark, and Otsu's
+  // then the pass's own (a thin, blurred H is fainter than its surround is dark, and Otsu's
   // level there may break it), or, for a local pass, halfway between the means of what it took
   // for H and for surround. In the region's polarity (the H dark) [gray].
-  if (!pass_level) {
+  if (source == RegionSource::kBoxOtsu) {
     const cv::Rect inner = cv::Rect(scaled) & cv::Rect(0, 0, roi_gray_.cols, roi_gray_.rows);
     return cv::threshold(roi_gray_(inner), roi_binary_, 0, 255,
                          cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
@@ -331,7 +353,7 @@ double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
 }
 
 bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                                  const HPass& pass, bool pass_level, double* level) {
+                                  const HPass& pass, RegionSource source, double* level) {
   // Around the candidate only ink and plate are seen, so Otsu's level there sits in the middle of
   // the H's blurred edges. A small candidate is magnified (bilinear) to about 64 px first, so
   // that its 12 corners stand out from the pixel steps.
@@ -348,12 +370,15 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Poi
     cv::bitwise_not(roi_gray_, roi_gray_);  // from here on the H is dark
   const cv::Rect2d scaled((box.x - roi_.x) * roi_scale_, (box.y - roi_.y) * roi_scale_,
                           box.width * roi_scale_, box.height * roi_scale_);
-  *level = regionLevel(gray, box, scaled, pass, pass_level);
-  cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
-  const int side = static_cast<int>(std::lround(std::abs(pass.morph_px) * roi_scale_)) | 1;
-  if (std::abs(pass.morph_px) > 1)
-    cv::morphologyEx(roi_binary_, roi_binary_, pass.morph_px > 0 ? cv::MORPH_OPEN : cv::MORPH_CLOSE,
-                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)));
+  *level = regionLevel(gray, box, scaled, pass, source);
+  if (source == RegionSource::kPassMask) {
+    // What a local pass saw itself, magnified (its level differs from place to place).
+    cv::resize(binary_(roi_), roi_binary_, roi_gray_.size(), 0, 0, cv::INTER_LINEAR);
+    cv::threshold(roi_binary_, roi_binary_, 127, 255, cv::THRESH_BINARY);
+  } else {
+    cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
+    applyMorphology(pass, roi_scale_, &roi_binary_);
+  }
   cv::findContours(roi_binary_, local_contours_, local_hierarchy_, cv::RETR_CCOMP,
                    cv::CHAIN_APPROX_NONE);
   // The region is the outer contour that covers the candidate's box best, and stays inside the
@@ -387,7 +412,7 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Poi
   return true;
 }
 
-bool HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
+void HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
                                   const std::vector<int>& vertices, double level) {
   // Each edge: a line through the middle of its contour points (the ends are rounded by blur),
   // then each point moved along the line's normal to where the gray profile crosses the
@@ -442,41 +467,100 @@ bool HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
       crossing = cv::Point2d(outline[vertices[k]]);
     corners_[k] = cv::Point2f(crossing);
   }
-  return true;
 }
 
 bool HSignDetector::examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
                                      const HPass& pass, HSignResult* result) {
   double level = 0.0;
-  for (const bool pass_level : {false, true})
-    if (extractRegion(gray, contour, pass, pass_level, &level) &&
-        examineRegion(pass, level, result))
+  current_box_ = cv::boundingRect(contour);
+  double global = 0.0;
+  const bool local = !globalLevel(pass, &global);
+  for (const RegionSource source :
+       {RegionSource::kBoxOtsu, RegionSource::kPassLevel, RegionSource::kPassMask}) {
+    if (source == RegionSource::kPassMask && !local)
+      continue;  // a global pass's mask is its level
+    if (!extractRegion(gray, contour, pass, source, &level)) {
+      note(pass, "no clean region at its level");
+      continue;
+    }
+    if (examineRegion(pass, level, result))
       return true;
+  }
   return false;
 }
 
 bool HSignDetector::examineRegion(const HPass& pass, double level, HSignResult* result) {
-  // Topology first (cheap), on the contour's own vertices; then again on the sub-pixel corners.
-  if (!twelveVertices(outline_, &vertex_index_))
+  // The 12 corners at a fine, then coarser polygon tolerances (blur rounds a small H's corners
+  // into several vertices each); the first set that makes an H wins.
+  std::vector<int> previous;
+  bool is_h = false;
+  for (const double tolerance : {0.005, 0.012, 0.02, 0.03}) {
+    if (!twelveVertices(outline_, tolerance, &vertex_index_)) {
+      note(pass, "not 12 corners (" + std::to_string(vertex_index_.size()) + ")");
+      continue;
+    }
+    if (vertex_index_ == previous)
+      continue;
+    previous = vertex_index_;
+    is_h = examineCorners(pass, level);
+    if (is_h)
+      break;
+  }
+  if (!is_h || !hPose(shape_, &pose_))
     return false;
-  if (!refineCorners(outline_, vertex_index_, level))
+  note(pass, "an H");
+  fillResult(pass, result);
+  return true;
+}
+
+bool HSignDetector::examineCorners(const HPass& pass, double level) {
+  // The order of convex and reflex corners on the contour's own vertices first: refining the
+  // corners (line fits along every edge) costs far more.
+  corners_.clear();
+  for (const int index : vertex_index_)
+    corners_.emplace_back(outline_[index]);
+  if (labelHCorners(corners_) < 0) {
+    note(pass, "12 corners, not in an H's convex/reflex order");
     return false;
+  }
+  refineCorners(outline_, vertex_index_, level);
   const int start = labelHCorners(corners_);
-  if (start < 0)
+  if (start < 0) {
+    note(pass, "12 corners, not in an H's convex/reflex order");
     return false;
+  }
   ordered_ = inHOrder(corners_, start);
-  if (!measureH(ordered_, &shape_) || !withinLimits(shape_, params_.shape))
+  std::string why;
+  if (!measureH(ordered_, &shape_) || !withinLimits(shape_, params_.shape, &why)) {
+    char numbers[160];
+    std::snprintf(numbers, sizeof(numbers),
+                  " (residual %.3f, bars %.3f %.3f, crossbar %.3f at %.3f, aspect %.2f)",
+                  shape_.residual, shape_.bar_fraction[0], shape_.bar_fraction[1],
+                  shape_.crossbar_fraction, shape_.crossbar_offset, shape_.aspect);
+    note(pass, (why.empty() ? std::string("degenerate corners") : why) + numbers);
     return false;
+  }
   // The polygon must cover the region: a ragged blob whose 12 strongest vertices happen to
   // alternate like an H's does not.
   const double region_area = cv::contourArea(outline_);
   const double polygon_area = std::abs(cv::contourArea(ordered_));
-  if (!(polygon_area > 0.8 * region_area && polygon_area < 1.25 * region_area))
+  if (!(polygon_area > 0.8 * region_area && polygon_area < 1.25 * region_area)) {
+    note(pass, "the 12 corners do not cover the region");
     return false;
-  if (!hPose(shape_, &pose_))
-    return false;
-  fillResult(pass, result);
+  }
   return true;
+}
+
+void HSignDetector::note(const HPass& pass, const std::string& what) const {
+  if (!trace_)
+    return;
+  static const char* const kLevels[] = {"configured", "otsu", "local wide", "local narrow"};
+  char text[192];
+  std::snprintf(text, sizeof(text), "%s %s open %d close %d%s: candidate %d,%d %dx%d: ",
+                kLevels[static_cast<int>(pass.level)], pass.light ? "light" : "dark",
+                pass.open_px, pass.close_px, pass.close_first ? " (close first)" : "",
+                current_box_.x, current_box_.y, current_box_.width, current_box_.height);
+  trace_(text + what);
 }
 
 void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
