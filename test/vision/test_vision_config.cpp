@@ -44,8 +44,8 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["min_aspect"].as<double>(), d.shape.min_aspect);
   EXPECT_DOUBLE_EQ(c["max_aspect"].as<double>(), d.shape.max_aspect);
   EXPECT_DOUBLE_EQ(c["max_shape_residual"].as<double>(), d.shape.max_residual);
-  EXPECT_EQ(c["image_width"].as<int>(), 640);
-  EXPECT_EQ(c["image_height"].as<int>(), 360);
+  EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
+  EXPECT_EQ(c["image_height"].as<int>(), 0);
   EXPECT_EQ(keys(c).size(), 20u) << "a key without a check here";
 }
 

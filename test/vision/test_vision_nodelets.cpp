@@ -1,7 +1,8 @@
 // rostest: the HSignDetector and LedDetector nodelets on synthetic frames (test/vision/
 // pad_renderer.h). Good frames give detections at the true pixel; bad frames (wrong encodings,
 // empty, odd sizes, 4K, short data) give a detection that is not found and a counted warning;
-// dynamic_reconfigure retunes a threshold live; an unreadable reference image fails the load.
+// the H detector takes the frame size from camera_info and follows a change; dynamic_reconfigure
+// retunes a threshold live; an unreadable reference image fails the load.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/UInt64.h>
 #include <opencv2/imgproc.hpp>
@@ -53,6 +55,15 @@ bool waitFor(Step step, Done done, double timeout_s) {
     ros::WallDuration(0.02).sleep();
   }
   return done();
+}
+
+sensor_msgs::CameraInfo cameraInfo(unsigned width, unsigned height) {
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = "camera_optical";
+  info.width = width;
+  info.height = height;
+  info.K = {0.5 * width, 0, 0.5 * width, 0, 0.5 * width, 0.5 * height, 0, 0, 1};
+  return info;
 }
 
 sensor_msgs::Image toMsg(const cv::Mat& bgr, std::uint32_t seq) {
@@ -135,10 +146,14 @@ class VisionNodelets : public testing::Test {
     led_bad_sub_ = nh_.subscribe("led_detector/bad_images", 5,
                                  &Listener<deck_landing::LedDetection>::onBad, &led_);
     bottom_pub_ = nh_.advertise<sensor_msgs::Image>("bottom_camera/image_raw", 5);
+    // The bottom camera's model, latched: the H detector takes the frame size from it.
+    bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("bottom_camera/camera_info", 1, true);
+    bottom_info_pub_.publish(cameraInfo(640, 360));
     front_pub_ = nh_.advertise<sensor_msgs::Image>("front_camera/image_raw", 5);
     ASSERT_TRUE(waitFor([] {},
                         [&] {
                           return bottom_pub_.getNumSubscribers() > 0 &&
+                                 bottom_info_pub_.getNumSubscribers() > 0 &&
                                  front_pub_.getNumSubscribers() > 0 &&
                                  h_sub_.getNumPublishers() > 0 && led_sub_.getNumPublishers() > 0;
                         },
@@ -161,7 +176,8 @@ class VisionNodelets : public testing::Test {
   Listener<deck_landing::HSignDetection> h_;
   Listener<deck_landing::LedDetection> led_;
   ros::Subscriber h_sub_, led_sub_, h_bad_sub_, led_bad_sub_;
-  ros::Publisher bottom_pub_, front_pub_;
+  ros::Publisher bottom_pub_, front_pub_, bottom_info_pub_;
+  int g_seq_ = 0;  // stamps of repeated frames
 };
 
 cv::Mat bottomFrame(vt::GroundTruth* truth) {
@@ -271,6 +287,44 @@ TEST_F(VisionNodelets, ThresholdsAreLiveTunable) {
   ASSERT_TRUE(setShapeResidual(0.1));
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 301), &h_, &h));
   EXPECT_TRUE(h.found);
+}
+
+// Any size: the H detector takes the size from camera_info and follows a change mid-stream;
+// a frame of another size than camera_info's is bad input.
+TEST_F(VisionNodelets, SizeFollowsCameraInfo) {
+  vt::GroundTruth truth;
+  const cv::Mat small = bottomFrame(&truth);
+  cv::Mat large;
+  cv::resize(small, large, cv::Size(1280, 720), 0, 0, cv::INTER_LINEAR);
+  deck_landing::HSignDetection h;
+  bottom_info_pub_.publish(cameraInfo(1280, 720));
+  // Until the new model is in, the 1280x720 frame is bad: publish it until found.
+  ASSERT_TRUE(waitFor(
+      [&] {},
+      [&] {
+        return roundTrip(bottom_pub_, toMsg(large, 400 + static_cast<std::uint32_t>(g_seq_++)),
+                         &h_, &h) &&
+               h.found;
+      },
+      10.0));
+  // Pixel centres: (x + 0.5) * 2 - 0.5.
+  EXPECT_NEAR(h.u, 2.0 * truth.h_centre_px.x() + 0.5, 1.5);
+  EXPECT_NEAR(h.v, 2.0 * truth.h_centre_px.y() + 0.5, 1.5);
+  EXPECT_TRUE(logged(rosgraph_msgs::Log::INFO, "camera model 1280x720"));
+  // Back to 640x360: a 1280x720 frame is now counted as bad, a 640x360 one found.
+  bottom_info_pub_.publish(cameraInfo(640, 360));
+  ASSERT_TRUE(waitFor(
+      [&] {},
+      [&] {
+        return roundTrip(bottom_pub_, toMsg(small, 500 + static_cast<std::uint32_t>(g_seq_++)),
+                         &h_, &h) &&
+               h.found;
+      },
+      10.0));
+  const std::uint64_t bad_before = h_.bad_images;
+  ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(large, 600), &h_, &h));
+  EXPECT_FALSE(h.found);
+  EXPECT_TRUE(waitFor([] {}, [&] { return h_.bad_images > bad_before; }, 5.0));
 }
 
 TEST_F(VisionNodelets, DebugImagesWhileSubscribed) {

@@ -1,5 +1,7 @@
-// The ROS plumbing the two detector wrappers (HSignDetectorRos, LedDetectorRos) share: the
-// ~image_width / ~image_height check, one detection message for every frame, bad input (wrong
+// The ROS plumbing the two detector wrappers (HSignDetectorRos, LedDetectorRos) share: the image
+// size check (from the camera's camera_info when the wrapper subscribes to it, which also follows
+// a size or model change mid-stream; else ~image_width / ~image_height, 0 for any size), one
+// detection message for every frame, bad input (wrong
 // encodings, empty or odd images, frames OpenCV rejects) counted on ~bad_images with a throttled
 // warning and answered by a not-found detection, the lazy debug image, and dynamic_reconfigure of
 // the detector's parameters. A wrapper derives from it, loads its parameters, builds its detector
@@ -22,6 +24,7 @@
 #include <dynamic_reconfigure/server.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <std_msgs/UInt64.h>
 #include <boost/bind/bind.hpp>
 #include <boost/make_shared.hpp>
@@ -67,10 +70,11 @@ class DetectorRos {
   int heightPx() const { return height_px_; }
 
   /// Takes the detector, advertises `detection_topic`, its debug image and ~bad_images, starts
-  /// the reconfigure server and subscribes to `image_topic`. The wrapper's constructor calls it
-  /// last: from here on the callbacks run, and they call the hooks.
+  /// the reconfigure server and subscribes to `image_topic` (and to `camera_info_topic` unless
+  /// empty: from its first message on, frames must have its size). The wrapper's constructor
+  /// calls it last: from here on the callbacks run, and they call the hooks.
   void start(std::unique_ptr<Detector> detector, const std::string& image_topic,
-             const std::string& detection_topic) {
+             const std::string& detection_topic, const std::string& camera_info_topic = "") {
     detector_ = std::move(detector);
     // Deep: a lockstep run outpaces a subscriber over TCP (a trial's recorder).
     detection_pub_ = nh_.advertise<Detection>(detection_topic, 2000);
@@ -81,7 +85,16 @@ class DetectorRos {
         std::make_unique<dynamic_reconfigure::Server<Config>>(reconfigure_mutex_, private_nh_);
     reconfigure_->setCallback(boost::bind(&DetectorRos::onReconfigure, this,
                                           boost::placeholders::_1, boost::placeholders::_2));
+    if (!camera_info_topic.empty())
+      info_sub_ = nh_.subscribe(camera_info_topic, 5, &DetectorRos::onCameraInfo, this);
     image_sub_ = transport_.subscribe(image_topic, 1, &DetectorRos::onImage, this);
+  }
+
+  /// The image size frames must have now [px] (0: any): camera_info's once one came.
+  void expectedSize(int* width_px, int* height_px) const {
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    *width_px = info_width_px_ > 0 ? info_width_px_ : width_px_;
+    *height_px = info_height_px_ > 0 ? info_height_px_ : height_px_;
   }
 
   /// Hook: the detector's parameters from a reconfigure request (checked by the caller).
@@ -111,11 +124,32 @@ class DetectorRos {
     bad_images_pub_.publish(count);
   }
 
+  // A new camera model (another size, another K) is taken as it comes: the detector works at any
+  // size; a camera_info without a size is ignored with a warning.
+  void onCameraInfo(const sensor_msgs::CameraInfoConstPtr& info) {
+    if (info->width == 0 || info->height == 0) {
+      ROS_WARN_THROTTLE(5.0, "%s: ignored a camera_info without an image size", name_.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    if (static_cast<int>(info->width) == info_width_px_ &&
+        static_cast<int>(info->height) == info_height_px_ && info->K == info_k_)
+      return;
+    ROS_INFO("%s: camera model %ux%u, fx %.1f fy %.1f cx %.1f cy %.1f px%s", name_.c_str(),
+             info->width, info->height, info->K[0], info->K[4], info->K[2], info->K[5],
+             info_width_px_ > 0 ? " (changed)" : "");
+    info_width_px_ = static_cast<int>(info->width);
+    info_height_px_ = static_cast<int>(info->height);
+    info_k_ = info->K;
+  }
+
   void onImage(const sensor_msgs::ImageConstPtr& image) {
     Detection detection;
     detection.header = image->header;
     detection.found = false;
-    const std::string problem = imageProblem(*image, width_px_, height_px_);
+    int width_px = 0, height_px = 0;
+    expectedSize(&width_px, &height_px);
+    const std::string problem = imageProblem(*image, width_px, height_px);
     if (!problem.empty()) {
       countBadImage();
       ROS_WARN_THROTTLE(1.0, "%s: ignored a bad image: %s (%lu so far)", name_.c_str(),
@@ -161,6 +195,10 @@ class DetectorRos {
 
   image_transport::ImageTransport transport_;
   image_transport::Subscriber image_sub_;
+  ros::Subscriber info_sub_;
+  mutable std::mutex info_mutex_;  // camera_info and images may arrive on two threads
+  int info_width_px_ = 0, info_height_px_ = 0;  // the last camera_info's size [px], 0 before one
+  boost::array<double, 9> info_k_{};            // and its intrinsic matrix [px]
   image_transport::Publisher debug_pub_;
   ros::Publisher detection_pub_;
   ros::Publisher bad_images_pub_;

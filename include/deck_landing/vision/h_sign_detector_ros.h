@@ -1,6 +1,7 @@
 // ROS wrapper of the H-sign detector: bottom_camera/image_raw in, h_detection out for every frame
 // (found or not), a lazy debug image, dynamic_reconfigure of the thresholds
-// (cfg/HSignDetector.cfg). The plumbing is DetectorRos's.
+// (cfg/HSignDetector.cfg). Frames of any size; once bottom_camera/camera_info arrives, frames of
+// its size (a change of size or model mid-stream is followed). The plumbing is DetectorRos's.
 #pragma once
 
 #include <ros/ros.h>

@@ -54,10 +54,13 @@ HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_n
     throw std::runtime_error(std::string("h_sign_detector: parameter ~reference_image: ") +
                              error.what());
   }
-  ROS_INFO("h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f",
+  ROS_INFO("h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f, "
+           "frames of %s until bottom_camera/camera_info gives the size",
            reference.c_str(), static_cast<int>(params.threshold_mode),
-           params.search_all_passes ? "yes" : "no", params.shape.max_residual);
-  start(std::move(detector), "bottom_camera/image_raw", "h_detection");
+           params.search_all_passes ? "yes" : "no", params.shape.max_residual,
+           widthPx() > 0 ? (std::to_string(widthPx()) + "x" + std::to_string(heightPx())).c_str()
+                         : "any size");
+  start(std::move(detector), "bottom_camera/image_raw", "h_detection", "bottom_camera/camera_info");
 }
 
 HSignDetectorParams HSignDetectorRos::paramsFromConfig(const HSignDetectorConfig& c) const {
