@@ -20,5 +20,6 @@ max_bar_ratio: 2.0                # wider bar over narrower [-]
 min_aspect: 0.6                   # bar length over H width in the image (1.0-1.8 foreshortened) [-]
 max_aspect: 2.8                   # [-]
 max_shape_residual: 0.1           # largest corner distance from the H model over the H's size [-]
+corner_noise_px: 1.0              # plus this over the H's size in the image (a small H's corners) [px]
 image_width: 0                    # until bottom_camera/camera_info gives the size, frames of another
 image_height: 0                   # size are bad input [px]; 0: any size. Then camera_info's size.

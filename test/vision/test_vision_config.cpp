@@ -44,9 +44,10 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["min_aspect"].as<double>(), d.shape.min_aspect);
   EXPECT_DOUBLE_EQ(c["max_aspect"].as<double>(), d.shape.max_aspect);
   EXPECT_DOUBLE_EQ(c["max_shape_residual"].as<double>(), d.shape.max_residual);
+  EXPECT_DOUBLE_EQ(c["corner_noise_px"].as<double>(), d.shape.corner_noise_px);
   EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
   EXPECT_EQ(c["image_height"].as<int>(), 0);
-  EXPECT_EQ(keys(c).size(), 20u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 21u) << "a key without a check here";
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {

@@ -270,21 +270,21 @@ TEST_F(VisionNodelets, BadFramesAreCountedAndNeverFound) {
 TEST_F(VisionNodelets, ThresholdsAreLiveTunable) {
   vt::GroundTruth truth;
   const cv::Mat bottom = bottomFrame(&truth);
-  auto setShapeResidual = [&](double value) {
+  auto setMinAspect = [&](double value) {
     dynamic_reconfigure::Reconfigure srv;
     dynamic_reconfigure::DoubleParameter p;
-    p.name = "max_shape_residual";
+    p.name = "min_aspect";
     p.value = value;
     srv.request.config.doubles.push_back(p);
     return ros::service::call("h_sign_detector/set_parameters", srv);
   };
   ASSERT_TRUE(ros::service::waitForService("h_sign_detector/set_parameters", 10000));
-  // A shape residual no real contour meets: nothing is found.
-  ASSERT_TRUE(setShapeResidual(0.001));
+  // An H longer than any (2.7 times its width): nothing is found.
+  ASSERT_TRUE(setMinAspect(2.7));
   deck_landing::HSignDetection h;
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 300), &h_, &h));
   EXPECT_FALSE(h.found);
-  ASSERT_TRUE(setShapeResidual(0.1));
+  ASSERT_TRUE(setMinAspect(0.6));
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(bottom, 301), &h_, &h));
   EXPECT_TRUE(h.found);
 }

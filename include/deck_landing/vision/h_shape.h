@@ -42,8 +42,11 @@ struct HShapeLimits {
   /// cos 40 deg either way, with margin) [-].
   double min_aspect = 0.6;
   double max_aspect = 2.8;
-  /// Largest distance of a corner from the H model, as a fraction of the H's side, in its plane [-].
+  /// Largest distance of a corner from the H model, as a fraction of the H's side, in its plane [-],
+  /// plus corner_noise_px over the H's size in the image: a pixel of corner noise weighs more on a
+  /// small H.
   double max_residual = 0.1;
+  double corner_noise_px = 1.0;  ///< [px]
 
   /// True when the limits are finite and ordered; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
@@ -56,6 +59,7 @@ struct HShape {
   double crossbar_offset = 0.0;         ///< crossbar centre from the middle over H height [-]
   double aspect = 0.0;                  ///< bar length over width, in the image [-]
   double residual = 0.0;                ///< largest corner distance from the model [-]
+  double size_px = 0.0;                 ///< mean of the H's image length and width [px]
   /// The fitted model's homography: image pixels to the H's square [-1, 1]^2 (x along the bars).
   cv::Matx33d image_to_plane = cv::Matx33d::eye();
 };

@@ -183,7 +183,7 @@ class HSignDetector {
   // The candidate being examined, in its region's (magnified) pixels.
   cv::Rect roi_;
   double roi_scale_ = 1.0;  // region pixels per image pixel
-  cv::Mat roi_gray_, roi_binary_;
+  cv::Mat roi_buffer_, roi_gray_, roi_binary_;
   std::vector<std::vector<cv::Point>> local_contours_;
   std::vector<cv::Vec4i> local_hierarchy_;
   std::vector<cv::Point> outline_;

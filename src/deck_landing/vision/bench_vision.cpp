@@ -1,7 +1,8 @@
 // bench_vision: per-frame times of the H and LED detectors on 640x360 frames with known content
 // (test/vision/pad_renderer.h), one thread, and on the same bottom-camera frames (a tag36h11 tag
 // drawn on the plate beside the H) the times of AprilTag (libapriltag, tag36h11, default settings)
-// and OpenCV ArUco (DICT_APRILTAG_36h11). Prints one JSON object per line (see the brief's schema).
+// and OpenCV ArUco (DICT_APRILTAG_36h11); then the H detector and AprilTag on the same frames
+// scaled to 1920x1080. Prints one JSON object per line (see the brief's schema).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -162,6 +163,23 @@ int main() {
       led_found += found && led_result.pattern_matched && repeat == 0;
     }
   }
+  // The same bottom frames at 1920x1080 (bilinear): the H and the tag three times larger.
+  std::vector<double> h_1080p_ms, apriltag_1080p_ms;
+  int h_1080p_found = 0;
+  cv::Mat large;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    for (const cv::Mat& frame : bottom) {
+      cv::resize(frame, large, cv::Size(1920, 1080), 0, 0, cv::INTER_LINEAR);
+      bool found = false;
+      h_1080p_ms.push_back(timeMs([&] { found = h_detector.detect(large, &h_result); }));
+      h_1080p_found += found && repeat == 0;
+      apriltag_1080p_ms.push_back(timeMs([&] {
+        cv::cvtColor(large, gray, cv::COLOR_BGR2GRAY);
+        image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step), gray.data};
+        apriltag_detections_destroy(apriltag_detector_detect(apriltag, &image));
+      }));
+    }
+  }
   apriltag_detector_destroy(apriltag);
   tag36h11_destroy(family);
 
@@ -169,7 +187,11 @@ int main() {
   const double led = median(led_ms), g = median(gray_ms);
   const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
   const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
-  printFigure("h_detect_ms", h, "ms", at_name, at, "<= 1");
+  printFigure("h_detect_ms", h, "ms", at_name, at, "<= 0.5");
+  const double h_1080p = median(h_1080p_ms), at_1080p = median(apriltag_1080p_ms);
+  printFigure("h_detect_ms_1080p", h_1080p, "ms", at_name + ", 1920x1080", at_1080p, "<= 5");
+  printFigure("bench_h_1080p_found_fraction", static_cast<double>(h_1080p_found) / kFrames,
+              "fraction", "-", 0.0, "-");
   printFigure("h_vs_apriltag", h / at, "ratio", at_name, 1.0, "<= 0.3");
   printFigure("h_vs_aruco", h / ar, "ratio", ar_name, 1.0, "-");
   printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace deck_landing {
@@ -43,7 +44,8 @@ bool HShapeLimits::isValid(std::string* why) const {
       {"max_bar_ratio", max_bar_ratio},
       {"min_aspect", min_aspect},
       {"max_aspect", max_aspect},
-      {"max_residual", max_residual}};
+      {"max_residual", max_residual},
+      {"corner_noise_px", corner_noise_px}};
   for (const auto& [name, value] : all) {
     if (!std::isfinite(value) || value < 0.0) {
       if (why)
@@ -212,6 +214,43 @@ bool mapAll(const cv::Matx33d& h, const std::vector<cv::Point2f>& corners,
 }
 }  // namespace
 
+namespace {
+// The homography mapping `from` onto `to` that minimises the algebraic error (the direct linear
+// transform, h33 = 1, on points centred and scaled to unit spread): what cv::findHomography's
+// first step gives, without its iterative refinement, at a fraction of the time.
+bool leastSquaresHomography(const std::vector<cv::Point2f>& from,
+                            const std::vector<cv::Point2f>& to, cv::Mat* h) {
+  const int n = static_cast<int>(from.size());
+  cv::Point2d mean(0, 0);
+  for (const cv::Point2f& p : from)
+    mean += cv::Point2d(p);
+  mean *= 1.0 / n;
+  double spread = 0.0;
+  for (const cv::Point2f& p : from)
+    spread += cv::norm(cv::Point2d(p) - mean);
+  const double scale = spread > 0.0 ? n / spread : 1.0;
+  cv::Mat a(2 * n, 8, CV_64F), b(2 * n, 1, CV_64F), x;
+  for (int i = 0; i < n; ++i) {
+    const double px = (from[i].x - mean.x) * scale, py = (from[i].y - mean.y) * scale;
+    const double u = to[i].x, v = to[i].y;
+    const double row_u[8] = {px, py, 1, 0, 0, 0, -u * px, -u * py};
+    const double row_v[8] = {0, 0, 0, px, py, 1, -v * px, -v * py};
+    std::copy(row_u, row_u + 8, a.ptr<double>(2 * i));
+    std::copy(row_v, row_v + 8, a.ptr<double>(2 * i + 1));
+    b.at<double>(2 * i) = u;
+    b.at<double>(2 * i + 1) = v;
+  }
+  if (!cv::solve(a, b, x, cv::DECOMP_NORMAL | cv::DECOMP_CHOLESKY))
+    return false;
+  const cv::Matx33d normalised(x.at<double>(0), x.at<double>(1), x.at<double>(2), x.at<double>(3),
+                               x.at<double>(4), x.at<double>(5), x.at<double>(6), x.at<double>(7),
+                               1.0);
+  const cv::Matx33d centring(scale, 0, -scale * mean.x, 0, scale, -scale * mean.y, 0, 0, 1);
+  *h = cv::Mat(normalised * centring);
+  return true;
+}
+}  // namespace
+
 bool measureH(const std::vector<cv::Point2f>& corners, HShape* shape) {
   if (corners.size() != static_cast<size_t>(kHCorners))
     return false;
@@ -231,10 +270,8 @@ bool measureH(const std::vector<cv::Point2f>& corners, HShape* shape) {
       return false;
     readModel(p, &inner0, &inner1, &top, &bottom);
     model = modelCorners(inner0, inner1, top, bottom);
-    const cv::Mat refit = cv::findHomography(corners, model, 0);
-    if (refit.empty())
+    if (!leastSquaresHomography(corners, model, &h_mat))
       return false;
-    h_mat = refit;
   }
   if (!mapAll(cv::Matx33d(h_mat), corners, &p))
     return false;
@@ -251,11 +288,14 @@ bool measureH(const std::vector<cv::Point2f>& corners, HShape* shape) {
   const double length = cv::norm(corners[1] - corners[0]) + cv::norm(corners[6] - corners[7]);
   const double width = cv::norm(corners[7] - corners[0]) + cv::norm(corners[6] - corners[1]);
   shape->aspect = width > 0.0 ? length / width : 0.0;
+  shape->size_px = 0.25 * (length + width);
   return true;
 }
 
 bool withinLimits(const HShape& shape, const HShapeLimits& limits, std::string* why) {
-  if (!(shape.residual <= limits.max_residual))
+  const double allowed =
+      limits.max_residual + limits.corner_noise_px / std::max(1.0, shape.size_px);
+  if (!(shape.residual <= allowed))
     return fail(why, "corners too far from the H model");
   for (const double bar : shape.bar_fraction)
     if (!(bar >= limits.min_bar_fraction && bar <= limits.max_bar_fraction))

@@ -64,8 +64,20 @@ double otsuLevel(const cv::Mat& gray, int stride) {
   return best_level;  // pixels above this level are background, as cv::THRESH_OTSU
 }
 
+// A least-squares line through `points`, fitted again without the points more than 1 px off it
+// (a few passes of a robust M-estimator cost several times more for the same edge).
+void fitEdgeLine(std::vector<cv::Point2f>& points, cv::Vec4f* line) {
+  cv::fitLine(points, *line, cv::DIST_L2, 0, 0.01, 0.01);
+  const cv::Point2f direction((*line)[0], (*line)[1]), base((*line)[2], (*line)[3]);
+  const auto kept = std::remove_if(points.begin(), points.end(), [&](const cv::Point2f& p) {
+    return std::abs(direction.cross(p - base)) > 1.0f;
+  });
+  if (kept != points.end() && kept - points.begin() >= 3) {
+    points.erase(kept, points.end());
+    cv::fitLine(points, *line, cv::DIST_L2, 0, 0.01, 0.01);
+  }
+}
 }  // namespace
-
 
 bool HSignDetectorParams::isValid(std::string* why) const {
   if (threshold_mode != ThresholdMode::kFixed && threshold_mode != ThresholdMode::kOtsu &&
@@ -267,6 +279,7 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
   // Rank the plausible candidates by their notches and examine the most H-like first, at most
   // kMaxCandidates of them: a textured frame (paving, grass) holds thousands of blobs.
   constexpr int kMaxCandidates = 40;
+  constexpr double kConfidentScore = 0.04;  // model residual plus the prior's distance [-]
   ranked_.clear();
   for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
     if (!plausibleCandidate(i, gray.size()))
@@ -302,6 +315,9 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
       *best = candidate;
       found = true;
     }
+    // A close fit of the configured pad's H ends the pass: the rest cannot do much better.
+    if (score < kConfidentScore)
+      break;
   }
   return found;
 }
@@ -362,12 +378,19 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Poi
   roi_ = cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px, box.height + 2 * pad_px) &
          cv::Rect(0, 0, gray.cols, gray.rows);
   roi_scale_ = std::min(6.0, std::max(1.0, 64.0 / std::max(box.width, box.height)));
-  if (roi_scale_ > 1.0)
-    cv::resize(gray(roi_), roi_gray_, cv::Size(), roi_scale_, roi_scale_, cv::INTER_LINEAR);
-  else
-    gray(roi_).copyTo(roi_gray_);
-  if (pass.light)
-    cv::bitwise_not(roi_gray_, roi_gray_);  // from here on the H is dark
+  // From here on the H is dark: a light one is inverted. roi_gray_ is only a header: onto
+  // roi_buffer_, or onto the frame itself (read only).
+  if (roi_scale_ > 1.0) {
+    cv::resize(gray(roi_), roi_buffer_, cv::Size(), roi_scale_, roi_scale_, cv::INTER_LINEAR);
+    if (pass.light)
+      cv::bitwise_not(roi_buffer_, roi_buffer_);
+    roi_gray_ = roi_buffer_;
+  } else if (pass.light) {
+    cv::bitwise_not(gray(roi_), roi_buffer_);
+    roi_gray_ = roi_buffer_;
+  } else {
+    roi_gray_ = gray(roi_);
+  }
   const cv::Rect2d scaled((box.x - roi_.x) * roi_scale_, (box.y - roi_.y) * roi_scale_,
                           box.width * roi_scale_, box.height * roi_scale_);
   *level = regionLevel(gray, box, scaled, pass, source);
@@ -416,8 +439,8 @@ void HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
                                   const std::vector<int>& vertices, double level) {
   // Each edge: a line through the middle of its contour points (the ends are rounded by blur),
   // then each point moved along the line's normal to where the gray profile crosses the
-  // ink/plate level (the contour steps pixel by pixel along a slanted edge), and a robust fit
-  // again (a line crossing the edge pulls single points away).
+  // ink/plate level (the contour steps pixel by pixel along a slanted edge), and a fit again
+  // without outliers (a line crossing the edge pulls single points away).
   const int n = static_cast<int>(outline.size());
   lines_.resize(kHCorners);
   for (int k = 0; k < kHCorners; ++k) {
@@ -451,7 +474,7 @@ void HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
       }
     }
     if (edge_subpixel_.size() >= 3)
-      cv::fitLine(edge_subpixel_, lines_[k], cv::DIST_HUBER, 0, 0.01, 0.01);
+      fitEdgeLine(edge_subpixel_, &lines_[k]);
   }
   corners_.resize(kHCorners);
   for (int k = 0; k < kHCorners; ++k) {

@@ -34,6 +34,7 @@ HSignDetectorParams loadParams(ros::NodeHandle& nh) {
   nh.param("min_aspect", s.min_aspect, s.min_aspect);
   nh.param("max_aspect", s.max_aspect, s.max_aspect);
   nh.param("max_shape_residual", s.max_residual, s.max_residual);
+  nh.param("corner_noise_px", s.corner_noise_px, s.corner_noise_px);
   std::string why;
   if (!p.isValid(&why))
     throw std::invalid_argument("h_sign_detector: parameter ~" + why);
@@ -83,6 +84,7 @@ HSignDetectorParams HSignDetectorRos::paramsFromConfig(const HSignDetectorConfig
   p.shape.min_aspect = c.min_aspect;
   p.shape.max_aspect = c.max_aspect;
   p.shape.max_residual = c.max_shape_residual;
+  p.shape.corner_noise_px = c.corner_noise_px;
   return p;
 }
 
