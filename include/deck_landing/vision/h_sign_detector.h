@@ -92,6 +92,10 @@ struct HPass {
   /// else none [px].
   int close_px = 0;
   bool close_first = false;  ///< the closing before the opening
+  /// Which image of a colour frame: luminance, or the smallest or largest of B, G, R (a white H
+  /// on a green, blue or orange pad stands out in the smallest: the pad's colour is dark in one
+  /// channel; a black H on a yellow one in the largest).
+  enum class Channel { kGray, kMinRgb, kMaxRgb } channel = Channel::kGray;
 };
 
 /// Applies `pass`'s opening and closing to `binary` in place, their sides times `scale`.
@@ -168,7 +172,11 @@ class HSignDetector {
   HSignDetectorParams params_;
   pad::LandingPad pad_;
   std::vector<cv::Point> reference_contour_;
-  double otsu_level_ = 0.0;  // the frame's Otsu level [gray]
+  const cv::Mat& channelImage(const cv::Mat& image, HPass::Channel channel);
+  double otsu_level_ = 0.0;    // Otsu's level of the current pass's image [gray]
+  double channel_otsu_[3] = {-1.0, -1.0, -1.0};  // of each channel image, < 0 before computed
+  cv::Mat min_rgb_, max_rgb_;  // the colour passes' images
+  std::vector<cv::Mat> planes_;
   int last_pass_count_ = 0;
 
   // Per-frame buffers, kept so that a frame allocates little once sizes settle.
@@ -179,7 +187,7 @@ class HSignDetector {
   std::vector<cv::Vec4i> hierarchy_;
   std::vector<cv::Point> hull_;
   std::vector<std::pair<double, int>> ranked_;  // (notch depth, contour index) of a pass
-  std::vector<std::pair<bool, cv::Rect>> examined_;  // (light, box) of candidates already seen
+  std::vector<std::pair<int, cv::Rect>> examined_;  // (image and polarity, box) already examined
   // The candidate being examined, in its region's (magnified) pixels.
   cv::Rect roi_;
   double roi_scale_ = 1.0;  // region pixels per image pixel

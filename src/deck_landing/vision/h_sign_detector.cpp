@@ -169,6 +169,9 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
   const int line_px = std::max(5, (std::min(size.width, size.height) / 60) | 1);
   const int denoise = params_.morph_kernel_px;
   list.push_back({Level::kConfigured, true, denoise});
+  using Channel = HPass::Channel;
+  list.push_back({Level::kOtsu, true, denoise, 0, false, Channel::kMinRgb});
+  list.push_back({Level::kOtsu, false, denoise, 0, false, Channel::kMaxRgb});
   list.push_back({Level::kLocalWide, false, 3});
   list.push_back({Level::kLocalWide, true, 3});
   // A line of the H's polarity joins it to its ring (an opening cuts it off), one of the other
@@ -231,26 +234,51 @@ bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
     throw std::invalid_argument("HSignDetector::detect: need a non-empty 8-bit BGR or gray image");
   *result = HSignResult();
-  // gray_ is only written by cvtColor; a gray input is read in place.
-  if (image.channels() == 3)
-    cv::cvtColor(image, gray_, cv::COLOR_BGR2GRAY);
-  const cv::Mat& gray = image.channels() == 3 ? gray_ : image;
-  // Otsu's level from every second pixel of every second row: the same level within a gray step
-  // or so, at a fraction of OpenCV's full-frame histogram time.
-  otsu_level_ = otsuLevel(gray, 2);
+  for (double& level : channel_otsu_)
+    level = -1.0;
   examined_.clear();
   last_pass_count_ = 0;
   double best_score = 1e18;
-  for (const HPass& pass : passes(gray.size())) {
+  for (const HPass& pass : passes(image.size())) {
+    if (pass.channel != HPass::Channel::kGray && image.channels() != 3)
+      continue;  // a gray frame has no colour
     ++last_pass_count_;
-    binarise(gray, pass);
+    const cv::Mat& source = channelImage(image, pass.channel);
+    // Otsu's level from every second pixel of every second row: the same level within a gray
+    // step or so, at a fraction of OpenCV's full-frame histogram time.
+    double& level = channel_otsu_[static_cast<int>(pass.channel)];
+    if (level < 0.0)
+      level = otsuLevel(source, 2);
+    otsu_level_ = level;
+    binarise(source, pass);
     // Two levels: outer boundaries and their holes. An H inside a ring's hole is again an outer
     // boundary.
     cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-    if (searchPass(gray, pass, result, &best_score))
+    if (searchPass(source, pass, result, &best_score))
       break;  // the first pass to find an H ends the search
   }
   return result->found;
+}
+
+const cv::Mat& HSignDetector::channelImage(const cv::Mat& image, HPass::Channel channel) {
+  const bool computed = channel_otsu_[static_cast<int>(channel)] >= 0.0;
+  if (channel == HPass::Channel::kGray) {
+    if (image.channels() == 1)
+      return image;  // read in place
+    if (!computed)
+      cv::cvtColor(image, gray_, cv::COLOR_BGR2GRAY);
+    return gray_;
+  }
+  cv::Mat& out = channel == HPass::Channel::kMinRgb ? min_rgb_ : max_rgb_;
+  if (!computed) {
+    cv::split(image, planes_);
+    const auto pick = [&](const cv::Mat& a, const cv::Mat& b, cv::Mat& c) {
+      channel == HPass::Channel::kMinRgb ? cv::min(a, b, c) : cv::max(a, b, c);
+    };
+    pick(planes_[0], planes_[1], out);
+    pick(out, planes_[2], out);
+  }
+  return out;
 }
 
 bool HSignDetector::plausibleCandidate(int index, const cv::Size& size) const {
@@ -298,15 +326,16 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
   HSignResult candidate;
   bool found = false;
   for (const auto& [notch, i] : ranked_) {
-    // The same region, seen by an earlier pass of the same polarity, was examined already.
+    // The same region, seen by an earlier pass of the same image and polarity, was examined.
     const cv::Rect box = cv::boundingRect(contours_[i]);
+    const int key = static_cast<int>(pass.light) + 2 * static_cast<int>(pass.channel);
     bool seen = false;
-    for (const auto& [light, other] : examined_)
-      seen = seen || (light == pass.light &&
+    for (const auto& [other_key, other] : examined_)
+      seen = seen || (other_key == key &&
                       (box & other).area() > 0.8 * std::max(box.area(), other.area()));
     if (seen)
       continue;
-    examined_.push_back({pass.light, box});
+    examined_.push_back({key, box});
     if (!examineCandidate(gray, contours_[i], pass, &candidate))
       continue;
     const double score = candidate.shape.residual + priorScore(candidate.shape);
@@ -578,9 +607,11 @@ void HSignDetector::note(const HPass& pass, const std::string& what) const {
   if (!trace_)
     return;
   static const char* const kLevels[] = {"configured", "otsu", "local wide", "local narrow"};
+  static const char* const kChannels[] = {"gray", "min rgb", "max rgb"};
   char text[192];
-  std::snprintf(text, sizeof(text), "%s %s open %d close %d%s: candidate %d,%d %dx%d: ",
-                kLevels[static_cast<int>(pass.level)], pass.light ? "light" : "dark",
+  std::snprintf(text, sizeof(text), "%s %s %s open %d close %d%s: candidate %d,%d %dx%d: ",
+                kChannels[static_cast<int>(pass.channel)], kLevels[static_cast<int>(pass.level)],
+                pass.light ? "light" : "dark",
                 pass.open_px, pass.close_px, pass.close_first ? " (close first)" : "",
                 current_box_.x, current_box_.y, current_box_.width, current_box_.height);
   trace_(text + what);
