@@ -28,6 +28,11 @@ if(TARGET test_h_shape)
   target_link_libraries(test_h_shape deck_landing_vision)
 endif()
 
+deck_landing_core_gtest(test_detector_eval ${PROJECT_SOURCE_DIR}/test/vision/test_detector_eval.cpp)
+if(TARGET test_detector_eval)
+  target_link_libraries(test_detector_eval deck_landing_vision)
+endif()
+
 # The real photographs of ../shared/data/real-h-dev (beside the repository; skipped when absent).
 deck_landing_core_gtest(test_h_real_dev ${PROJECT_SOURCE_DIR}/test/vision/test_h_real_dev.cpp)
 if(TARGET test_h_real_dev)

@@ -182,6 +182,11 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
     list.push_back({Level::kOtsu, light, line_px, 0});
     list.push_back({Level::kOtsu, light, line_px, line_px, true});
   }
+  // A small H's gaps are narrower than that kernel: a thin line across it needs a 5 px one.
+  if (line_px > 5) {
+    for (const bool light : {false, true})
+      list.push_back({Level::kOtsu, light, 5, 5, true});
+  }
   list.push_back({Level::kLocalNarrow, false, 3});
   list.push_back({Level::kLocalNarrow, true, 3});
   return list;
