@@ -203,6 +203,7 @@ class HSignDetector {
   std::vector<cv::Point2f> ordered_;
   HPose pose_;
   HShape shape_;
+  HSignResult candidate_;  // the candidate being examined
 };
 
 }  // namespace vision

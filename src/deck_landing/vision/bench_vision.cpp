@@ -74,6 +74,32 @@ cv::Matx33d tagToPad(int size_px) {
   return cv::Matx33d(0.0, -s, kTagCentreM.x() + half * s, s, 0.0, kTagCentreM.y() - half * s, 0.0,
                      0.0, 1.0);
 }
+// The same bottom frames at 1920x1080 (bilinear): the H and the tag three times larger.
+struct Figures1080p {
+  double h_ms = 0.0, apriltag_ms = 0.0, h_found_fraction = 0.0;
+};
+Figures1080p bench1080p(const std::vector<cv::Mat>& frames, dv::HSignDetector* h_detector,
+                        apriltag_detector_t* apriltag) {
+  std::vector<double> h_ms, apriltag_ms;
+  int found_count = 0;
+  dv::HSignResult result;
+  cv::Mat large, gray;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    for (const cv::Mat& frame : frames) {
+      cv::resize(frame, large, cv::Size(1920, 1080), 0, 0, cv::INTER_LINEAR);
+      bool found = false;
+      h_ms.push_back(timeMs([&] { found = h_detector->detect(large, &result); }));
+      found_count += found && repeat == 0;
+      apriltag_ms.push_back(timeMs([&] {
+        cv::cvtColor(large, gray, cv::COLOR_BGR2GRAY);
+        image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step), gray.data};
+        apriltag_detections_destroy(apriltag_detector_detect(apriltag, &image));
+      }));
+    }
+  }
+  return {median(h_ms), median(apriltag_ms),
+          static_cast<double>(found_count) / static_cast<double>(frames.size())};
+}
 }  // namespace
 
 int main() {
@@ -163,23 +189,7 @@ int main() {
       led_found += found && led_result.pattern_matched && repeat == 0;
     }
   }
-  // The same bottom frames at 1920x1080 (bilinear): the H and the tag three times larger.
-  std::vector<double> h_1080p_ms, apriltag_1080p_ms;
-  int h_1080p_found = 0;
-  cv::Mat large;
-  for (int repeat = 0; repeat < 2; ++repeat) {
-    for (const cv::Mat& frame : bottom) {
-      cv::resize(frame, large, cv::Size(1920, 1080), 0, 0, cv::INTER_LINEAR);
-      bool found = false;
-      h_1080p_ms.push_back(timeMs([&] { found = h_detector.detect(large, &h_result); }));
-      h_1080p_found += found && repeat == 0;
-      apriltag_1080p_ms.push_back(timeMs([&] {
-        cv::cvtColor(large, gray, cv::COLOR_BGR2GRAY);
-        image_u8_t image{gray.cols, gray.rows, static_cast<int32_t>(gray.step), gray.data};
-        apriltag_detections_destroy(apriltag_detector_detect(apriltag, &image));
-      }));
-    }
-  }
+  const Figures1080p large = bench1080p(bottom, &h_detector, apriltag);
   apriltag_detector_destroy(apriltag);
   tag36h11_destroy(family);
 
@@ -188,10 +198,9 @@ int main() {
   const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
   const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
   printFigure("h_detect_ms", h, "ms", at_name, at, "<= 0.5");
-  const double h_1080p = median(h_1080p_ms), at_1080p = median(apriltag_1080p_ms);
-  printFigure("h_detect_ms_1080p", h_1080p, "ms", at_name + ", 1920x1080", at_1080p, "<= 5");
-  printFigure("bench_h_1080p_found_fraction", static_cast<double>(h_1080p_found) / kFrames,
-              "fraction", "-", 0.0, "-");
+  printFigure("h_detect_ms_1080p", large.h_ms, "ms", at_name + ", 1920x1080", large.apriltag_ms,
+              "<= 5");
+  printFigure("bench_h_1080p_found_fraction", large.h_found_fraction, "fraction", "-", 0.0, "-");
   printFigure("h_vs_apriltag", h / at, "ratio", at_name, 1.0, "<= 0.3");
   printFigure("h_vs_aruco", h / ar, "ratio", ar_name, 1.0, "-");
   printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");

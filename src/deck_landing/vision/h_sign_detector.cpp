@@ -238,7 +238,10 @@ void applyMorphology(const HPass& pass, double scale, cv::Mat* binary) {
 bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
     throw std::invalid_argument("HSignDetector::detect: need a non-empty 8-bit BGR or gray image");
-  *result = HSignResult();
+  result->found = false;
+  result->u_px = result->v_px = result->angle_rad = 0.0;
+  result->contour.clear();
+  result->corners.clear();
   for (double& level : channel_otsu_)
     level = -1.0;
   examined_.clear();
@@ -328,7 +331,6 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
   std::sort(ranked_.begin(), ranked_.end(), std::greater<>());
   if (ranked_.size() > static_cast<size_t>(kMaxCandidates))
     ranked_.resize(kMaxCandidates);
-  HSignResult candidate;
   bool found = false;
   for (const auto& [notch, i] : ranked_) {
     // The same region, seen by an earlier pass of the same image and polarity, was examined.
@@ -341,12 +343,12 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
     if (seen)
       continue;
     examined_.push_back({key, box});
-    if (!examineCandidate(gray, contours_[i], pass, &candidate))
+    if (!examineCandidate(gray, contours_[i], pass, &candidate_))
       continue;
-    const double score = candidate.shape.residual + priorScore(candidate.shape);
+    const double score = candidate_.shape.residual + priorScore(candidate_.shape);
     if (score < *best_score) {
       *best_score = score;
-      *best = candidate;
+      std::swap(*best, candidate_);  // the buffers change hands; nothing is copied
       found = true;
     }
     // A close fit of the configured pad's H ends the pass: the rest cannot do much better.
@@ -629,7 +631,9 @@ void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
   const auto toImage = [&](const cv::Point2d& p) {
     return cv::Point2d((p.x + 0.5) / s - 0.5 + roi_.x, (p.y + 0.5) / s - 0.5 + roi_.y);
   };
-  *result = HSignResult();
+  // Reset field by field: the vectors keep their capacity from frame to frame.
+  result->contour.clear();
+  result->corners.clear();
   result->found = true;
   const cv::Point2d centre = toImage(pose_.centre_px);
   result->u_px = centre.x;
