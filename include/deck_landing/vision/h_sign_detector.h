@@ -6,10 +6,11 @@
 // as a seam crosses the plate. Here, per frame:
 //   1. Binarisations (passes), the configured one first (the paper's fixed level, Otsu's level of
 //      the frame by default, or an adaptive one; dark H on a light plate, as the configured pad):
-//      when it finds no H, the same level for a light H on a dark pad, local-mean thresholds for
-//      uneven light, and Otsu's level with an opening and a closing that cut off thin lines
-//      crossing the pad or bridge the gaps they cut into the H. The first pass that finds an H ends
-//      the search, so the configured pad costs one pass.
+//      when it finds no H, the same level for a light H on a dark pad, Otsu's level of the
+//      smallest and of the largest of B, G, R (a white H on a green, blue or orange pad; a black
+//      one on yellow), local-mean thresholds for uneven light, and Otsu's level with an opening
+//      and a closing that cut off thin lines crossing the pad or bridge the gaps they cut into the
+//      H. The first pass that finds an H ends the search, so the configured pad costs one pass.
 //   2. Candidates: outer contours of a plausible size, clear of the image border (a cut H would be
 //      misplaced: it is not reported), without large holes, as solid as an H (no rectangle).
 //   3. Each candidate is re-extracted around itself at its own Otsu level (only ink and plate are
