@@ -590,7 +590,9 @@ bool HSignDetector::examineCorners(const HPass& pass, double level) {
   }
   ordered_ = inHOrder(corners_, start);
   std::string why;
-  if (!measureH(ordered_, &shape_) || !withinLimits(shape_, params_.shape, &why)) {
+  const bool measured = measureH(ordered_, &shape_);
+  shape_.size_px /= roi_scale_;  // the region is magnified; the corners' noise is the frame's
+  if (!measured || !withinLimits(shape_, params_.shape, &why)) {
     char numbers[160];
     std::snprintf(numbers, sizeof(numbers),
                   " (residual %.3f, bars %.3f %.3f, crossbar %.3f at %.3f, aspect %.2f)",
