@@ -1,14 +1,15 @@
 // detect_image: runs the H or the LED detector on image files and prints one JSON line per image:
 //   {"file": "...", "found": true, "u": 320.1, "v": 180.4, "angle": 0.12, "score": 0.05,
 //    "time_ms": 0.8}
-// Usage: detect_image --detector h|led [--reference H.png] [--mode pattern|paper] FILE_OR_DIR...
+// Usage: detect_image --detector h|led [--reference H.png] [--mode pattern|paper] [--explain]
+//        FILE_OR_DIR...
+// --explain (H only): one line per candidate on stderr, saying why it is no H.
 // A directory contributes its image files (png, jpg, jpeg, bmp, ppm, pgm, tif, tiff), sorted.
 // Exit status: 0 when every image was read, 1 when one could not be, 2 for a usage error.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,70 +19,34 @@
 
 #include "deck_landing/vision/h_sign_detector.h"
 #include "deck_landing/vision/led_detector.h"
+#include "tool_support.h"
 
-namespace fs = std::filesystem;
 namespace dv = deck_landing::vision;
+using deck_landing::vision::tools::jsonNumber;
+using deck_landing::vision::tools::jsonString;
 
 namespace {
 void usage() {
   std::fprintf(stderr,
                "usage: detect_image --detector h|led [--reference H_IMAGE] [--mode pattern|paper] "
-               "FILE_OR_DIR...\n"
+               "[--explain] FILE_OR_DIR...\n"
                "  prints one JSON line per image: file, found, u, v, angle, score, time_ms\n");
 }
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value))
-    return "null";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", value);
-  return text;
-}
-
-bool isImageFile(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".pgm", ".tif", ".tiff"})
-    if (ext == known)
-      return true;
-  return false;
-}
-
-std::string defaultReference() {
-  for (const char* dir : {DECK_LANDING_SOURCE_DATA_DIR, DECK_LANDING_INSTALL_DATA_DIR}) {
-    const fs::path candidate = fs::path(dir) / "h_reference.png";
-    if (fs::exists(candidate))
-      return candidate.string();
-  }
-  return (fs::path(DECK_LANDING_INSTALL_DATA_DIR) / "h_reference.png").string();
-}
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string detector_name, reference = defaultReference(), mode = "pattern";
+  std::string detector_name, mode = "pattern";
+  std::string reference = dv::tools::defaultReference(DECK_LANDING_SOURCE_DATA_DIR,
+                                                      DECK_LANDING_INSTALL_DATA_DIR);
   std::vector<std::string> inputs;
+  bool explain = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "--detector" || arg == "--reference" || arg == "--mode") && i + 1 < argc) {
       (arg == "--detector" ? detector_name : arg == "--reference" ? reference : mode) = argv[++i];
+    } else if (arg == "--explain") {
+      explain = true;
     } else if (arg == "-h" || arg == "--help") {
       usage();
       return 0;
@@ -104,6 +69,9 @@ int main(int argc, char** argv) {
   try {
     if (detector_name == "h") {
       h_detector = std::make_unique<dv::HSignDetector>(reference);
+      if (explain)
+        h_detector->setTrace(
+            [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); });
     } else {
       dv::LedDetectorParams params;
       params.mode = mode == "paper" ? dv::LedMode::kPaper : dv::LedMode::kPattern;
@@ -114,20 +82,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::vector<std::string> files;
-  for (const std::string& input : inputs) {
-    std::error_code error;
-    if (fs::is_directory(input, error)) {
-      std::vector<std::string> found;
-      for (const fs::directory_entry& entry : fs::directory_iterator(input, error))
-        if (entry.is_regular_file() && isImageFile(entry.path()))
-          found.push_back(entry.path().string());
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else {
-      files.push_back(input);
-    }
-  }
+  const std::vector<std::string> files = dv::tools::imageFiles(inputs);
 
   int status = 0;
   dv::HSignResult h_result;
@@ -140,6 +95,8 @@ int main(int argc, char** argv) {
       status = 1;
       continue;
     }
+    if (explain)
+      std::fprintf(stderr, "%s:\n", file.c_str());
     const auto start = std::chrono::steady_clock::now();
     bool found = false;
     double u = 0.0, v = 0.0, angle = NAN, score = 0.0;
