@@ -14,7 +14,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       impl_ = std::make_unique<SimulatorRos>(getNodeHandle(), getPrivateNodeHandle());
-    } catch (const std::invalid_argument& error) {
+    } catch (const std::exception& error) {
       NODELET_FATAL("%s", error.what());
       throw;
     }

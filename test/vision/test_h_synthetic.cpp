@@ -2,7 +2,8 @@
 // surround, light, blur, noise, JPEG, lines across the plate, up to 40 degrees off nadir, 320x240
 // to 1280x720), generated here from a seed. Issue 13's bars: >= 98% of the H's found (centre
 // within max(8 px, a quarter of the H's height)), centre error median <= 1 px and 95th percentile
-// <= 3 px, no detection on the negatives (E F T I U N X A L K, serif I, +, rectangles, markings).
+// <= 3 px (not reached yet: see kReached*), no detection on the negatives (E F T I U N X A L K,
+// serif I, +, rectangles, markings).
 #include <cmath>
 #include <cstdio>
 #include <string>

@@ -30,6 +30,7 @@
 #include <boost/make_shared.hpp>
 #include <boost/thread/recursive_mutex.hpp>
 
+#include "deck_landing/ros/callback_guard.h"
 #include "deck_landing/vision/ros_image.h"
 
 namespace deck_landing {
@@ -86,8 +87,16 @@ class DetectorRos {
     reconfigure_->setCallback(boost::bind(&DetectorRos::onReconfigure, this,
                                           boost::placeholders::_1, boost::placeholders::_2));
     if (!camera_info_topic.empty())
-      info_sub_ = nh_.subscribe(camera_info_topic, 5, &DetectorRos::onCameraInfo, this);
-    image_sub_ = transport_.subscribe(image_topic, 1, &DetectorRos::onImage, this);
+      info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>(
+          camera_info_topic, 5, [this](const sensor_msgs::CameraInfoConstPtr& info) {
+            guard_.run("camera_info", [&] { onCameraInfo(info); });
+          });
+    // Inside guard_: an exception is counted and logged, never the end of the nodelet manager.
+    image_sub_ = transport_.subscribe(
+        image_topic, 1, boost::function<void(const sensor_msgs::ImageConstPtr&)>(
+                            [this](const sensor_msgs::ImageConstPtr& image) {
+                              guard_.run("image", [&] { onImage(image); });
+                            }));
   }
 
   /// The image size frames must have now [px] (0: any): camera_info's once one came.
@@ -186,6 +195,7 @@ class DetectorRos {
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
   std::string name_;
+  CallbackGuard guard_{"detector"};
   int width_px_ = 640;
   int height_px_ = 360;
   std::mutex detector_mutex_;  // the image and the reconfigure callbacks may run in two threads
