@@ -323,8 +323,14 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
 void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   if (!sim_->takeoff()) {
-    ROS_WARN_THROTTLE(1.0, "simulator: takeoff ignored in mode '%s'",
-                      flightModeName(sim_->flightMode()));
+    const FlightMode mode = sim_->flightMode();
+    // The mission repeats takeoff until it sees the drone airborne: one that comes while the drone
+    // is already taking off or flying is satisfied, not refused.
+    if (mode == FlightMode::kTakingOff || mode == FlightMode::kFlying) {
+      ROS_DEBUG_THROTTLE(1.0, "simulator: takeoff repeated in mode '%s'", flightModeName(mode));
+    } else {
+      ROS_WARN_THROTTLE(1.0, "simulator: takeoff ignored in mode '%s'", flightModeName(mode));
+    }
   } else {
     ROS_INFO_THROTTLE(1.0, "simulator: takeoff");  // any sender can repeat it at any rate
   }
@@ -333,8 +339,13 @@ void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
 void SimulatorRos::onLand(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   if (!sim_->land()) {
-    ROS_WARN_THROTTLE(1.0, "simulator: land ignored in mode '%s'",
-                      flightModeName(sim_->flightMode()));
+    const FlightMode mode = sim_->flightMode();
+    // Likewise land, repeated every land_repeat_s until touchdown.
+    if (mode == FlightMode::kLanding || mode == FlightMode::kLanded) {
+      ROS_DEBUG_THROTTLE(1.0, "simulator: land repeated in mode '%s'", flightModeName(mode));
+    } else {
+      ROS_WARN_THROTTLE(1.0, "simulator: land ignored in mode '%s'", flightModeName(mode));
+    }
   } else {
     ROS_INFO_THROTTLE(1.0, "simulator: land");
   }
