@@ -83,6 +83,11 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 endif()
 
+# The repository itself: the workspace's src/deck_landing is a folder of links to its entries
+# (scripts/build), so data beside the repository (../shared) is found from the real path.
+get_filename_component(DECK_LANDING_PACKAGE_XML "${PROJECT_SOURCE_DIR}/package.xml" REALPATH)
+get_filename_component(DECK_LANDING_REPOSITORY_DIR "${DECK_LANDING_PACKAGE_XML}" DIRECTORY)
+
 # The parts of the package. Each adds its libraries, nodelets, executables and tests.
 add_subdirectory(src/deck_landing/geometry)
 add_subdirectory(src/deck_landing/pad)

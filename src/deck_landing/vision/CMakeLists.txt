@@ -39,7 +39,7 @@ if(TARGET test_h_real_dev)
   target_link_libraries(test_h_real_dev deck_landing_vision)
   target_compile_definitions(test_h_real_dev PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-    DECK_LANDING_REAL_H_DEV_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real-h-dev")
+    DECK_LANDING_REAL_H_DEV_DIR="${DECK_LANDING_REPOSITORY_DIR}/../shared/data/real-h-dev")
 endif()
 
 # The hard synthetic set, drawn by a generator of its own (test/vision/h_scene_generator.h).
