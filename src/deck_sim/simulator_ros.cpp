@@ -217,15 +217,17 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     hold_publishers_.push_back(holdable[index]);
   // Every input callback runs inside guard_: an exception is counted and logged, never the end of
   // the nodelet manager.
-  cmd_sub_ = subscribeGuarded<deck_landing::AttitudeCommand, &SimulatorRos::onCommand>(
-      "cmd", 10, ros::TransportHints().tcpNoDelay());
-  takeoff_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onTakeoff>("takeoff", 5);
-  land_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onLand>("land", 5);
-  reset_sub_ = subscribeGuarded<std_msgs::Empty, &SimulatorRos::onReset>("reset", 5);
+  cmd_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "cmd", 10, &SimulatorRos::onCommand, this,
+                                            ros::TransportHints().tcpNoDelay());
+  takeoff_sub_ =
+      deck_landing::subscribeGuarded(nh_, guard_, "takeoff", 5, &SimulatorRos::onTakeoff, this);
+  land_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "land", 5, &SimulatorRos::onLand, this);
+  reset_sub_ =
+      deck_landing::subscribeGuarded(nh_, guard_, "reset", 5, &SimulatorRos::onReset, this);
   // On the same (single-threaded) queue as cmd: a switch published before a command is in effect
   // when that command answers the tick, so a lockstep run does not depend on thread timing.
-  channel_sub_ = subscribeGuarded<deck_landing::CameraChannel, &SimulatorRos::onCameraChannel>(
-      "camera_channel", 5);
+  channel_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "camera_channel", 5,
+                                                &SimulatorRos::onCameraChannel, this);
   publishStatic();
   std_msgs::UInt64 zero;
   rejected_pub_.publish(zero);
@@ -269,16 +271,6 @@ void SimulatorRos::publishStatic() {
     transforms.push_back(t);
   }
   static_tf_.sendTransform(transforms);
-}
-
-template <typename Message, void (SimulatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
-ros::Subscriber SimulatorRos::subscribeGuarded(const std::string& topic, std::uint32_t queue_size,
-                                               const ros::TransportHints& hints) {
-  const std::function<void(const boost::shared_ptr<const Message>&)> callback =
-      [this, topic](const boost::shared_ptr<const Message>& msg) {
-        guard_.run(topic.c_str(), [&] { (this->*Handler)(msg); });
-      };
-  return nh_.subscribe<Message>(topic, queue_size, callback, ros::VoidConstPtr(), hints);
 }
 
 void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg) {

@@ -84,11 +84,6 @@ class EstimatorRos {
   void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
-  /// Subscribes `Handler` run inside guard_.
-  template <typename Message,
-            void (EstimatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
-  ros::Subscriber subscribeGuarded(ros::NodeHandle& nh, const std::string& topic,
-                                   std::uint32_t queue_size, const ros::TransportHints& hints);
   static void publishCount(ros::Publisher& publisher, std::uint64_t count);
   /// False for a stamp more than max_clock_lead_s ahead of this node's clock.
   bool stampUsable(const ros::Time& stamp) const;

@@ -6,10 +6,13 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <string>
 #include <utility>
 
 #include <ros/console.h>
+#include <ros/node_handle.h>
+#include <boost/shared_ptr.hpp>
 
 namespace deck_landing {
 
@@ -50,5 +53,22 @@ class CallbackGuard {
   std::string node_;
   std::atomic<std::uint64_t> count_{0};
 };
+
+/// Subscribes `owner->*handler` run inside `guard`; `on_exception` (may be empty) is called after
+/// each exception it contained, e.g. to publish the count.
+template <typename Message, typename Owner>
+ros::Subscriber subscribeGuarded(ros::NodeHandle& nh, CallbackGuard& guard,
+                                 const std::string& topic, std::uint32_t queue_size,
+                                 void (Owner::*handler)(const boost::shared_ptr<const Message>&),
+                                 Owner* owner,
+                                 const ros::TransportHints& hints = ros::TransportHints(),
+                                 std::function<void()> on_exception = {}) {
+  const std::function<void(const boost::shared_ptr<const Message>&)> callback =
+      [&guard, topic, handler, owner, on_exception](const boost::shared_ptr<const Message>& msg) {
+        if (!guard.run(topic.c_str(), [&] { (owner->*handler)(msg); }) && on_exception)
+          on_exception();
+      };
+  return nh.subscribe<Message>(topic, queue_size, callback, ros::VoidConstPtr(), hints);
+}
 
 }  // namespace deck_landing

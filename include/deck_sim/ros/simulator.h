@@ -113,11 +113,6 @@ class SimulatorRos {
   std::uint64_t frames_rendered_ = 0;
   ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
       timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
-  /// Subscribes `Handler`, run inside guard_.
-  template <typename Message,
-            void (SimulatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
-  ros::Subscriber subscribeGuarded(const std::string& topic, std::uint32_t queue_size,
-                                   const ros::TransportHints& hints = ros::TransportHints());
   deck_landing::CallbackGuard guard_{"simulator"};
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_;
   tf2_ros::TransformBroadcaster tf_;

@@ -240,16 +240,22 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : gua
   // Every callback runs inside guard_: an exception is counted and reported, never the end of
   // the nodelet manager.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  imu_sub_ = subscribeGuarded<sensor_msgs::Imu, &EstimatorRos::onImu>(nh, "imu", 200, hints);
-  sonar_sub_ = subscribeGuarded<sensor_msgs::Range, &EstimatorRos::onSonar>(nh, "sonar", 20, hints);
-  led_sub_ =
-      subscribeGuarded<LedDetection, &EstimatorRos::onLed>(nh, "led_detection", 10, hints);
-  h_sub_ = subscribeGuarded<HSignDetection, &EstimatorRos::onH>(nh, "h_detection", 10, hints);
+  const auto countException = [this] { publishCount(exceptions_pub_, guard_.count()); };
+  imu_sub_ =
+      subscribeGuarded(nh, guard_, "imu", 200, &EstimatorRos::onImu, this, hints, countException);
+  sonar_sub_ = subscribeGuarded(nh, guard_, "sonar", 20, &EstimatorRos::onSonar, this, hints,
+                                countException);
+  led_sub_ = subscribeGuarded(nh, guard_, "led_detection", 10, &EstimatorRos::onLed, this, hints,
+                              countException);
+  h_sub_ = subscribeGuarded(nh, guard_, "h_detection", 10, &EstimatorRos::onH, this, hints,
+                            countException);
   if (params_.use_camera_info) {
-    front_info_sub_ = subscribeGuarded<sensor_msgs::CameraInfo, &EstimatorRos::onFrontInfo>(
-        nh, "front_camera/camera_info", 1, ros::TransportHints());
-    bottom_info_sub_ = subscribeGuarded<sensor_msgs::CameraInfo, &EstimatorRos::onBottomInfo>(
-        nh, "bottom_camera/camera_info", 1, ros::TransportHints());
+    front_info_sub_ =
+        subscribeGuarded(nh, guard_, "front_camera/camera_info", 1, &EstimatorRos::onFrontInfo,
+                         this, ros::TransportHints(), countException);
+    bottom_info_sub_ =
+        subscribeGuarded(nh, guard_, "bottom_camera/camera_info", 1, &EstimatorRos::onBottomInfo,
+                         this, ros::TransportHints(), countException);
   }
   // A timer in ROS time: under /clock it follows the simulator.
   if (!params_.publish_on_detections) {
@@ -259,18 +265,6 @@ EstimatorRos::EstimatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : gua
                                 publishCount(exceptions_pub_, guard_.count());
                             });
   }
-}
-
-template <typename Message, void (EstimatorRos::*Handler)(const boost::shared_ptr<const Message>&)>
-ros::Subscriber EstimatorRos::subscribeGuarded(ros::NodeHandle& nh, const std::string& topic,
-                                               std::uint32_t queue_size,
-                                               const ros::TransportHints& hints) {
-  const std::function<void(const boost::shared_ptr<const Message>&)> callback =
-      [this, topic](const boost::shared_ptr<const Message>& msg) {
-        if (!guard_.run(topic.c_str(), [&] { (this->*Handler)(msg); }))
-          publishCount(exceptions_pub_, guard_.count());
-      };
-  return nh.subscribe<Message>(topic, queue_size, callback, ros::VoidConstPtr(), hints);
 }
 
 void EstimatorRos::publishCount(ros::Publisher& publisher, std::uint64_t count) {
@@ -406,7 +400,8 @@ void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
   estimator_->setFrontCamera(camera);
   front_info_applied_ = true;
   ROS_INFO_THROTTLE(
-      5.0, "estimator: front camera from camera_info: %dx%d, fov %.1f x %.1f deg, centre (%.1f, %.1f)",
+      5.0,
+      "estimator: front camera from camera_info: %dx%d, fov %.1f x %.1f deg, centre (%.1f, %.1f)",
       camera.width_px, camera.height_px, camera.fov_u_rad * 180.0 / M_PI,
       camera.fov_v_rad * 180.0 / M_PI, camera.u0_px, camera.v0_px);
 }
@@ -442,8 +437,9 @@ void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
   }
   estimator_->setBottomCamera(camera);
   bottom_info_applied_ = true;
-  ROS_INFO_THROTTLE(5.0, "estimator: bottom camera from camera_info: %dx%d, k/f %.5f, centre (%.1f, %.1f)",
-           camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
+  ROS_INFO_THROTTLE(
+      5.0, "estimator: bottom camera from camera_info: %dx%d, k/f %.5f, centre (%.1f, %.1f)",
+      camera.width_px, camera.height_px, camera.k_over_f, camera.u0_px, camera.v0_px);
 }
 
 double EstimatorRos::inputClock(double stamp_s) {
@@ -499,8 +495,9 @@ void EstimatorRos::publishEstimate(double now_s, const ros::Time& stamp) {
     }
     ++implausible_outputs_;
     publishCount(implausible_pub_, implausible_outputs_);
-    ROS_ERROR_THROTTLE(5.0, "estimator: dropped an implausible estimate (%s); filters reset (%lu so far)",
-                       why.c_str(), static_cast<unsigned long>(implausible_outputs_));
+    ROS_ERROR_THROTTLE(
+        5.0, "estimator: dropped an implausible estimate (%s); filters reset (%lu so far)",
+        why.c_str(), static_cast<unsigned long>(implausible_outputs_));
   } else {
     // Shared: delivered in this process at once, in order (deck_sim's publish() says why).
     estimate_pub_.publish(boost::make_shared<StateEstimate>(msg));

@@ -106,22 +106,25 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 2000);
   // Every callback runs inside guard_: an exception is counted and reported, never the end of
   // the nodelet manager.
-  start_srv_ = private_nh_.advertiseService("start", &Mission::guardedService<&Mission::onStart>,
-                                            this);
-  abort_srv_ = private_nh_.advertiseService("abort", &Mission::guardedService<&Mission::onAbort>,
-                                            this);
-  reset_srv_ = private_nh_.advertiseService("reset", &Mission::guardedService<&Mission::onReset>,
-                                            this);
-  estimate_sub_ = nh_.subscribe<StateEstimate>(
-      "state_estimate", 10, [this](const StateEstimate::ConstPtr& m) { guarded("state_estimate", [&] { onEstimate(m); }); });
-  leds_sub_ = nh_.subscribe<LedDetection>(
-      "led_detection", 10, [this](const LedDetection::ConstPtr& m) { guarded("led_detection", [&] { onLeds(m); }); });
-  h_sub_ = nh_.subscribe<HSignDetection>(
-      "h_detection", 10, [this](const HSignDetection::ConstPtr& m) { guarded("h_detection", [&] { onH(m); }); });
-  watchdog_timer_ = nh_.createTimer(ros::Duration(1.0 / watchdog_rate_hz),
-                                    [this](const ros::TimerEvent& e) { guarded("watchdog", [&] { onWatchdog(e); }); });
-  status_timer_ = nh_.createTimer(ros::Duration(1.0 / status_rate_hz),
-                                  [this](const ros::TimerEvent& e) { guarded("status timer", [&] { onStatusTimer(e); }); });
+  start_srv_ =
+      private_nh_.advertiseService("start", &Mission::guardedService<&Mission::onStart>, this);
+  abort_srv_ =
+      private_nh_.advertiseService("abort", &Mission::guardedService<&Mission::onAbort>, this);
+  reset_srv_ =
+      private_nh_.advertiseService("reset", &Mission::guardedService<&Mission::onReset>, this);
+  const auto countException = [this] { publishExceptionCount(); };
+  estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &Mission::onEstimate, this,
+                                   ros::TransportHints(), countException);
+  leds_sub_ = subscribeGuarded(nh_, guard_, "led_detection", 10, &Mission::onLeds, this,
+                               ros::TransportHints(), countException);
+  h_sub_ = subscribeGuarded(nh_, guard_, "h_detection", 10, &Mission::onH, this,
+                            ros::TransportHints(), countException);
+  watchdog_timer_ = nh_.createTimer(
+      ros::Duration(1.0 / watchdog_rate_hz),
+      [this](const ros::TimerEvent& e) { guarded("watchdog", [&] { onWatchdog(e); }); });
+  status_timer_ = nh_.createTimer(
+      ros::Duration(1.0 / status_rate_hz),
+      [this](const ros::TimerEvent& e) { guarded("status timer", [&] { onStatusTimer(e); }); });
   publishExceptionCount();
   last_step_time_ = ros::Time::now();
   publishCamera(last_step_time_);
@@ -166,8 +169,7 @@ void Mission::publishExceptionCount() {
 }
 
 bool Mission::estimateStale(const ros::Time& now) const {
-  return !has_estimate_ ||
-         secondsBetween(now, estimate_stamp_) > machine_.params().stale_timeout_s;
+  return !has_estimate_ || secondsBetween(now, estimate_stamp_) > machine_.params().stale_timeout_s;
 }
 
 void Mission::rejectEstimate(const char* why, const ros::Time& now) {
@@ -175,8 +177,8 @@ void Mission::rejectEstimate(const char* why, const ros::Time& now) {
   std_msgs::UInt64 count;
   count.data = rejected_count_;
   rejected_pub_.publish(count);
-  ROS_WARN_THROTTLE(1.0, "mission: rejected a state estimate (%s): hover command (%lu so far)",
-                    why, static_cast<unsigned long>(rejected_count_));
+  ROS_WARN_THROTTLE(1.0, "mission: rejected a state estimate (%s): hover command (%lu so far)", why,
+                    static_cast<unsigned long>(rejected_count_));
   // Stamped at this node's clock: a hostile stamp never reaches a command.
   publishHover(now);
 }

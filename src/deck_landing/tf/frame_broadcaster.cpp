@@ -48,10 +48,8 @@ FrameBroadcaster::FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_n
            inertial_frame_.c_str(), h_centre[0], h_centre[1], h_centre[2]);
 
   rejected_pub_ = private_nh.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
-  estimate_sub_ = nh.subscribe<StateEstimate>(
-      "state_estimate", 10, [this](const StateEstimate::ConstPtr& estimate) {
-        guard_.run("state_estimate", [&] { onEstimate(estimate); });
-      });
+  estimate_sub_ =
+      subscribeGuarded(nh, guard_, "state_estimate", 10, &FrameBroadcaster::onEstimate, this);
 }
 
 void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
