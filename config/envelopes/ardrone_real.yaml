@@ -37,6 +37,8 @@ drone:
                                        # navdata ping (about 50 ms over Wi-Fi)
     latency_jitter_s: 0.02             # assumed: Wi-Fi's jitter
     rate_hz: 33.3                      # [sdk] AT*PCMD commands are sent every 30 ms
+    loss_hover_s: 2.0                  # assumed from the SDK's communication watchdog: without
+                                       # commands the drone falls back to its hover
 
 
 imu:

@@ -93,6 +93,9 @@ drone:                        # AR.Drone 2.0-like, indoor hull
     latency_s: 0.0                     # mean delay [s]
     latency_jitter_s: 0.0              # std of the delay (normal, cut at 0, order kept) [s]
     rate_hz: 0.0                       # the firmware takes the newest command this often; 0: at once [Hz]
+    loss_hover_s: 0.0                  # the firmware's watchdog: no command for this long (a link
+                                       # cut, a dead ground node) -> the all-zero command, held as
+                                       # hover; 0: the drone keeps its last command [s]
 
 cameras:
   front:                      # Sec. 4.1: axis 75 deg below x_B, rolled 90 deg
@@ -175,6 +178,20 @@ faults:
   occlusions: []                  # [{camera: front|bottom, start_s: t, duration_s: d}]: that camera's
                                   # frames captured in [t, t + d) of simulated time [s] show no pad
                                   # (plate, H and LEDs covered), still published at the camera's rate
+  sensor_faults: []               # [{sensor: S, mode: M, start_s: t, duration_s: d, ...}]: in
+                                  # [t, t + d) of simulated time the sensor S (imu | sonar |
+                                  # front_camera | bottom_camera) is M: off (publishes nothing),
+                                  # stuck (repeats its last reading, new stamps), garbage (NaN, inf,
+                                  # absurd values, noise images), delayed (each reading delay_s late,
+                                  # default 0.5 s), intermittent (on for on_fraction, default 0.5,
+                                  # of each period_s, default 1 s) (deck_sim/faults.h)
+  link_cuts: []                   # [{start_s: t, duration_s: d}]: the drone-ground link down both
+                                  # ways: no reading reaches the ground, no command the drone
+  clock_jumps: []                 # [{at_s: t, jump_s: j}]: /clock and every stamp step by j [s]
+                                  # (either sign) at simulated time t
+  node_restarts: []               # [{node: N, at_s: t, down_s: d}]: the ground nodelet N (estimator
+                                  # | h_sign_detector | led_detector | mission | frame_broadcaster)
+                                  # unloaded at t and loaded again at t + d (container:=true)
 
 render:
   background: floor               # floor | sea

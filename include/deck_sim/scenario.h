@@ -18,6 +18,7 @@
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_sim/deck_motion.h"
+#include "deck_sim/faults.h"
 #include "deck_sim/renderer.h"
 #include "deck_sim/sea_state.h"
 #include "deck_sim/sensors.h"
@@ -85,6 +86,10 @@ struct CommandLinkConfig {
   /// The firmware picks up the newest command that has arrived this many times a second (the
   /// others are superseded); 0: each command at once [Hz].
   double rate_hz = 0.0;
+  /// The firmware's communication watchdog: no command received for this long (a link cut, a dead
+  /// ground node), and the drone gets the all-zero command, which it holds as hover; 0: it keeps
+  /// the last command it got [s].
+  double loss_hover_s = 0.0;
 };
 
 enum class Camera : std::uint8_t { kFront, kBottom };
@@ -112,6 +117,10 @@ struct FaultConfig {
   double frame_time_jitter_s = 0.0;
   std::vector<RedLight> distractor_lights;  ///< red lights that are not the pad's
   std::vector<OcclusionWindow> occlusions;  ///< windows in which a camera sees no pad
+  std::vector<SensorFault> sensor_faults;   ///< off, stuck, garbage, delayed, intermittent
+  std::vector<LinkCut> link_cuts;           ///< the drone-ground link down both ways
+  std::vector<ClockJump> clock_jumps;       ///< the published clock stepping
+  std::vector<NodeRestart> node_restarts;   ///< a ground nodelet killed and loaded again
 };
 
 struct Scenario {

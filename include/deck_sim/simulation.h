@@ -38,42 +38,16 @@
 #include <opencv2/core.hpp>
 
 #include "deck_sim/deck_motion.h"
+#include "deck_sim/fault_injection.h"
 #include "deck_sim/render_queue.h"
 #include "deck_sim/renderer.h"
 #include "deck_sim/scenario.h"
+#include "deck_sim/sensor_outputs.h"
 #include "deck_sim/sensors.h"
 #include "deck_sim/wind.h"
 #include "deck_sim/world.h"
 
 namespace deck_sim {
-
-struct CameraFrame {
-  Camera camera = Camera::kFront;
-  double stamp_s = 0.0;        ///< capture time (what the image shows)
-  std::uint64_t sequence = 0;  ///< counts this camera's captured frames, dropped ones included
-  /// bgr8 640x360. Shares the simulator's buffer: valid until the buffer is reused, which happens
-  /// only once nobody else holds a reference (cv::Mat reference counting). Empty in an idle frame.
-  cv::Mat image;
-};
-
-struct TruthSample {
-  double stamp_s = 0.0;
-  DroneState drone;
-  DeckState deck;
-  FlightMode mode = FlightMode::kLanded;
-};
-
-/// Everything that fell due during one advance() call, in time order within each list.
-struct SensorOutputs {
-  std::vector<ImuSample> imu;
-  std::vector<SonarSample> sonar;
-  std::vector<CameraFrame> frames;  ///< rendered frames of the active cameras
-  /// Ticks of inactive cameras: what a frame would have been (camera, stamp, sequence; delayed
-  /// and dropped like a frame), without an image. Nothing was rendered or drawn for them.
-  std::vector<CameraFrame> idle_frames;
-  std::vector<TruthSample> truth;
-  void clear();
-};
 
 struct SimulationCounters {
   std::uint64_t physics_steps = 0;
@@ -83,6 +57,9 @@ struct SimulationCounters {
   std::uint64_t frames_occluded = 0;    ///< rendered without the pad (faults.occlusions)
   std::uint64_t commands_rejected = 0;  ///< NaN or inf in a channel
   std::uint64_t commands_clamped = 0;   ///< beyond a saturation
+  std::uint64_t commands_lost = 0;      ///< sent during a link cut (faults.link_cuts)
+  /// Times the firmware's watchdog (drone.command_link.loss_hover_s) set the hover command.
+  std::uint64_t link_loss_hovers = 0;
   std::uint64_t gusts = 0;
 };
 
@@ -105,7 +82,8 @@ class Simulation {
   double cameraPeriodS() const { return camera_divider_ * physics_step_s_; }
   int stepsPerCameraFrame() const { return camera_divider_; }
 
-  /// The four channels (clamped to the saturations; NaN/inf rejected). Counted in counters().
+  /// The four channels (clamped to the saturations; NaN/inf rejected; lost during a link cut).
+  /// Counted in counters().
   /// With a drone.command_link, the command reaches the drone after its delay and at the
   /// firmware's next command tick; the result is what the drone will make of it.
   CommandResult command(const AttitudeSetpoint& setpoint);
@@ -121,6 +99,11 @@ class Simulation {
   /// The initial conditions actually drawn.
   const DroneStart& start() const { return start_; }
   const SimulationCounters& counters() const { return counters_; }
+  const FaultCounters& faultCounters() const { return fault_injector_.counters(); }
+  /// How far the published clock is ahead of simulated time at `time_s` (faults.clock_jumps) [s].
+  double clockOffsetS(double time_s) const {
+    return clockOffsetAt(scenario_.faults.clock_jumps, time_s);
+  }
   /// The current wind, steady plus turbulence plus gust, in N [m/s].
   const Eigen::Vector3d& windMps() const { return wind_mps_; }
 
@@ -146,6 +129,12 @@ class Simulation {
   void updateWind();
   /// Hands the commands that have arrived (drone.command_link) to the drone.
   void deliverCommands();
+  /// The drone's command, remembering when one last reached it (the firmware's watchdog).
+  CommandResult setDroneCommand(const AttitudeSetpoint& setpoint);
+  /// The firmware's communication watchdog: hover once no command has come for loss_hover_s.
+  void watchCommandLink();
+  /// The physics steps of advanceSteps(), writing straight into `out`.
+  void stepInto(std::int64_t steps, SensorOutputs* out);
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);
   /// What the real camera sees now (its errors, the capture jitter, the exposure's motion), and
   /// the deck's pose at the moment it shows.
@@ -179,6 +168,10 @@ class Simulation {
   bool command_arrived_ = false;  // arrived_command_ waits for the firmware's tick
   AttitudeSetpoint arrived_command_;
   std::int64_t last_command_tick_ = -1;
+  std::int64_t last_command_reached_step_ = 0;  // the watchdog's: when a command last arrived
+  bool link_loss_hovering_ = false;             // the watchdog has set the hover command
+  FaultInjector fault_injector_;
+  SensorOutputs unfaulted_;  // one advance's readings before the fault injector (reused)
   std::shared_ptr<SceneTextures> textures_;
   std::unique_ptr<CameraRenderer> front_renderer_, bottom_renderer_;
 

@@ -81,6 +81,7 @@ enum class CommandResult {
   kClamped,    ///< a channel was beyond its saturation and was clamped; in effect
   kRejected,   ///< a channel was NaN or inf: ignored, and the drone hovers (zero set-points)
   kNotFlying,  ///< valid, stored, but only acts while flying (like ardrone's cmd_vel)
+  kLost,       ///< sent while the link was cut (faults.link_cuts): never reached the drone
 };
 
 /// ardrone_autonomy-like flight modes.

@@ -8,6 +8,7 @@ deck_landing_core_library(deck_sim_core
   render_queue.cpp
   scenario.cpp
   simulation.cpp
+  fault_injection.cpp
   wind.cpp
   sea_state.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -28,6 +29,7 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_ardrone.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_wind.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sensor_faults.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_fault_injection.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_camera_errors.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sea_state.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)

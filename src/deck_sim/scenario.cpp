@@ -145,6 +145,70 @@ class MapReader {
   std::set<std::string> keys_, read_;
 };
 
+// One of `names` (listed in `values`' order) as its enum value; the error lists the choices.
+template <typename Enum, std::size_t N>
+Enum readChoice(MapReader& m, const std::string& path, const char* key,
+                const char* const (&names)[N]) {
+  if (!m.has(key))
+    throw ScenarioError("scenario key '" + path + "." + key + "': missing");
+  std::string text;
+  m.text(key, &text);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (text == names[i])
+      return static_cast<Enum>(i);
+  }
+  std::string choices;
+  for (const char* name : names)
+    choices += std::string(choices.empty() ? "" : ", ") + name;
+  throw ScenarioError("scenario key '" + path + "." + key + "': '" + text + "' is not one of " +
+                      choices);
+}
+
+// faults.sensor_faults, link_cuts, clock_jumps and node_restarts (deck_sim/faults.h).
+void readFaultWindows(MapReader* m, FaultConfig* faults) {
+  if (m->has("sensor_faults")) {
+    faults->sensor_faults =
+        m->list<SensorFault>("sensor_faults", [](MapReader& f, const std::string& path) {
+          SensorFault fault;
+          fault.sensor = readChoice<FaultSensor>(f, path, "sensor", kFaultSensorNames);
+          fault.mode = readChoice<FaultMode>(f, path, "mode", kFaultModeNames);
+          f.number("start_s", &fault.start_s);
+          f.number("duration_s", &fault.duration_s);
+          f.number("delay_s", &fault.delay_s);
+          f.number("period_s", &fault.period_s);
+          f.number("on_fraction", &fault.on_fraction);
+          return fault;
+        });
+  }
+  if (m->has("link_cuts")) {
+    faults->link_cuts = m->list<LinkCut>("link_cuts", [](MapReader& c, const std::string&) {
+      LinkCut cut;
+      c.number("start_s", &cut.start_s);
+      c.number("duration_s", &cut.duration_s);
+      return cut;
+    });
+  }
+  if (m->has("clock_jumps")) {
+    faults->clock_jumps = m->list<ClockJump>("clock_jumps", [](MapReader& j, const std::string&) {
+      ClockJump jump;
+      j.number("at_s", &jump.at_s);
+      j.number("jump_s", &jump.jump_s);
+      return jump;
+    });
+  }
+  if (m->has("node_restarts")) {
+    faults->node_restarts =
+        m->list<NodeRestart>("node_restarts", [](MapReader& r, const std::string& path) {
+          NodeRestart restart;
+          restart.node = kRestartableNodes[readChoice<std::size_t>(r, path, "node",
+                                                                   kRestartableNodes)];
+          r.number("at_s", &restart.at_s);
+          r.number("down_s", &restart.down_s);
+          return restart;
+        });
+  }
+}
+
 std::vector<Sinusoid> readSinusoids(MapReader* parent, const std::string& name,
                                     const char* amplitude_key) {
   return parent->list<Sinusoid>(name, [&](MapReader& m, const std::string&) {
@@ -298,6 +362,7 @@ void parseInto(const YAML::Node& root, Scenario* s) {
       c.number("latency_s", &s->command_link.latency_s);
       c.number("latency_jitter_s", &s->command_link.latency_jitter_s);
       c.number("rate_hz", &s->command_link.rate_hz);
+      c.number("loss_hover_s", &s->command_link.loss_hover_s);
     });
   });
   top.section("cameras", [&](MapReader& m) {
@@ -401,6 +466,7 @@ void parseInto(const YAML::Node& root, Scenario* s) {
             return window;
           });
     }
+    readFaultWindows(&m, &s->faults);
   });
   top.section("render", [&](MapReader& m) {
     SceneParams& p = s->render;
@@ -459,6 +525,49 @@ const char* deckModelName(DeckModelType model) {
   }
   return "unknown";
 }
+
+namespace {
+
+void checkWindow(double start_s, double duration_s, const std::string& path) {
+  if (!(start_s >= 0.0))
+    throw ScenarioError("scenario key '" + path + ".start_s': must not be negative");
+  if (!(duration_s > 0.0))
+    throw ScenarioError("scenario key '" + path + ".duration_s': must be positive");
+}
+
+void validateFaultWindows(const FaultConfig& faults) {
+  for (std::size_t i = 0; i < faults.sensor_faults.size(); ++i) {
+    const SensorFault& f = faults.sensor_faults[i];
+    const std::string path = "faults.sensor_faults[" + std::to_string(i) + "]";
+    checkWindow(f.start_s, f.duration_s, path);
+    if (!(f.delay_s > 0.0 && f.delay_s <= 10.0))
+      throw ScenarioError("scenario key '" + path + ".delay_s': must lie in (0, 10] s");
+    if (!(f.period_s > 0.0))
+      throw ScenarioError("scenario key '" + path + ".period_s': must be positive");
+    if (!(f.on_fraction >= 0.0 && f.on_fraction < 1.0))
+      throw ScenarioError("scenario key '" + path + ".on_fraction': must lie in [0, 1)");
+  }
+  for (std::size_t i = 0; i < faults.link_cuts.size(); ++i) {
+    checkWindow(faults.link_cuts[i].start_s, faults.link_cuts[i].duration_s,
+                "faults.link_cuts[" + std::to_string(i) + "]");
+  }
+  for (std::size_t i = 0; i < faults.clock_jumps.size(); ++i) {
+    const std::string path = "faults.clock_jumps[" + std::to_string(i) + "]";
+    if (!(faults.clock_jumps[i].at_s >= 0.0))
+      throw ScenarioError("scenario key '" + path + ".at_s': must not be negative");
+    if (faults.clock_jumps[i].jump_s == 0.0 || std::abs(faults.clock_jumps[i].jump_s) > 3600.0)
+      throw ScenarioError("scenario key '" + path + ".jump_s': must be non-zero, at most 3600 s");
+  }
+  for (std::size_t i = 0; i < faults.node_restarts.size(); ++i) {
+    const std::string path = "faults.node_restarts[" + std::to_string(i) + "]";
+    if (!(faults.node_restarts[i].at_s >= 0.0))
+      throw ScenarioError("scenario key '" + path + ".at_s': must not be negative");
+    if (!(faults.node_restarts[i].down_s > 0.0 && faults.node_restarts[i].down_s <= 600.0))
+      throw ScenarioError("scenario key '" + path + ".down_s': must lie in (0, 600] s");
+  }
+}
+
+}  // namespace
 
 void Scenario::validate() const {
   std::string why;
@@ -542,6 +651,9 @@ void Scenario::validate() const {
     check(faults.occlusions[i].start_s >= 0.0, path + ".start_s", "must not be negative");
     check(faults.occlusions[i].duration_s > 0.0, path + ".duration_s", "must be positive");
   }
+  check(command_link.loss_hover_s >= 0.0 && command_link.loss_hover_s <= 60.0,
+        "drone.command_link.loss_hover_s", "must lie in [0, 60] s");
+  validateFaultWindows(faults);
   SceneParams scene = sceneParams();
   if (!scene.isValid(&why))
     checkStruct(false, "render", why);
@@ -714,6 +826,7 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "latency_s", s.command_link.latency_s);
       emit(&out, "latency_jitter_s", s.command_link.latency_jitter_s);
       emit(&out, "rate_hz", s.command_link.rate_hz);
+      emit(&out, "loss_hover_s", s.command_link.loss_hover_s);
     });
   });
   emitSection(&out, "cameras", [&] {
@@ -782,6 +895,28 @@ std::string scenarioToYaml(const Scenario& s) {
       emit(&out, "camera", window.camera == Camera::kFront ? "front" : "bottom");
       emit(&out, "start_s", window.start_s);
       emit(&out, "duration_s", window.duration_s);
+    });
+    emitList(&out, "sensor_faults", s.faults.sensor_faults, [&](const SensorFault& f) {
+      emit(&out, "sensor", faultSensorName(f.sensor));
+      emit(&out, "mode", faultModeName(f.mode));
+      emit(&out, "start_s", f.start_s);
+      emit(&out, "duration_s", f.duration_s);
+      emit(&out, "delay_s", f.delay_s);
+      emit(&out, "period_s", f.period_s);
+      emit(&out, "on_fraction", f.on_fraction);
+    });
+    emitList(&out, "link_cuts", s.faults.link_cuts, [&](const LinkCut& cut) {
+      emit(&out, "start_s", cut.start_s);
+      emit(&out, "duration_s", cut.duration_s);
+    });
+    emitList(&out, "clock_jumps", s.faults.clock_jumps, [&](const ClockJump& jump) {
+      emit(&out, "at_s", jump.at_s);
+      emit(&out, "jump_s", jump.jump_s);
+    });
+    emitList(&out, "node_restarts", s.faults.node_restarts, [&](const NodeRestart& restart) {
+      emit(&out, "node", restart.node);
+      emit(&out, "at_s", restart.at_s);
+      emit(&out, "down_s", restart.down_s);
     });
   });
   emitSection(&out, "render", [&] {

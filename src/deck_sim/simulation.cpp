@@ -72,7 +72,8 @@ Simulation::Simulation(const Scenario& scenario)
       rng_link_(stream(scenario.seed, 7)),
       rng_flow_(stream(scenario.seed, 8)),
       rng_turbulence_(stream(scenario.seed, 9)),
-      rng_imu_bias_(stream(scenario.seed, 10)) {
+      rng_imu_bias_(stream(scenario.seed, 10)),
+      fault_injector_(scenario.faults.sensor_faults, scenario.faults.link_cuts, scenario.seed) {
   scenario_.validate();
   physics_step_s_ = 1.0 / scenario_.physics_rate_hz;
   camera_divider_ = divider(scenario_.physics_rate_hz, scenario_.camera_rate_hz);
@@ -141,9 +142,13 @@ Simulation::Simulation(const Scenario& scenario)
 }
 
 CommandResult Simulation::command(const AttitudeSetpoint& setpoint) {
+  if (linkCutAt(scenario_.faults.link_cuts, timeS())) {
+    ++counters_.commands_lost;
+    return CommandResult::kLost;
+  }
   CommandResult result;
   if (immediate_commands_) {
-    result = world_->setCommand(setpoint);
+    result = setDroneCommand(setpoint);
   } else {
     result = world_->checkCommand(setpoint);
     const CommandLinkConfig& link = scenario_.command_link;
@@ -194,8 +199,24 @@ void Simulation::deliverCommands() {
       return;
     last_command_tick_ = tick;
   }
-  world_->setCommand(arrived_command_);
+  setDroneCommand(arrived_command_);
   command_arrived_ = false;
+}
+
+CommandResult Simulation::setDroneCommand(const AttitudeSetpoint& setpoint) {
+  last_command_reached_step_ = step_;
+  link_loss_hovering_ = false;
+  return world_->setCommand(setpoint);
+}
+
+void Simulation::watchCommandLink() {
+  const double timeout_s = scenario_.command_link.loss_hover_s;
+  if (timeout_s <= 0.0 || link_loss_hovering_ ||
+      static_cast<double>(step_ - last_command_reached_step_) * physics_step_s_ < timeout_s)
+    return;
+  world_->setCommand(AttitudeSetpoint());  // all zero: the firmware's hover
+  link_loss_hovering_ = true;
+  ++counters_.link_loss_hovers;
 }
 
 void Simulation::updateWind() {
@@ -365,10 +386,20 @@ void Simulation::emit(CameraFrame frame, SensorOutputs* out) {
 }
 
 void Simulation::advanceSteps(std::int64_t steps, SensorOutputs* out) {
+  if (!fault_injector_.active()) {
+    stepInto(steps, out);
+    return;
+  }
+  stepInto(steps, &unfaulted_);
+  fault_injector_.apply(timeS(), &unfaulted_, out);
+}
+
+void Simulation::stepInto(std::int64_t steps, SensorOutputs* out) {
   for (std::int64_t i = 0; i < steps; ++i) {
     updateWind();
     if (!immediate_commands_)
       deliverCommands();
+    watchCommandLink();
     if (scenario_.drone.hover_mode)
       world_->setFlowVelocityError(flow_->errorAt(timeS()));
     world_->step(physics_step_s_);

@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
@@ -35,9 +37,6 @@ std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::
   return value;
 }
 
-ros::Time stamp(double t_s) {
-  return ros::Time(t_s);
-}
 
 geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
@@ -474,9 +473,10 @@ void SimulatorRos::loop() {
       newest_frame_s = std::max(newest_frame_s, f.stamp_s);
     if (newest_frame_s >= 0.0) {
       std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = newest_frame_s;
+      last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
       answered_ = false;
     }
+    restartNodes(now_s);
     publish(out, now_s);
     if (rendered != frames_rendered_) {
       frames_rendered_ = rendered;
@@ -493,6 +493,41 @@ void SimulatorRos::loop() {
   }
 }
 
+ros::Time SimulatorRos::stampAt(double time_s) const {
+  // faults.clock_jumps: every stamp and /clock step together; ros::Time has no negative times.
+  return ros::Time(std::max(0.0, time_s + sim_->clockOffsetS(time_s)));
+}
+
+void SimulatorRos::restartNodes(double now_s) {
+  const std::vector<NodeRestart>& restarts = sim_->scenario().faults.node_restarts;
+  restarted_.resize(restarts.size(), 0);
+  for (std::size_t i = 0; i < restarts.size(); ++i) {
+    const NodeRestart& r = restarts[i];
+    if (restarted_[i] == 0 && now_s >= r.at_s) {
+      restarted_[i] = 1;
+      nodelet::NodeletUnload unload;
+      unload.request.name = nh_.resolveName(r.node);
+      const bool ok = ros::service::call(manager_ + "/unload_nodelet", unload) &&
+                      unload.response.success;
+      ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s, for %.2f s", i,
+               ok ? "killed" : "could not kill", unload.request.name.c_str(), now_s, r.down_s);
+    } else if (restarted_[i] == 1 && now_s >= r.at_s + r.down_s) {
+      restarted_[i] = 2;
+      nodelet::NodeletLoad load;
+      load.request.name = nh_.resolveName(r.node);
+      // The type the container loaded it as (launch/ground.launch, container:=true).
+      if (!ros::param::get(manager_ + "/nodelets/" + r.node, load.request.type)) {
+        ROS_ERROR("simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
+                  "container:=true)", i, manager_.c_str(), r.node.c_str());
+        continue;
+      }
+      const bool ok = ros::service::call(manager_ + "/load_nodelet", load) && load.response.success;
+      ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s", i,
+               ok ? "respawned" : "could not respawn", load.request.name.c_str(), now_s);
+    }
+  }
+}
+
 void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   // Every message of the loop goes out as a shared pointer: roscpp hands one to a subscriber in
   // this process at once, in publish order, while a message published by value waits in the poll
@@ -500,13 +535,13 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   // frame's detection before the IMU of its tick, and a lockstep run depended on thread timing).
   // The clock first, so that a node receiving a message stamped now_s already has that time.
   rosgraph_msgs::Clock clock;
-  clock.clock = stamp(now_s);
+  clock.clock = stampAt(now_s);
   clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
 
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (const TruthSample& truth : out.truth) {
     nav_msgs::Odometry odom;
-    odom.header.stamp = stamp(truth.stamp_s);
+    odom.header.stamp = stampAt(truth.stamp_s);
     odom.header.frame_id = inertial_frame_;
     odom.child_frame_id = body_truth_frame_;
     odom.pose.pose = toPose(truth.drone.pose);
@@ -547,7 +582,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   const Scenario& scenario = sim_->scenario();
   for (const ImuSample& s : out.imu) {
     sensor_msgs::Imu imu;
-    imu.header.stamp = stamp(s.stamp_s);
+    imu.header.stamp = stampAt(s.stamp_s);
     imu.header.frame_id = body_frame_;
     imu.orientation = toMsg(s.orientation_body_to_inertial);
     const double rp = std::max(1e-6, std::pow(scenario.imu.roll_pitch_noise_std_rad, 2));
@@ -566,7 +601,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   }
   for (const SonarSample& s : out.sonar) {
     sensor_msgs::Range range;
-    range.header.stamp = stamp(s.stamp_s);
+    range.header.stamp = stampAt(s.stamp_s);
     range.header.frame_id = sonar_frame_;
     range.radiation_type = sensor_msgs::Range::ULTRASOUND;
     range.field_of_view = scenario.sonar.field_of_view_rad;
@@ -580,7 +615,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     for (const CameraFrame& f : *frames) {
       const bool front = f.camera == Camera::kFront;
       std_msgs::Header header;
-      header.stamp = stamp(f.stamp_s);
+      header.stamp = stampAt(f.stamp_s);
       header.seq = static_cast<std::uint32_t>(f.sequence);
       header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
       // camera_info first: a node taking the camera model from it (the estimator) then has it

@@ -56,6 +56,11 @@ class SimulatorRos {
  private:
   void loop();
   void publish(const SensorOutputs& out, double now_s);
+  /// A simulated time as published: faults.clock_jumps added.
+  ros::Time stampAt(double time_s) const;
+  /// faults.node_restarts: unloads and reloads the ground nodelets that fall due by `now_s`,
+  /// through the nodelet manager's services (this process's: the simulator runs in it).
+  void restartNodes(double now_s);
   /// A message for `frame`'s pixels: one of the camera's pool that nobody holds any more (no
   /// in-process subscriber still has it), else a new one.
   sensor_msgs::ImagePtr imageMessage(const CameraFrame& frame);
@@ -93,6 +98,8 @@ class SimulatorRos {
   std::mutex tick_mutex_;
   std::condition_variable tick_cv_;
   double last_tick_s_ = -1.0;
+  std::string manager_ = ros::this_node::getName();  // the nodelet manager this runs in
+  std::vector<int> restarted_;  // per faults.node_restarts: 0 pending, 1 unloaded, 2 loaded again
   bool answered_ = true;
   bool was_commanded_ = false;  // cmd had a publisher at the last tick
   std::uint64_t lockstep_timeouts_ = 0;
