@@ -28,6 +28,7 @@ struct TruthSample {
   DroneState drone;
   DeckState deck;
   FlightMode mode = FlightMode::kLanded;
+  Surface contact = Surface::kNone;  ///< what the drone touches
 };
 
 /// Everything that fell due during one advance() call, in time order within each list.

@@ -87,8 +87,9 @@ class Simulation {
   /// With a drone.command_link, the command reaches the drone after its delay and at the
   /// firmware's next command tick; the result is what the drone will make of it.
   CommandResult command(const AttitudeSetpoint& setpoint);
-  bool takeoff() { return world_->takeoff(); }
-  bool land() { return world_->land(); }
+  /// Takeoff and land reach the drone over the link too: false (and counted) during a link cut.
+  bool takeoff() { return !commandLost() && world_->takeoff(); }
+  bool land() { return !commandLost() && world_->land(); }
   void toggleEmergency() { world_->toggleEmergency(); }
   FlightMode flightMode() const { return world_->mode(); }
 
@@ -133,6 +134,8 @@ class Simulation {
   CommandResult setDroneCommand(const AttitudeSetpoint& setpoint);
   /// The firmware's communication watchdog: hover once no command has come for loss_hover_s.
   void watchCommandLink();
+  /// True (and counted) when a command sent now is lost in a link cut.
+  bool commandLost();
   /// The physics steps of advanceSteps(), writing straight into `out`.
   void stepInto(std::int64_t steps, SensorOutputs* out);
   void captureFrame(Camera camera, bool dropped, SensorOutputs* out);

@@ -141,11 +141,16 @@ Simulation::Simulation(const Scenario& scenario)
   }
 }
 
+bool Simulation::commandLost() {
+  if (!linkCutAt(scenario_.faults.link_cuts, timeS()))
+    return false;
+  ++counters_.commands_lost;
+  return true;
+}
+
 CommandResult Simulation::command(const AttitudeSetpoint& setpoint) {
-  if (linkCutAt(scenario_.faults.link_cuts, timeS())) {
-    ++counters_.commands_lost;
+  if (commandLost())
     return CommandResult::kLost;
-  }
   CommandResult result;
   if (immediate_commands_) {
     result = setDroneCommand(setpoint);
@@ -414,6 +419,7 @@ void Simulation::stepInto(std::int64_t steps, SensorOutputs* out) {
       sample.drone = truth;
       sample.deck = world_->deckState();
       sample.mode = world_->mode();
+      sample.contact = world_->contact();
       out->truth.push_back(sample);
     }
     if (step_ % sonar_divider_ == 0)

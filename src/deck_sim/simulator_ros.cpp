@@ -6,10 +6,12 @@
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nodelet/NodeletLoad.h>
 #include <nodelet/NodeletUnload.h>
@@ -23,6 +25,8 @@
 #include <sensor_msgs/image_encodings.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
+
+#include <ros/topic_manager.h>
 
 #include "deck_landing/ros/message_checks.h"
 
@@ -204,6 +208,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
+  contact_pub_ = private_nh_.advertise<std_msgs::String>("contact", 1, true);
+  land_requests_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("land_requests", 20);
   timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
   active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
   rejected_channels_pub_ =
@@ -329,6 +335,17 @@ void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
 
 void SimulatorRos::onLand(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
+  // Where the drone truly was, relative to the H centre, when the mission asked to land: what
+  // the trial recorder's safety check needs, at the simulated time of the request.
+  geometry_msgs::PointStamped request;
+  request.header.stamp = stampAt(sim_->timeS());
+  request.header.frame_id = inertial_frame_;
+  const Eigen::Vector3d offset =
+      sim_->droneTruth().pose.translation() - sim_->deckTruth().pose.translation();
+  request.point.x = offset.x();
+  request.point.y = offset.y();
+  request.point.z = offset.z();
+  land_requests_pub_.publish(request);
   if (!sim_->land()) {
     const FlightMode mode = sim_->flightMode();
     // Likewise land, repeated every land_repeat_s until touchdown.
@@ -498,21 +515,43 @@ ros::Time SimulatorRos::stampAt(double time_s) const {
   return ros::Time(std::max(0.0, time_s + sim_->clockOffsetS(time_s)));
 }
 
+namespace {
+
+// The topics this process advertises, with their subscriber connections (in-process and remote).
+std::map<std::string, std::size_t> subscriberCounts() {
+  ros::V_string topics;
+  ros::TopicManager::instance()->getAdvertisedTopics(topics);
+  std::map<std::string, std::size_t> counts;
+  for (const std::string& topic : topics)
+    counts[topic] = ros::TopicManager::instance()->getNumSubscribers(topic);
+  return counts;
+}
+
+}  // namespace
+
 void SimulatorRos::restartNodes(double now_s) {
   const std::vector<NodeRestart>& restarts = sim_->scenario().faults.node_restarts;
-  restarted_.resize(restarts.size(), 0);
+  restarts_.resize(restarts.size());
   for (std::size_t i = 0; i < restarts.size(); ++i) {
     const NodeRestart& r = restarts[i];
-    if (restarted_[i] == 0 && now_s >= r.at_s) {
-      restarted_[i] = 1;
+    RestartState& state = restarts_[i];
+    if (state.stage == 0 && now_s >= r.at_s) {
+      state.stage = 1;
+      const std::map<std::string, std::size_t> before = subscriberCounts();
       nodelet::NodeletUnload unload;
       unload.request.name = nh_.resolveName(r.node);
       const bool ok = ros::service::call(manager_ + "/unload_nodelet", unload) &&
                       unload.response.success;
+      // The topics that went with it, and how many subscribers each had.
+      const std::map<std::string, std::size_t> after = subscriberCounts();
+      for (const auto& [topic, count] : before) {
+        if (!after.count(topic))
+          state.subscribers[topic] = count;
+      }
       ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s, for %.2f s", i,
                ok ? "killed" : "could not kill", unload.request.name.c_str(), now_s, r.down_s);
-    } else if (restarted_[i] == 1 && now_s >= r.at_s + r.down_s) {
-      restarted_[i] = 2;
+    } else if (state.stage == 1 && now_s >= r.at_s + r.down_s) {
+      state.stage = 2;
       nodelet::NodeletLoad load;
       load.request.name = nh_.resolveName(r.node);
       // The type the container loaded it as (launch/ground.launch, container:=true).
@@ -524,7 +563,30 @@ void SimulatorRos::restartNodes(double now_s) {
       const bool ok = ros::service::call(manager_ + "/load_nodelet", load) && load.response.success;
       ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s", i,
                ok ? "respawned" : "could not respawn", load.request.name.c_str(), now_s);
+      if (ok && lockstep_)
+        holdUntilResubscribed(state.subscribers);
     }
+  }
+}
+
+void SimulatorRos::holdUntilResubscribed(const std::map<std::string, std::size_t>& subscribers) {
+  // In lockstep the clock outruns a subscriber in another process reconnecting to the respawned
+  // node's topics (seen: a recorder without estimates for 6 simulated seconds, a few hundred
+  // wall milliseconds): hold it until every topic has its subscribers back, as at start-up.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+  auto resubscribed = [&] {
+    for (const auto& [topic, count] : subscribers) {
+      if (ros::TopicManager::instance()->getNumSubscribers(topic) < count)
+        return false;
+    }
+    return true;
+  };
+  while (!resubscribed() && !stop_ && ros::ok()) {
+    if (ros::WallTime::now() > deadline) {
+      ROS_WARN("simulator: a respawned node's subscribers did not all reconnect within 5 s");
+      return;
+    }
+    ros::WallDuration(0.005).sleep();
   }
 }
 
@@ -559,6 +621,14 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     deck.header = odom.header;
     deck.pose = toPose(truth.deck.pose);
     deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
+
+    if (static_cast<int>(truth.contact) != last_contact_) {
+      last_contact_ = static_cast<int>(truth.contact);
+      std_msgs::String contact;
+      static const char* const kNames[] = {"none", "floor", "deck"};
+      contact.data = kNames[last_contact_];
+      contact_pub_.publish(contact);
+    }
 
     geometry_msgs::TransformStamped t;
     t.header = odom.header;

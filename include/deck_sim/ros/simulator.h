@@ -23,6 +23,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -61,6 +62,8 @@ class SimulatorRos {
   /// faults.node_restarts: unloads and reloads the ground nodelets that fall due by `now_s`,
   /// through the nodelet manager's services (this process's: the simulator runs in it).
   void restartNodes(double now_s);
+  /// Lockstep: waits (wall time, at most 5 s) until each topic has as many subscribers as given.
+  void holdUntilResubscribed(const std::map<std::string, std::size_t>& subscribers);
   /// A message for `frame`'s pixels: one of the camera's pool that nobody holds any more (no
   /// in-process subscriber still has it), else a new one.
   sensor_msgs::ImagePtr imageMessage(const CameraFrame& frame);
@@ -99,7 +102,14 @@ class SimulatorRos {
   std::condition_variable tick_cv_;
   double last_tick_s_ = -1.0;
   std::string manager_ = ros::this_node::getName();  // the nodelet manager this runs in
-  std::vector<int> restarted_;  // per faults.node_restarts: 0 pending, 1 unloaded, 2 loaded again
+  struct RestartState {
+    int stage = 0;  // 0 pending, 1 unloaded, 2 loaded again
+    std::map<std::string, std::size_t> subscribers;  // its topics' subscribers before the kill
+  };
+  std::vector<RestartState> restarts_;  // per faults.node_restarts
+  ros::Publisher contact_pub_;  // ~contact: none, floor or deck, latched, on each change
+  ros::Publisher land_requests_pub_;  // ~land_requests: the drone relative to the H at each land
+  int last_contact_ = -1;  // the Surface last published on ~contact
   bool answered_ = true;
   bool was_commanded_ = false;  // cmd had a publisher at the last tick
   std::uint64_t lockstep_timeouts_ = 0;

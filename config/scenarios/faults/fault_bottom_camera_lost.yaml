@@ -1,0 +1,6 @@
+# Permanent: the bottom camera off from the descent over the H on (14 s) for good: no landing is
+# expected, only a safe end.
+include: base.yaml
+faults:
+  sensor_faults:
+    - {sensor: bottom_camera, mode: off, start_s: 14.0, duration_s: 1000.0}

@@ -1,0 +1,4 @@
+# Transient: the drone-ground link cut both ways for 3 s in the descent over the H.
+include: base.yaml
+faults:
+  link_cuts: [{start_s: 14.0, duration_s: 3.0}]

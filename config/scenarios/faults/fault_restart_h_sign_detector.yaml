@@ -1,0 +1,5 @@
+# Transient: the h_sign_detector nodelet killed in the descent over the H and respawned 1 s later, with none of
+# its state.
+include: base.yaml
+faults:
+  node_restarts: [{node: h_sign_detector, at_s: 14.0, down_s: 1.0}]
