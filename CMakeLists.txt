@@ -101,6 +101,7 @@ add_subdirectory(src/deck_landing/tools)
 add_subdirectory(test/closed_loop)
 if(CATKIN_ENABLE_TESTING)
   add_rostest(${PROJECT_SOURCE_DIR}/test/campaign/campaign.test)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/campaign/fault_matrix.test)
   # Hostile input at every input of the running mission (scripts/fuzz_inputs; `make fuzz` runs more).
   add_rostest(${PROJECT_SOURCE_DIR}/test/fuzz/fuzz.test)
   add_rostest(${PROJECT_SOURCE_DIR}/test/docs/doc_commands.test)

@@ -23,6 +23,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
 #include <sensor_msgs/image_encodings.h>
+#include <std_msgs/Header.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
 
@@ -208,7 +209,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
-  contact_pub_ = private_nh_.advertise<std_msgs::String>("contact", 1, true);
+  contact_pub_ = private_nh_.advertise<std_msgs::Header>("contact", 20, true);
   land_requests_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("land_requests", 20);
   timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
   active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
@@ -623,10 +624,12 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
 
     if (static_cast<int>(truth.contact) != last_contact_) {
+      // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
       last_contact_ = static_cast<int>(truth.contact);
-      std_msgs::String contact;
-      static const char* const kNames[] = {"none", "floor", "deck"};
-      contact.data = kNames[last_contact_];
+      static const char* const kSurfaces[] = {"none", "floor", "deck"};
+      std_msgs::Header contact;
+      contact.stamp = odom.header.stamp;
+      contact.frame_id = kSurfaces[last_contact_];
       contact_pub_.publish(contact);
     }
 

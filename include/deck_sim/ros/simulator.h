@@ -107,7 +107,9 @@ class SimulatorRos {
     std::map<std::string, std::size_t> subscribers;  // its topics' subscribers before the kill
   };
   std::vector<RestartState> restarts_;  // per faults.node_restarts
-  ros::Publisher contact_pub_;  // ~contact: none, floor or deck, latched, on each change
+  // ~contact (std_msgs/Header): at each change of what the drone touches, stamped, frame_id
+  // "none", "floor" or "deck"; latched.
+  ros::Publisher contact_pub_;
   ros::Publisher land_requests_pub_;  // ~land_requests: the drone relative to the H at each land
   int last_contact_ = -1;  // the Surface last published on ~contact
   bool answered_ = true;
