@@ -23,3 +23,5 @@ max_shape_residual: 0.1           # largest corner distance from the H model ove
 corner_noise_px: 1.0              # plus this over the H's size in the image (a small H's corners) [px]
 image_width: 0                    # until bottom_camera/camera_info gives the size, frames of another
 image_height: 0                   # size are bad input [px]; 0: any size. Then camera_info's size.
+reject_frozen_frames: true        # a frame with the previous frame's pixels under a new stamp (a
+                                  # stuck camera) is answered not found, counted on ~frozen_frames

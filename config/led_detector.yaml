@@ -15,3 +15,5 @@ min_range_m: 0.3                  # pattern: nearest plausible distance to the p
 max_range_m: 15.0                 # pattern: farthest plausible distance to the pad [m]
 image_width: 640                  # frames of another width are rejected as bad input [px]
 image_height: 360                 # frames of another height are rejected as bad input [px]
+reject_frozen_frames: true        # a frame with the previous frame's pixels under a new stamp (a
+                                  # stuck camera) is answered not found, counted on ~frozen_frames

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""rostest: the fault matrix (docs/hostile_input.md). The campaign runs one trial each of a
-transient fault (the link cut for 3 s in the descent) and a permanent one (the IMU lost): the first
-lands, the second ends safely in the air, neither does anything unsafe. The trial recorder's
+"""rostest: the fault matrix (docs/hostile_input.md). The campaign runs one trial each of two
+transient faults (the link cut for 3 s in the descent; the front camera stuck for 2 s in the
+approach, whose seed 1 went around three times and aborted before the detectors rejected frozen
+frames) and a permanent one (the IMU lost): the transient ones land, the permanent one ends
+safely in the air, none does anything unsafe. The trial recorder's
 safety check flags what it must on hand-made message sequences."""
 import importlib.machinery
 import importlib.util
@@ -99,13 +101,14 @@ class SafetyCheck(unittest.TestCase):
 
 class FaultMatrixQuick(SafetyCheck):
     """The campaign's fault experiments (and, inherited, the safety check's own tests)."""
-    TRANSIENT, PERMANENT = "fault_link_cut_3s", "fault_imu_lost"
+    TRANSIENT = ("fault_link_cut_3s", "fault_front_camera_stuck")
+    PERMANENT = "fault_imu_lost"
 
     @classmethod
     def setUpClass(cls):
         cls.out = tempfile.mkdtemp(prefix="fault_matrix_test_")
         cls.result = subprocess.run(
-            [sys.executable, CAMPAIGN, "--experiments", "%s,%s" % (cls.TRANSIENT, cls.PERMANENT),
+            [sys.executable, CAMPAIGN, "--experiments", ",".join(cls.TRANSIENT + (cls.PERMANENT,)),
              "--trials", "1", "--jobs", "2", "--out", cls.out],
             capture_output=True, text=True, timeout=600)
         with open(os.path.join(cls.out, "summary.json")) as f:
@@ -113,11 +116,12 @@ class FaultMatrixQuick(SafetyCheck):
 
     def test_the_transient_fault_lands_and_the_permanent_one_ends_safely(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr[-2000:])
-        transient, permanent = self.summary[self.TRANSIENT], self.summary[self.PERMANENT]
-        self.assertEqual(transient["successes"], 1, transient)
+        permanent = self.summary[self.PERMANENT]
+        for name in self.TRANSIENT:
+            self.assertEqual(self.summary[name]["successes"], 1, self.summary[name])
         self.assertEqual(permanent["successes"], 0, permanent)
-        for s in (transient, permanent):
-            self.assertEqual(s["unsafe_trials"], [], s)
+        for name in self.TRANSIENT + (self.PERMANENT,):
+            self.assertEqual(self.summary[name]["unsafe_trials"], [], self.summary[name])
         # Without the IMU the estimate goes stale: the mission holds the hover command in the air.
         (end_state,) = permanent["failure_end_states"]
         self.assertTrue(end_state.endswith("flying"), end_state)

@@ -47,7 +47,8 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["corner_noise_px"].as<double>(), d.shape.corner_noise_px);
   EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
   EXPECT_EQ(c["image_height"].as<int>(), 0);
-  EXPECT_EQ(keys(c).size(), 21u) << "a key without a check here";
+  EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());  // the wrapper's default (detector_ros.h)
+  EXPECT_EQ(keys(c).size(), 22u) << "a key without a check here";
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {
@@ -67,5 +68,6 @@ TEST(VisionConfig, LedDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["max_range_m"].as<double>(), d.max_range_m);
   EXPECT_EQ(c["image_width"].as<int>(), 640);
   EXPECT_EQ(c["image_height"].as<int>(), 360);
-  EXPECT_EQ(keys(c).size(), 14u) << "a key without a check here";
+  EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());
+  EXPECT_EQ(keys(c).size(), 15u) << "a key without a check here";
 }

@@ -3,7 +3,9 @@
 // a size or model change mid-stream; else ~image_width / ~image_height, 0 for any size), one
 // detection message for every frame, bad input (wrong
 // encodings, empty or odd images, frames OpenCV rejects) counted on ~bad_images with a throttled
-// warning and answered by a not-found detection, the lazy debug image, and dynamic_reconfigure of
+// warning and answered by a not-found detection, a frozen camera (~reject_frozen_frames, default
+// true: a frame with the previous frame's pixels under a new stamp, vision/frozen_frame.h) counted
+// on ~frozen_frames and answered likewise, the lazy debug image, and dynamic_reconfigure of
 // the detector's parameters. A wrapper derives from it, loads its parameters, builds its detector
 // and calls start(); the per-detector parts are the hooks below.
 //
@@ -31,6 +33,7 @@
 #include <boost/thread/recursive_mutex.hpp>
 
 #include "deck_landing/ros/callback_guard.h"
+#include "deck_landing/vision/frozen_frame.h"
 #include "deck_landing/vision/ros_image.h"
 
 namespace deck_landing {
@@ -80,6 +83,8 @@ class DetectorRos {
     // Deep: a lockstep run outpaces a subscriber over TCP (a trial's recorder).
     detection_pub_ = nh_.advertise<Detection>(detection_topic, 2000);
     bad_images_pub_ = private_nh_.advertise<std_msgs::UInt64>("bad_images", 1, true);
+    frozen_frames_pub_ = private_nh_.advertise<std_msgs::UInt64>("frozen_frames", 1, true);
+    private_nh_.param("reject_frozen_frames", reject_frozen_frames_, reject_frozen_frames_);
     debug_pub_ = transport_.advertise(detection_topic + "/debug_image", 1);
     // The server starts from the parameters loaded (same names) and may retune them later.
     reconfigure_ =
@@ -171,6 +176,24 @@ class DetectorRos {
       detection_pub_.publish(boost::make_shared<Detection>(detection));
       return;
     }
+    if (reject_frozen_frames_ &&
+        frozen_check_.frozen(image->data.data(), image->data.size(), static_cast<int>(image->height),
+                             static_cast<int>(image->width), image->header.stamp.toSec())) {
+      ++frozen_frames_;
+      std_msgs::UInt64 count;
+      count.data = frozen_frames_;
+      frozen_frames_pub_.publish(count);
+      ROS_WARN_THROTTLE(1.0,
+                        "%s: ignored a frozen frame: the previous frame's pixels under a new stamp "
+                        "(a stuck camera; %lu so far)",
+                        name_.c_str(), static_cast<unsigned long>(frozen_frames_));
+      {
+        std::lock_guard<std::mutex> lock(detector_mutex_);
+        fillRejected(detector_->params(), &detection);
+      }
+      detection_pub_.publish(boost::make_shared<Detection>(detection));
+      return;
+    }
     const cv::Mat frame = bgrView(*image, &rgb_buffer_);
     try {
       std::lock_guard<std::mutex> lock(detector_mutex_);
@@ -213,6 +236,10 @@ class DetectorRos {
   ros::Publisher detection_pub_;
   ros::Publisher bad_images_pub_;
   std::uint64_t bad_images_ = 0;
+  bool reject_frozen_frames_ = true;
+  FrozenFrameCheck frozen_check_;
+  ros::Publisher frozen_frames_pub_;
+  std::uint64_t frozen_frames_ = 0;
 
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;

@@ -24,6 +24,7 @@ if(TARGET test_h_sign_detector)
 endif()
 
 deck_landing_core_gtest(test_h_shape ${PROJECT_SOURCE_DIR}/test/vision/test_h_shape.cpp)
+deck_landing_core_gtest(test_frozen_frame ${PROJECT_SOURCE_DIR}/test/vision/test_frozen_frame.cpp)
 if(TARGET test_h_shape)
   target_link_libraries(test_h_shape deck_landing_vision)
 endif()
