@@ -48,25 +48,30 @@ class FaultInjector {
   enum class Verdict : std::uint8_t { kPass, kDrop, kStuck, kGarbage, kDelay };
   /// What happens to a reading of `sensor` stamped `time_s`; *delay_s is set for kDelay.
   Verdict verdict(FaultSensor sensor, double time_s, double* delay_s) const;
-  void applyImu(const std::vector<ImuSample>& fresh, std::vector<ImuSample>* out);
-  void applySonar(const std::vector<SonarSample>& fresh, std::vector<SonarSample>* out);
+  /// One sensor's readings: the last delivered (what it repeats when stuck) and the delayed ones
+  /// with the time each is released [s], in stamp order.
+  template <typename Sample>
+  struct Readings {
+    bool have_last = false;
+    Sample last;
+    std::deque<std::pair<double, Sample>> delayed;
+  };
+  template <typename Sample>
+  void applyReadings(FaultSensor sensor, const std::vector<Sample>& fresh,
+                     Readings<Sample>* readings, std::vector<Sample>* out);
   void applyFrame(CameraFrame frame, SensorOutputs* out);
   void releaseDue(double now_s, SensorOutputs* out);
-  ImuSample garbageImu(const ImuSample& real);
-  SonarSample garbageSonar(const SonarSample& real);
+  ImuSample garbage(const ImuSample& real);
+  SonarSample garbage(const SonarSample& real);
   cv::Mat garbageImage(const cv::Mat& like, std::mt19937_64* rng) const;
 
   std::vector<SensorFault> faults_;
   std::vector<LinkCut> cuts_;
   std::mt19937_64 rng_imu_, rng_sonar_, rng_front_, rng_bottom_;
-  // The last reading each sensor delivered: what it repeats when stuck.
-  bool have_imu_ = false, have_sonar_ = false;
-  ImuSample last_imu_;
-  SonarSample last_sonar_;
+  Readings<ImuSample> imu_;
+  Readings<SonarSample> sonar_;
+  // The cameras': the last image each delivered, the delayed frames of both (one video link).
   cv::Mat last_front_, last_bottom_;
-  // Delayed readings with the time each is released [s], in stamp order.
-  std::deque<std::pair<double, ImuSample>> delayed_imu_;
-  std::deque<std::pair<double, SonarSample>> delayed_sonar_;
   std::deque<std::pair<double, CameraFrame>> delayed_frames_;
   FaultCounters counters_;
 };

@@ -58,6 +58,15 @@ double garbageValue(std::mt19937_64* rng) {
   }
 }
 
+// Moves the readings released by `until_s` from `delayed` to `out`.
+template <typename Queue, typename Sample>
+void releaseReadings(double until_s, Queue* delayed, std::vector<Sample>* out) {
+  while (!delayed->empty() && delayed->front().first <= until_s) {
+    out->push_back(delayed->front().second);
+    delayed->pop_front();
+  }
+}
+
 // When a reading due at `due_s` leaves a queue whose readings keep their order [s].
 template <typename Queue>
 double releaseAfter(const Queue& queue, double due_s) {
@@ -104,8 +113,8 @@ FaultInjector::Verdict FaultInjector::verdict(FaultSensor sensor, double time_s,
 }
 
 void FaultInjector::apply(double now_s, SensorOutputs* fresh, SensorOutputs* out) {
-  applyImu(fresh->imu, &out->imu);
-  applySonar(fresh->sonar, &out->sonar);
+  applyReadings(FaultSensor::kImu, fresh->imu, &imu_, &out->imu);
+  applyReadings(FaultSensor::kSonar, fresh->sonar, &sonar_, &out->sonar);
   for (std::vector<CameraFrame>* frames : {&fresh->frames, &fresh->idle_frames}) {
     for (CameraFrame& frame : *frames)
       applyFrame(std::move(frame), out);
@@ -115,24 +124,26 @@ void FaultInjector::apply(double now_s, SensorOutputs* fresh, SensorOutputs* out
   releaseDue(now_s, out);
 }
 
-void FaultInjector::applyImu(const std::vector<ImuSample>& fresh, std::vector<ImuSample>* out) {
-  for (const ImuSample& sample : fresh) {
+template <typename Sample>
+void FaultInjector::applyReadings(FaultSensor sensor, const std::vector<Sample>& fresh,
+                                  Readings<Sample>* readings, std::vector<Sample>* out) {
+  for (const Sample& sample : fresh) {
     double delay_s = 0.0;
-    switch (verdict(FaultSensor::kImu, sample.stamp_s, &delay_s)) {
+    switch (verdict(sensor, sample.stamp_s, &delay_s)) {
       case Verdict::kPass:
-        last_imu_ = sample;
-        have_imu_ = true;
-        if (delayed_imu_.empty())
+        readings->last = sample;
+        readings->have_last = true;
+        if (readings->delayed.empty())
           out->push_back(sample);
         else  // one link: a reading never overtakes a delayed one
-          delayed_imu_.emplace_back(delayed_imu_.back().first, sample);
+          readings->delayed.emplace_back(readings->delayed.back().first, sample);
         break;
       case Verdict::kDrop:
         ++counters_.readings_suppressed;
         break;
       case Verdict::kStuck:
-        if (have_imu_) {
-          ImuSample stuck = last_imu_;
+        if (readings->have_last) {
+          Sample stuck = readings->last;
           stuck.stamp_s = sample.stamp_s;
           out->push_back(stuck);
           ++counters_.readings_stuck;
@@ -141,50 +152,12 @@ void FaultInjector::applyImu(const std::vector<ImuSample>& fresh, std::vector<Im
         }
         break;
       case Verdict::kGarbage:
-        out->push_back(garbageImu(sample));
+        out->push_back(garbage(sample));
         ++counters_.readings_garbage;
         break;
       case Verdict::kDelay:
-        delayed_imu_.emplace_back(releaseAfter(delayed_imu_, sample.stamp_s + delay_s), sample);
-        ++counters_.readings_delayed;
-        break;
-    }
-  }
-}
-
-void FaultInjector::applySonar(const std::vector<SonarSample>& fresh,
-                               std::vector<SonarSample>* out) {
-  for (const SonarSample& sample : fresh) {
-    double delay_s = 0.0;
-    switch (verdict(FaultSensor::kSonar, sample.stamp_s, &delay_s)) {
-      case Verdict::kPass:
-        last_sonar_ = sample;
-        have_sonar_ = true;
-        if (delayed_sonar_.empty())
-          out->push_back(sample);
-        else
-          delayed_sonar_.emplace_back(delayed_sonar_.back().first, sample);
-        break;
-      case Verdict::kDrop:
-        ++counters_.readings_suppressed;
-        break;
-      case Verdict::kStuck:
-        if (have_sonar_) {
-          SonarSample stuck = last_sonar_;
-          stuck.stamp_s = sample.stamp_s;
-          out->push_back(stuck);
-          ++counters_.readings_stuck;
-        } else {
-          ++counters_.readings_suppressed;
-        }
-        break;
-      case Verdict::kGarbage:
-        out->push_back(garbageSonar(sample));
-        ++counters_.readings_garbage;
-        break;
-      case Verdict::kDelay:
-        delayed_sonar_.emplace_back(releaseAfter(delayed_sonar_, sample.stamp_s + delay_s),
-                                    sample);
+        readings->delayed.emplace_back(releaseAfter(readings->delayed, sample.stamp_s + delay_s),
+                                       sample);
         ++counters_.readings_delayed;
         break;
     }
@@ -231,14 +204,8 @@ void FaultInjector::applyFrame(CameraFrame frame, SensorOutputs* out) {
 void FaultInjector::releaseDue(double now_s, SensorOutputs* out) {
   // A reading is due once the clock has reached its release time (within a physics step's rounding).
   constexpr double kEpsilonS = 1e-9;
-  while (!delayed_imu_.empty() && delayed_imu_.front().first <= now_s + kEpsilonS) {
-    out->imu.push_back(delayed_imu_.front().second);
-    delayed_imu_.pop_front();
-  }
-  while (!delayed_sonar_.empty() && delayed_sonar_.front().first <= now_s + kEpsilonS) {
-    out->sonar.push_back(delayed_sonar_.front().second);
-    delayed_sonar_.pop_front();
-  }
+  releaseReadings(now_s + kEpsilonS, &imu_.delayed, &out->imu);
+  releaseReadings(now_s + kEpsilonS, &sonar_.delayed, &out->sonar);
   while (!delayed_frames_.empty() && delayed_frames_.front().first <= now_s + kEpsilonS) {
     CameraFrame& frame = delayed_frames_.front().second;
     (frame.image.empty() ? out->idle_frames : out->frames).push_back(std::move(frame));
@@ -246,7 +213,7 @@ void FaultInjector::releaseDue(double now_s, SensorOutputs* out) {
   }
 }
 
-ImuSample FaultInjector::garbageImu(const ImuSample& real) {
+ImuSample FaultInjector::garbage(const ImuSample& real) {
   ImuSample garbage = real;
   std::mt19937_64& rng = rng_imu_;
   garbage.orientation_body_to_inertial = Eigen::Quaterniond(
@@ -261,7 +228,7 @@ ImuSample FaultInjector::garbageImu(const ImuSample& real) {
   return garbage;
 }
 
-SonarSample FaultInjector::garbageSonar(const SonarSample& real) {
+SonarSample FaultInjector::garbage(const SonarSample& real) {
   SonarSample garbage = real;
   garbage.range_m = garbageValue(&rng_sonar_);
   garbage.valid = false;
