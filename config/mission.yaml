@@ -40,6 +40,8 @@ takeoff_repeat_s: 1.0          # re-send takeoff this often until airborne [s]
 land_repeat_s: 1.0             # re-send land this often until touchdown [s]
 touchdown_height_m: 0.08       # after land: at or below this is touched down [m]
 touchdown_timeout_s: 5.0       # after land: landed by then at the latest [s]
+altitude_lost_timeout_s: 10.0  # in flight, no valid altitude this long (sonar or IMU lost) ->
+                               # aborted, hovering; longer than a 5 s link cut [s] (0: never)
 max_tilt_rad: 0.35             # every command's |roll| and |pitch| saturated to this [rad] (20 deg)
 max_yaw_rate_radps: 1.5        # and |yaw rate| to this [rad/s]
 max_vertical_speed_mps: 1.0    # and |vertical speed| to this [m/s]

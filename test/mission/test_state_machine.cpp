@@ -29,6 +29,7 @@ class Script {
   double estimate_lead_s = 0.0;  ///< the estimate stamped this far ahead of the time [s]
   double h_lead_s = 0.0;         ///< the H detection stamped this far ahead [s]
   double altitude_m = 0.0;
+  bool altitude_valid = true;  ///< false: the sonar has no reading (the estimate says so)
   bool approach_valid = false;
   bool position_valid = false;
   double offset_m = 0.0;
@@ -44,7 +45,7 @@ class Script {
     t += kDt;
     if (estimate_live) {
       input_.estimate.stamp_s = t + estimate_lead_s;
-      input_.estimate.altitude_valid = true;
+      input_.estimate.altitude_valid = altitude_valid;
       input_.estimate.altitude_m = altitude_m;
       input_.estimate.approach_valid = approach_valid;
       input_.estimate.position_valid = position_valid;
@@ -665,6 +666,37 @@ TEST(MissionStateMachine, StaleEstimateNeverCommitsNorClimbsOnOldAltitude) {
   c.estimate_live = false;
   c.altitude_m = 2.0;
   c.runFor(1.0, [&] { EXPECT_EQ(c.last.phase, Phase::kClimb); });
+}
+
+TEST(MissionStateMachine, AnAltitudeLostForGoodEndsInAHoverAndOutagesDoNot) {
+  const double timeout_s = params().altitude_lost_timeout_s;
+  Script s;
+  s.toLand();
+  // An outage shorter than the timeout, twice: the count starts again once the altitude is back.
+  for (int outage = 0; outage < 2; ++outage) {
+    s.altitude_valid = false;
+    s.runFor(timeout_s - 1.0, [&] { EXPECT_EQ(s.last.phase, Phase::kLand); });
+    s.altitude_valid = true;
+    s.runFor(0.5);
+  }
+  EXPECT_EQ(s.last.phase, Phase::kLand);
+  // The sonar lost for good: aborted, with the hover command, and never a land.
+  s.altitude_valid = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kAborted, timeout_s + 0.1));
+  EXPECT_EQ(s.last.reason, "altitude_lost");
+  s.runFor(2.0, [&] {
+    EXPECT_FALSE(s.last.send_land);
+    EXPECT_EQ(s.last.command.vertical_speed_mps, 0.0);
+    EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  });
+  // The IMU lost (no estimate at all) in the approach: the same end, counted from the estimate
+  // going stale.
+  Script a;
+  a.toApproach();
+  a.estimate_live = false;
+  ASSERT_TRUE(a.runUntilPhase(Phase::kAborted, params().stale_timeout_s + timeout_s + 0.1))
+      << dm::phaseName(a.last.phase) << " " << a.last.reason;
+  EXPECT_EQ(a.last.reason, "altitude_lost");
 }
 
 TEST(MissionStateMachine, AbortAndReset) {

@@ -27,6 +27,8 @@
 //   is never called on a garbage estimate.
 // - takeoff not airborne within takeoff_timeout_s, or the LEDs not found within
 //   search_timeout_s (> 0) -> aborted.
+// - no valid altitude for altitude_lost_timeout_s in flight (climb to go-around, not committed):
+//   the sonar or the IMU lost for good -> aborted ("altitude_lost"), hovering where it is.
 // - requests: start (idle only), abort (in flight -> aborted, hover where it is), reset (any
 //   phase -> idle, counters cleared).
 //
@@ -128,6 +130,10 @@ struct MissionParams {
   double land_repeat_s = 1.0;            ///< re-send land this often until touchdown [s]
   double touchdown_height_m = 0.08;      ///< after land: at or below this is touched down [m]
   double touchdown_timeout_s = 5.0;      ///< after land: touched down by then at the latest [s]
+  /// In flight (climb to go-around, before a commit), no valid altitude for this long (the sonar
+  /// or the IMU lost, the estimate stale) -> aborted ("altitude_lost"), hovering: longer than the
+  /// outages the mission rides out (a 5 s link cut) [s] (0: never).
+  double altitude_lost_timeout_s = 10.0;
   control::CommandLimits limits;         ///< every command sent is saturated to these
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
@@ -222,6 +228,9 @@ class MissionStateMachine {
   /// The estimate's altitude is valid and within the plausible range.
   bool altitudePlausible(const EstimateSample& estimate) const;
   double unseenFor(double last_seen_s, double time_s) const;
+  /// True once the altitude has been invalid for altitude_lost_timeout_s in the phases it is
+  /// watched in (climb to go-around, not committed); keeps the time it went.
+  bool altitudeLost(bool altitude_ok, double time_s);
   void goAroundOrSafeEnd(double time_s);
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
   bool inFlight() const;
@@ -253,6 +262,7 @@ class MissionStateMachine {
   double last_h_seen_s_ = -std::numeric_limits<double>::infinity();
   double settled_since_s_ = std::numeric_limits<double>::quiet_NaN();
   double at_altitude_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  double altitude_lost_since_s_ = std::numeric_limits<double>::quiet_NaN();  // NaN: it is valid
   double last_takeoff_sent_s_ = -std::numeric_limits<double>::infinity();
   double last_land_sent_s_ = -std::numeric_limits<double>::infinity();
   bool committed_ = false;

@@ -96,6 +96,7 @@ bool MissionParams::isValid(std::string* why) const {
     double value;
   } non_negative[] = {{"search_timeout_s", search_timeout_s},
                       {"hover_settle_s", hover_settle_s},
+                      {"altitude_lost_timeout_s", altitude_lost_timeout_s},
                       {"search_climb_step_m", search_climb_step_m}};
   for (const auto& field : non_negative) {
     if (!std::isfinite(field.value) || field.value < 0.0) {
@@ -162,6 +163,7 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("land_repeat_s", p.land_repeat_s);
   visit("touchdown_height_m", p.touchdown_height_m);
   visit("touchdown_timeout_s", p.touchdown_timeout_s);
+  visit("altitude_lost_timeout_s", p.altitude_lost_timeout_s);
   visit("max_tilt_rad", p.limits.max_tilt_rad);
   visit("max_yaw_rate_radps", p.limits.max_yaw_rate_radps);
   visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
@@ -262,6 +264,18 @@ double MissionStateMachine::unseenFor(double last_seen_s, double time_s) const {
   return time_s - std::max(last_seen_s, phase_entry_s_);
 }
 
+bool MissionStateMachine::altitudeLost(bool altitude_ok, double time_s) {
+  const bool watched = inFlight() && phase_ != Phase::kTakeoff && phase_ != Phase::kAborted &&
+                       !committed_ && params_.altitude_lost_timeout_s > 0.0;
+  if (!watched || altitude_ok) {
+    altitude_lost_since_s_ = kUnset;
+    return false;
+  }
+  if (std::isnan(altitude_lost_since_s_))
+    altitude_lost_since_s_ = time_s;
+  return time_s - altitude_lost_since_s_ >= params_.altitude_lost_timeout_s;
+}
+
 void MissionStateMachine::goAroundOrSafeEnd(double time_s) {
   if (go_arounds_ >= static_cast<unsigned>(params_.max_go_arounds)) {
     enter(Phase::kAborted, "go_around_limit", time_s);
@@ -279,6 +293,11 @@ void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh
   const bool below_commit = altitude_ok && altitude <= params_.commit_height_m;
   const double time_in_phase = t - phase_entry_s_;
   const bool h_fresh = fresh(in.h, t);
+
+  if (altitudeLost(altitude_ok, t)) {
+    enter(Phase::kAborted, "altitude_lost", t);  // hover: a landing in place needs the altitude
+    return;
+  }
 
   auto commit = [&](const std::string& reason) {
     committed_ = true;
