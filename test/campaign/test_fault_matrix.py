@@ -59,9 +59,12 @@ class SafetyCheck(unittest.TestCase):
         m.on_command(self.command(1.25, 0.1))  # 0.25 s: within stale_timeout_s + 0.1
         m.check_commands()
         self.assertEqual(m.events, [])
-        m.on_command(self.command(1.5, 0.1))   # 0.5 s after the newest estimate
+        m.on_command(self.command(1.5, 0.1))   # 0.5 s after the newest estimate...
+        m.on_estimate(self.estimate(1.6))     # ...which this process has seen go on after it
+        m.on_command(self.command(0.5, 0.1))   # before its first estimate: not judged
         m.check_commands()
         self.assertEqual(self.kinds(m), ["command_on_stale_estimate"])
+        self.assertEqual(m.unjudged_commands, 1)
 
     def test_non_finite_outputs_are_unsafe(self):
         m = self.monitor()
