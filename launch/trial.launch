@@ -14,6 +14,9 @@
   <!-- every nodelet in one nodelet_container process: no `nodelet load` process of its own, each
        registering with the master and following /clock -->
   <arg name="container" default="true"/>
+  <!-- > 0: the simulator's clock stops at this simulated time and the trial hangs (what
+       scripts/run_trial's clock watchdog is tested on) [s] -->
+  <arg name="duration" default="0.0"/>
 
   <include file="$(find deck_landing)/launch/sim_landing.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -23,6 +26,7 @@
     <arg name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <arg name="land" value="$(arg land)"/>
     <arg name="container" value="$(arg container)"/>
+    <arg name="duration" value="$(arg duration)"/>
     <!-- The recorder's truth, over TCP from a process of its own: an approach can be over before
          its subscription connects if the clock does not wait for it. -->
     <arg name="hold_until_subscribed" value="[ground_truth/drone, ground_truth/deck]"/>
