@@ -147,7 +147,8 @@ catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scri
   scripts/bench_campaign
   scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES scripts/deck_landing_metrics.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/deck_landing_metrics.py scripts/campaign_engine.py scripts/campaign_sweep.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml controller_plugins.xml

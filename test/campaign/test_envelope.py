@@ -1,0 +1,198 @@
+#!/usr/bin/env python3
+"""rostest: sweeps, the Dask engine and the hang watchdog of scripts/campaign.
+
+- Wilson's interval against published values (Newcombe 1998, Table I, method 3).
+- A 2x2 sweep (QUICK landings on the stationary deck, 2 seeds per level) on a LocalCluster of two
+  workers: summary.json equals what is recomputed here, independently, from the trial files; each
+  level's scenario file holds its values; --resume runs nothing again and gives the same summary.
+- A trial whose simulated clock stops (trial.launch duration:=1) is ended by the watchdog, run
+  once more, and counted as an infrastructure failure, not as a mission failure.
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+import rostest
+import yaml
+
+PKG_DIR = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
+CAMPAIGN = os.path.join(PKG_DIR, "scripts", "campaign")
+SCENARIOS = os.path.join(PKG_DIR, "config", "scenarios")
+sys.path.insert(0, os.path.join(PKG_DIR, "scripts"))
+import campaign_sweep  # noqa: E402
+
+LAND, LANDED = 6, 8
+Z = 1.959963984540054
+
+
+def rows(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def run_campaign(*args):
+    return subprocess.run([sys.executable, CAMPAIGN] + list(args), capture_output=True,
+                          text=True, timeout=900)
+
+
+class WilsonInterval(unittest.TestCase):
+    def test_published_values(self):
+        # Newcombe (1998), Statistics in Medicine 17:857, Table I, method 3 (score, no correction)
+        for successes, trials, lower, upper in ((81, 263, 0.2553, 0.3662),
+                                                (15, 148, 0.0624, 0.1605),
+                                                (0, 20, 0.0, 0.1611),
+                                                (1, 29, 0.0061, 0.1718)):
+            lo, hi = campaign_sweep.wilson_interval(successes, trials)
+            self.assertAlmostEqual(lo, lower, places=4, msg="%d/%d" % (successes, trials))
+            self.assertAlmostEqual(hi, upper, places=4, msg="%d/%d" % (successes, trials))
+
+    def test_trials_needed_for_a_95_percent_lower_bound(self):
+        n = campaign_sweep.trials_for_lower_bound(0.95)
+        self.assertEqual(n, 73)
+        self.assertGreaterEqual(campaign_sweep.wilson_interval(n, n)[0], 0.95)
+        self.assertLess(campaign_sweep.wilson_interval(n - 1, n - 1)[0], 0.95)
+        self.assertEqual(campaign_sweep.wilson_interval(0, 0), (None, None))
+
+
+class KeyPaths(unittest.TestCase):
+    def test_list_items_and_unknown_keys(self):
+        tree = campaign_sweep.full_scenario(os.path.join(SCENARIOS, "landing_moving.yaml"))
+        self.assertEqual(campaign_sweep.get_key(tree, "faults.latency_s"), 0.1)  # paper_lab's
+        campaign_sweep.set_key(tree, "wind.steady_mps[1]", 2.5)
+        self.assertEqual(tree["wind"]["steady_mps"], [0.0, 2.5, 0.0])
+        with self.assertRaisesRegex(KeyError, "stedy_mps"):
+            campaign_sweep.set_key(tree, "wind.stedy_mps[0]", 1.0)
+        with self.assertRaisesRegex(KeyError, r"\[3\]"):
+            campaign_sweep.get_key(tree, "wind.steady_mps[3]")
+        self.assertEqual(campaign_sweep.parse_sweep("initial.position_m=[0, 1, 2],[1,1,1]"),
+                         ("initial.position_m", [[0, 1, 2], [1, 1, 1]]))
+
+    def test_an_unknown_key_stops_the_campaign_naming_it(self):
+        result = run_campaign("--sweep", "wind.stedy_mps[0]=0,1", "--out", tempfile.mkdtemp())
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("stedy_mps", result.stderr)
+
+
+class Sweep2x2(unittest.TestCase):
+    KEYS = ("faults.latency_s", "initial.position_m[0]")
+
+    @classmethod
+    def setUpClass(cls):
+        cls.out = tempfile.mkdtemp(prefix="sweep_test_")
+        cls.args = ["--sweep", "faults.latency_s=0.05,0.15", "--sweep",
+                    "initial.position_m[0]=0,0.1", "--base",
+                    os.path.join(SCENARIOS, "landing_stationary.yaml"), "--trials", "2",
+                    "--seed", "3", "--jobs", "2", "--out", cls.out]
+        cls.result = run_campaign(*cls.args)
+        with open(os.path.join(cls.out, "summary.json")) as f:
+            cls.sweep = json.load(f)["sweep"]
+
+    def test_ran_on_two_workers_and_wrote_everything(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr[-3000:])
+        self.assertIn("[8/8]", self.result.stdout)
+        for name in ("report.md", "sweep_faults_latency_s.png",
+                     "sweep_initial_position_m_0_.png", "sweep_heatmap.png", "trials.jsonl"):
+            self.assertTrue(os.path.exists(os.path.join(self.out, name)), name)
+        self.assertIn("## Operating envelope", open(os.path.join(self.out, "report.md")).read())
+        trials = [json.loads(line) for line in open(os.path.join(self.out, "trials.jsonl"))]
+        self.assertEqual(len(trials), 8)
+        self.assertEqual(len({t["worker_pid"] for t in trials}), 2)  # two LocalCluster workers
+
+    def recompute_level(self, level_dir):
+        landed, errors, speeds, reasons = 0, [], [], {}
+        seeds = sorted(d for d in os.listdir(level_dir) if d.startswith("seed_"))
+        for seed_dir in seeds:
+            trial = os.path.join(level_dir, seed_dir)
+            outcome = json.load(open(os.path.join(trial, "trial.json")))
+            data = rows(os.path.join(trial, "trial.csv"))
+            last = data[-1]
+            offset_m = math.hypot(last["true_x_n"] - last["deck_x_n"],
+                                  last["true_y_n"] - last["deck_y_n"])
+            if (outcome["status"] == "landed" and abs(last["true_z_n"] - last["deck_z_n"]) < 0.10
+                    and offset_m < 0.30):
+                landed += 1
+                errors.append(100 * offset_m)
+                # touchdown: the first landing row within 1 cm of the final height above the deck
+                rest = last["true_z_n"] - last["deck_z_n"]
+                i = next(k for k, r in enumerate(data) if r["phase"] in (LAND, LANDED) and
+                         r["true_z_n"] - r["deck_z_n"] <= rest + 0.01)
+                j = next(k for k, r in enumerate(data) if r["t"] >= data[i]["t"] - 0.15)
+                height = [r["true_z_n"] - r["deck_z_n"] for r in (data[j], data[i])]
+                speeds.append((height[0] - height[1]) / (data[i]["t"] - data[j]["t"]))
+            else:
+                key = outcome["status"] + (": " + outcome["reason"] if outcome.get("reason")
+                                           else "")
+                reasons[key] = reasons.get(key, 0) + 1
+        return len(seeds), landed, errors, speeds, reasons
+
+    def test_summary_recomputes_from_the_trial_files(self):
+        self.assertEqual(self.sweep["mode"], "grid")
+        self.assertEqual(len(self.sweep["levels"]), 4)
+        combos = {(lv["values"][self.KEYS[0]], lv["values"][self.KEYS[1]])
+                  for lv in self.sweep["levels"]}
+        self.assertEqual(combos, {(0.05, 0), (0.05, 0.1), (0.15, 0), (0.15, 0.1)})
+        for lv in self.sweep["levels"]:
+            level_dir = os.path.join(self.out, lv["name"])
+            scenario = yaml.safe_load(open(os.path.join(level_dir, "scenario.yaml")))
+            self.assertEqual(scenario["faults"]["latency_s"], lv["values"][self.KEYS[0]])
+            self.assertEqual(scenario["initial"]["position_m"][0], lv["values"][self.KEYS[1]])
+            trials, landed, errors, speeds, reasons = self.recompute_level(level_dir)
+            self.assertEqual(trials, 2)
+            self.assertEqual(lv["trials"] + lv["infrastructure_failures"], trials)
+            self.assertEqual(lv["successes"], landed, lv["name"])
+            self.assertEqual(lv["failure_reasons"], reasons)
+            self.assertEqual(lv["seeds"], [3, 4])
+            # Wilson's interval, written out here: (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2))
+            # / (1 + z^2/n)
+            n, p = lv["trials"], landed / lv["trials"]
+            half = Z * math.sqrt(p * (1 - p) / n + Z * Z / (4 * n * n))
+            self.assertAlmostEqual(lv["wilson95"][0], max(0, (p + Z * Z / (2 * n) - half) /
+                                                          (1 + Z * Z / n)), places=12)
+            self.assertAlmostEqual(lv["wilson95"][1], min(1, (p + Z * Z / (2 * n) + half) /
+                                                          (1 + Z * Z / n)), places=12)
+            if errors:
+                self.assertAlmostEqual(lv["error_cm"]["mean"], float(np.mean(errors)), places=9)
+                self.assertAlmostEqual(lv["error_cm"]["p95"], float(np.percentile(errors, 95)),
+                                       places=9)
+                self.assertAlmostEqual(lv["contact_speed_mps"]["mean"], float(np.mean(speeds)),
+                                       places=9)
+                self.assertGreater(lv["contact_speed_mps"]["mean"], 0.0)  # it came down
+        self.assertGreater(sum(lv["successes"] for lv in self.sweep["levels"]), 0)
+
+    def test_resume_runs_nothing_again(self):
+        before = open(os.path.join(self.out, "summary.json")).read()
+        again = run_campaign(*(self.args + ["--resume"]))
+        self.assertEqual(again.returncode, 0, again.stderr[-3000:])
+        self.assertEqual(again.stdout.count("(resumed)"), 8, again.stdout)
+        self.assertEqual(open(os.path.join(self.out, "summary.json")).read(), before)
+
+
+class HangingTrial(unittest.TestCase):
+    def test_the_watchdog_ends_retries_and_counts_it_as_infrastructure(self):
+        out = tempfile.mkdtemp(prefix="hang_test_")
+        result = run_campaign("--scenario", os.path.join(SCENARIOS, "landing_stationary.yaml"),
+                              "--trials", "1", "--jobs", "1", "--stall-s", "3",
+                              "--trial-args", "duration:=1", "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr[-3000:])
+        s = json.load(open(os.path.join(out, "summary.json")))["landing_stationary"]
+        self.assertEqual(s["trials"], 0)  # no mission outcome: not a mission failure
+        self.assertEqual(s["failures"], [])
+        self.assertEqual(len(s["infrastructure_failures"]), 1)
+        failure = s["infrastructure_failures"][0]
+        self.assertEqual((failure["status"], failure["attempts"]), ("hung", 2))
+        # Ended by the clock watchdog at the clock's stop (1 s), not by the 900 s wall limit.
+        self.assertIn("stood still at 1.0", failure["reason"])
+        first = json.load(open(os.path.join(out, "landing_stationary", "seed_1", "attempt_1",
+                                            "trial.json")))
+        self.assertEqual(first["status"], "hung")
+        self.assertIn("Failures of the machinery", open(os.path.join(out, "report.md")).read())
+
+
+if __name__ == "__main__":
+    rostest.rosrun("deck_landing", "campaign_envelope", "__main__")  # every class above
