@@ -171,15 +171,20 @@ def run_trials(specs, measure, jobs=2, scheduler=None, stall_s=20.0, resume=Fals
     if not todo:
         return
     from distributed import as_completed
-    by_id = {spec["id"]: spec for spec in todo}
     client, cluster = start_client(jobs, scheduler)
     progress.started = time.monotonic()  # the time left: at the rate of the trials, not start-up
     try:
-        futures = [client.submit(run_task, spec, measure, stall_s, pure=False,
-                                 key="trial-%s" % spec["id"]) for spec in todo]
+        futures = {client.submit(run_task, spec, measure, stall_s, pure=False,
+                                 key="trial-%s" % spec["id"]): spec for spec in todo}
         for future in as_completed(futures):
-            spec_id, m, files = future.result()
-            spec = by_id[spec_id]
+            spec = futures[future]
+            try:
+                _, m, files = future.result()
+            except Exception as error:  # noqa: B902 - a task's worker died under it, repeatedly
+                m = {"seed": spec["seed"], "status": "crashed", "success": False,
+                     "reason": "the task failed on its workers: %s: %s" % (
+                         type(error).__name__, error), "attempts": None, "infrastructure": True}
+                files = {}
             receive_files(spec, files)
             progress.update(spec["name"], m)
             yield spec, m
