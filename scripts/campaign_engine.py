@@ -15,6 +15,7 @@ run again.
 """
 import json
 import logging
+import math
 import os
 import shutil
 import subprocess
@@ -56,7 +57,7 @@ def run_task(spec, measure, stall_s):
     """Runs one trial where the task landed (a worker), retrying it once on an infrastructure
     failure; returns (spec id, measures, the files to send back)."""
     trial_dir = spec["trial_dir"]
-    env = dict(os.environ, TRIAL_STALL_S="%g" % stall_s, PATH="/usr/bin:" + os.environ["PATH"],
+    env = dict(os.environ, TRIAL_STALL_S="%d" % math.ceil(stall_s),  # whole seconds PATH="/usr/bin:" + os.environ["PATH"],
                ROS_IP=os.environ.get("ROS_IP", "127.0.0.1"))
     first_attempt = trial_dir.rstrip("/") + ".attempt_1"
     shutil.rmtree(first_attempt, ignore_errors=True)
@@ -147,8 +148,12 @@ def start_client(jobs, scheduler):
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
     if scheduler:
         return Client(scheduler), None
+    # Worker processes, as a remote cluster's: the tasks and the measure travel pickled, as they
+    # would to another machine. Their logs are silenced below CRITICAL: a loaded machine's worker
+    # slower than the nanny's 5 s to exit at the end is killed, with a traceback that says nothing
+    # of the trials (a task's own error comes back with its result).
     cluster = LocalCluster(n_workers=max(1, jobs), threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR,
+                           dashboard_address=None, silence_logs=logging.CRITICAL,
                            # a worker runs trials as subprocesses; its own memory stays small
                            memory_limit=0)
     return Client(cluster), cluster

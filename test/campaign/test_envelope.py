@@ -4,7 +4,8 @@
 - Wilson's interval against published values (Newcombe 1998, Table I, method 3).
 - A 2x2 sweep (QUICK landings on the stationary deck, 2 seeds per level) on a LocalCluster of two
   workers: summary.json equals what is recomputed here, independently, from the trial files; each
-  level's scenario file holds its values; --resume runs nothing again and gives the same summary.
+  level's scenario file holds its values; no process of a trial is left running; --resume runs
+  nothing again and gives the same summary.
 - A trial whose simulated clock stops (trial.launch duration:=1) is ended by the watchdog, run
   once more, and counted as an infrastructure failure, not as a mission failure.
 """
@@ -34,6 +35,19 @@ Z = 1.959963984540054
 def rows(path):
     with open(path) as f:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def processes_naming(path):
+    """The pids of the running processes whose command line names `path` (a plain substring)."""
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open("/proc/%s/cmdline" % pid, "rb") as f:
+                if path.encode() in f.read():
+                    found.append(int(pid))
+        except OSError:
+            pass  # ended meanwhile
+    return found
 
 
 def run_campaign(*args):
@@ -103,6 +117,11 @@ class Sweep2x2(unittest.TestCase):
         trials = [json.loads(line) for line in open(os.path.join(self.out, "trials.jsonl"))]
         self.assertEqual(len(trials), 8)
         self.assertEqual(len({t["worker_pid"] for t in trials}), 2)  # two LocalCluster workers
+
+    def test_no_process_of_a_trial_outlives_it(self):
+        # The level directories' names hold '+', '.' and '=': run_trial finds its processes by
+        # them, and once missed every trial's simulator, rosbag and master (a pattern, not text).
+        self.assertEqual(processes_naming(self.out + "/"), [])
 
     def recompute_level(self, level_dir):
         landed, errors, speeds, reasons = 0, [], [], {}
