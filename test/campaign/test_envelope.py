@@ -6,6 +6,7 @@
   workers: summary.json equals what is recomputed here, independently, from the trial files; each
   level's scenario file holds its values; no process of a trial is left running; --resume runs
   nothing again and gives the same summary.
+- --scheduler: one trial on the worker of a dask-scheduler started here.
 - A trial whose simulated clock stops (trial.launch duration:=1) is ended by the watchdog, run
   once more, and counted as an infrastructure failure, not as a mission failure.
 """
@@ -13,6 +14,7 @@ import csv
 import json
 import math
 import os
+import socket
 import subprocess
 import sys
 import tempfile
@@ -47,6 +49,16 @@ def processes_naming(path):
                     found.append(int(pid))
         except OSError:
             pass  # ended meanwhile
+    return found
+
+
+def ancestors(pid):
+    """The pids of the running process `pid`'s parent, its parent's parent, ..."""
+    found = []
+    while pid > 1:
+        with open("/proc/%d/stat" % pid) as f:
+            pid = int(f.read().rsplit(")", 1)[1].split()[1])
+        found.append(pid)
     return found
 
 
@@ -190,6 +202,48 @@ class Sweep2x2(unittest.TestCase):
         self.assertEqual(again.returncode, 0, again.stderr[-3000:])
         self.assertEqual(again.stdout.count("(resumed)"), 8, again.stdout)
         self.assertEqual(open(os.path.join(self.out, "summary.json")).read(), before)
+
+
+class DaskScheduler(unittest.TestCase):
+    """--scheduler: a dask-scheduler and a dask-worker of their own, the worker started in / with
+    no Python path of the package (the engine's code travels with the tasks)."""
+
+    def setUp(self):
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            port = s.getsockname()[1]
+        self.address = "tcp://127.0.0.1:%d" % port
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+        self.logs = tempfile.mkdtemp(prefix="dask_test_")
+        self.processes = []
+        for command in (["dask-scheduler", "--host", "127.0.0.1", "--port", str(port)],
+                        ["dask-worker", self.address, "--nworkers", "1", "--nthreads", "1"]):
+            log = open(os.path.join(self.logs, command[0] + ".log"), "w")
+            self.processes.append(subprocess.Popen(command + ["--no-dashboard"], cwd="/",
+                                                   env=env, stdout=log, stderr=log))
+
+    def tearDown(self):
+        for process in reversed(self.processes):  # the worker first
+            process.terminate()
+            try:
+                process.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+
+    def test_trials_run_on_the_schedulers_workers(self):
+        out = tempfile.mkdtemp(prefix="scheduler_test_")
+        result = run_campaign("--scheduler", self.address, "--sweep", "faults.latency_s=0.1",
+                              "--base", os.path.join(SCENARIOS, "landing_stationary.yaml"),
+                              "--trials", "1", "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr[-3000:])
+        level = json.load(open(os.path.join(out, "summary.json")))["sweep"]["levels"][0]
+        self.assertEqual(level["trials"] + level["infrastructure_failures"], 1)
+        trial = json.loads(open(os.path.join(out, "trials.jsonl")).readline())
+        # It ran in a process the dask-worker started (its nanny's worker), not in a LocalCluster.
+        self.assertIn(self.processes[1].pid, ancestors(trial["worker_pid"]))
+        self.assertTrue(os.path.exists(os.path.join(out, "faults.latency_s=0.1", "seed_1",
+                                                    "trial.json")))
 
 
 class HangingTrial(unittest.TestCase):
