@@ -35,15 +35,16 @@ campaign: build
 
 # The operating envelope (docs/campaign.md): each key of ENVELOPE_SWEEP alone from
 # config/scenarios/envelope.yaml, TRIALS seeded landings per value (default 80: 73 all landed are
-# needed for a 95% lower bound), JOBS at a time; results/envelope/report.md.
-ENVELOPE_SWEEP ?= --sweep 'wind.steady_mps[0]=0,0.5,1,1.5,2,3' \
+# needed for a 95% lower bound), JOBS at a time, 60 simulated seconds each at most;
+# results/envelope/report.md. RESUME=1 keeps the trials already run.
+ENVELOPE_SWEEP ?= --sweep 'wind.steady_mps[0]=0,0.25,0.5,0.75,1' \
                   --sweep 'faults.latency_s=0.1,0.15,0.2,0.25,0.3' \
                   --sweep 'faults.frame_drop_probability=0,0.1,0.2,0.3,0.4' \
-                  --sweep 'deck.ship.forward_speed_mps=0,0.2,0.4,0.6,0.8' \
-                  --sweep 'initial.position_m[1]=0,-1,-2,-3'
+                  --sweep 'deck.ship.forward_speed_mps=0,0.1,0.2,0.3,0.4' \
+                  --sweep 'initial.position_m[1]=0,-1,-2,-3,-4'
 envelope: build
 	@TRIALS=$${TRIALS:-80} scripts/campaign --base config/scenarios/envelope.yaml --one-at-a-time \
-	  $(ENVELOPE_SWEEP) --out results/envelope $(if $(RESUME),--resume)
+	  --timeout-s 60 $(ENVELOPE_SWEEP) --out results/envelope $(if $(RESUME),--resume)
 
 # SECONDS: wall time of the core harness (default 60); MESSAGES per mission input (default 10000).
 fuzz: build

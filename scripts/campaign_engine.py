@@ -53,6 +53,18 @@ def measure_safely(measure, spec):
     return m
 
 
+def end_with_parent():
+    """In a trial's run_trial, before it starts: SIGTERM when the worker that runs it dies (a
+    campaign interrupted, a worker killed), which run_trial answers by stopping the trial's
+    processes. Linux's PR_SET_PDEATHSIG; elsewhere nothing."""
+    import ctypes
+    import signal
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG = 1
+    except (OSError, AttributeError):
+        pass
+
+
 def run_task(spec, measure, stall_s):
     """Runs one trial where the task landed (a worker), retrying it once on an infrastructure
     failure; returns (spec id, measures, the files to send back)."""
@@ -65,7 +77,7 @@ def run_task(spec, measure, stall_s):
         shutil.rmtree(trial_dir, ignore_errors=True)
         started = time.monotonic()
         subprocess.run(spec["command"], env=env, stdout=subprocess.DEVNULL,
-                       stderr=subprocess.DEVNULL)
+                       stderr=subprocess.DEVNULL, preexec_fn=end_with_parent)
         wall_s = time.monotonic() - started
         try:
             status = json.load(open(os.path.join(trial_dir, "trial.json"))).get("status")

@@ -1,7 +1,9 @@
 # The base of `make envelope` (docs/campaign.md, "The operating envelope"): landings from a hover
-# 1 m above the H onto a calm ship deck (no heave, roll or pitch), under the paper's sensor
-# envelope. A ship deck, so that deck.ship.forward_speed_mps can be swept; at its default, 0, it
-# stands still. The sweep moves one key at a time away from the values here.
+# 1 m above the H onto a calm ship deck (no heave, roll or pitch), by the AR.Drone as it really is
+# (config/envelopes/ardrone_real.yaml: its firmware's optical-flow hover, which holds it still when
+# it is commanded to hover, its command link, lenses and biases), not the paper's idealised one.
+# A ship deck, so that deck.ship.forward_speed_mps can be swept; at 0 it stands still. The sweep
+# moves one key at a time away from the values here.
 seed: 1
 initial:
   position_m: [0.0, 0.0, 1.0]
@@ -15,5 +17,4 @@ deck:
     deck_length_m: 12.0
     deck_width_m: 8.0
 
-# The paper's sensor envelope (docs/campaign.md, "The sensor envelope").
-include: ../envelopes/paper_lab.yaml
+include: ../envelopes/ardrone_real.yaml
