@@ -141,6 +141,19 @@ def format_value(value):
     return str(value)
 
 
+def same_values_key(values):
+    """A key equal for two levels of the same values, whether written 0 or 0.0."""
+    def canonical(v):
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            return float(v)
+        if isinstance(v, list):
+            return [canonical(x) for x in v]
+        if isinstance(v, dict):
+            return {k: canonical(x) for k, x in v.items()}
+        return v
+    return json.dumps(canonical(values), sort_keys=True)
+
+
 def level_name(values):
     """A directory name for a level: 'wind.steady_mps_0=2+faults.latency_s=0.1'."""
     parts = ["%s=%s" % (re.sub(r"\[(\d+)\]", r"_\1", key), format_value(v))
@@ -312,6 +325,10 @@ def report_lines(sweep):
             lv["infrastructure_failures"],
             "; ".join("%s (%d)" % (r, n) for r, n in sorted(lv["failure_reasons"].items()))
             or "-"))
+    shared = [lv for lv in sweep["levels"] if lv.get("same_trials_as")]
+    if shared:
+        lines += ["", "Levels of the same scenario share their trials: %s." % "; ".join(
+            "`%s` those of `%s`" % (lv["name"], lv["same_trials_as"]) for lv in shared)]
     plots = ["`%s`" % plot_name(k) for k in sweep["keys"]]
     if len(sweep["keys"]) == 2 and sweep["mode"] == "grid":
         plots.append("`sweep_heatmap.png`")

@@ -99,6 +99,16 @@ class KeyPaths(unittest.TestCase):
         self.assertEqual(campaign_sweep.parse_sweep("initial.position_m=[0, 1, 2],[1,1,1]"),
                          ("initial.position_m", [[0, 1, 2], [1, 1, 1]]))
 
+    def test_one_at_a_time_flies_the_base_once(self):
+        # wind 0 (the base's 0.0) is the base, and so is latency 0.1 (paper_lab's): 3 levels flown
+        result = run_campaign("--list", "--one-at-a-time", "--trials", "2", "--sweep",
+                              "wind.steady_mps[0]=0,0.5", "--sweep", "faults.latency_s=0.1,0.2",
+                              "--out", tempfile.mkdtemp())
+        self.assertEqual(result.returncode, 0, result.stderr)
+        trials = result.stdout.splitlines()
+        self.assertEqual(len(trials), 6, result.stdout)
+        self.assertFalse(any("faults.latency_s=0.1/" in t for t in trials), result.stdout)
+
     def test_an_unknown_key_stops_the_campaign_naming_it(self):
         result = run_campaign("--sweep", "wind.stedy_mps[0]=0,1", "--out", tempfile.mkdtemp())
         self.assertEqual(result.returncode, 2)
