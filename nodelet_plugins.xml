@@ -35,4 +35,25 @@
         h_detection and camera_info in, deck_landing/StateEstimate out.</description>
     </class>
   </library>
+  <library path="lib/libdeck_landing_bridge">
+    <class name="deck_landing/ArdroneBridge" type="deck_landing::ArdroneBridgeNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Bridge to the ardrone_autonomy driver: AttitudeCommand to cmd_vel (scaled,
+        clamped, the driver's signs), takeoff/land/reset, camera_channel to togglecam (tracked and
+        retried), the driver's IMU, altitude and images to the estimator and the detectors, and a
+        watchdog that commands the hover.</description>
+    </class>
+    <class name="deck_landing/BagReplay" type="deck_landing::BagReplayNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Plays a bag of the ardrone_autonomy driver's topics to the ground side, in
+        lockstep with its estimates (or paced), with /clock from the messages' stamps.</description>
+    </class>
+  </library>
+  <library path="lib/libdeck_sim_ardrone_driver">
+    <class name="deck_landing/ArdroneDriverSim" type="deck_sim::ArdroneDriverSimNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>The ardrone_autonomy driver's interface (cmd_vel, ardrone/takeoff, land, reset,
+        togglecam, ardrone/imu, odometry, images) over the simulator's own topics.</description>
+    </class>
+  </library>
 </class_libraries>

@@ -12,7 +12,12 @@
        imu_body_frame  the IMU driver's body axes: frd (the paper's B, the simulator) or flu (REP-103)
        floor_offset    how far the floor lies below the deck's surface at rest [m] (simulator: 0.15)
        container    true: the manager is a deck_landing nodelet_container, which loads the nodelets
-                    listed in MANAGER/nodelets itself (one process, no `nodelet load` processes) -->
+                    listed in MANAGER/nodelets itself (one process, no `nodelet load` processes)
+       interface    native: the drone speaks this package's topics (cmd, imu, sonar, the cameras);
+                    ardrone: the ardrone_autonomy driver's, through deck_landing/ArdroneBridge
+                    (docs/ardrone.md)
+       video_latency  ardrone: how long the driver's images take to arrive [s]
+       toggle_camera  ardrone: follow camera_channel with the driver's togglecam (false: a replay) -->
 <launch>
   <arg name="manager" default="deck_landing_ground_manager"/>
   <arg name="start_manager" default="true"/>
@@ -24,6 +29,9 @@
   <arg name="imu_body_frame" default="frd"/>
   <arg name="floor_offset" default="0.15"/>
   <arg name="container" default="false"/>
+  <arg name="interface" default="native"/>
+  <arg name="video_latency" default="0.0"/>
+  <arg name="toggle_camera" default="true"/>
 
   <!-- On one thread the detectors, the estimator and the mission see each tick's messages in the
        order they were published, which keeps a lockstep run deterministic. -->
@@ -72,6 +80,16 @@
   <param if="$(arg container)" name="$(arg manager)/nodelets/frame_broadcaster" value="deck_landing/FrameBroadcaster"/>
   <group ns="frame_broadcaster">
     <rosparam command="load" file="$(find deck_landing)/config/frame_broadcaster.yaml"/>
+  </group>
+  <group if="$(eval interface == 'ardrone')">
+    <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
+          name="ardrone_bridge" args="load deck_landing/ArdroneBridge $(arg manager)" output="screen" required="true"/>
+    <param if="$(arg container)" name="$(arg manager)/nodelets/ardrone_bridge" value="deck_landing/ArdroneBridge"/>
+    <group ns="ardrone_bridge">
+      <rosparam command="load" file="$(find deck_landing)/config/ardrone_bridge.yaml"/>
+      <param name="video_latency_s" type="double" value="$(arg video_latency)"/>
+      <param name="toggle_camera" value="$(arg toggle_camera)"/>
+    </group>
   </group>
   <node unless="$(arg container)" machine="$(arg machine)" pkg="nodelet" type="nodelet"
         name="mission" args="load deck_landing/Mission $(arg manager)" output="screen" required="true"/>

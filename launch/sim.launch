@@ -1,7 +1,9 @@
 <!-- The Bullet drone-and-deck simulator (deck_landing/Simulator) in a nodelet manager. It owns the
      simulated clock: every node of the run uses /use_sim_time.
      roslaunch deck_landing sim.launch scenario:=$(rospack find deck_landing)/config/scenarios/hover_moving.yaml
-     roslaunch deck_landing sim.launch rviz:=true mode:=paced rate:=1.0 -->
+     roslaunch deck_landing sim.launch rviz:=true mode:=paced rate:=1.0
+     interface:=ardrone puts the simulator's own topics under sim/ and offers the ardrone_autonomy
+     driver's interface beside it (deck_landing/ArdroneDriverSim, docs/ardrone.md). -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/hover_stationary.yaml"/>
   <arg name="seed" default="-1"/>                 <!-- >= 0 overrides the scenario's seed -->
@@ -19,6 +21,12 @@
   <!-- true: the manager is a deck_landing nodelet_container, which loads the simulator (and any
        nodelet listed in MANAGER/nodelets) itself, in one process: no `nodelet load` process -->
   <arg name="container" default="false"/>
+  <!-- native: the simulator's topics (cmd, imu, sonar, the cameras) in this namespace; ardrone:
+       the ardrone_autonomy driver's (cmd_vel, ardrone/*), the simulator's under sim/ -->
+  <arg name="interface" default="native"/>
+  <arg name="ardrone_hold_subscribers" default="1"/>  <!-- ardrone: 2 with a recorder of its topics -->
+  <arg name="ardrone_lost_toggles" default="0"/>      <!-- ardrone: the first N togglecam calls lost -->
+  <arg name="ardrone" value="$(eval interface == 'ardrone')"/>
 
   <param name="/use_sim_time" value="true"/>
   <group if="$(arg start_manager)">
@@ -27,11 +35,26 @@
     <node if="$(arg container)" pkg="deck_landing" type="nodelet_container" name="$(arg manager)"
           output="screen" required="true"/>
   </group>
-  <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="simulator"
-        args="load deck_landing/Simulator $(arg manager)" output="screen" required="true"/>
-  <param if="$(arg container)" name="$(arg manager)/nodelets/simulator" value="deck_landing/Simulator"/>
+  <group unless="$(arg ardrone)">
+    <node unless="$(arg container)" pkg="nodelet" type="nodelet" name="simulator"
+          args="load deck_landing/Simulator $(arg manager)" output="screen" required="true"/>
+    <param if="$(arg container)" name="$(arg manager)/nodelets/simulator" value="deck_landing/Simulator"/>
+  </group>
+  <!-- ardrone: loaded with `nodelet load` into either kind of manager (a container's list has no
+       namespaces) -->
+  <group if="$(arg ardrone)">
+    <node ns="sim" pkg="nodelet" type="nodelet" name="simulator"
+          args="load deck_landing/Simulator /$(arg manager)" output="screen" required="true"/>
+    <node pkg="nodelet" type="nodelet" name="ardrone_driver"
+          args="load deck_landing/ArdroneDriverSim $(arg manager)" output="screen" required="true">
+      <rosparam command="load" file="$(find deck_landing)/config/ardrone_driver_sim.yaml"/>
+      <param name="hold_subscribers" value="$(arg ardrone_hold_subscribers)"/>
+      <param name="lost_toggles" value="$(arg ardrone_lost_toggles)"/>
+      <param name="video_channel" value="$(eval 1 if camera_channel == 'bottom' else 0)"/>
+    </node>
+  </group>
   <!-- The simulator's private parameters, the same with either way of loading it. -->
-  <group ns="simulator">
+  <group ns="$(eval 'sim/simulator' if ardrone else 'simulator')">
     <rosparam command="load" file="$(find deck_landing)/config/sim.yaml"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="seed" value="$(arg seed)"/>

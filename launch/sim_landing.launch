@@ -13,7 +13,12 @@
                  false: both cameras stream all the time
        container true: the manager is a deck_landing nodelet_container that loads every nodelet
                  itself (one process instead of a manager and six `nodelet load` processes)
-       hold_until_subscribed  lockstep: more simulator topics the clock waits for (a recorder's) -->
+       hold_until_subscribed  lockstep: more simulator topics the clock waits for (a recorder's)
+       interface native: the mission speaks the simulator's topics; ardrone: it flies through
+                 deck_landing/ArdroneBridge and a simulated ardrone_autonomy driver, the
+                 simulator's own topics under sim/ (docs/ardrone.md)
+       video_latency  ardrone: the images' delay the bridge takes off their stamps [s] (the
+                 scenarios' envelope, config/envelopes/paper_lab.yaml: 0.1) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -28,6 +33,10 @@
   <arg name="manager" default="deck_landing_manager"/>
   <arg name="workers" default="1"/>  <!-- the nodelet manager's worker threads -->
   <arg name="container" default="false"/>
+  <arg name="interface" default="native"/>
+  <arg name="video_latency" default="0.1"/>
+  <arg name="ardrone_hold_subscribers" default="1"/>
+  <arg name="ardrone_lost_toggles" default="0"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
   <include file="$(find deck_landing)/launch/sim.launch">
@@ -45,6 +54,9 @@
     <arg name="camera_channel" value="$(eval 'front' if camera_switching else 'both')"/>
     <arg name="container" value="$(arg container)"/>
     <arg name="hold_until_subscribed" value="$(arg hold_until_subscribed)"/>
+    <arg name="interface" value="$(arg interface)"/>
+    <arg name="ardrone_hold_subscribers" value="$(arg ardrone_hold_subscribers)"/>
+    <arg name="ardrone_lost_toggles" value="$(arg ardrone_lost_toggles)"/>
   </include>
   <!-- The ground computer's nodelets in the same manager: images pass by pointer. -->
   <include file="$(find deck_landing)/launch/ground.launch">
@@ -55,6 +67,8 @@
     <arg name="land" value="$(arg land)"/>
     <arg name="camera_switching" value="$(arg camera_switching)"/>
     <arg name="container" value="$(arg container)"/>
+    <arg name="interface" value="$(arg interface)"/>
+    <arg name="video_latency" value="$(arg video_latency)"/>
   </include>
 
   <!-- the pad and the drone drawn in the truth frames (rviz moves them with tf) -->
