@@ -48,6 +48,11 @@
       <description>Plays a bag of the ardrone_autonomy driver's topics to the ground side, in
         lockstep with its estimates (or paced), with /clock from the messages' stamps.</description>
     </class>
+    <class name="deck_landing/BagRecord" type="deck_landing::BagRecordNodelet"
+           base_class_type="nodelet::Nodelet">
+      <description>Records topics to a bag from inside the nodelet manager, every message in the
+        order this process delivers it (a lockstep run outpaces rosbag record).</description>
+    </class>
   </library>
   <library path="lib/libdeck_sim_ardrone_driver">
     <class name="deck_landing/ArdroneDriverSim" type="deck_sim::ArdroneDriverSimNodelet"

@@ -9,7 +9,11 @@ yaw_zero_heading_rad: 0.0      # heading (clockwise from north) at which ardrone
 simulator_namespace: sim       # where the simulator's own topics are
 hold_until_connected: true     # connect to the simulator (which then starts its clock) only once
                                # cmd_vel has a publisher and the navdata and cameras subscribers
-hold_subscribers: 1            # how many subscribers each of those needs (2 with a recorder)
+hold_subscribers: 1            # how many subscribers each of those needs (2 with rosbag record;
+                               # the subscribers in this process count as one)
+hold_until_advertised: []      # and these topics advertised (a recorder nodelet's ~done)
 lost_toggles: 0                # the first this many togglecam calls take no effect (a lossy link)
 video_channel: 0               # the camera streaming at start: 0 front, 1 bottom
+lockstep_estimate_topic: state_estimate  # lockstep aid (no real driver has it): a cmd_vel answers
+                               # the newest frame the ground side has an estimate of; "": the newest
 drone_frame_id: ardrone_base   # frames <id>_link, <id>_frontcam, <id>_bottomcam, as the driver's

@@ -24,7 +24,8 @@
   <!-- native: the simulator's topics (cmd, imu, sonar, the cameras) in this namespace; ardrone:
        the ardrone_autonomy driver's (cmd_vel, ardrone/*), the simulator's under sim/ -->
   <arg name="interface" default="native"/>
-  <arg name="ardrone_hold_subscribers" default="1"/>  <!-- ardrone: 2 with a recorder of its topics -->
+  <arg name="ardrone_hold_subscribers" default="1"/>  <!-- ardrone: 2 with rosbag record of its topics -->
+  <arg name="ardrone_hold_until_advertised" default="[]"/>  <!-- ardrone: and these topics advertised -->
   <arg name="ardrone_lost_toggles" default="0"/>      <!-- ardrone: the first N togglecam calls lost -->
   <arg name="ardrone" value="$(eval interface == 'ardrone')"/>
 
@@ -49,6 +50,7 @@
           args="load deck_landing/ArdroneDriverSim $(arg manager)" output="screen" required="true">
       <rosparam command="load" file="$(find deck_landing)/config/ardrone_driver_sim.yaml"/>
       <param name="hold_subscribers" value="$(arg ardrone_hold_subscribers)"/>
+      <rosparam param="hold_until_advertised" subst_value="true">$(arg ardrone_hold_until_advertised)</rosparam>
       <param name="lost_toggles" value="$(arg ardrone_lost_toggles)"/>
       <param name="video_channel" value="$(eval 1 if camera_channel == 'bottom' else 0)"/>
     </node>

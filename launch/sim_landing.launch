@@ -36,6 +36,7 @@
   <arg name="interface" default="native"/>
   <arg name="video_latency" default="0.1"/>
   <arg name="ardrone_hold_subscribers" default="1"/>
+  <arg name="ardrone_hold_until_advertised" default="[]"/>
   <arg name="ardrone_lost_toggles" default="0"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
@@ -56,6 +57,7 @@
     <arg name="hold_until_subscribed" value="$(arg hold_until_subscribed)"/>
     <arg name="interface" value="$(arg interface)"/>
     <arg name="ardrone_hold_subscribers" value="$(arg ardrone_hold_subscribers)"/>
+    <arg name="ardrone_hold_until_advertised" value="$(arg ardrone_hold_until_advertised)"/>
     <arg name="ardrone_lost_toggles" value="$(arg ardrone_lost_toggles)"/>
   </include>
   <!-- The ground computer's nodelets in the same manager: images pass by pointer. -->

@@ -42,7 +42,7 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   sp::rejectUnknown(private_nh_,
                     {"euler_angle_max", "control_vz_max", "control_yaw", "navdata_rate_hz",
                      "yaw_zero_heading_rad", "simulator_namespace", "hold_until_connected",
-                     "hold_subscribers", "lost_toggles", "video_channel", "drone_frame_id"},
+                     "hold_subscribers", "hold_until_advertised", "lost_toggles", "video_channel", "drone_frame_id", "lockstep_estimate_topic"},
                     "config/ardrone_driver_sim.yaml");
   load(private_nh_, "euler_angle_max", &limits_.euler_angle_max_rad);
   double vz_max_mm_s = limits_.control_vz_max_mps * 1000.0;
@@ -63,10 +63,24 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   bool hold = true;
   sp::loadBool(private_nh_, "hold_until_connected", &hold);
   sp::loadInt(private_nh_, "hold_subscribers", 1, 10, &hold_subscribers_);
+  if (private_nh_.hasParam("hold_until_advertised") &&
+      !private_nh_.getParam("hold_until_advertised", hold_topics_))
+    throw std::invalid_argument("parameter " + private_nh_.resolveName("hold_until_advertised") +
+                                " must be a list of topic names");
+  for (std::string& topic : hold_topics_)
+    topic = nh_.resolveName(topic);
   sp::loadInt(private_nh_, "lost_toggles", 0, 1000, &lost_toggles_);
   int video_channel = 0;
   sp::loadInt(private_nh_, "video_channel", 0, 1, &video_channel);
   front_streaming_ = video_channel == 0;
+  std::string estimate_topic = "state_estimate";
+  if (private_nh_.hasParam("lockstep_estimate_topic") &&
+      !private_nh_.getParam("lockstep_estimate_topic", estimate_topic))
+    throw std::invalid_argument("parameter " + private_nh_.resolveName("lockstep_estimate_topic") +
+                                " must be a topic name (or empty)");
+  if (!estimate_topic.empty())
+    estimate_sub_ = deck_landing::subscribeGuarded(nh_, guard_, estimate_topic, 100,
+                                                   &ArdroneDriverSim::onEstimate, this);
   std::string frame_id = "ardrone_base";
   sp::loadName(private_nh_, "drone_frame_id", &frame_id);
   base_frame_ = frame_id + "_link";
@@ -100,7 +114,7 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
       front_streaming_ ? "front" : "bottom", sim_nh_.getNamespace().c_str(),
       hold ? "; held until the ground side connects" : "");
   if (hold) {
-    hold_timer_ = nh_.createWallTimer(ros::WallDuration(0.01), &ArdroneDriverSim::onHoldTimer, this);
+    hold_timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &ArdroneDriverSim::onHoldTimer, this);
   } else {
     connectSimulator();
   }
@@ -119,6 +133,18 @@ void ArdroneDriverSim::onHoldTimer(const ros::WallTimerEvent&) {
                       "of ardrone/imu, ardrone/odometry and both cameras",
                       n);
     return;
+  }
+  if (!hold_topics_.empty()) {
+    // Someone in this process (a recorder nodelet) counts as one subscriber with the bridge:
+    // its own topic being advertised says it has subscribed.
+    ros::master::V_TopicInfo advertised;
+    if (!ros::master::getTopics(advertised))
+      return;
+    for (const std::string& topic : hold_topics_) {
+      if (std::none_of(advertised.begin(), advertised.end(),
+                       [&topic](const ros::master::TopicInfo& t) { return t.name == topic; }))
+        return;
+    }
   }
   hold_timer_.stop();
   connectSimulator();
@@ -181,7 +207,12 @@ void ArdroneDriverSim::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   auto cmd = boost::make_shared<deck_landing::AttitudeCommand>();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    cmd->header.stamp = newest_frame_capture_;  // answers the newest tick (lockstep)
+    // The tick this cmd_vel answers (lockstep): the newest frame the ground side has an estimate
+    // of. A hover sent before that estimate (a watchdog's) must not answer the frame, or the
+    // simulator steps on while the ground side still works on it.
+    cmd->header.stamp =
+        estimate_sub_ && estimate_sub_.getNumPublishers() > 0 ? answered_capture_
+                                                               : newest_frame_capture_;
   }
   cmd->header.frame_id = "B";
   // The hover is the all-zero command, which the simulated firmware takes as its hover.
@@ -296,6 +327,17 @@ void ArdroneDriverSim::onSimSonar(const sensor_msgs::Range::ConstPtr& msg) {
   odom_pub_.publish(odom);
 }
 
+void ArdroneDriverSim::onEstimate(const deck_landing::StateEstimate::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // An estimate is stamped no earlier than the arrival of the frame it was made of (the newest
+  // input the estimator had then): every frame that arrived by then is answered.
+  while (!unanswered_frames_.empty() &&
+         unanswered_frames_.front().first.toSec() <= msg->header.stamp.toSec() + 1e-6) {
+    answered_capture_ = std::max(answered_capture_, unanswered_frames_.front().second);
+    unanswered_frames_.pop_front();
+  }
+}
+
 void ArdroneDriverSim::onSimTruth(const nav_msgs::Odometry::ConstPtr& msg) {
   // nav_msgs/Odometry's twist is in the child frame (B); the velocity in N.
   const Eigen::Vector3d v_body(msg->twist.twist.linear.x, msg->twist.twist.linear.y,
@@ -329,6 +371,9 @@ void ArdroneDriverSim::relayFrame(const sensor_msgs::Image& image, bool front) {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_frame_capture_ = std::max(newest_frame_capture_, image.header.stamp);
     out->header.stamp = receiveTime(image.header.stamp);
+    unanswered_frames_.emplace_back(out->header.stamp, image.header.stamp);
+    if (unanswered_frames_.size() > 1000)  // nobody answers: forget the oldest
+      unanswered_frames_.pop_front();
     *info = front ? front_info_ : bottom_info_;
   }
   out->header.frame_id = front ? front_frame_ : bottom_frame_;

@@ -73,6 +73,8 @@ class BridgeIo : public ::testing::Test {
           last_range_ = m->range;
           ++ranges_;
         });
+    front_image_sub_ = nh_.subscribe<sensor_msgs::Image>(
+        "front_camera/image_raw", 10, [this](const sensor_msgs::Image::ConstPtr&) { ++front_images_; });
     image_sub_ = nh_.subscribe<sensor_msgs::Image>(
         "bottom_camera/image_raw", 10, [this](const sensor_msgs::Image::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -149,12 +151,12 @@ class BridgeIo : public ::testing::Test {
   ros::NodeHandle nh_;
   std::unique_ptr<deck_landing::ArdroneBridge> bridge_;
   ros::Publisher cmd_pub_, estimate_pub_, imu_pub_, odom_pub_, front_pub_, bottom_pub_, channel_pub_;
-  ros::Subscriber twist_sub_, imu_sub_, sonar_sub_, image_sub_, counters_sub_;
+  ros::Subscriber twist_sub_, imu_sub_, sonar_sub_, front_image_sub_, image_sub_, counters_sub_;
   ros::ServiceServer toggle_srv_;
   std::mutex mutex_;
   std::deque<geometry_msgs::Twist> twists_;
   std::vector<std::uint64_t> counters_;
-  std::atomic<int> imus_{0}, ranges_{0}, bottom_images_{0}, toggles_{0};
+  std::atomic<int> imus_{0}, ranges_{0}, front_images_{0}, bottom_images_{0}, toggles_{0};
   float last_range_ = 0.0f;
   std::string bottom_frame_id_;
 };

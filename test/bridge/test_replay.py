@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
-"""rostest: a flight recorded from the simulated driver (record_flight.launch), replayed through
-launch/replay.launch, gives the estimate that was recorded live: x_l, y_l, z_l within ~tolerance_m
-and the angles within ~tolerance_rad, matched by stamp, for at least ~min_matched_fraction of the
-live estimates. Each launch runs in a ROS master of its own (a free port)."""
+"""rostest: a flight recorded from the simulated driver (record_flight.launch, in lockstep),
+replayed through launch/replay.launch, gives the estimate that was recorded live: x_l, y_l, z_l
+within ~tolerance_m and the angles within ~tolerance_rad, matched by stamp, for at least
+~min_matched_fraction of the live estimates. Each launch runs in a ROS master of its own (a free port)."""
 import csv
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import rosbag
@@ -26,22 +28,26 @@ def free_port():
     return port
 
 
-def run_launch(args, log_path, wall_limit_s):
-    """roslaunch ARGS in a master of its own; its exit code (None when it had to be stopped)."""
+def run_launch(args, log_path, wall_limit_s, done=None):
+    """roslaunch ARGS in a master of its own until it ends, or until done() holds (then it is
+    stopped); its exit code, or None when it was stopped."""
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % free_port()
     env["ROS_HOME"] = os.path.join(os.path.dirname(log_path), "ros_home")
+    deadline = time.monotonic() + wall_limit_s
     with open(log_path, "w") as log:
         proc = subprocess.Popen(["roslaunch"] + args, stdout=log, stderr=subprocess.STDOUT, env=env)
+        while proc.poll() is None and time.monotonic() < deadline and not (done and done()):
+            time.sleep(0.1)
+        if proc.poll() is not None:
+            return proc.returncode
+        proc.send_signal(signal.SIGINT)  # roslaunch stops its nodes and its master
         try:
-            return proc.wait(timeout=wall_limit_s)
+            proc.wait(timeout=30)
         except subprocess.TimeoutExpired:
-            proc.terminate()
-            try:
-                proc.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-            return None
+            proc.kill()
+            proc.wait()
+        return None
 
 
 class Replay(unittest.TestCase):
@@ -56,7 +62,8 @@ class Replay(unittest.TestCase):
             bag_path = os.path.join(work, "flight.bag")
             code = run_launch([os.path.join(pkg, "test", "bridge", "record_flight.launch"),
                                "bag:=" + bag_path, "duration:=%g" % duration],
-                              os.path.join(work, "record.log"), 200.0)
+                              os.path.join(work, "record.log"), 200.0,
+                              done=lambda: os.path.exists(bag_path))
             self.assertTrue(os.path.exists(bag_path), "no bag recorded (exit %s): %s" %
                             (code, open(os.path.join(work, "record.log")).read()[-3000:]))
             live = {}

@@ -17,6 +17,8 @@
 //                      rejected commands, clamped commands, watchdog hovers, toggles, toggle
 //                      retries, failed toggle calls, callback exceptions), ~streaming_camera
 //                      (std_msgs/String)
+// With ~hold_until_connected the driver's sensors are subscribed to only once imu, sonar and
+// both cameras' image_raw have subscribers (a simulated driver or a replay then waits for it).
 // Every command goes out as one cmd_vel, unless the watchdog has expired (no estimate, no
 // navdata or no command for ~watchdog_timeout_s): then the hover twist, also at
 // ~watchdog_rate_hz while it stays expired. Parameters: config/ardrone_bridge.yaml; an unknown
@@ -55,13 +57,18 @@ struct ArdroneBridgeParams {
   double watchdog_timeout_s = 0.5;
   double watchdog_rate_hz = 20.0;
   bool toggle_camera = true;  ///< false: never call togglecam (a replay: nobody answers)
+  /// Subscribe to the driver's sensors only once the ground side subscribes to the outputs.
+  bool hold_until_connected = true;
   bridge::ChannelTrackerParams tracker;
   double video_latency_s = 0.0;    ///< subtracted from the images' stamps (receipt times) [s]
   double navdata_latency_s = 0.0;  ///< subtracted from the IMU's and altitude's stamps [s]
   double min_range_m = 0.05;       ///< the ultrasound's limits, for the Range message [m]
   double max_range_m = 6.0;
   double sonar_field_of_view_rad = 0.44;
-  double max_stamp_lead_s = 0.5;  ///< a driver stamp further ahead of this node's clock is rejected
+  /// A driver stamp further ahead of this node's clock is rejected [s]. Not less: in lockstep
+  /// this process's /clock lags the stamps (by seconds on a loaded machine), as the estimator's
+  /// and the mission's max_clock_lead_s allow for.
+  double max_stamp_lead_s = 5.0;
   std::string body_frame = "B", sonar_frame = "sonar";
   std::string front_camera_frame = "front_camera_optical";
   std::string bottom_camera_frame = "bottom_camera_optical";
@@ -105,6 +112,9 @@ class ArdroneBridge {
   void onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onWatchdogTimer(const ros::TimerEvent& event);
+  /// Subscribes to the driver's sensors once imu, sonar and both cameras' image_raw have
+  /// subscribers (~hold_until_connected), so that the ground side sees the first message too.
+  void connectDriver();
 
   void relayImage(const sensor_msgs::Image& msg, bridge::VideoChannel channel);
   void relayInfo(const sensor_msgs::CameraInfo& msg, bridge::VideoChannel channel);
@@ -138,6 +148,8 @@ class ArdroneBridge {
   ros::Subscriber imu_sub_, odom_sub_, front_image_sub_, bottom_image_sub_, front_info_sub_,
       bottom_info_sub_;
   ros::Timer watchdog_timer_;
+  ros::WallTimer hold_timer_;
+  bool driver_connected_ = false;
 
   // togglecam runs on a thread of its own: in one nodelet manager with one worker, a call made
   // from a callback would wait for a service whose callback waits for that same worker.

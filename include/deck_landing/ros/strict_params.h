@@ -15,7 +15,7 @@ namespace deck_landing {
 namespace strict_params {
 
 /// Throws std::invalid_argument naming the first parameter under `nh`'s namespace that is not
-/// one of `known` (`where` says where they are listed).
+/// one of `known` or an entry of one (a map); `where` says where they are listed.
 inline void rejectUnknown(const ros::NodeHandle& nh, std::initializer_list<const char*> known,
                           const std::string& where) {
   std::vector<std::string> names;
@@ -25,7 +25,9 @@ inline void rejectUnknown(const ros::NodeHandle& nh, std::initializer_list<const
     if (name.compare(0, prefix.size(), prefix) != 0)
       continue;
     const std::string key = name.substr(prefix.size());
-    if (std::none_of(known.begin(), known.end(), [&key](const char* k) { return key == k; }))
+    // A map's entries are listed as NAME/ENTRY: the map's name is the parameter.
+    const std::string head = key.substr(0, key.find('/'));
+    if (std::none_of(known.begin(), known.end(), [&head](const char* k) { return head == k; }))
       throw std::invalid_argument("parameter " + name + " is unknown (" + where + " lists them)");
   }
 }

@@ -20,15 +20,23 @@
 // when it comes out, not when it was captured).
 //
 // Lockstep: each cmd_vel goes to the simulator as a cmd stamped with the capture time of the
-// newest frame relayed, which is the tick that cmd_vel answers. With ~hold_until_connected the
+// newest frame the ground side has published an estimate of (~lockstep_estimate_topic, a
+// simulation aid: a real driver has no such input; empty or unpublished: the newest frame
+// relayed), which is the tick that cmd_vel answers; a hover a watchdog sends before that
+// estimate does not answer it. With ~hold_until_connected the
 // simulator side is connected only once cmd_vel has a publisher and ardrone/imu,
-// ardrone/odometry and both cameras' image topics have ~hold_subscribers subscribers each: the
-// simulator holds its clock until then.
+// ardrone/odometry and both cameras' image topics have ~hold_subscribers subscribers each (the
+// subscribers in this process count as one) and every topic of ~hold_until_advertised is
+// advertised (e.g. a recorder nodelet's, once it has subscribed): the simulator holds its clock
+// until then.
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <mutex>
+#include <utility>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -40,6 +48,7 @@
 #include <std_msgs/Empty.h>
 #include <std_srvs/Empty.h>
 
+#include "deck_landing/StateEstimate.h"
 #include "deck_landing/bridge/ardrone_conventions.h"
 #include "deck_landing/ros/callback_guard.h"
 
@@ -64,6 +73,7 @@ class ArdroneDriverSim {
   void onSimImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onSimSonar(const sensor_msgs::Range::ConstPtr& msg);
   void onSimTruth(const nav_msgs::Odometry::ConstPtr& msg);
+  void onEstimate(const deck_landing::StateEstimate::ConstPtr& msg);
   void onSimFrontImage(const sensor_msgs::Image::ConstPtr& msg);
   void onSimBottomImage(const sensor_msgs::Image::ConstPtr& msg);
   void onSimFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
@@ -82,13 +92,18 @@ class ArdroneDriverSim {
   double navdata_rate_hz_ = 50.0;
   double yaw_zero_heading_rad_ = 0.0;
   int hold_subscribers_ = 1;
+  std::vector<std::string> hold_topics_;  ///< ~hold_until_advertised, resolved
   int lost_toggles_ = 0;  ///< the first this many togglecam calls take no effect (a lossy link)
   std::string base_frame_, front_frame_, bottom_frame_;
 
   bool front_streaming_ = true;  ///< the video channel: front (0) or bottom (1)
   int toggle_calls_ = 0;
   ros::Time receive_clock_;        ///< newest stamp relayed
-  ros::Time newest_frame_capture_;  ///< the tick the next cmd_vel answers
+  ros::Time newest_frame_capture_;  ///< the newest frame's capture time
+  /// Frames relayed (arrival, capture) that no estimate has answered yet, oldest first.
+  std::deque<std::pair<ros::Time, ros::Time>> unanswered_frames_;
+  ros::Time answered_capture_;  ///< the newest frame the ground side has an estimate of
+  ros::Subscriber estimate_sub_;
   double last_navdata_s_ = -1.0;
   double roll_rad_ = 0.0, pitch_rad_ = 0.0;  ///< the newest IMU attitude (Eq. 6)
   Eigen::Quaterniond driver_orientation_ = Eigen::Quaterniond::Identity();  ///< the same, driver's

@@ -21,7 +21,8 @@ find_package(rosbag REQUIRED)
 deck_landing_ros_library(deck_landing_bridge
   ardrone_bridge_ros.cpp
   ardrone_bridge_nodelet.cpp
-  bag_replay.cpp)
+  bag_replay.cpp
+  bag_record.cpp)
 target_include_directories(deck_landing_bridge SYSTEM PUBLIC ${rosbag_INCLUDE_DIRS})
 target_link_libraries(deck_landing_bridge deck_landing_bridge_core ${rosbag_LIBRARIES})
 

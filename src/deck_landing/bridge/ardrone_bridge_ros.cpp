@@ -64,7 +64,8 @@ ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
   strict_params::rejectUnknown(
       nh,
       {"driver_node", "euler_angle_max", "control_vz_max", "control_yaw", "yaw_zero_heading_rad",
-       "watchdog_timeout_s", "watchdog_rate_hz", "toggle_camera", "toggle_timeout_s",
+       "watchdog_timeout_s", "watchdog_rate_hz", "toggle_camera", "hold_until_connected",
+       "toggle_timeout_s",
        "video_latency_s", "navdata_latency_s", "min_range_m", "max_range_m",
        "sonar_field_of_view_rad", "max_stamp_lead_s", "body_frame", "sonar_frame",
        "front_camera_frame", "bottom_camera_frame"},
@@ -86,6 +87,7 @@ ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
   control_params::load(nh, "watchdog_rate_hz", &p.watchdog_rate_hz);
   strict_params::requireWithin(nh, "watchdog_rate_hz", p.watchdog_rate_hz, 1.0, 200.0, "Hz");
   strict_params::loadBool(nh, "toggle_camera", &p.toggle_camera);
+  strict_params::loadBool(nh, "hold_until_connected", &p.hold_until_connected);
   control_params::load(nh, "toggle_timeout_s", &p.tracker.toggle_timeout_s);
   strict_params::requireWithin(nh, "toggle_timeout_s", p.tracker.toggle_timeout_s, 0.1, 10.0, "s");
   control_params::load(nh, "video_latency_s", &p.video_latency_s);
@@ -154,6 +156,35 @@ ArdroneBridge::ArdroneBridge(ros::NodeHandle nh, ros::NodeHandle private_nh)
                                   &ArdroneBridge::onCameraChannel, this, hints, onException);
   estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &ArdroneBridge::onEstimate,
                                    this, hints, onException);
+  if (params_.hold_until_connected) {
+    hold_timer_ = nh_.createWallTimer(ros::WallDuration(0.02), [this](const ros::WallTimerEvent&) {
+      if (!guard_.run("hold", [&] { connectDriver(); }))
+        count(kCallbackExceptions);
+    });
+  } else {
+    connectDriver();
+  }
+  watchdog_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.watchdog_rate_hz),
+                                    [this](const ros::TimerEvent& e) {
+                                      if (!guard_.run("watchdog", [&] { onWatchdogTimer(e); }))
+                                        count(kCallbackExceptions);
+                                    });
+}
+
+void ArdroneBridge::connectDriver() {
+  if (driver_connected_)
+    return;
+  if (params_.hold_until_connected &&
+      (imu_pub_.getNumSubscribers() == 0 || sonar_pub_.getNumSubscribers() == 0 ||
+       front_image_pub_.getNumSubscribers() == 0 || bottom_image_pub_.getNumSubscribers() == 0)) {
+    ROS_INFO_DELAYED_THROTTLE(5.0, "ardrone_bridge: waiting for imu, sonar and both cameras' "
+                                   "image_raw to have subscribers");
+    return;
+  }
+  hold_timer_.stop();
+  driver_connected_ = true;
+  const auto onException = [this] { count(kCallbackExceptions); };
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   imu_sub_ = subscribeGuarded(nh_, guard_, "ardrone/imu", 200, &ArdroneBridge::onDriverImu, this,
                               hints, onException);
   odom_sub_ = subscribeGuarded(nh_, guard_, "ardrone/odometry", 200,
@@ -166,11 +197,7 @@ ArdroneBridge::ArdroneBridge(ros::NodeHandle nh, ros::NodeHandle private_nh)
                                      &ArdroneBridge::onFrontInfo, this, hints, onException);
   bottom_info_sub_ = subscribeGuarded(nh_, guard_, "ardrone/bottom/camera_info", 2,
                                       &ArdroneBridge::onBottomInfo, this, hints, onException);
-  watchdog_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.watchdog_rate_hz),
-                                    [this](const ros::TimerEvent& e) {
-                                      if (!guard_.run("watchdog", [&] { onWatchdogTimer(e); }))
-                                        count(kCallbackExceptions);
-                                    });
+  ROS_INFO("ardrone_bridge: the ground side is connected; so is the driver");
 }
 
 ArdroneBridge::~ArdroneBridge() {
