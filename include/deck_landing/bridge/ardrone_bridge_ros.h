@@ -122,6 +122,8 @@ class ArdroneBridge {
   /// reported) for one from the future.
   bool driverTime(const ros::Time& stamp, double latency_s, const char* what, ros::Time* out);
   void rejectDriverMessage(const char* what, const char* why);
+  /// Reports the watchdog's hover: a warning for an input that stopped, once for one not come yet.
+  void reportStale(bridge::LinkInput stale, const char* action);
   void publishTwist(const bridge::DriverTwist& twist);
   void count(Counter counter);
   void publishCounters();

@@ -25,6 +25,10 @@ class Watchdog {
   /// The first input that is stale at `now_s` (kCount when none).
   LinkInput staleInput(double now_s) const;
   double timeoutS() const { return timeout_s_; }
+  /// Whether `input` has ever been fed (a stale input that never came is a start, not a loss).
+  bool seen(LinkInput input) const {
+    return input != LinkInput::kCount && seen_[static_cast<int>(input)];
+  }
   /// Forgets every feed (a clock that went backward: the times no longer compare).
   void reset();
 

@@ -283,8 +283,7 @@ void ArdroneBridge::onCommand(const AttitudeCommand::ConstPtr& msg) {
   }
   if (stale != db::LinkInput::kCount && stale != db::LinkInput::kCommand) {
     count(kWatchdogHovers);
-    ROS_WARN_THROTTLE(1.0, "ardrone_bridge: no %s for %.2f s: hover instead of the command",
-                      db::linkInputName(stale), params_.watchdog_timeout_s);
+    reportStale(stale, "hover instead of the command");
     publishTwist(db::hoverTwist());
     return;
   }
@@ -476,6 +475,22 @@ void ArdroneBridge::relayInfo(const sensor_msgs::CameraInfo& msg, db::VideoChann
   pub.publish(out);
 }
 
+void ArdroneBridge::reportStale(db::LinkInput stale, const char* action) {
+  bool seen;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seen = watchdog_.seen(stale);
+  }
+  // An input that stopped is a fault; one that has not come yet is the start of a flight (the
+  // driver or the estimator still coming up), said once.
+  if (seen) {
+    ROS_WARN_THROTTLE(1.0, "ardrone_bridge: no %s for %.2f s: %s", db::linkInputName(stale),
+                      params_.watchdog_timeout_s, action);
+  } else {
+    ROS_INFO_ONCE("ardrone_bridge: no %s yet: %s until it comes", db::linkInputName(stale), action);
+  }
+}
+
 void ArdroneBridge::onWatchdogTimer(const ros::TimerEvent&) {
   const double now_s = ros::Time::now().toSec();
   db::LinkInput stale;
@@ -490,8 +505,7 @@ void ArdroneBridge::onWatchdogTimer(const ros::TimerEvent&) {
   if (stale == db::LinkInput::kCount)
     return;
   count(kWatchdogHovers);
-  ROS_WARN_THROTTLE(2.0, "ardrone_bridge: no %s for %.2f s: commanding the hover",
-                    db::linkInputName(stale), params_.watchdog_timeout_s);
+  reportStale(stale, "commanding the hover");
   publishTwist(db::hoverTwist());
   toggle_cv_.notify_all();  // the toggler's retries follow this timer's clock too
 }
