@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <sensor_msgs/image_encodings.h>
 #include <boost/make_shared.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sensor_msgs/image_encodings.h>
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/CameraChannel.h"
@@ -42,7 +42,8 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   sp::rejectUnknown(private_nh_,
                     {"euler_angle_max", "control_vz_max", "control_yaw", "navdata_rate_hz",
                      "yaw_zero_heading_rad", "simulator_namespace", "hold_until_connected",
-                     "hold_subscribers", "hold_until_advertised", "lost_toggles", "video_channel", "drone_frame_id", "lockstep_estimate_topic"},
+                     "hold_subscribers", "hold_until_advertised", "lost_toggles", "video_channel",
+                     "drone_frame_id", "lockstep_estimate_topic"},
                     "config/ardrone_driver_sim.yaml");
   load(private_nh_, "euler_angle_max", &limits_.euler_angle_max_rad);
   double vz_max_mm_s = limits_.control_vz_max_mps * 1000.0;
@@ -55,8 +56,7 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   load(private_nh_, "navdata_rate_hz", &navdata_rate_hz_);
   sp::requireWithin(private_nh_, "navdata_rate_hz", navdata_rate_hz_, 1.0, 1000.0, "Hz");
   load(private_nh_, "yaw_zero_heading_rad", &yaw_zero_heading_rad_);
-  sp::requireWithin(private_nh_, "yaw_zero_heading_rad", yaw_zero_heading_rad_, -M_PI, M_PI,
-                    "rad");
+  sp::requireWithin(private_nh_, "yaw_zero_heading_rad", yaw_zero_heading_rad_, -M_PI, M_PI, "rad");
   std::string sim_ns = "sim";
   sp::loadName(private_nh_, "simulator_namespace", &sim_ns);
   sim_nh_ = ros::NodeHandle(nh_, sim_ns);
@@ -97,16 +97,15 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("ardrone/front/camera_info", 200);
   bottom_image_pub_ = nh_.advertise<sensor_msgs::Image>("ardrone/bottom/image_raw", 200);
   bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("ardrone/bottom/camera_info", 200);
-  cmd_vel_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "cmd_vel", 10,
-                                                &ArdroneDriverSim::onCmdVel, this);
+  cmd_vel_sub_ =
+      deck_landing::subscribeGuarded(nh_, guard_, "cmd_vel", 10, &ArdroneDriverSim::onCmdVel, this);
   takeoff_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "ardrone/takeoff", 10,
                                                 &ArdroneDriverSim::onTakeoff, this);
   land_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "ardrone/land", 10,
                                              &ArdroneDriverSim::onLand, this);
   reset_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "ardrone/reset", 10,
                                               &ArdroneDriverSim::onReset, this);
-  togglecam_srv_ =
-      nh_.advertiseService("ardrone/togglecam", &ArdroneDriverSim::onToggleCam, this);
+  togglecam_srv_ = nh_.advertiseService("ardrone/togglecam", &ArdroneDriverSim::onToggleCam, this);
   ROS_INFO(
       "ardrone_driver_sim: cmd_vel 1.0 = %.3f rad, %.0f mm/s, %.2f rad/s; navdata at most %.0f "
       "Hz; the %s camera streams; simulator in '%s'%s",
@@ -114,7 +113,8 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
       front_streaming_ ? "front" : "bottom", sim_nh_.getNamespace().c_str(),
       hold ? "; held until the ground side connects" : "");
   if (hold) {
-    hold_timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &ArdroneDriverSim::onHoldTimer, this);
+    hold_timer_ =
+        nh_.createWallTimer(ros::WallDuration(0.02), &ArdroneDriverSim::onHoldTimer, this);
   } else {
     connectSimulator();
   }
@@ -160,7 +160,8 @@ void ArdroneDriverSim::connectSimulator() {
   publishChannel();
   using deck_landing::subscribeGuarded;
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  sim_imu_sub_ = subscribeGuarded(sim_nh_, guard_, "imu", 200, &ArdroneDriverSim::onSimImu, this, hints);
+  sim_imu_sub_ =
+      subscribeGuarded(sim_nh_, guard_, "imu", 200, &ArdroneDriverSim::onSimImu, this, hints);
   sim_sonar_sub_ =
       subscribeGuarded(sim_nh_, guard_, "sonar", 50, &ArdroneDriverSim::onSimSonar, this, hints);
   sim_truth_sub_ = subscribeGuarded(sim_nh_, guard_, "ground_truth/drone", 200,
@@ -210,9 +211,9 @@ void ArdroneDriverSim::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
     // The tick this cmd_vel answers (lockstep): the newest frame the ground side has an estimate
     // of. A hover sent before that estimate (a watchdog's) must not answer the frame, or the
     // simulator steps on while the ground side still works on it.
-    cmd->header.stamp =
-        estimate_sub_ && estimate_sub_.getNumPublishers() > 0 ? answered_capture_
-                                                               : newest_frame_capture_;
+    cmd->header.stamp = estimate_sub_ && estimate_sub_.getNumPublishers() > 0
+                            ? answered_capture_
+                            : newest_frame_capture_;
   }
   cmd->header.frame_id = "B";
   // The hover is the all-zero command, which the simulated firmware takes as its hover.
@@ -262,9 +263,10 @@ void ArdroneDriverSim::onSimImu(const sensor_msgs::Imu::ConstPtr& msg) {
   body.linear_acceleration_mps2 = Eigen::Vector3d(
       msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
   const db::ImuReading driver = db::bodyImuToDriver(body, yaw_zero_heading_rad_);
-  const deck_landing::geometry::EulerAngles attitude = deck_landing::geometry::eulerAnglesFromRotation(
-      deck_landing::geometry::rotationLocalToInertial().transpose() *
-      body.orientation.toRotationMatrix());
+  const deck_landing::geometry::EulerAngles attitude =
+      deck_landing::geometry::eulerAnglesFromRotation(
+          deck_landing::geometry::rotationLocalToInertial().transpose() *
+          body.orientation.toRotationMatrix());
 
   std::lock_guard<std::mutex> lock(mutex_);
   roll_rad_ = attitude.roll_rad;
@@ -314,13 +316,14 @@ void ArdroneDriverSim::onSimSonar(const sensor_msgs::Range::ConstPtr& msg) {
   // the driver's world, as the driver does.
   const Eigen::Matrix3d world = db::driverWorldToInertial(yaw_zero_heading_rad_);
   if (last_odometry_s_ >= 0.0 && t_s > last_odometry_s_)
-    odometry_xy_m_ += (world.transpose() * velocity_inertial_mps_).head<2>() * (t_s - last_odometry_s_);
+    odometry_xy_m_ +=
+        (world.transpose() * velocity_inertial_mps_).head<2>() * (t_s - last_odometry_s_);
   last_odometry_s_ = t_s;
   odom->pose.pose.position.x = odometry_xy_m_.x();
   odom->pose.pose.position.y = odometry_xy_m_.y();
   odom->pose.pose.orientation = toMsg(driver_orientation_);
-  const Eigen::Vector3d v_body =
-      driver_orientation_.toRotationMatrix().transpose() * world.transpose() * velocity_inertial_mps_;
+  const Eigen::Vector3d v_body = driver_orientation_.toRotationMatrix().transpose() *
+                                 world.transpose() * velocity_inertial_mps_;
   odom->twist.twist.linear.x = v_body.x();
   odom->twist.twist.linear.y = v_body.y();
   odom->twist.twist.linear.z = v_body.z();

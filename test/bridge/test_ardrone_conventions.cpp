@@ -55,9 +55,9 @@ TEST(ArdroneCommand, EachChannelScaledByItsLimitWithTheDriversSigns) {
   // Pitch nose down (negative) flies forward: +linear.x. Roll right flies right: -linear.y.
   db::DriverTwist t = db::toDriverTwist(command(0.05, -0.1, 0.5, 0.25), limits(), &outcome);
   EXPECT_EQ(outcome, db::CommandOutcome::kScaled);
-  EXPECT_DOUBLE_EQ(t.linear_x, 0.5);    // -(-0.1) / 0.2
-  EXPECT_DOUBLE_EQ(t.linear_y, -0.25);  // -(0.05) / 0.2
-  EXPECT_DOUBLE_EQ(t.linear_z, 0.5);    // 0.25 / 0.5
+  EXPECT_DOUBLE_EQ(t.linear_x, 0.5);     // -(-0.1) / 0.2
+  EXPECT_DOUBLE_EQ(t.linear_y, -0.25);   // -(0.05) / 0.2
+  EXPECT_DOUBLE_EQ(t.linear_z, 0.5);     // 0.25 / 0.5
   EXPECT_DOUBLE_EQ(t.angular_z, -0.25);  // turning right is clockwise from above: -angular.z
   // A command that is not all zero keeps the firmware out of its hover.
   EXPECT_NE(t.angular_x, 0.0);
@@ -170,7 +170,7 @@ TEST(ArdroneImu, RollAndPitchSignsAndTheYawZeroHeading) {
 
 TEST(ArdroneImu, RatesAndAccelerationsChangeAxesAndBackAgain) {
   db::ImuReading driver;
-  driver.angular_velocity_radps = Eigen::Vector3d(0.1, 0.2, 0.3);  // z up: turning left
+  driver.angular_velocity_radps = Eigen::Vector3d(0.1, 0.2, 0.3);    // z up: turning left
   driver.linear_acceleration_mps2 = Eigen::Vector3d(0.0, 0.0, 9.8);  // at rest: +g along up
   const db::ImuReading body = db::driverImuToBody(driver, 1.0);
   EXPECT_TRUE(body.angular_velocity_radps.isApprox(Eigen::Vector3d(0.1, -0.2, -0.3)));

@@ -64,23 +64,23 @@ class BridgeIo : public ::testing::Test {
           std::lock_guard<std::mutex> lock(mutex_);
           twists_.push_back(*m);
         });
-    imu_sub_ = nh_.subscribe<sensor_msgs::Imu>("imu", 100, [this](const sensor_msgs::Imu::ConstPtr&) {
-      ++imus_;
-    });
-    sonar_sub_ = nh_.subscribe<sensor_msgs::Range>(
-        "sonar", 100, [this](const sensor_msgs::Range::ConstPtr& m) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          last_range_ = m->range;
-          ++ranges_;
-        });
+    imu_sub_ = nh_.subscribe<sensor_msgs::Imu>(
+        "imu", 100, [this](const sensor_msgs::Imu::ConstPtr&) { ++imus_; });
+    sonar_sub_ = nh_.subscribe<sensor_msgs::Range>("sonar", 100,
+                                                   [this](const sensor_msgs::Range::ConstPtr& m) {
+                                                     std::lock_guard<std::mutex> lock(mutex_);
+                                                     last_range_ = m->range;
+                                                     ++ranges_;
+                                                   });
     front_image_sub_ = nh_.subscribe<sensor_msgs::Image>(
-        "front_camera/image_raw", 10, [this](const sensor_msgs::Image::ConstPtr&) { ++front_images_; });
-    image_sub_ = nh_.subscribe<sensor_msgs::Image>(
-        "bottom_camera/image_raw", 10, [this](const sensor_msgs::Image::ConstPtr& m) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          bottom_frame_id_ = m->header.frame_id;
-          ++bottom_images_;
-        });
+        "front_camera/image_raw", 10,
+        [this](const sensor_msgs::Image::ConstPtr&) { ++front_images_; });
+    image_sub_ = nh_.subscribe<sensor_msgs::Image>("bottom_camera/image_raw", 10,
+                                                   [this](const sensor_msgs::Image::ConstPtr& m) {
+                                                     std::lock_guard<std::mutex> lock(mutex_);
+                                                     bottom_frame_id_ = m->header.frame_id;
+                                                     ++bottom_images_;
+                                                   });
     counters_sub_ = ros::NodeHandle("~good").subscribe<std_msgs::UInt64MultiArray>(
         "counters", 10, [this](const std_msgs::UInt64MultiArray::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -150,7 +150,8 @@ class BridgeIo : public ::testing::Test {
 
   ros::NodeHandle nh_;
   std::unique_ptr<deck_landing::ArdroneBridge> bridge_;
-  ros::Publisher cmd_pub_, estimate_pub_, imu_pub_, odom_pub_, front_pub_, bottom_pub_, channel_pub_;
+  ros::Publisher cmd_pub_, estimate_pub_, imu_pub_, odom_pub_, front_pub_, bottom_pub_,
+      channel_pub_;
   ros::Subscriber twist_sub_, imu_sub_, sonar_sub_, front_image_sub_, image_sub_, counters_sub_;
   ros::ServiceServer toggle_srv_;
   std::mutex mutex_;
@@ -192,9 +193,9 @@ TEST_F(BridgeIo, ACommandIsScaledWithTheDriversSignsAndNanNeverReachesCmdVel) {
   cmd_pub_.publish(command(0.05, -0.1, 0.5, 0.5));
   geometry_msgs::Twist t;
   ASSERT_TRUE(nextTwist(n, &t, isCommand));
-  EXPECT_NEAR(t.linear.x, 0.4, 1e-9);    // nose down 0.1 of 0.25 rad: forward
-  EXPECT_NEAR(t.linear.y, -0.2, 1e-9);   // rolling right: -linear.y
-  EXPECT_NEAR(t.linear.z, 0.5, 1e-9);    // 0.5 of 1.0 m/s
+  EXPECT_NEAR(t.linear.x, 0.4, 1e-9);     // nose down 0.1 of 0.25 rad: forward
+  EXPECT_NEAR(t.linear.y, -0.2, 1e-9);    // rolling right: -linear.y
+  EXPECT_NEAR(t.linear.z, 0.5, 1e-9);     // 0.5 of 1.0 m/s
   EXPECT_NEAR(t.angular.z, -0.25, 1e-9);  // turning right: -angular.z
   EXPECT_NE(t.angular.x, 0.0);
 

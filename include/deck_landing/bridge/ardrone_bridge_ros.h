@@ -53,7 +53,8 @@ namespace deck_landing {
 struct ArdroneBridgeParams {
   bridge::DriverLimits limits;
   std::string driver_node = "ardrone_driver";  ///< where the driver's own limits are read from
-  double yaw_zero_heading_rad = 0.0;  ///< heading (clockwise from north) where the driver's yaw is 0
+  double yaw_zero_heading_rad =
+      0.0;  ///< heading (clockwise from north) where the driver's yaw is 0
   double watchdog_timeout_s = 0.5;
   double watchdog_rate_hz = 20.0;
   bool toggle_camera = true;  ///< false: never call togglecam (a replay: nobody answers)
@@ -125,7 +126,8 @@ class ArdroneBridge {
   /// Reports the watchdog's hover: a warning for an input that stopped, once for one not come yet.
   void reportStale(bridge::LinkInput stale, const char* action);
   void publishTwist(const bridge::DriverTwist& twist);
-  void count(Counter counter);
+  /// Counts one more and publishes ~counters; the new count.
+  std::uint64_t count(Counter counter);
   void publishCounters();
   void togglerLoop();
 

@@ -35,8 +35,9 @@ namespace bridge {
 /// The driver's scaling of cmd_vel: what a channel of 1.0 means.
 struct DriverLimits {
   double euler_angle_max_rad = 0.21;  ///< tilt at |linear.x| or |linear.y| = 1 [rad]
-  double control_vz_max_mps = 0.7;    ///< climb rate at |linear.z| = 1 [m/s] (the driver's mm/s / 1000)
-  double control_yaw_radps = 1.75;    ///< yaw rate at |angular.z| = 1 [rad/s]
+  double control_vz_max_mps =
+      0.7;  ///< climb rate at |linear.z| = 1 [m/s] (the driver's mm/s / 1000)
+  double control_yaw_radps = 1.75;  ///< yaw rate at |angular.z| = 1 [rad/s]
 
   /// The AR.Drone SDK's bounds: euler_angle_max in (0, 0.52], control_vz_max in [0.2, 2.0] m/s,
   /// control_yaw in [0.7, 6.11] rad/s. False (and `why` names the field) otherwise.
@@ -74,9 +75,10 @@ bool fromDriverTwist(const DriverTwist& twist, const DriverLimits& limits,
 
 /// An IMU reading: orientation of the body axes in a world frame, body rates, specific force.
 struct ImuReading {
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body -> world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   ///< body -> world
   Eigen::Vector3d angular_velocity_radps = Eigen::Vector3d::Zero();  ///< in the body axes
-  Eigen::Vector3d linear_acceleration_mps2 = Eigen::Vector3d::Zero();  ///< specific force, body axes
+  Eigen::Vector3d linear_acceleration_mps2 =
+      Eigen::Vector3d::Zero();  ///< specific force, body axes
 };
 
 /// The driver's world axes in N, as columns: x at the heading `yaw_zero_heading_rad` (clockwise

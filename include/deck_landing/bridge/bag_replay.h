@@ -43,7 +43,6 @@ class BagReplay {
 
  private:
   void play();
-  bool waitForConnections();
   void onEstimate(const StateEstimate::ConstPtr& msg);
 
   ros::NodeHandle nh_, private_nh_;

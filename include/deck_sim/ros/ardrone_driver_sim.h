@@ -31,11 +31,12 @@
 // until then.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <mutex>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <geometry_msgs/Twist.h>
@@ -98,7 +99,7 @@ class ArdroneDriverSim {
 
   bool front_streaming_ = true;  ///< the video channel: front (0) or bottom (1)
   int toggle_calls_ = 0;
-  ros::Time receive_clock_;        ///< newest stamp relayed
+  ros::Time receive_clock_;         ///< newest stamp relayed
   ros::Time newest_frame_capture_;  ///< the newest frame's capture time
   /// Frames relayed (arrival, capture) that no estimate has answered yet, oldest first.
   std::deque<std::pair<ros::Time, ros::Time>> unanswered_frames_;
@@ -114,7 +115,7 @@ class ArdroneDriverSim {
   std::uint64_t rejected_twists_ = 0;
 
   ros::WallTimer hold_timer_;
-  bool connected_ = false;
+  std::atomic<bool> connected_{false};  ///< the simulator side is up (set by the hold timer)
   ros::Subscriber cmd_vel_sub_, takeoff_sub_, land_sub_, reset_sub_;
   ros::ServiceServer togglecam_srv_;
   ros::Publisher imu_pub_, odom_pub_, image_pub_, info_pub_, front_image_pub_, front_info_pub_,

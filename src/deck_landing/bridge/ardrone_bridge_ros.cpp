@@ -5,11 +5,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include <boost/make_shared.hpp>
 #include <sensor_msgs/Range.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64MultiArray.h>
 #include <std_srvs/Empty.h>
+#include <boost/make_shared.hpp>
 
 #include "deck_landing/control/param_loading.h"
 #include "deck_landing/geometry/frames.h"
@@ -22,10 +22,14 @@ namespace db = bridge;
 
 namespace {
 
-const char* const kCounterLabels[] = {"rejected_driver_messages", "rejected_commands",
-                                      "clamped_commands",         "watchdog_hovers",
-                                      "toggles",                  "toggle_retries",
-                                      "failed_toggle_calls",      "callback_exceptions"};
+const char* const kCounterLabels[] = {"rejected_driver_messages",
+                                      "rejected_commands",
+                                      "clamped_commands",
+                                      "watchdog_hovers",
+                                      "toggles",
+                                      "toggle_retries",
+                                      "failed_toggle_calls",
+                                      "callback_exceptions"};
 
 // `value` from the bridge's own key, else from the driver's node, else the default; `scale`
 // turns the driver's unit into the bridge's (control_vz_max is in mm/s).
@@ -62,13 +66,13 @@ boost::array<double, 9> flipCovariance(const boost::array<double, 9>& c) {
 ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
   // Every private parameter of the bridge; any other key under its namespace is an error.
   strict_params::rejectUnknown(
-      nh,
-      {"driver_node", "euler_angle_max", "control_vz_max", "control_yaw", "yaw_zero_heading_rad",
-       "watchdog_timeout_s", "watchdog_rate_hz", "toggle_camera", "hold_until_connected",
-       "toggle_timeout_s",
-       "video_latency_s", "navdata_latency_s", "min_range_m", "max_range_m",
-       "sonar_field_of_view_rad", "max_stamp_lead_s", "body_frame", "sonar_frame",
-       "front_camera_frame", "bottom_camera_frame"},
+      nh, {"driver_node",        "euler_angle_max",      "control_vz_max",
+           "control_yaw",        "yaw_zero_heading_rad", "watchdog_timeout_s",
+           "watchdog_rate_hz",   "toggle_camera",        "hold_until_connected",
+           "toggle_timeout_s",   "video_latency_s",      "navdata_latency_s",
+           "min_range_m",        "max_range_m",          "sonar_field_of_view_rad",
+           "max_stamp_lead_s",   "body_frame",           "sonar_frame",
+           "front_camera_frame", "bottom_camera_frame"},
       "config/ardrone_bridge.yaml");
   ArdroneBridgeParams p;
   strict_params::loadName(nh, "driver_node", &p.driver_node);
@@ -81,7 +85,8 @@ ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
     throw std::invalid_argument("parameter " + why + " (the bridge's, or the driver's)");
 
   control_params::load(nh, "yaw_zero_heading_rad", &p.yaw_zero_heading_rad);
-  strict_params::requireWithin(nh, "yaw_zero_heading_rad", p.yaw_zero_heading_rad, -M_PI, M_PI, "rad");
+  strict_params::requireWithin(nh, "yaw_zero_heading_rad", p.yaw_zero_heading_rad, -M_PI, M_PI,
+                               "rad");
   control_params::load(nh, "watchdog_timeout_s", &p.watchdog_timeout_s);
   strict_params::requireWithin(nh, "watchdog_timeout_s", p.watchdog_timeout_s, 0.05, 5.0, "s");
   control_params::load(nh, "watchdog_rate_hz", &p.watchdog_rate_hz);
@@ -99,7 +104,8 @@ ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
   control_params::load(nh, "max_range_m", &p.max_range_m);
   strict_params::requireWithin(nh, "max_range_m", p.max_range_m, p.min_range_m + 0.01, 100.0, "m");
   control_params::load(nh, "sonar_field_of_view_rad", &p.sonar_field_of_view_rad);
-  strict_params::requireWithin(nh, "sonar_field_of_view_rad", p.sonar_field_of_view_rad, 0.01, M_PI, "rad");
+  strict_params::requireWithin(nh, "sonar_field_of_view_rad", p.sonar_field_of_view_rad, 0.01, M_PI,
+                               "rad");
   control_params::load(nh, "max_stamp_lead_s", &p.max_stamp_lead_s);
   strict_params::requireWithin(nh, "max_stamp_lead_s", p.max_stamp_lead_s, 0.0, 60.0, "s");
   strict_params::loadName(nh, "body_frame", &p.body_frame);
@@ -144,14 +150,14 @@ ArdroneBridge::ArdroneBridge(ros::NodeHandle nh, ros::NodeHandle private_nh)
 
   const auto onException = [this] { count(kCallbackExceptions); };
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  cmd_sub_ = subscribeGuarded(nh_, guard_, "cmd", 10, &ArdroneBridge::onCommand, this, hints,
-                              onException);
+  cmd_sub_ =
+      subscribeGuarded(nh_, guard_, "cmd", 10, &ArdroneBridge::onCommand, this, hints, onException);
   takeoff_sub_ = subscribeGuarded(nh_, guard_, "takeoff", 10, &ArdroneBridge::onTakeoff, this,
                                   hints, onException);
-  land_sub_ = subscribeGuarded(nh_, guard_, "land", 10, &ArdroneBridge::onLand, this, hints,
-                               onException);
-  reset_sub_ = subscribeGuarded(nh_, guard_, "reset", 10, &ArdroneBridge::onReset, this, hints,
-                                onException);
+  land_sub_ =
+      subscribeGuarded(nh_, guard_, "land", 10, &ArdroneBridge::onLand, this, hints, onException);
+  reset_sub_ =
+      subscribeGuarded(nh_, guard_, "reset", 10, &ArdroneBridge::onReset, this, hints, onException);
   channel_sub_ = subscribeGuarded(nh_, guard_, "camera_channel", 10,
                                   &ArdroneBridge::onCameraChannel, this, hints, onException);
   estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &ArdroneBridge::onEstimate,
@@ -177,8 +183,9 @@ void ArdroneBridge::connectDriver() {
   if (params_.hold_until_connected &&
       (imu_pub_.getNumSubscribers() == 0 || sonar_pub_.getNumSubscribers() == 0 ||
        front_image_pub_.getNumSubscribers() == 0 || bottom_image_pub_.getNumSubscribers() == 0)) {
-    ROS_INFO_DELAYED_THROTTLE(5.0, "ardrone_bridge: waiting for imu, sonar and both cameras' "
-                                   "image_raw to have subscribers");
+    ROS_INFO_DELAYED_THROTTLE(5.0,
+                              "ardrone_bridge: waiting for imu, sonar and both cameras' "
+                              "image_raw to have subscribers");
     return;
   }
   hold_timer_.stop();
@@ -210,12 +217,14 @@ ArdroneBridge::~ArdroneBridge() {
     toggler_.join();
 }
 
-void ArdroneBridge::count(Counter counter) {
+std::uint64_t ArdroneBridge::count(Counter counter) {
+  std::uint64_t n;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++counters_[counter];
+    n = ++counters_[counter];
   }
   publishCounters();
+  return n;
 }
 
 void ArdroneBridge::publishCounters() {
@@ -234,9 +243,9 @@ void ArdroneBridge::publishCounters() {
 }
 
 void ArdroneBridge::rejectDriverMessage(const char* what, const char* why) {
-  count(kRejectedDriverMessages);
-  ROS_WARN_THROTTLE(2.0, "ardrone_bridge: %s rejected: %s (%llu driver messages so far)", what,
-                    why, static_cast<unsigned long long>(counters_[kRejectedDriverMessages]));
+  const std::uint64_t n = count(kRejectedDriverMessages);
+  ROS_WARN_THROTTLE(2.0, "ardrone_bridge: %s rejected: %s (%llu driver messages so far)", what, why,
+                    static_cast<unsigned long long>(n));
 }
 
 bool ArdroneBridge::driverTime(const ros::Time& stamp, double latency_s, const char* what,
@@ -268,7 +277,8 @@ void ArdroneBridge::publishTwist(const db::DriverTwist& t) {
 void ArdroneBridge::onCommand(const AttitudeCommand::ConstPtr& msg) {
   // The watchdog's clock: the command's stamp (the estimate's it answers), which follows the
   // sensors' stamps even where this process's /clock lags them.
-  const double t_s = msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
+  const double t_s =
+      msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
   control::AttitudeSetpoint command;
   command.roll_rad = msg->roll;
   command.pitch_rad = msg->pitch;
@@ -290,16 +300,16 @@ void ArdroneBridge::onCommand(const AttitudeCommand::ConstPtr& msg) {
   db::CommandOutcome outcome;
   const db::DriverTwist twist = db::toDriverTwist(command, params_.limits, &outcome);
   if (outcome == db::CommandOutcome::kRejected) {
-    count(kRejectedCommands);
+    const std::uint64_t n = count(kRejectedCommands);
     ROS_WARN_THROTTLE(1.0, "ardrone_bridge: command with a NaN or inf: hover (%llu so far)",
-                      static_cast<unsigned long long>(counters_[kRejectedCommands]));
+                      static_cast<unsigned long long>(n));
   } else if (outcome == db::CommandOutcome::kClamped) {
-    count(kClampedCommands);
+    const std::uint64_t n = count(kClampedCommands);
     ROS_WARN_THROTTLE(1.0,
                       "ardrone_bridge: command (roll %.3f, pitch %.3f, yaw rate %.3f, vz %.3f) "
                       "beyond the driver's limits, clamped to +-1 (%llu so far)",
                       msg->roll, msg->pitch, msg->yaw_rate, msg->vertical_speed,
-                      static_cast<unsigned long long>(counters_[kClampedCommands]));
+                      static_cast<unsigned long long>(n));
   }
   publishTwist(twist);
 }
@@ -341,7 +351,8 @@ void ArdroneBridge::onDriverImu(const sensor_msgs::Imu::ConstPtr& msg) {
   const auto& w = msg->angular_velocity;
   const auto& a = msg->linear_acceleration;
   const double fields[] = {q.w, q.x, q.y, q.z, w.x, w.y, w.z, a.x, a.y, a.z};
-  if (!std::all_of(std::begin(fields), std::end(fields), [](double v) { return std::isfinite(v); }) ||
+  if (!std::all_of(std::begin(fields), std::end(fields),
+                   [](double v) { return std::isfinite(v); }) ||
       !finite(msg->orientation_covariance) || !finite(msg->angular_velocity_covariance) ||
       !finite(msg->linear_acceleration_covariance))
     return rejectDriverMessage("ardrone/imu", "a field is NaN or inf");
@@ -412,7 +423,8 @@ void ArdroneBridge::onDriverOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   out->field_of_view = static_cast<float>(params_.sonar_field_of_view_rad);
   out->min_range = static_cast<float>(params_.min_range_m);
   out->max_range = static_cast<float>(params_.max_range_m);
-  out->range = static_cast<float>(db::rep117Range(range_m, params_.min_range_m, params_.max_range_m));
+  out->range =
+      static_cast<float>(db::rep117Range(range_m, params_.min_range_m, params_.max_range_m));
   sonar_pub_.publish(out);
 }
 
@@ -518,12 +530,14 @@ void ArdroneBridge::togglerLoop() {
     if (stop_)
       break;
     bool toggle;
+    db::VideoChannel wanted;
     {
       std::lock_guard<std::mutex> state(mutex_);
       const double now_s = ros::Time::now().toSec();
       toggle = tracker_.shouldToggle(now_s);
       if (toggle)
         tracker_.toggled(now_s);
+      wanted = tracker_.wanted();
     }
     if (!toggle)
       continue;
@@ -543,8 +557,7 @@ void ArdroneBridge::togglerLoop() {
       ROS_WARN_THROTTLE(2.0, "ardrone_bridge: the call of %s failed; retried after %.1f s",
                         togglecam_.getService().c_str(), params_.tracker.toggle_timeout_s);
     } else {
-      ROS_INFO("ardrone_bridge: togglecam called (%s camera wanted)",
-               db::videoChannelName(tracker_.wanted()));
+      ROS_INFO("ardrone_bridge: togglecam called (%s camera wanted)", db::videoChannelName(wanted));
     }
   }
 }

@@ -26,7 +26,8 @@ const Eigen::Matrix3d& bodyToRep103() {
   return m;
 }
 
-ImuReading convert(const ImuReading& in, const Eigen::Matrix3d& world, const Eigen::Matrix3d& body) {
+ImuReading convert(const ImuReading& in, const Eigen::Matrix3d& world,
+                   const Eigen::Matrix3d& body) {
   ImuReading out;
   // R_out = W R_in B: B takes the output body axes to the input's, W the input world to the
   // output's. Vectors in the body axes change by B's inverse, which is B itself (a diagonal
@@ -40,7 +41,8 @@ ImuReading convert(const ImuReading& in, const Eigen::Matrix3d& world, const Eig
 }  // namespace
 
 Eigen::Matrix3d driverWorldToInertial(double yaw_zero_heading_rad) {
-  // x at heading h is (sin h, cos h, 0) in east-north-up; y, 90 degrees to its left, (-cos h, sin h, 0).
+  // x at heading h is (sin h, cos h, 0) in east-north-up; y, 90 degrees to its left, (-cos h, sin
+  // h, 0).
   const double s = std::sin(yaw_zero_heading_rad), c = std::cos(yaw_zero_heading_rad);
   Eigen::Matrix3d m;
   m << s, -c, 0.0,  //
@@ -68,8 +70,8 @@ DriverTwist toDriverTwist(const control::AttitudeSetpoint& command, const Driver
   CommandOutcome result = CommandOutcome::kScaled;
   if (!command.isFinite()) {
     result = CommandOutcome::kRejected;
-  } else if (command.roll_rad == 0.0 && command.pitch_rad == 0.0 &&
-             command.yaw_rate_radps == 0.0 && command.vertical_speed_mps == 0.0) {
+  } else if (command.roll_rad == 0.0 && command.pitch_rad == 0.0 && command.yaw_rate_radps == 0.0 &&
+             command.vertical_speed_mps == 0.0) {
     result = CommandOutcome::kHover;
   }
   if (outcome)

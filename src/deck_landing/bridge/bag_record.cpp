@@ -5,12 +5,12 @@
 
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <rosbag/bag.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/Bool.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/control/param_loading.h"
@@ -26,8 +26,8 @@ BagRecord::BagRecord(ros::NodeHandle nh, ros::NodeHandle private_nh)
   control_params::load(private_nh_, "duration_s", &duration_s_);
   strict_params::requireWithin(private_nh_, "duration_s", duration_s_, 0.0, 1e6, "s");
   XmlRpc::XmlRpcValue topics;
-  const std::string bad_topics = "parameter " + private_nh_.resolveName("topics") +
-                                 " must be a list of [topic, type] pairs";
+  const std::string bad_topics =
+      "parameter " + private_nh_.resolveName("topics") + " must be a list of [topic, type] pairs";
   if (!private_nh_.getParam("topics", topics) ||
       topics.getType() != XmlRpc::XmlRpcValue::TypeArray || topics.size() == 0)
     throw std::invalid_argument(bad_topics);
@@ -57,8 +57,8 @@ BagRecord::BagRecord(ros::NodeHandle nh, ros::NodeHandle private_nh)
     else if (type == "deck_landing/StateEstimate")
       subscribe<StateEstimate>(topic);
     else
-      throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") + ": " +
-                                  topic + "'s type '" + type + "' is not one it records");
+      throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") + ": " + topic +
+                                  "'s type '" + type + "' is not one it records");
   }
   // Advertised once subscribed: a simulated driver holding for it then knows nothing is lost.
   done_pub_ = private_nh_.advertise<std_msgs::Bool>("done", 1, true);
@@ -77,9 +77,8 @@ template <typename Message>
 void BagRecord::subscribe(const std::string& topic) {
   // The queue holds what a burst of a lockstep run delivers before the worker writes it.
   subscribers_.push_back(nh_.subscribe<Message>(
-      topic, 100000, [this, topic](const boost::shared_ptr<const Message>& msg) {
-        write(topic, msg);
-      }));
+      topic, 100000,
+      [this, topic](const boost::shared_ptr<const Message>& msg) { write(topic, msg); }));
 }
 
 template <typename Message>

@@ -6,7 +6,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include <boost/make_shared.hpp>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -15,6 +14,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/UInt64.h>
+#include <boost/make_shared.hpp>
 
 #include "deck_landing/control/param_loading.h"
 #include "deck_landing/ros/strict_params.h"
@@ -82,15 +82,70 @@ void advance(Stream& s) {
     s.stamp = headerStamp(*s.next, s.rank);
 }
 
+// One stream per topic of `topics` that `bag` holds, each at its first message, with its
+// publisher in `nh`. Throws std::invalid_argument for a topic of a type it does not play.
+std::vector<Stream> openStreams(rosbag::Bag& bag, const std::vector<std::string>& topics,
+                                ros::NodeHandle& nh, const std::string& bag_path) {
+  std::vector<Stream> streams;
+  for (const std::string& topic : topics) {
+    auto view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(ros::names::resolve(topic)));
+    if (view->size() == 0) {
+      ROS_WARN("bag_replay: no %s in %s", topic.c_str(), bag_path.c_str());
+      continue;
+    }
+    Stream s;
+    s.topic = topic;
+    s.rank = typeRank(view->begin()->getDataType());
+    if (s.rank < 0)
+      throw std::invalid_argument("bag_replay: " + topic + " is a " + view->begin()->getDataType() +
+                                  ", not a type it plays");
+    s.view = std::move(view);
+    s.next = s.view->begin();
+    s.stamp = headerStamp(*s.next, s.rank);
+    switch (s.rank) {
+      case 0:
+        s.publisher = nh.advertise<sensor_msgs::Imu>(topic, 200);
+        break;
+      case 1:
+        s.publisher = nh.advertise<nav_msgs::Odometry>(topic, 200);
+        break;
+      case 2:
+        s.publisher = nh.advertise<sensor_msgs::CameraInfo>(topic, 10);
+        break;
+      default:
+        s.publisher = nh.advertise<sensor_msgs::Image>(topic, 10);
+        break;
+    }
+    streams.push_back(std::move(s));
+  }
+  return streams;
+}
+
+// The stream whose next message comes first: by stamp, a tie by rank; null when all are played.
+Stream* earliest(std::vector<Stream>& streams) {
+  Stream* best = nullptr;
+  for (Stream& s : streams) {
+    if (!s.atEnd() &&
+        (!best || s.stamp < best->stamp || (s.stamp == best->stamp && s.rank < best->rank)))
+      best = &s;
+  }
+  return best;
+}
+
 }  // namespace
 
 BagReplay::BagReplay(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh) {
-  strict_params::rejectUnknown(private_nh_, {"bag", "topics", "mode", "rate", "answer_timeout_s", "wait_for_listeners"},
-                               "config/bag_replay.yaml");
+  strict_params::rejectUnknown(
+      private_nh_, {"bag", "topics", "mode", "rate", "answer_timeout_s", "wait_for_listeners"},
+      "config/bag_replay.yaml");
   strict_params::loadName(private_nh_, "bag", &bag_path_);
-  topics_ = {"ardrone/imu",          "ardrone/odometry",        "ardrone/front/image_raw",
-             "ardrone/front/camera_info", "ardrone/bottom/image_raw", "ardrone/bottom/camera_info"};
+  topics_ = {"ardrone/imu",
+             "ardrone/odometry",
+             "ardrone/front/image_raw",
+             "ardrone/front/camera_info",
+             "ardrone/bottom/image_raw",
+             "ardrone/bottom/camera_info"};
   if (private_nh_.hasParam("topics") && !private_nh_.getParam("topics", topics_))
     throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") +
                                 " must be a list of topic names");
@@ -145,30 +200,7 @@ void BagReplay::onEstimate(const StateEstimate::ConstPtr&) {
 void BagReplay::play() {
   rosbag::Bag bag;
   bag.open(bag_path_, rosbag::bagmode::Read);
-  std::vector<Stream> streams;
-  for (const std::string& topic : topics_) {
-    auto view = std::make_unique<rosbag::View>(bag, rosbag::TopicQuery(ros::names::resolve(topic)));
-    if (view->size() == 0) {
-      ROS_WARN("bag_replay: no %s in %s", topic.c_str(), bag_path_.c_str());
-      continue;
-    }
-    Stream s;
-    s.topic = topic;
-    s.rank = typeRank(view->begin()->getDataType());
-    if (s.rank < 0)
-      throw std::invalid_argument("bag_replay: " + topic + " is a " + view->begin()->getDataType() +
-                                  ", not a type it plays");
-    s.view = std::move(view);
-    s.next = s.view->begin();
-    s.stamp = headerStamp(*s.next, s.rank);
-    switch (s.rank) {
-      case 0: s.publisher = nh_.advertise<sensor_msgs::Imu>(topic, 200); break;
-      case 1: s.publisher = nh_.advertise<nav_msgs::Odometry>(topic, 200); break;
-      case 2: s.publisher = nh_.advertise<sensor_msgs::CameraInfo>(topic, 10); break;
-      default: s.publisher = nh_.advertise<sensor_msgs::Image>(topic, 10); break;
-    }
-    streams.push_back(std::move(s));
-  }
+  std::vector<Stream> streams = openStreams(bag, topics_, nh_, bag_path_);
   std::uint64_t played = 0, images = 0, unanswered = 0;
   // The clock from the first stamp on, before anybody gets a message.
   ros::Time clock;
@@ -177,10 +209,11 @@ void BagReplay::play() {
       clock = s.stamp;
   const auto wait_connected = [&] {
     while (!stop_ && ros::ok()) {
-      const bool all = std::all_of(streams.begin(), streams.end(), [](const Stream& s) {
-                         return s.publisher.getNumSubscribers() > 0;
-                       }) && estimate_sub_.getNumPublishers() > 0 &&
-                       static_cast<int>(done_pub_.getNumSubscribers()) >= wait_for_listeners_;
+      const bool all =
+          std::all_of(streams.begin(), streams.end(),
+                      [](const Stream& s) { return s.publisher.getNumSubscribers() > 0; }) &&
+          estimate_sub_.getNumPublishers() > 0 &&
+          static_cast<int>(done_pub_.getNumSubscribers()) >= wait_for_listeners_;
       if (all)
         return true;
       rosgraph_msgs::Clock c;
@@ -198,15 +231,12 @@ void BagReplay::play() {
   const ros::WallTime wall_start = ros::WallTime::now();
   const ros::Time first = clock;
   while (!stop_ && ros::ok()) {
-    Stream* best = nullptr;
-    for (Stream& s : streams) {
-      if (!s.atEnd() && (!best || s.stamp < best->stamp || (s.stamp == best->stamp && s.rank < best->rank)))
-        best = &s;
-    }
+    Stream* best = earliest(streams);
     if (!best)
       break;
     if (!lockstep_) {
-      const double due_s = (best->stamp - first).toSec() / rate_ - (ros::WallTime::now() - wall_start).toSec();
+      const double due_s =
+          (best->stamp - first).toSec() / rate_ - (ros::WallTime::now() - wall_start).toSec();
       if (due_s > 0.0)
         std::this_thread::sleep_for(std::chrono::duration<double>(due_s));
     }
