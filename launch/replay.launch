@@ -12,7 +12,9 @@
        mode     lockstep (each image waits for its estimate; the same estimates every run) or paced
        rate     paced: recorded seconds per wall second
        video_latency  the images' delay taken off their stamps [s] (as when the bag was flown)
-       land     false: the mission hovers over the H (its commands are written either way) -->
+       land     false: the mission hovers over the H (its commands are written either way)
+       answer_timeout  lockstep: wall seconds an image waits for its estimate before the replay
+                goes on (then the estimates depend on the machine's speed) -->
 <launch>
   <arg name="bag"/>
   <arg name="out" default=""/>
@@ -20,6 +22,7 @@
   <arg name="rate" default="1.0"/>
   <arg name="video_latency" default="0.1"/>
   <arg name="land" default="true"/>
+  <arg name="answer_timeout" default="2.0"/>
   <arg name="manager" default="deck_landing_replay_manager"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -36,6 +39,7 @@
     <param name="bag" value="$(arg bag)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="rate" value="$(arg rate)"/>
+    <param name="answer_timeout_s" value="$(arg answer_timeout)"/>
     <param name="wait_for_listeners" value="$(eval 1 if out else 0)"/>
   </node>
   <node if="$(eval out != '')" pkg="deck_landing" type="replay_recorder" name="replay_recorder"

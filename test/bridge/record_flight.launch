@@ -10,6 +10,8 @@
     <arg name="rviz" value="false"/>
     <arg name="rate" value="0"/>
     <arg name="interface" value="ardrone"/>
+    <!-- strictly in lockstep however loaded the machine: the replay is compared with this run -->
+    <arg name="lockstep_timeout" value="60.0"/>
     <!-- the clock runs once the recorder has subscribed (it then advertises ~done) -->
     <arg name="ardrone_hold_until_advertised" value="[flight_recorder/done]"/>
   </include>

@@ -79,7 +79,9 @@ class Replay(unittest.TestCase):
             self.assertGreater(len(live), 10 * duration)
 
             out = os.path.join(work, "replay")
-            code = run_launch(["deck_landing", "replay.launch", "bag:=" + bag_path, "out:=" + out],
+            # Strictly in lockstep however loaded the machine, as the recorded flight was.
+            code = run_launch(["deck_landing", "replay.launch", "bag:=" + bag_path, "out:=" + out,
+                               "answer_timeout:=60"],
                               os.path.join(work, "replay.log"), 150.0)
             estimate_csv = os.path.join(out, "estimate.csv")
             self.assertTrue(os.path.exists(estimate_csv), "no replay output (exit %s): %s" %
