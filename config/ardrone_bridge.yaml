@@ -10,8 +10,8 @@ yaw_zero_heading_rad: 0.0      # heading (clockwise from north, as psi) at which
 watchdog_timeout_s: 0.5        # no estimate, no navdata or no command for this long: hover [s]
 watchdog_rate_hz: 20.0         # the hover is repeated at this rate while the watchdog holds [Hz]
 toggle_camera: true            # call ardrone/togglecam to follow camera_channel (false: a replay)
-hold_until_connected: true     # subscribe to the driver's sensors once imu, sonar and both cameras'
-                               # image_raw have subscribers (the ground side misses no first message)
+hold_until_connected: true     # subscribe to the driver's sensors once cmd has a publisher and imu,
+                               # sonar and both cameras' image_raw subscribers (nothing is missed)
 toggle_timeout_s: 1.0          # the wanted camera's images not there this long after a toggle:
                                # the toggle was lost, call it again [s]
 video_latency_s: 0.0           # the images' stamps are their arrival: this much earlier is their

@@ -211,9 +211,11 @@ void ArdroneDriverSim::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
     // The tick this cmd_vel answers (lockstep): the newest frame the ground side has an estimate
     // of. A hover sent before that estimate (a watchdog's) must not answer the frame, or the
     // simulator steps on while the ground side still works on it.
-    cmd->header.stamp = estimate_sub_ && estimate_sub_.getNumPublishers() > 0
-                            ? answered_capture_
-                            : newest_frame_capture_;
+    // Before the first estimate: 1 ns, which answers no tick (zero would answer any).
+    const bool by_estimate = estimate_sub_ && estimate_sub_.getNumPublishers() > 0;
+    cmd->header.stamp = !by_estimate                 ? newest_frame_capture_
+                        : answered_capture_.isZero() ? ros::Time(0, 1)
+                                                     : answered_capture_;
   }
   cmd->header.frame_id = "B";
   // The hover is the all-zero command, which the simulated firmware takes as its hover.

@@ -17,8 +17,8 @@
 //                      rejected commands, clamped commands, watchdog hovers, toggles, toggle
 //                      retries, failed toggle calls, callback exceptions), ~streaming_camera
 //                      (std_msgs/String)
-// With ~hold_until_connected the driver's sensors are subscribed to only once imu, sonar and
-// both cameras' image_raw have subscribers (a simulated driver or a replay then waits for it).
+// With ~hold_until_connected the driver's sensors are subscribed to only once cmd has a publisher
+// (the mission) and imu, sonar and both cameras' image_raw have subscribers (a simulated driver or a replay then waits for it).
 // Every command goes out as one cmd_vel, unless the watchdog has expired (no estimate, no
 // navdata or no command for ~watchdog_timeout_s): then the hover twist, also at
 // ~watchdog_rate_hz while it stays expired. Parameters: config/ardrone_bridge.yaml; an unknown

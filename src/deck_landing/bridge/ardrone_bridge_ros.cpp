@@ -180,9 +180,11 @@ ArdroneBridge::ArdroneBridge(ros::NodeHandle nh, ros::NodeHandle private_nh)
 void ArdroneBridge::connectDriver() {
   if (driver_connected_)
     return;
+  // The mission too: before it commands, a lockstep simulator's tick would go unanswered.
   if (params_.hold_until_connected &&
-      (imu_pub_.getNumSubscribers() == 0 || sonar_pub_.getNumSubscribers() == 0 ||
-       front_image_pub_.getNumSubscribers() == 0 || bottom_image_pub_.getNumSubscribers() == 0)) {
+      (cmd_sub_.getNumPublishers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
+       sonar_pub_.getNumSubscribers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
+       bottom_image_pub_.getNumSubscribers() == 0)) {
     ROS_INFO_DELAYED_THROTTLE(5.0,
                               "ardrone_bridge: waiting for imu, sonar and both cameras' "
                               "image_raw to have subscribers");
