@@ -186,8 +186,8 @@ void ArdroneBridge::connectDriver() {
        sonar_pub_.getNumSubscribers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
        bottom_image_pub_.getNumSubscribers() == 0)) {
     ROS_INFO_DELAYED_THROTTLE(5.0,
-                              "ardrone_bridge: waiting for imu, sonar and both cameras' "
-                              "image_raw to have subscribers");
+                              "ardrone_bridge: waiting for the mission's cmd and for "
+                              "subscribers of imu, sonar and both cameras' image_raw");
     return;
   }
   hold_timer_.stop();
