@@ -29,6 +29,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>image_transport</depend>
   <depend>cv_bridge</depend>
+  <depend>rosbag</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>bullet</depend>
