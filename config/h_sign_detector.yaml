@@ -21,5 +21,8 @@ min_aspect: 0.6                   # bar length over H width in the image (1.0-1.
 max_aspect: 2.8                   # [-]
 max_shape_residual: 0.1           # largest corner distance from the H model over the H's size [-]
 corner_noise_px: 1.0              # plus this over the H's size in the image (a small H's corners) [px]
+track: true                       # look for the H around the last frames' first, whole frame if not there
+track_min_age_frames: 2           # ... once found in this many frames in a row [frames]
+track_full_search_every_frames: 10  # ... and the whole frame at least every this many frames [frames]
 image_width: 0                    # until bottom_camera/camera_info gives the size, frames of another
 image_height: 0                   # size are bad input [px]; 0: any size. Then camera_info's size.

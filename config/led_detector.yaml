@@ -13,5 +13,8 @@ max_blob_area_ratio: 8.0          # pattern: largest over smallest blob of a gro
 max_blob_size_fraction: 0.6       # pattern: blob diameter over the group's shortest side [-]
 min_range_m: 0.3                  # pattern: nearest plausible distance to the pad [m]
 max_range_m: 15.0                 # pattern: farthest plausible distance to the pad [m]
+track: true                       # pattern: look for the LEDs around the last frames' first, whole frame if not there
+track_min_age_frames: 2           # ... once matched in this many frames in a row [frames]
+track_full_search_every_frames: 10  # ... and the whole frame at least every this many frames [frames]
 image_width: 640                  # frames of another width are rejected as bad input [px]
 image_height: 360                 # frames of another height are rejected as bad input [px]

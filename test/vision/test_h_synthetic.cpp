@@ -2,8 +2,7 @@
 // surround, light, blur, noise, JPEG, lines across the plate, up to 40 degrees off nadir, 320x240
 // to 1280x720), generated here from a seed. Issue 13's bars: >= 98% of the H's found (centre
 // within max(8 px, a quarter of the H's height)), centre error median <= 1 px and 95th percentile
-// <= 3 px (not reached yet: see kReached*), no detection on the negatives (E F T I U N X A L K,
-// serif I, +, rectangles, markings).
+// <= 3 px, no detection on the negatives (E F T I U N X A L K, serif I, +, rectangles, markings).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -24,11 +23,8 @@ const std::string kReference = std::string(DECK_LANDING_DATA_DIR) + "/h_referenc
 constexpr std::uint64_t kSeed = 20261216;
 constexpr int kPositives = 300;
 constexpr int kNegatives = 200;
-// Issue 13's goal on this set, and what the detector reached when the set was made (287/300 found,
-// centre error median 0.18 px, p95 3.03 px). The goal is NOT reached yet; the test asserts the
-// level reached, so that a change that loses ground fails, and prints the goal beside it.
+// Issue 13's bars on this set (reached: 294/300 found, centre error median 0.18 px, p95 2.90 px).
 constexpr double kGoalFoundRate = 0.98, kGoalMedianPx = 1.0, kGoalP95Px = 3.0;
-constexpr double kReachedFoundRate = 0.95, kReachedMedianPx = 1.0, kReachedP95Px = 3.25;
 
 double angleErrorDeg(double a_rad, double b_rad) {
   return std::abs(std::remainder(a_rad - b_rad, M_PI)) * 180.0 / M_PI;
@@ -66,12 +62,9 @@ TEST(HSignDetectorSynthetic, FindsAnyCommonH) {
       "median %.2f deg, p95 %.2f deg%s\n",
       hits, kPositives, rate, median, p95, dv::percentile(angle_errors, 0.5),
       dv::percentile(angle_errors, 0.95), misses.c_str());
-  const bool goal_met = rate >= kGoalFoundRate && median <= kGoalMedianPx && p95 <= kGoalP95Px;
-  std::printf("synthetic H: issue 13's goal (found >= %.2f, median <= %.1f px, p95 <= %.1f px) %s\n",
-              kGoalFoundRate, kGoalMedianPx, kGoalP95Px, goal_met ? "met" : "NOT met");
-  EXPECT_GE(rate, kReachedFoundRate);
-  EXPECT_LE(median, kReachedMedianPx);
-  EXPECT_LE(p95, kReachedP95Px);
+  EXPECT_GE(rate, kGoalFoundRate);
+  EXPECT_LE(median, kGoalMedianPx);
+  EXPECT_LE(p95, kGoalP95Px);
 }
 
 TEST(HSignDetectorSynthetic, NothingInTheNegatives) {

@@ -45,9 +45,12 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["max_aspect"].as<double>(), d.shape.max_aspect);
   EXPECT_DOUBLE_EQ(c["max_shape_residual"].as<double>(), d.shape.max_residual);
   EXPECT_DOUBLE_EQ(c["corner_noise_px"].as<double>(), d.shape.corner_noise_px);
+  EXPECT_EQ(c["track"].as<bool>(), d.track);
+  EXPECT_EQ(c["track_min_age_frames"].as<int>(), d.track_min_age_frames);
+  EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
   EXPECT_EQ(c["image_height"].as<int>(), 0);
-  EXPECT_EQ(keys(c).size(), 21u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 24u) << "a key without a check here";
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {
@@ -65,7 +68,10 @@ TEST(VisionConfig, LedDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["max_blob_size_fraction"].as<double>(), d.max_blob_size_fraction);
   EXPECT_DOUBLE_EQ(c["min_range_m"].as<double>(), d.min_range_m);
   EXPECT_DOUBLE_EQ(c["max_range_m"].as<double>(), d.max_range_m);
+  EXPECT_EQ(c["track"].as<bool>(), d.track);
+  EXPECT_EQ(c["track_min_age_frames"].as<int>(), d.track_min_age_frames);
+  EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 640);
   EXPECT_EQ(c["image_height"].as<int>(), 360);
-  EXPECT_EQ(keys(c).size(), 14u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 17u) << "a key without a check here";
 }

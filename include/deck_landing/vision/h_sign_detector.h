@@ -58,6 +58,15 @@ struct HSignDetectorParams {
   double max_contour_area_fraction = 0.5;  ///< nor larger than this fraction of the frame [0-1]
   int border_margin_px = 1;  ///< a candidate closer than this to the border is cut [px]
   HShapeLimits shape;        ///< what is still an H (vision/h_shape.h)
+  /// Track, then search: look for the H first around where the last frames put it (the last
+  /// pass's region extraction on the predicted box only), over the whole frame when that fails.
+  bool track = true;
+  /// The region search only once the H was found in this many frames in a row (its motion is
+  /// known from the last two) [frames].
+  int track_min_age_frames = 2;
+  /// A full-frame search at least every this many frames while tracking: another, better H, or
+  /// a pass that now sees the H better, is not missed for longer [frames].
+  int track_full_search_every_frames = 10;
 
   /// True when every field is in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
@@ -109,6 +118,10 @@ class HSignDetector {
     kBoxOtsu,    ///< Otsu's level of the candidate's box
     kPassLevel,  ///< the pass's level (a local pass: between its H and surround means)
     kPassMask,   ///< a local pass's own binary image
+    /// Otsu's level of the box, then a closing and an opening by a disc of a tenth of the box's
+    /// shorter side: lines thinner than that (seams, ropes, markings) bridged or cut off
+    /// whatever the frame's size; an H's strokes are wider.
+    kBoxOtsuNoLines,
   };
   using Params = HSignDetectorParams;
   using Result = HSignResult;
@@ -127,9 +140,18 @@ class HSignDetector {
   void setParams(const HSignDetectorParams& params);
   const HSignDetectorParams& params() const { return params_; }
 
-  /// Detects the H in `image` (CV_8UC3 BGR or CV_8UC1 gray, any size). Returns result->found.
-  /// Throws std::invalid_argument for an empty image or another type. Reuses internal buffers.
+  /// Detects the H in `image` (CV_8UC3 BGR or CV_8UC1 gray, any size), frames in their order:
+  /// with `track`, around the H of the last frames first, else (or when it is not found there)
+  /// over the whole frame. Returns result->found. Throws std::invalid_argument for an empty
+  /// image or another type. Reuses internal buffers.
   bool detect(const cv::Mat& image, HSignResult* result);
+  /// The same over the whole frame, whatever the track (it is updated).
+  bool detectFullFrame(const cv::Mat& image, HSignResult* result);
+  /// Forgets the track: the next frame is searched whole (a jump in time, another camera).
+  void resetTrack();
+  /// How the last detect() searched.
+  enum class Search { kFullFrame, kTracked, kTrackLost };  ///< kTrackLost: then the full frame
+  Search lastSearch() const { return last_search_; }
 
   /// The passes detect() runs on a frame of `size`, in order.
   std::vector<HPass> passes(const cv::Size& size) const;
@@ -153,12 +175,29 @@ class HSignDetector {
   static void drawResult(const HSignResult& result, cv::Mat* canvas);
 
  private:
+  struct Track {
+    bool valid = false;
+    int age_frames = 0;          // found in this many frames in a row
+    int since_full_frames = 0;   // frames since the last full-frame search
+    cv::Size size;               // of the frames it was found in [px]
+    cv::Point2d centre_px, previous_centre_px;
+    std::vector<cv::Point2f> corners_px;  // the last H's 12 corners [px]
+    HPass pass;                  // the pass and region source that found it
+    RegionSource source = RegionSource::kBoxOtsu;
+  };
+  bool fullSearch(const cv::Mat& image, HSignResult* result);
+  bool trackedSearch(const cv::Mat& image, HSignResult* result);
+  void updateTrack(const cv::Size& size, bool full, const HSignResult& result);
+  cv::Rect regionAround(const cv::Rect& box, const cv::Size& size) const;
+  const cv::Mat& channelRegion(const cv::Mat& image, HPass::Channel channel, const cv::Rect& roi);
+  bool plausibleOutline(const cv::Size& size) const;
+  double matchScore(const std::vector<cv::Point>& outline) const;
   void setReference(const cv::Mat& reference);
   void binarise(const cv::Mat& gray, const HPass& pass);
   bool plausibleCandidate(int index, const cv::Size& size) const;
   bool searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best, double* best_score);
-  bool extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                     const HPass& pass, RegionSource source, double* level);
+  bool extractRegion(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
+                     RegionSource source, double* level);
   bool examineRegion(const HPass& pass, double level, HSignResult* result);
   bool examineCorners(const HPass& pass, double level);
   bool globalLevel(const HPass& pass, double* level) const;
@@ -173,12 +212,19 @@ class HSignDetector {
   HSignDetectorParams params_;
   pad::LandingPad pad_;
   std::vector<cv::Point> reference_contour_;
+  double reference_hu_[7] = {0, 0, 0, 0, 0, 0, 0};  // its Hu moments (match_score)
   const cv::Mat& channelImage(const cv::Mat& image, HPass::Channel channel);
   double otsu_level_ = 0.0;    // Otsu's level of the current pass's image [gray]
   double channel_otsu_[3] = {-1.0, -1.0, -1.0};  // of each channel image, < 0 before computed
   cv::Mat min_rgb_, max_rgb_;  // the colour passes' images
   std::vector<cv::Mat> planes_;
   int last_pass_count_ = 0;
+  Track track_;
+  bool tracking_ = false;  // a tracked search is under way (its region is tighter)
+  Search last_search_ = Search::kFullFrame;
+  // What found the candidate being examined, and the best one of the frame.
+  RegionSource candidate_source_ = RegionSource::kBoxOtsu, best_source_ = RegionSource::kBoxOtsu;
+  HPass best_pass_;
 
   // Per-frame buffers, kept so that a frame allocates little once sizes settle.
   std::function<void(const std::string&)> trace_;

@@ -24,6 +24,8 @@ class HSignDetectorRos : public DetectorRos<HSignDetector, HSignDetectorConfig, 
  private:
   HSignDetectorParams paramsFromConfig(const HSignDetectorConfig& config) const override;
   void fillDetection(const HSignResult& result, HSignDetection* detection) const override;
+
+  HSignDetectorParams tracking_;  // the tracking fields as loaded (not reconfigurable)
 };
 
 }  // namespace vision

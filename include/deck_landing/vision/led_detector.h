@@ -44,6 +44,11 @@ struct LedDetectorParams {
   double max_blob_size_fraction = 0.6;  ///< pattern mode: blob diameter over shortest side [-]
   double min_range_m = 0.3;             ///< pattern mode: nearest plausible pad distance [m]
   double max_range_m = 15.0;            ///< pattern mode: farthest plausible pad distance [m]
+  /// Pattern mode: track, then search: the red mask and its blobs first only around where the
+  /// last frames put the LEDs, the whole frame when the four are not matched there.
+  bool track = true;
+  int track_min_age_frames = 2;  ///< the region search once matched this many frames in a row
+  int track_full_search_every_frames = 10;  ///< a whole-frame search at least this often [frames]
 
   /// True when every field is in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
@@ -84,9 +89,17 @@ class LedDetector {
   void setParams(const LedDetectorParams& params);
   const LedDetectorParams& params() const { return params_; }
 
-  /// Detects the LEDs in the CV_8UC3 BGR `image`. Returns result->found. Throws
-  /// std::invalid_argument for an empty image or another type. Reuses internal buffers.
+  /// Detects the LEDs in the CV_8UC3 BGR `image`, frames in their order (with `track`, around
+  /// the last frames' LEDs first). Returns result->found. Throws std::invalid_argument for an
+  /// empty image or another type. Reuses internal buffers.
   bool detect(const cv::Mat& image, LedResult* result);
+  /// The same over the whole frame, whatever the track (it is updated).
+  bool detectFullFrame(const cv::Mat& image, LedResult* result);
+  /// Forgets the track: the next frame is searched whole.
+  void resetTrack() { track_ = Track(); }
+  /// How the last detect() searched.
+  enum class Search { kFullFrame, kTracked, kTrackLost };  ///< kTrackLost: then the full frame
+  Search lastSearch() const { return last_search_; }
 
   /// The last frame's red mask (255 = red) for debug displays.
   const cv::Mat& redMask() const { return mask_; }
@@ -99,7 +112,20 @@ class LedDetector {
     cv::Point2d centre;
     double area = 0.0;
   };
-  void findBlobs();
+  struct Track {
+    bool valid = false;
+    int age_frames = 0, since_full_frames = 0;
+    cv::Size size;
+    cv::Point2d centre_px, previous_centre_px;
+    cv::Rect2d leds_box_px;  // around the four LED blobs' centres [px]
+    double blob_radius_px = 0.0;  // of the largest of them [px]
+  };
+  void fullSearch(const cv::Mat& image, LedResult* result);
+  bool trackedSearch(const cv::Mat& image, LedResult* result);
+  void updateTrack(const cv::Size& size, bool full, const LedResult& result);
+  /// The blobs of mask_ within `roi` (the whole mask by default); blobs touching `roi`'s edge
+  /// inside the image are cut by it and left out.
+  void findBlobs(const cv::Rect& roi = cv::Rect());
   void detectPaper(LedResult* result);
   void detectPattern(LedResult* result);
   /// Shape error of four blobs in cyclic order against the LED rectangle (pinhole test); a
@@ -118,6 +144,8 @@ class LedDetector {
   cv::Mat mask_;
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<Blob> blobs_;
+  Track track_;
+  Search last_search_ = Search::kFullFrame;
   // Mutable scratch of the const pinhole test.
   mutable std::vector<cv::Point3f> object_points_;
   mutable std::vector<cv::Point2f> image_points_, projected_;

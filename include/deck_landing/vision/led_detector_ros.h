@@ -24,6 +24,8 @@ class LedDetectorRos : public DetectorRos<LedDetector, LedDetectorConfig, LedDet
   void fillDetection(const LedResult& result, LedDetection* detection) const override;
   /// A rejected frame still says which mode the detector is in.
   void fillRejected(const LedDetectorParams& params, LedDetection* detection) const override;
+
+  LedDetectorParams tracking_;  // the tracking fields as loaded (not reconfigurable)
 };
 
 }  // namespace vision

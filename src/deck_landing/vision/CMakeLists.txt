@@ -23,6 +23,18 @@ if(TARGET test_h_sign_detector)
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
+deck_landing_core_gtest(test_h_tracking ${PROJECT_SOURCE_DIR}/test/vision/test_h_tracking.cpp)
+if(TARGET test_h_tracking)
+  target_link_libraries(test_h_tracking deck_landing_vision deck_landing_vision_render)
+  target_compile_definitions(test_h_tracking PRIVATE
+    DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
+deck_landing_core_gtest(test_led_tracking ${PROJECT_SOURCE_DIR}/test/vision/test_led_tracking.cpp)
+if(TARGET test_led_tracking)
+  target_link_libraries(test_led_tracking deck_landing_vision deck_landing_vision_render)
+endif()
+
 deck_landing_core_gtest(test_h_shape ${PROJECT_SOURCE_DIR}/test/vision/test_h_shape.cpp)
 if(TARGET test_h_shape)
   target_link_libraries(test_h_shape deck_landing_vision)

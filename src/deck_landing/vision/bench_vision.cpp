@@ -78,6 +78,73 @@ cv::Matx33d tagToPad(int size_px) {
 struct Figures1080p {
   double h_ms = 0.0, apriltag_ms = 0.0, h_found_fraction = 0.0;
 };
+// Track, then search on a recorded flight (scenes.h bottomFlight()): the time of the frames the
+// track finds the H in, and the mean over every frame (the full searches included), against a
+// full-frame search of the same frames.
+struct FlightFigures {
+  double track_ms = 0.0, full_ms = 0.0, mean_ms = 0.0, full_mean_ms = 0.0, tracked_fraction = 0.0;
+};
+FlightFigures benchFlight(const std::string& reference) {
+  constexpr int kFlightFrames = 150;
+  vt::PadRenderer renderer;
+  std::vector<cv::Mat> frames;
+  for (const vt::Scene& scene : vt::bottomFlight(77, kFlightFrames, kFlightFrames / 2)) {
+    frames.emplace_back();
+    renderer.render(scene, &frames.back());
+  }
+  std::vector<double> track_ms, full_ms;
+  double sum_ms = 0.0, full_sum_ms = 0.0;
+  int tracked = 0;
+  dv::HSignResult result;
+  for (int repeat = 0; repeat < kRepeats; ++repeat) {
+    dv::HSignDetector tracking(reference), full(reference);
+    for (const cv::Mat& frame : frames) {
+      const double ms = timeMs([&] { tracking.detect(frame, &result); });
+      sum_ms += ms;
+      if (tracking.lastSearch() == dv::HSignDetector::Search::kTracked) {
+        track_ms.push_back(ms);
+        tracked += repeat == 0;
+      }
+      full_ms.push_back(timeMs([&] { full.detectFullFrame(frame, &result); }));
+      full_sum_ms += full_ms.back();
+    }
+  }
+  const double n = static_cast<double>(kRepeats) * kFlightFrames;
+  return {median(track_ms), median(full_ms), sum_ms / n, full_sum_ms / n,
+          static_cast<double>(tracked) / kFlightFrames};
+}
+
+// The same for the LEDs on the front camera's recorded approach (scenes.h frontFlight()).
+FlightFigures benchLedFlight() {
+  constexpr int kFlightFrames = 150;
+  vt::PadRenderer renderer;
+  std::vector<cv::Mat> frames;
+  for (const vt::Scene& scene : vt::frontFlight(78, kFlightFrames, kFlightFrames / 2)) {
+    frames.emplace_back();
+    renderer.render(scene, &frames.back());
+  }
+  std::vector<double> track_ms, full_ms;
+  double sum_ms = 0.0, full_sum_ms = 0.0;
+  int tracked = 0;
+  dv::LedResult result;
+  for (int repeat = 0; repeat < kRepeats; ++repeat) {
+    dv::LedDetector tracking, full;
+    for (const cv::Mat& frame : frames) {
+      const double ms = timeMs([&] { tracking.detect(frame, &result); });
+      sum_ms += ms;
+      if (tracking.lastSearch() == dv::LedDetector::Search::kTracked) {
+        track_ms.push_back(ms);
+        tracked += repeat == 0;
+      }
+      full_ms.push_back(timeMs([&] { full.detectFullFrame(frame, &result); }));
+      full_sum_ms += full_ms.back();
+    }
+  }
+  const double n = static_cast<double>(kRepeats) * kFlightFrames;
+  return {median(track_ms), median(full_ms), sum_ms / n, full_sum_ms / n,
+          static_cast<double>(tracked) / kFlightFrames};
+}
+
 Figures1080p bench1080p(const std::vector<cv::Mat>& frames, dv::HSignDetector* h_detector,
                         apriltag_detector_t* apriltag) {
   std::vector<double> h_ms, apriltag_ms;
@@ -88,7 +155,7 @@ Figures1080p bench1080p(const std::vector<cv::Mat>& frames, dv::HSignDetector* h
     for (const cv::Mat& frame : frames) {
       cv::resize(frame, large, cv::Size(1920, 1080), 0, 0, cv::INTER_LINEAR);
       bool found = false;
-      h_ms.push_back(timeMs([&] { found = h_detector->detect(large, &result); }));
+      h_ms.push_back(timeMs([&] { found = h_detector->detectFullFrame(large, &result); }));
       found_count += found && repeat == 0;
       apriltag_ms.push_back(timeMs([&] {
         cv::cvtColor(large, gray, cv::COLOR_BGR2GRAY);
@@ -165,7 +232,8 @@ int main() {
   for (int repeat = 0; repeat < kRepeats; ++repeat) {
     for (const cv::Mat& frame : bottom) {
       bool found = false;
-      h_ms.push_back(timeMs([&] { found = h_detector.detect(frame, &h_result); }));
+      // Unrelated frames: the full-frame search (tracking is measured on a flight below).
+      h_ms.push_back(timeMs([&] { found = h_detector.detectFullFrame(frame, &h_result); }));
       h_found += found && repeat == 0;
       int tags = 0;
       apriltag_ms.push_back(timeMs([&] {
@@ -185,11 +253,14 @@ int main() {
     }
     for (const cv::Mat& frame : front) {
       bool found = false;
-      led_ms.push_back(timeMs([&] { found = led_detector.detect(frame, &led_result); }));
+      // Unrelated frames: the whole-frame search (tracking is measured on an approach below).
+      led_ms.push_back(timeMs([&] { found = led_detector.detectFullFrame(frame, &led_result); }));
       led_found += found && led_result.pattern_matched && repeat == 0;
     }
   }
   const Figures1080p large = bench1080p(bottom, &h_detector, apriltag);
+  const FlightFigures flight = benchFlight(std::string(DECK_LANDING_DATA_DIR) + "/h_reference.png");
+  const FlightFigures led_flight = benchLedFlight();
   apriltag_detector_destroy(apriltag);
   tag36h11_destroy(family);
 
@@ -198,6 +269,11 @@ int main() {
   const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
   const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
   printFigure("h_detect_ms", h, "ms", at_name, at, "<= 0.5");
+  const std::string full_name = "full-frame search (detectFullFrame), same flight frames";
+  printFigure("h_track_ms", flight.track_ms, "ms", full_name, flight.full_ms, "<= 0.15");
+  printFigure("h_flight_mean_ms", flight.mean_ms, "ms", full_name + ", mean", flight.full_mean_ms,
+              "-");
+  printFigure("bench_h_tracked_fraction", flight.tracked_fraction, "fraction", "-", 0.0, "-");
   printFigure("h_detect_ms_1080p", large.h_ms, "ms", at_name + ", 1920x1080", large.apriltag_ms,
               "<= 5");
   printFigure("bench_h_1080p_found_fraction", large.h_found_fraction, "fraction", "-", 0.0, "-");
@@ -206,6 +282,13 @@ int main() {
   printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
   printFigure("aruco_detect_ms", ar, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
   printFigure("led_detect_ms", led, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "<= 0.5");
+  const std::string led_full_name = "whole-frame LED search (detectFullFrame), same approach frames";
+  printFigure("led_track_ms", led_flight.track_ms, "ms", led_full_name, led_flight.full_ms,
+              "<= 0.25");
+  printFigure("led_flight_mean_ms", led_flight.mean_ms, "ms", led_full_name + ", mean",
+              led_flight.full_mean_ms, "-");
+  printFigure("bench_led_tracked_fraction", led_flight.tracked_fraction, "fraction", "-", 0.0,
+              "-");
   printFigure("bench_h_found_fraction", static_cast<double>(h_found) / kFrames, "fraction",
               "apriltag found fraction", static_cast<double>(apriltag_found) / kFrames, "-");
   printFigure("bench_aruco_found_fraction", static_cast<double>(aruco_found) / kFrames, "fraction",

@@ -97,6 +97,10 @@ bool HSignDetectorParams::isValid(std::string* why) const {
     return fail(why, "max_contour_area_fraction must be in (0, 1]");
   if (border_margin_px < 0)
     return fail(why, "border_margin_px must not be negative");
+  if (track_min_age_frames < 1)
+    return fail(why, "track_min_age_frames must be at least 1");
+  if (track_full_search_every_frames < 1)
+    return fail(why, "track_full_search_every_frames must be at least 1");
   return shape.isValid(why);
 }
 
@@ -130,6 +134,7 @@ void HSignDetector::setParams(const HSignDetectorParams& params) {
   if (!pad_.isValid(&why))
     throw std::invalid_argument("HSignDetector: pad: " + why);
   params_ = params;
+  track_ = Track();  // found with other parameters: search the next frame whole
 }
 
 void HSignDetector::setReference(const cv::Mat& reference) {
@@ -156,6 +161,24 @@ void HSignDetector::setReference(const cv::Mat& reference) {
   }
   if (best_area < 100.0)
     throw std::runtime_error("HSignDetector: the reference image holds no H");
+  cv::HuMoments(cv::moments(reference_contour_), reference_hu_);
+}
+
+double HSignDetector::matchScore(const std::vector<cv::Point>& outline) const {
+  // cv::matchShapes(outline, reference, CONTOURS_MATCH_I1), the reference's moments kept: the
+  // sum of |1/m_a - 1/m_b| over the Hu invariants, m = sign(h) log10|h|, where both are above
+  // its 1e-5.
+  double hu[7];
+  cv::HuMoments(cv::moments(outline), hu);
+  double score = 0.0;
+  for (int i = 0; i < 7; ++i) {
+    const double a = std::abs(hu[i]), b = std::abs(reference_hu_[i]);
+    if (a > 1e-5 && b > 1e-5) {
+      score += std::abs(1.0 / ((hu[i] > 0 ? 1.0 : -1.0) * std::log10(a)) -
+                        1.0 / ((reference_hu_[i] > 0 ? 1.0 : -1.0) * std::log10(b)));
+    }
+  }
+  return score;
 }
 
 std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
@@ -187,6 +210,10 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
     for (const bool light : {false, true})
       list.push_back({Level::kOtsu, light, 5, 5, true});
   }
+  // A small or steeply foreshortened H's bars may be two pixels wide: every opening above
+  // erases them.
+  for (const bool light : {false, true})
+    list.push_back({Level::kOtsu, light, 0});
   list.push_back({Level::kLocalNarrow, false, 3});
   list.push_back({Level::kLocalNarrow, true, 3});
   return list;
@@ -235,13 +262,148 @@ void applyMorphology(const HPass& pass, double scale, cv::Mat* binary) {
     apply(pass.close_px, cv::MORPH_CLOSE);
 }
 
-bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
+namespace {
+void checkImage(const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
     throw std::invalid_argument("HSignDetector::detect: need a non-empty 8-bit BGR or gray image");
+}
+
+void clearResult(HSignResult* result) {
   result->found = false;
   result->u_px = result->v_px = result->angle_rad = 0.0;
   result->contour.clear();
   result->corners.clear();
+}
+}  // namespace
+
+bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
+  checkImage(image);
+  const bool young = track_.age_frames < params_.track_min_age_frames;
+  const bool due = track_.since_full_frames + 1 >= params_.track_full_search_every_frames;
+  if (params_.track && track_.valid && !young && !due && track_.size == image.size()) {
+    if (trackedSearch(image, result)) {
+      last_search_ = Search::kTracked;
+      updateTrack(image.size(), false, *result);
+      return true;
+    }
+    last_search_ = Search::kTrackLost;
+    track_ = Track();  // wherever the full search finds the H, its motion is not known
+  } else {
+    last_search_ = Search::kFullFrame;
+  }
+  fullSearch(image, result);
+  updateTrack(image.size(), true, *result);
+  return result->found;
+}
+
+bool HSignDetector::detectFullFrame(const cv::Mat& image, HSignResult* result) {
+  checkImage(image);
+  last_search_ = Search::kFullFrame;
+  fullSearch(image, result);
+  updateTrack(image.size(), true, *result);
+  return result->found;
+}
+
+void HSignDetector::resetTrack() { track_ = Track(); }
+
+void HSignDetector::updateTrack(const cv::Size& size, bool full, const HSignResult& result) {
+  track_.since_full_frames = full ? 0 : track_.since_full_frames + 1;
+  if (!result.found || result.corners.size() != static_cast<size_t>(kHCorners)) {
+    track_.valid = false;
+    track_.age_frames = 0;
+    return;
+  }
+  const cv::Point2d centre(result.u_px, result.v_px);
+  // The motion is known only from two frames of the same track.
+  track_.previous_centre_px = track_.valid ? track_.centre_px : centre;
+  track_.centre_px = centre;
+  track_.corners_px = result.corners;
+  track_.size = size;
+  if (full) {
+    track_.pass = best_pass_;
+    track_.source = best_source_;
+  }
+  track_.valid = true;
+  ++track_.age_frames;
+}
+
+bool HSignDetector::trackedSearch(const cv::Mat& image, HSignResult* result) {
+  // Only the region extractions that read nothing but the region repeat a full search exactly
+  // there; an H a local pass found is searched for over the whole frame again.
+  if (track_.source != RegionSource::kBoxOtsu && track_.source != RegionSource::kBoxOtsuNoLines)
+    return false;
+  // The box the pass would give: the last H's corners moved as the H moved in the last frame.
+  const cv::Point2f motion(track_.centre_px - track_.previous_centre_px);
+  cv::Rect2f moved = cv::boundingRect(track_.corners_px);
+  moved.x += motion.x;
+  moved.y += motion.y;
+  const cv::Rect box(cv::Point(static_cast<int>(std::floor(moved.x)),
+                               static_cast<int>(std::floor(moved.y))),
+                     cv::Point(static_cast<int>(std::ceil(moved.x + moved.width)),
+                               static_cast<int>(std::ceil(moved.y + moved.height))));
+  const int margin = params_.border_margin_px;
+  if (box.x <= margin || box.y <= margin || box.x + box.width >= image.cols - margin ||
+      box.y + box.height >= image.rows - margin || std::min(box.width, box.height) < 4)
+    return false;  // leaving the frame: the full search decides
+  const HPass& pass = track_.pass;
+  if (pass.channel != HPass::Channel::kGray && image.channels() != 3)
+    return false;  // a gray frame has no colour
+  tracking_ = true;
+  const cv::Mat& source = channelRegion(image, pass.channel, regionAround(box, image.size()));
+  current_box_ = box;
+  double level = 0.0;
+  const bool found = extractRegion(source, box, pass, track_.source, &level) &&
+                     plausibleOutline(image.size()) && examineRegion(pass, level, result);
+  tracking_ = false;
+  if (!found)
+    note(pass, "the tracked H is not where its motion puts it");
+  return found;
+}
+
+cv::Rect HSignDetector::regionAround(const cv::Rect& box, const cv::Size& size) const {
+  // A candidate's box is the binarisation's view of it, give or take the H's blurred edges: a
+  // quarter of its size around it. A tracked box is the last frame's H moved, off by the
+  // motion's error: an eighth (and the pixel work of a tracked frame is mostly this region's).
+  const int divisor = tracking_ ? 8 : 4;
+  const int pad_px = std::max(3, std::max(box.width, box.height) / divisor);
+  return cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px,
+                  box.height + 2 * pad_px) &
+         cv::Rect(0, 0, size.width, size.height);
+}
+
+const cv::Mat& HSignDetector::channelRegion(const cv::Mat& image, HPass::Channel channel,
+                                            const cv::Rect& roi) {
+  // The channel image over `roi` only, into the frame-sized buffer (the rest is stale): per
+  // pixel the same values as channelImage().
+  if (channel == HPass::Channel::kGray && image.channels() == 1)
+    return image;
+  cv::Mat& out = channel == HPass::Channel::kGray     ? gray_
+                 : channel == HPass::Channel::kMinRgb ? min_rgb_
+                                                      : max_rgb_;
+  out.create(image.size(), CV_8UC1);
+  cv::Mat target = out(roi);
+  if (channel == HPass::Channel::kGray) {
+    cv::cvtColor(image(roi), target, cv::COLOR_BGR2GRAY);
+    return out;
+  }
+  cv::split(image(roi), planes_);
+  const bool smallest = channel == HPass::Channel::kMinRgb;
+  smallest ? cv::min(planes_[0], planes_[1], target) : cv::max(planes_[0], planes_[1], target);
+  smallest ? cv::min(target, planes_[2], target) : cv::max(target, planes_[2], target);
+  return out;
+}
+
+bool HSignDetector::plausibleOutline(const cv::Size& size) const {
+  // The size limits plausibleCandidate() puts on a pass's contour, on the region's outline. (Its
+  // solidity and notches, searchPass()'s cheap first look, would cost a quarter of a tracked
+  // frame; the shape test after them is what decides.)
+  const double area = cv::contourArea(outline_) / (roi_scale_ * roi_scale_);
+  return area >= params_.min_contour_area_px &&
+         area <= params_.max_contour_area_fraction * size.width * size.height;
+}
+
+bool HSignDetector::fullSearch(const cv::Mat& image, HSignResult* result) {
+  clearResult(result);
   for (double& level : channel_otsu_)
     level = -1.0;
   examined_.clear();
@@ -333,9 +495,12 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
     ranked_.resize(kMaxCandidates);
   bool found = false;
   for (const auto& [notch, i] : ranked_) {
-    // The same region, seen by an earlier pass of the same image and polarity, was examined.
+    // The same region, seen by an earlier pass of the same image, polarity and clean-up, was
+    // examined: the region is re-extracted with the pass's opening and closing, so another
+    // clean-up of the same box is another look (a line both joining and cutting the H needs both).
     const cv::Rect box = cv::boundingRect(contours_[i]);
-    const int key = static_cast<int>(pass.light) + 2 * static_cast<int>(pass.channel);
+    const int key = static_cast<int>(pass.light) + 2 * static_cast<int>(pass.channel) +
+                    8 * (pass.open_px + 64 * (pass.close_px + 64 * pass.close_first));
     bool seen = false;
     for (const auto& [other_key, other] : examined_)
       seen = seen || (other_key == key &&
@@ -348,6 +513,8 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
     const double score = candidate_.shape.residual + priorScore(candidate_.shape);
     if (score < *best_score) {
       *best_score = score;
+      best_pass_ = pass;
+      best_source_ = candidate_source_;
       std::swap(*best, candidate_);  // the buffers change hands; nothing is copied
       found = true;
     }
@@ -390,7 +557,7 @@ double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
   // then the pass's own (a thin, blurred H is fainter than its surround is dark, and Otsu's
   // level there may break it), or, for a local pass, halfway between the means of what it took
   // for H and for surround. In the region's polarity (the H dark) [gray].
-  if (source == RegionSource::kBoxOtsu) {
+  if (source == RegionSource::kBoxOtsu || source == RegionSource::kBoxOtsuNoLines) {
     const cv::Rect inner = cv::Rect(scaled) & cv::Rect(0, 0, roi_gray_.cols, roi_gray_.rows);
     return cv::threshold(roi_gray_(inner), roi_binary_, 0, 255,
                          cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
@@ -404,15 +571,12 @@ double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
   return pass.light ? 255.0 - level : level;
 }
 
-bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Point>& contour,
-                                  const HPass& pass, RegionSource source, double* level) {
+bool HSignDetector::extractRegion(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
+                                  RegionSource source, double* level) {
   // Around the candidate only ink and plate are seen, so Otsu's level there sits in the middle of
   // the H's blurred edges. A small candidate is magnified (bilinear) to about 64 px first, so
   // that its 12 corners stand out from the pixel steps.
-  const cv::Rect box = cv::boundingRect(contour);
-  const int pad_px = std::max(3, std::max(box.width, box.height) / 4);
-  roi_ = cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px, box.height + 2 * pad_px) &
-         cv::Rect(0, 0, gray.cols, gray.rows);
+  roi_ = regionAround(box, gray.size());
   roi_scale_ = std::min(6.0, std::max(1.0, 64.0 / std::max(box.width, box.height)));
   // From here on the H is dark: a light one is inverted. roi_gray_ is only a header: onto
   // roi_buffer_, or onto the frame itself (read only).
@@ -434,6 +598,17 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const std::vector<cv::Poi
     // What a local pass saw itself, magnified (its level differs from place to place).
     cv::resize(binary_(roi_), roi_binary_, roi_gray_.size(), 0, 0, cv::INTER_LINEAR);
     cv::threshold(roi_binary_, roi_binary_, 127, 255, cv::THRESH_BINARY);
+  } else if (source == RegionSource::kBoxOtsuNoLines) {
+    // Lines of either polarity thinner than a tenth of the candidate's narrower side: a closing
+    // bridges the gaps a line of the surround's colour cuts into the H, then an opening cuts off
+    // the lines of the H's colour that join it to its surround. An H's strokes are at least 15%
+    // of its width; a disc fits them at any angle, where a square would not.
+    cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
+    const int side = std::max(3, static_cast<int>(std::lround(
+                                     0.1 * std::min(scaled.width, scaled.height))) | 1);
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(side, side));
+    cv::morphologyEx(roi_binary_, roi_binary_, cv::MORPH_CLOSE, disc);
+    cv::morphologyEx(roi_binary_, roi_binary_, cv::MORPH_OPEN, disc);
   } else {
     cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
     applyMorphology(pass, roi_scale_, &roi_binary_);
@@ -535,15 +710,18 @@ bool HSignDetector::examineCandidate(const cv::Mat& gray, const std::vector<cv::
   double global = 0.0;
   const bool local = !globalLevel(pass, &global);
   for (const RegionSource source :
-       {RegionSource::kBoxOtsu, RegionSource::kPassLevel, RegionSource::kPassMask}) {
+       {RegionSource::kBoxOtsu, RegionSource::kPassLevel, RegionSource::kPassMask,
+        RegionSource::kBoxOtsuNoLines}) {
     if (source == RegionSource::kPassMask && !local)
       continue;  // a global pass's mask is its level
-    if (!extractRegion(gray, contour, pass, source, &level)) {
+    if (!extractRegion(gray, current_box_, pass, source, &level)) {
       note(pass, "no clean region at its level");
       continue;
     }
-    if (examineRegion(pass, level, result))
+    if (examineRegion(pass, level, result)) {
+      candidate_source_ = source;
       return true;
+    }
   }
   return false;
 }
@@ -643,7 +821,7 @@ void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
   result->angle_rad = pose_.angle_rad;
   result->light_on_dark = pass.light;
   result->shape = shape_;
-  result->match_score = cv::matchShapes(outline_, reference_contour_, cv::CONTOURS_MATCH_I1, 0.0);
+  result->match_score = matchScore(outline_);
   result->contour_area_px2 = cv::contourArea(outline_) / (s * s);
   result->contour.reserve(outline_.size());
   for (const cv::Point& p : outline_) {

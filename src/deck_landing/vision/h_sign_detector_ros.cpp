@@ -35,6 +35,10 @@ HSignDetectorParams loadParams(ros::NodeHandle& nh) {
   nh.param("max_aspect", s.max_aspect, s.max_aspect);
   nh.param("max_shape_residual", s.max_residual, s.max_residual);
   nh.param("corner_noise_px", s.corner_noise_px, s.corner_noise_px);
+  nh.param("track", p.track, p.track);
+  nh.param("track_min_age_frames", p.track_min_age_frames, p.track_min_age_frames);
+  nh.param("track_full_search_every_frames", p.track_full_search_every_frames,
+           p.track_full_search_every_frames);
   std::string why;
   if (!p.isValid(&why))
     throw std::invalid_argument("h_sign_detector: parameter ~" + why);
@@ -45,6 +49,7 @@ HSignDetectorParams loadParams(ros::NodeHandle& nh) {
 HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "h_sign_detector") {
   const HSignDetectorParams params = loadParams(private_nh);
+  tracking_ = params;
   loadImageSize();
   const std::string reference = private_nh.param(
       "reference_image", ros::package::getPath("deck_landing") + "/data/h_reference.png");
@@ -56,9 +61,10 @@ HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_n
                              error.what());
   }
   ROS_INFO("h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f, "
-           "frames of %s until bottom_camera/camera_info gives the size",
+           "tracking %s, frames of %s until bottom_camera/camera_info gives the size",
            reference.c_str(), static_cast<int>(params.threshold_mode),
            params.search_all_passes ? "yes" : "no", params.shape.max_residual,
+           params.track ? "on" : "off",
            widthPx() > 0 ? (std::to_string(widthPx()) + "x" + std::to_string(heightPx())).c_str()
                          : "any size");
   start(std::move(detector), "bottom_camera/image_raw", "h_detection", "bottom_camera/camera_info");
@@ -85,6 +91,10 @@ HSignDetectorParams HSignDetectorRos::paramsFromConfig(const HSignDetectorConfig
   p.shape.max_aspect = c.max_aspect;
   p.shape.max_residual = c.max_shape_residual;
   p.shape.corner_noise_px = c.corner_noise_px;
+  // Tracking is set at start-up only (not in cfg/HSignDetector.cfg): kept as loaded.
+  p.track = tracking_.track;
+  p.track_min_age_frames = tracking_.track_min_age_frames;
+  p.track_full_search_every_frames = tracking_.track_full_search_every_frames;
   return p;
 }
 

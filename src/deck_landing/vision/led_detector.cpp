@@ -58,6 +58,10 @@ bool LedDetectorParams::isValid(std::string* why) const {
     return fail(why, "min_range_m must be finite and positive");
   if (!(max_range_m > min_range_m) || !std::isfinite(max_range_m))
     return fail(why, "max_range_m must be finite and above min_range_m");
+  if (track_min_age_frames < 1)
+    return fail(why, "track_min_age_frames must be at least 1");
+  if (track_full_search_every_frames < 1)
+    return fail(why, "track_full_search_every_frames must be at least 1");
   return true;
 }
 
@@ -85,17 +89,57 @@ void LedDetector::setParams(const LedDetectorParams& params) {
   if (!params.isValid(&why))
     throw std::invalid_argument("LedDetector: " + why);
   params_ = params;
+  track_ = Track();  // matched with other parameters: search the next frame whole
 }
 
-bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
+namespace {
+void checkImage(const cv::Mat& image) {
   if (image.empty() || image.type() != CV_8UC3)
     throw std::invalid_argument("LedDetector::detect: need a non-empty 8-bit BGR image");
-  result->mode = params_.mode;
+}
+}  // namespace
+
+bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
+  checkImage(image);
+  const bool young = track_.age_frames < params_.track_min_age_frames;
+  const bool due = track_.since_full_frames + 1 >= params_.track_full_search_every_frames;
+  const bool pattern = params_.mode == LedMode::kPattern;
+  if (pattern && params_.track && track_.valid && !young && !due && track_.size == image.size()) {
+    if (trackedSearch(image, result)) {
+      last_search_ = Search::kTracked;
+      updateTrack(image.size(), false, *result);
+      return true;
+    }
+    last_search_ = Search::kTrackLost;
+    track_ = Track();  // wherever the full search finds the LEDs, their motion is not known
+  } else {
+    last_search_ = Search::kFullFrame;
+  }
+  fullSearch(image, result);
+  updateTrack(image.size(), true, *result);
+  return result->found;
+}
+
+bool LedDetector::detectFullFrame(const cv::Mat& image, LedResult* result) {
+  checkImage(image);
+  last_search_ = Search::kFullFrame;
+  fullSearch(image, result);
+  updateTrack(image.size(), true, *result);
+  return result->found;
+}
+
+namespace {
+void clearResult(LedMode mode, LedResult* result) {
+  result->mode = mode;
   result->found = false;
   result->pattern_matched = false;
   result->u_px = result->v_px = result->score = result->range_m = 0.0;
   result->blobs.clear();
+}
+}  // namespace
 
+void LedDetector::fullSearch(const cv::Mat& image, LedResult* result) {
+  clearResult(params_.mode, result);
   // The paper's rule, R > red_min, G < green_max, B < blue_max (inRange bounds are inclusive).
   cv::inRange(image, cv::Scalar(0, 0, params_.red_min + 1),
               cv::Scalar(params_.blue_max - 1, params_.green_max - 1, 255), mask_);
@@ -105,16 +149,79 @@ bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
   } else {
     detectPattern(result);
   }
-  return result->found;
 }
 
-void LedDetector::findBlobs() {
+bool LedDetector::trackedSearch(const cv::Mat& image, LedResult* result) {
+  // The last LEDs' box moved as they moved in the last frame, with a margin for the motion's
+  // change and a quarter of the rectangle for its growth as the pad nears.
+  const cv::Point2d motion = track_.centre_px - track_.previous_centre_px;
+  const cv::Rect2d& last = track_.leds_box_px;
+  const double margin = 0.25 * std::max(last.width, last.height) + 2.0 * track_.blob_radius_px +
+                        0.5 * cv::norm(motion) + 8.0;
+  const cv::Rect roi =
+      cv::Rect(cv::Point(static_cast<int>(std::floor(last.x + motion.x - margin)),
+                         static_cast<int>(std::floor(last.y + motion.y - margin))),
+               cv::Point(static_cast<int>(std::ceil(last.br().x + motion.x + margin)),
+                         static_cast<int>(std::ceil(last.br().y + motion.y + margin)))) &
+      cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.width < 4 || roi.height < 4)
+    return false;
+  clearResult(params_.mode, result);
+  // The mask outside the region is empty (redMask() shows what was searched).
+  mask_.create(image.size(), CV_8UC1);
+  mask_.setTo(0);
+  cv::Mat region = mask_(roi);
+  cv::inRange(image(roi), cv::Scalar(0, 0, params_.red_min + 1),
+              cv::Scalar(params_.blue_max - 1, params_.green_max - 1, 255), region);
+  findBlobs(roi);
+  if (static_cast<int>(blobs_.size()) < 4)
+    return false;  // the partial fall-back is the full search's to give
+  detectPattern(result);
+  return result->pattern_matched;
+}
+
+void LedDetector::updateTrack(const cv::Size& size, bool full, const LedResult& result) {
+  track_.since_full_frames = full ? 0 : track_.since_full_frames + 1;
+  if (!result.pattern_matched || result.blobs.size() != 4) {
+    track_.valid = false;
+    track_.age_frames = 0;
+    return;
+  }
+  const cv::Point2d centre(result.u_px, result.v_px);
+  track_.previous_centre_px = track_.valid ? track_.centre_px : centre;
+  track_.centre_px = centre;
+  std::vector<cv::Point2d> leds;
+  double largest = 0.0;
+  for (const LedBlobResult& blob : result.blobs) {
+    leds.emplace_back(blob.u_px, blob.v_px);
+    largest = std::max(largest, blob.area_px2);
+  }
+  double x0 = leds[0].x, y0 = leds[0].y, x1 = x0, y1 = y0;
+  for (const cv::Point2d& p : leds) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  track_.leds_box_px = cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
+  track_.blob_radius_px = std::sqrt(largest / M_PI);
+  track_.size = size;
+  track_.valid = true;
+  ++track_.age_frames;
+}
+
+void LedDetector::findBlobs(const cv::Rect& roi) {
   // Outer contours of the red regions, then each region's pixel moments inside its bounding box:
   // on a mostly empty mask this is several times faster than labelling every pixel.
   blobs_.clear();
-  cv::findContours(mask_, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  const bool whole = roi.area() == 0;
+  const cv::Rect area = whole ? cv::Rect(0, 0, mask_.cols, mask_.rows) : roi;
+  cv::findContours(mask_(area), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
+                   area.tl());
   for (const std::vector<cv::Point>& contour : contours_) {
     const cv::Rect box = cv::boundingRect(contour);
+    // A blob the region's edge cuts (inside the image) is not one of the tracked LEDs.
+    if (!whole && ((box.x == area.x && area.x > 0) || (box.y == area.y && area.y > 0) ||
+                   (box.br().x == area.br().x && area.br().x < mask_.cols) ||
+                   (box.br().y == area.br().y && area.br().y < mask_.rows)))
+      continue;
     const cv::Moments m = cv::moments(mask_(box), true);
     if (m.m00 < params_.min_blob_area_px || m.m00 > params_.max_blob_area_px || m.m00 <= 0.0)
       continue;

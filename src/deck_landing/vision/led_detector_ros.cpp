@@ -29,6 +29,10 @@ LedDetectorParams loadParams(ros::NodeHandle& nh) {
   nh.param("max_blob_size_fraction", p.max_blob_size_fraction, p.max_blob_size_fraction);
   nh.param("min_range_m", p.min_range_m, p.min_range_m);
   nh.param("max_range_m", p.max_range_m, p.max_range_m);
+  nh.param("track", p.track, p.track);
+  nh.param("track_min_age_frames", p.track_min_age_frames, p.track_min_age_frames);
+  nh.param("track_full_search_every_frames", p.track_full_search_every_frames,
+           p.track_full_search_every_frames);
   std::string why;
   if (!p.isValid(&why))
     throw std::invalid_argument("led_detector: parameter ~" + why);
@@ -39,11 +43,12 @@ LedDetectorParams loadParams(ros::NodeHandle& nh) {
 LedDetectorRos::LedDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "led_detector") {
   const LedDetectorParams params = loadParams(private_nh);
+  tracking_ = params;
   loadImageSize();
   auto detector = std::make_unique<LedDetector>(params);
-  ROS_INFO("led_detector: %s mode, red R > %d, G < %d, B < %d, %dx%d frames",
+  ROS_INFO("led_detector: %s mode, red R > %d, G < %d, B < %d, tracking %s, %dx%d frames",
            params.mode == LedMode::kPaper ? "paper" : "pattern", params.red_min, params.green_max,
-           params.blue_max, widthPx(), heightPx());
+           params.blue_max, params.track ? "on" : "off", widthPx(), heightPx());
   start(std::move(detector), "front_camera/image_raw", "led_detection");
 }
 
@@ -61,6 +66,10 @@ LedDetectorParams LedDetectorRos::paramsFromConfig(const LedDetectorConfig& c) c
   p.max_blob_size_fraction = c.max_blob_size_fraction;
   p.min_range_m = c.min_range_m;
   p.max_range_m = c.max_range_m;
+  // Tracking is set at start-up only (not in cfg/LedDetector.cfg): kept as loaded.
+  p.track = tracking_.track;
+  p.track_min_age_frames = tracking_.track_min_age_frames;
+  p.track_full_search_every_frames = tracking_.track_full_search_every_frames;
   return p;
 }
 
