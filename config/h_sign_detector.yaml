@@ -26,3 +26,5 @@ track_min_age_frames: 2           # ... once found in this many frames in a row 
 track_full_search_every_frames: 10  # ... and the whole frame at least every this many frames [frames]
 image_width: 0                    # until bottom_camera/camera_info gives the size, frames of another
 image_height: 0                   # size are bad input [px]; 0: any size. Then camera_info's size.
+reject_frozen_frames: true        # a frame with the previous frame's pixels under a new stamp (a
+                                  # stuck camera) is answered not found, counted on ~frozen_frames

@@ -18,3 +18,5 @@ track_min_age_frames: 2           # ... once matched in this many frames in a ro
 track_full_search_every_frames: 10  # ... and the whole frame at least every this many frames [frames]
 image_width: 640                  # frames of another width are rejected as bad input [px]
 image_height: 360                 # frames of another height are rejected as bad input [px]
+reject_frozen_frames: true        # a frame with the previous frame's pixels under a new stamp (a
+                                  # stuck camera) is answered not found, counted on ~frozen_frames

@@ -6,11 +6,15 @@
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
@@ -19,8 +23,11 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
 #include <sensor_msgs/image_encodings.h>
+#include <std_msgs/Header.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64.h>
+
+#include <ros/topic_manager.h>
 
 #include "deck_landing/ros/message_checks.h"
 
@@ -35,9 +42,6 @@ std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::
   return value;
 }
 
-ros::Time stamp(double t_s) {
-  return ros::Time(t_s);
-}
 
 geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
@@ -205,6 +209,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_commands", 1, true);
   mode_pub_ = private_nh_.advertise<std_msgs::String>("flight_mode", 1, true);
+  contact_pub_ = private_nh_.advertise<std_msgs::Header>("contact", 20, true);
+  land_requests_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("land_requests", 20);
   timeouts_pub_ = private_nh_.advertise<std_msgs::UInt64>("lockstep_timeouts", 1, true);
   active_camera_pub_ = private_nh_.advertise<std_msgs::String>("active_camera", 1, true);
   rejected_channels_pub_ =
@@ -330,6 +336,17 @@ void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
 
 void SimulatorRos::onLand(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(sim_mutex_);
+  // Where the drone truly was, relative to the H centre, when the mission asked to land: what
+  // the trial recorder's safety check needs, at the simulated time of the request.
+  geometry_msgs::PointStamped request;
+  request.header.stamp = stampAt(sim_->timeS());
+  request.header.frame_id = inertial_frame_;
+  const Eigen::Vector3d offset =
+      sim_->droneTruth().pose.translation() - sim_->deckTruth().pose.translation();
+  request.point.x = offset.x();
+  request.point.y = offset.y();
+  request.point.z = offset.z();
+  land_requests_pub_.publish(request);
   if (!sim_->land()) {
     const FlightMode mode = sim_->flightMode();
     // Likewise land, repeated every land_repeat_s until touchdown.
@@ -474,9 +491,10 @@ void SimulatorRos::loop() {
       newest_frame_s = std::max(newest_frame_s, f.stamp_s);
     if (newest_frame_s >= 0.0) {
       std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = newest_frame_s;
+      last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
       answered_ = false;
     }
+    restartNodes(now_s);
     publish(out, now_s);
     if (rendered != frames_rendered_) {
       frames_rendered_ = rendered;
@@ -493,6 +511,86 @@ void SimulatorRos::loop() {
   }
 }
 
+ros::Time SimulatorRos::stampAt(double time_s) const {
+  // faults.clock_jumps: every stamp and /clock step together; ros::Time has no negative times.
+  return ros::Time(std::max(0.0, time_s + sim_->clockOffsetS(time_s)));
+}
+
+namespace {
+
+// The topics this process advertises, with their subscriber connections (in-process and remote).
+std::map<std::string, std::size_t> subscriberCounts() {
+  ros::V_string topics;
+  ros::TopicManager::instance()->getAdvertisedTopics(topics);
+  std::map<std::string, std::size_t> counts;
+  for (const std::string& topic : topics)
+    counts[topic] = ros::TopicManager::instance()->getNumSubscribers(topic);
+  return counts;
+}
+
+}  // namespace
+
+void SimulatorRos::restartNodes(double now_s) {
+  const std::vector<NodeRestart>& restarts = sim_->scenario().faults.node_restarts;
+  restarts_.resize(restarts.size());
+  for (std::size_t i = 0; i < restarts.size(); ++i) {
+    const NodeRestart& r = restarts[i];
+    RestartState& state = restarts_[i];
+    if (state.stage == 0 && now_s >= r.at_s) {
+      state.stage = 1;
+      const std::map<std::string, std::size_t> before = subscriberCounts();
+      nodelet::NodeletUnload unload;
+      unload.request.name = nh_.resolveName(r.node);
+      const bool ok = ros::service::call(manager_ + "/unload_nodelet", unload) &&
+                      unload.response.success;
+      // The topics that went with it, and how many subscribers each had.
+      const std::map<std::string, std::size_t> after = subscriberCounts();
+      for (const auto& [topic, count] : before) {
+        if (!after.count(topic))
+          state.subscribers[topic] = count;
+      }
+      ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s, for %.2f s", i,
+               ok ? "killed" : "could not kill", unload.request.name.c_str(), now_s, r.down_s);
+    } else if (state.stage == 1 && now_s >= r.at_s + r.down_s) {
+      state.stage = 2;
+      nodelet::NodeletLoad load;
+      load.request.name = nh_.resolveName(r.node);
+      // The type the container loaded it as (launch/ground.launch, container:=true).
+      if (!ros::param::get(manager_ + "/nodelets/" + r.node, load.request.type)) {
+        ROS_ERROR("simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
+                  "container:=true)", i, manager_.c_str(), r.node.c_str());
+        continue;
+      }
+      const bool ok = ros::service::call(manager_ + "/load_nodelet", load) && load.response.success;
+      ROS_WARN("simulator: faults.node_restarts[%zu]: %s %s at %.2f s", i,
+               ok ? "respawned" : "could not respawn", load.request.name.c_str(), now_s);
+      if (ok && lockstep_)
+        holdUntilResubscribed(state.subscribers);
+    }
+  }
+}
+
+void SimulatorRos::holdUntilResubscribed(const std::map<std::string, std::size_t>& subscribers) {
+  // In lockstep the clock outruns a subscriber in another process reconnecting to the respawned
+  // node's topics (seen: a recorder without estimates for 6 simulated seconds, a few hundred
+  // wall milliseconds): hold it until every topic has its subscribers back, as at start-up.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+  auto resubscribed = [&] {
+    for (const auto& [topic, count] : subscribers) {
+      if (ros::TopicManager::instance()->getNumSubscribers(topic) < count)
+        return false;
+    }
+    return true;
+  };
+  while (!resubscribed() && !stop_ && ros::ok()) {
+    if (ros::WallTime::now() > deadline) {
+      ROS_WARN("simulator: a respawned node's subscribers did not all reconnect within 5 s");
+      return;
+    }
+    ros::WallDuration(0.005).sleep();
+  }
+}
+
 void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   // Every message of the loop goes out as a shared pointer: roscpp hands one to a subscriber in
   // this process at once, in publish order, while a message published by value waits in the poll
@@ -500,13 +598,13 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   // frame's detection before the IMU of its tick, and a lockstep run depended on thread timing).
   // The clock first, so that a node receiving a message stamped now_s already has that time.
   rosgraph_msgs::Clock clock;
-  clock.clock = stamp(now_s);
+  clock.clock = stampAt(now_s);
   clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
 
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (const TruthSample& truth : out.truth) {
     nav_msgs::Odometry odom;
-    odom.header.stamp = stamp(truth.stamp_s);
+    odom.header.stamp = stampAt(truth.stamp_s);
     odom.header.frame_id = inertial_frame_;
     odom.child_frame_id = body_truth_frame_;
     odom.pose.pose = toPose(truth.drone.pose);
@@ -524,6 +622,16 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     deck.header = odom.header;
     deck.pose = toPose(truth.deck.pose);
     deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
+
+    if (static_cast<int>(truth.contact) != last_contact_) {
+      // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
+      last_contact_ = static_cast<int>(truth.contact);
+      static const char* const kSurfaces[] = {"none", "floor", "deck"};
+      std_msgs::Header contact;
+      contact.stamp = odom.header.stamp;
+      contact.frame_id = kSurfaces[last_contact_];
+      contact_pub_.publish(contact);
+    }
 
     geometry_msgs::TransformStamped t;
     t.header = odom.header;
@@ -547,7 +655,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   const Scenario& scenario = sim_->scenario();
   for (const ImuSample& s : out.imu) {
     sensor_msgs::Imu imu;
-    imu.header.stamp = stamp(s.stamp_s);
+    imu.header.stamp = stampAt(s.stamp_s);
     imu.header.frame_id = body_frame_;
     imu.orientation = toMsg(s.orientation_body_to_inertial);
     const double rp = std::max(1e-6, std::pow(scenario.imu.roll_pitch_noise_std_rad, 2));
@@ -566,7 +674,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   }
   for (const SonarSample& s : out.sonar) {
     sensor_msgs::Range range;
-    range.header.stamp = stamp(s.stamp_s);
+    range.header.stamp = stampAt(s.stamp_s);
     range.header.frame_id = sonar_frame_;
     range.radiation_type = sensor_msgs::Range::ULTRASOUND;
     range.field_of_view = scenario.sonar.field_of_view_rad;
@@ -580,7 +688,7 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     for (const CameraFrame& f : *frames) {
       const bool front = f.camera == Camera::kFront;
       std_msgs::Header header;
-      header.stamp = stamp(f.stamp_s);
+      header.stamp = stampAt(f.stamp_s);
       header.seq = static_cast<std::uint32_t>(f.sequence);
       header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
       // camera_info first: a node taking the camera model from it (the estimator) then has it

@@ -50,7 +50,8 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
   EXPECT_EQ(c["image_height"].as<int>(), 0);
-  EXPECT_EQ(keys(c).size(), 24u) << "a key without a check here";
+  EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());  // the wrapper's default (detector_ros.h)
+  EXPECT_EQ(keys(c).size(), 25u) << "a key without a check here";
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {
@@ -73,5 +74,6 @@ TEST(VisionConfig, LedDetectorDefaults) {
   EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 640);
   EXPECT_EQ(c["image_height"].as<int>(), 360);
-  EXPECT_EQ(keys(c).size(), 17u) << "a key without a check here";
+  EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());
+  EXPECT_EQ(keys(c).size(), 18u) << "a key without a check here";
 }
