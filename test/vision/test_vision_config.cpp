@@ -54,6 +54,47 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_EQ(keys(c).size(), 25u) << "a key without a check here";
 }
 
+// The one field list (visitFields()) and the YAML files agree both ways: every field is a key
+// with the field's default, and every other key is one of the wrapper's own.
+template <typename Params>
+void expectFieldsMatch(const std::string& file, const std::set<std::string>& wrapper_keys) {
+  const YAML::Node c = YAML::LoadFile(kConfig + "/" + file);
+  Params defaults;
+  std::set<std::string> fields;
+  dv::ParamVisitor visit;
+  visit.integer = [&](const std::string& key, int& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_EQ(c[key].as<int>(), value) << key;
+  };
+  visit.real = [&](const std::string& key, double& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_DOUBLE_EQ(c[key].as<double>(), value) << key;
+  };
+  visit.boolean = [&](const std::string& key, bool& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_EQ(c[key].as<bool>(), value) << key;
+  };
+  dv::visitFields(defaults, visit);
+  for (const std::string& key : keys(c))
+    EXPECT_TRUE(fields.count(key) + wrapper_keys.count(key) == 1)
+        << file << ": " << key << " is neither a field nor the wrapper's";
+  for (const std::string& key : wrapper_keys)
+    EXPECT_EQ(fields.count(key), 0u) << key << " is both";
+}
+
+TEST(VisionConfig, HSignDetectorFieldListIsTheFile) {
+  expectFieldsMatch<dv::HSignDetectorParams>(
+      "h_sign_detector.yaml", {"image_width", "image_height", "reject_frozen_frames"});
+}
+
+TEST(VisionConfig, LedDetectorFieldListIsTheFile) {
+  expectFieldsMatch<dv::LedDetectorParams>(
+      "led_detector.yaml", {"image_width", "image_height", "reject_frozen_frames"});
+}
+
 TEST(VisionConfig, LedDetectorDefaults) {
   const YAML::Node c = YAML::LoadFile(kConfig + "/led_detector.yaml");
   const dv::LedDetectorParams d;

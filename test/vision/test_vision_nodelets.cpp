@@ -2,7 +2,8 @@
 // pad_renderer.h). Good frames give detections at the true pixel; bad frames (wrong encodings,
 // empty, odd sizes, 4K, short data) give a detection that is not found and a counted warning;
 // the H detector takes the frame size from camera_info and follows a change; dynamic_reconfigure
-// retunes a threshold live; an unreadable reference image fails the load.
+// retunes a threshold live; an unreadable reference image fails the load, and so does a
+// misspelt parameter, naming it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -378,6 +379,28 @@ TEST(VisionNodeletLoad, UnreadableReferenceFailsTheLoad) {
                         return logged(rosgraph_msgs::Log::FATAL,
                                       "~reference_image: HSignDetector: cannot read the reference "
                                       "image '/nonexistent/h_reference.png'");
+                      },
+                      5.0));
+}
+
+TEST(VisionNodeletLoad, MisspeltParameterFailsTheLoadNamingIt) {
+  // One letter too many: read by nobody, it would leave threshold_mode at its default.
+  ros::param::set("/misspelt_h_sign_detector/threshhold_mode", 0);
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", 10000));
+  nodelet::NodeletLoad load;
+  load.request.name = "/misspelt_h_sign_detector";
+  load.request.type = "deck_landing/HSignDetector";
+  const bool answered = ros::service::call("/manager/load_nodelet", load);
+  EXPECT_FALSE(answered && load.response.success);
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& names = list.response.nodelets;
+  EXPECT_EQ(std::find(names.begin(), names.end(), "/misspelt_h_sign_detector"), names.end());
+  EXPECT_TRUE(waitFor([] {},
+                      [] {
+                        return logged(rosgraph_msgs::Log::FATAL,
+                                      "h_sign_detector: parameter ~threshhold_mode is not a "
+                                      "parameter of this detector");
                       },
                       5.0));
 }

@@ -35,6 +35,7 @@
 
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_landing/vision/h_shape.h"
+#include "deck_landing/vision/param_visitor.h"
 
 namespace deck_landing {
 namespace vision {
@@ -71,6 +72,9 @@ struct HSignDetectorParams {
   /// True when every field is in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// Visits every field of `params` by its parameter's name (config/h_sign_detector.yaml).
+void visitFields(HSignDetectorParams& params, const ParamVisitor& visit);
 
 /// What one frame gave. Angles follow msg/HSignDetection.msg.
 struct HSignResult {

@@ -21,6 +21,7 @@
 
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
+#include "deck_landing/vision/param_visitor.h"
 
 namespace deck_landing {
 namespace vision {
@@ -53,6 +54,9 @@ struct LedDetectorParams {
   /// True when every field is in range; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// Visits every field of `params` by its parameter's name (config/led_detector.yaml).
+void visitFields(LedDetectorParams& params, const ParamVisitor& visit);
 
 struct LedBlobResult {
   double u_px = 0.0;      ///< blob centre, column [px]

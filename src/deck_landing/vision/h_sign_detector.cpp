@@ -104,6 +104,34 @@ bool HSignDetectorParams::isValid(std::string* why) const {
   return shape.isValid(why);
 }
 
+void visitFields(HSignDetectorParams& p, const ParamVisitor& visit) {
+  int mode = static_cast<int>(p.threshold_mode);
+  visit.integer("threshold_mode", mode);
+  p.threshold_mode = static_cast<ThresholdMode>(mode);
+  visit.integer("fixed_threshold", p.fixed_threshold);
+  visit.integer("adaptive_block_px", p.adaptive_block_px);
+  visit.real("adaptive_offset", p.adaptive_offset);
+  visit.integer("morph_kernel_px", p.morph_kernel_px);
+  visit.boolean("search_all_passes", p.search_all_passes);
+  visit.real("min_contour_area_px", p.min_contour_area_px);
+  visit.real("max_contour_area_fraction", p.max_contour_area_fraction);
+  visit.integer("border_margin_px", p.border_margin_px);
+  HShapeLimits& s = p.shape;
+  visit.real("min_bar_fraction", s.min_bar_fraction);
+  visit.real("max_bar_fraction", s.max_bar_fraction);
+  visit.real("min_crossbar_fraction", s.min_crossbar_fraction);
+  visit.real("max_crossbar_fraction", s.max_crossbar_fraction);
+  visit.real("max_crossbar_offset", s.max_crossbar_offset);
+  visit.real("max_bar_ratio", s.max_bar_ratio);
+  visit.real("min_aspect", s.min_aspect);
+  visit.real("max_aspect", s.max_aspect);
+  visit.real("max_shape_residual", s.max_residual);
+  visit.real("corner_noise_px", s.corner_noise_px);
+  visit.boolean("track", p.track);
+  visit.integer("track_min_age_frames", p.track_min_age_frames);
+  visit.integer("track_full_search_every_frames", p.track_full_search_every_frames);
+}
+
 HSignDetector::HSignDetector(const std::string& reference_path, const HSignDetectorParams& params,
                              const pad::LandingPad& pad)
     : pad_(pad) {

@@ -7,48 +7,16 @@
 
 #include <ros/package.h>
 
+#include "deck_landing/vision/param_loading_ros.h"
+
 namespace deck_landing {
 namespace vision {
 
-namespace {
-HSignDetectorParams loadParams(ros::NodeHandle& nh) {
-  HSignDetectorParams p;
-  int mode = static_cast<int>(p.threshold_mode);
-  nh.param("threshold_mode", mode, mode);
-  p.threshold_mode = static_cast<ThresholdMode>(mode);
-  nh.param("fixed_threshold", p.fixed_threshold, p.fixed_threshold);
-  nh.param("adaptive_block_px", p.adaptive_block_px, p.adaptive_block_px);
-  nh.param("adaptive_offset", p.adaptive_offset, p.adaptive_offset);
-  nh.param("morph_kernel_px", p.morph_kernel_px, p.morph_kernel_px);
-  nh.param("min_contour_area_px", p.min_contour_area_px, p.min_contour_area_px);
-  nh.param("max_contour_area_fraction", p.max_contour_area_fraction, p.max_contour_area_fraction);
-  nh.param("search_all_passes", p.search_all_passes, p.search_all_passes);
-  nh.param("border_margin_px", p.border_margin_px, p.border_margin_px);
-  HShapeLimits& s = p.shape;
-  nh.param("min_bar_fraction", s.min_bar_fraction, s.min_bar_fraction);
-  nh.param("max_bar_fraction", s.max_bar_fraction, s.max_bar_fraction);
-  nh.param("min_crossbar_fraction", s.min_crossbar_fraction, s.min_crossbar_fraction);
-  nh.param("max_crossbar_fraction", s.max_crossbar_fraction, s.max_crossbar_fraction);
-  nh.param("max_crossbar_offset", s.max_crossbar_offset, s.max_crossbar_offset);
-  nh.param("max_bar_ratio", s.max_bar_ratio, s.max_bar_ratio);
-  nh.param("min_aspect", s.min_aspect, s.min_aspect);
-  nh.param("max_aspect", s.max_aspect, s.max_aspect);
-  nh.param("max_shape_residual", s.max_residual, s.max_residual);
-  nh.param("corner_noise_px", s.corner_noise_px, s.corner_noise_px);
-  nh.param("track", p.track, p.track);
-  nh.param("track_min_age_frames", p.track_min_age_frames, p.track_min_age_frames);
-  nh.param("track_full_search_every_frames", p.track_full_search_every_frames,
-           p.track_full_search_every_frames);
-  std::string why;
-  if (!p.isValid(&why))
-    throw std::invalid_argument("h_sign_detector: parameter ~" + why);
-  return p;
-}
-}  // namespace
-
 HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "h_sign_detector") {
-  const HSignDetectorParams params = loadParams(private_nh);
+  const HSignDetectorParams params = loadDetectorParams<HSignDetectorParams>(
+      private_nh, "h_sign_detector",
+      {"reference_image", "image_width", "image_height", "reject_frozen_frames"});
   tracking_ = params;
   loadImageSize();
   const std::string reference = private_nh.param(

@@ -65,6 +65,26 @@ bool LedDetectorParams::isValid(std::string* why) const {
   return true;
 }
 
+void visitFields(LedDetectorParams& p, const ParamVisitor& visit) {
+  int mode = static_cast<int>(p.mode);
+  visit.integer("mode", mode);
+  p.mode = static_cast<LedMode>(mode);
+  visit.integer("red_min", p.red_min);
+  visit.integer("green_max", p.green_max);
+  visit.integer("blue_max", p.blue_max);
+  visit.real("min_blob_area_px", p.min_blob_area_px);
+  visit.real("max_blob_area_px", p.max_blob_area_px);
+  visit.integer("max_blobs", p.max_blobs);
+  visit.real("max_reprojection_error_px", p.max_reprojection_error_px);
+  visit.real("max_blob_area_ratio", p.max_blob_area_ratio);
+  visit.real("max_blob_size_fraction", p.max_blob_size_fraction);
+  visit.real("min_range_m", p.min_range_m);
+  visit.real("max_range_m", p.max_range_m);
+  visit.boolean("track", p.track);
+  visit.integer("track_min_age_frames", p.track_min_age_frames);
+  visit.integer("track_full_search_every_frames", p.track_full_search_every_frames);
+}
+
 LedDetector::LedDetector(const LedDetectorParams& params, const geometry::FrontCameraModel& camera,
                          const pad::LandingPad& pad)
     : camera_(camera), pad_(pad) {

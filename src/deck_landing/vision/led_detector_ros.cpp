@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "deck_landing/vision/param_loading_ros.h"
+
 namespace deck_landing {
 namespace vision {
 
@@ -12,37 +14,12 @@ namespace {
 std::uint8_t modeField(LedMode mode) {
   return mode == LedMode::kPaper ? LedDetection::MODE_PAPER : LedDetection::MODE_PATTERN;
 }
-
-LedDetectorParams loadParams(ros::NodeHandle& nh) {
-  LedDetectorParams p;
-  int mode = static_cast<int>(p.mode);
-  nh.param("mode", mode, mode);
-  p.mode = static_cast<LedMode>(mode);
-  nh.param("red_min", p.red_min, p.red_min);
-  nh.param("green_max", p.green_max, p.green_max);
-  nh.param("blue_max", p.blue_max, p.blue_max);
-  nh.param("min_blob_area_px", p.min_blob_area_px, p.min_blob_area_px);
-  nh.param("max_blob_area_px", p.max_blob_area_px, p.max_blob_area_px);
-  nh.param("max_blobs", p.max_blobs, p.max_blobs);
-  nh.param("max_reprojection_error_px", p.max_reprojection_error_px, p.max_reprojection_error_px);
-  nh.param("max_blob_area_ratio", p.max_blob_area_ratio, p.max_blob_area_ratio);
-  nh.param("max_blob_size_fraction", p.max_blob_size_fraction, p.max_blob_size_fraction);
-  nh.param("min_range_m", p.min_range_m, p.min_range_m);
-  nh.param("max_range_m", p.max_range_m, p.max_range_m);
-  nh.param("track", p.track, p.track);
-  nh.param("track_min_age_frames", p.track_min_age_frames, p.track_min_age_frames);
-  nh.param("track_full_search_every_frames", p.track_full_search_every_frames,
-           p.track_full_search_every_frames);
-  std::string why;
-  if (!p.isValid(&why))
-    throw std::invalid_argument("led_detector: parameter ~" + why);
-  return p;
-}
 }  // namespace
 
 LedDetectorRos::LedDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "led_detector") {
-  const LedDetectorParams params = loadParams(private_nh);
+  const LedDetectorParams params = loadDetectorParams<LedDetectorParams>(
+      private_nh, "led_detector", {"image_width", "image_height", "reject_frozen_frames"});
   tracking_ = params;
   loadImageSize();
   auto detector = std::make_unique<LedDetector>(params);

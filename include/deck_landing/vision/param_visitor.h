@@ -1,0 +1,24 @@
+// One list of a detector's parameters, by name: visitFields(params, visitor) calls the visitor
+// with each field and its parameter's name (as in config/h_sign_detector.yaml and
+// config/led_detector.yaml). The ROS wrappers load through it and reject any other key under the
+// detector's namespace (a misspelt key fails at start-up, naming it); the config test checks the
+// YAML files against it both ways.
+//
+// ROS-free: std only.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace deck_landing {
+namespace vision {
+
+/// Receives each field once, by its type. An enumeration is visited as its int.
+struct ParamVisitor {
+  std::function<void(const std::string& name, int& value)> integer;
+  std::function<void(const std::string& name, double& value)> real;
+  std::function<void(const std::string& name, bool& value)> boolean;
+};
+
+}  // namespace vision
+}  // namespace deck_landing
