@@ -22,6 +22,10 @@
 //      the vanishing point of the bars' outer edges: exact under perspective, and independent of
 //      the H's proportions. Of several H's, the one closest to the model, and to the configured
 //      pad's proportions (the prior), wins.
+//   5. Track, then search (`track`): in a stream, the next frame is first searched only where the
+//      last H moved to (its box, with the pass and region source that found it); the whole frame
+//      when the track is young, every track_full_search_every_frames frames, or when the H is not
+//      there (in the same frame).
 //
 // ROS-free: OpenCV, Eigen and std only.
 #pragma once

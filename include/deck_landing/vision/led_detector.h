@@ -9,7 +9,9 @@
 // best wins: the best pose of the rectangle (IPPE) reprojects the four blobs to within a pixel or
 // two, at a plausible distance, and the blobs are small against the rectangle's sides. The platform
 // is the intersection of the group's diagonals, the exact image of the rectangle's centre. With
-// fewer than four blobs the detector says so and falls back to a partial estimate.
+// fewer than four blobs the detector says so and falls back to a partial estimate. In a stream
+// (`track`, pattern mode) the red mask is first made only around the last frames' LEDs, the whole
+// frame when the four are not matched there, the track is young or a full search is due.
 //
 // ROS-free: OpenCV, Eigen and std only.
 #pragma once
