@@ -45,10 +45,54 @@ TEST(VisionConfig, HSignDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["max_aspect"].as<double>(), d.shape.max_aspect);
   EXPECT_DOUBLE_EQ(c["max_shape_residual"].as<double>(), d.shape.max_residual);
   EXPECT_DOUBLE_EQ(c["corner_noise_px"].as<double>(), d.shape.corner_noise_px);
+  EXPECT_EQ(c["track"].as<bool>(), d.track);
+  EXPECT_EQ(c["track_min_age_frames"].as<int>(), d.track_min_age_frames);
+  EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 0);  // any size: camera_info gives it
   EXPECT_EQ(c["image_height"].as<int>(), 0);
   EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());  // the wrapper's default (detector_ros.h)
-  EXPECT_EQ(keys(c).size(), 22u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 25u) << "a key without a check here";
+}
+
+// The one field list (visitFields()) and the YAML files agree both ways: every field is a key
+// with the field's default, and every other key is one of the wrapper's own.
+template <typename Params>
+void expectFieldsMatch(const std::string& file, const std::set<std::string>& wrapper_keys) {
+  const YAML::Node c = YAML::LoadFile(kConfig + "/" + file);
+  Params defaults;
+  std::set<std::string> fields;
+  dv::ParamVisitor visit;
+  visit.integer = [&](const std::string& key, int& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_EQ(c[key].as<int>(), value) << key;
+  };
+  visit.real = [&](const std::string& key, double& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_DOUBLE_EQ(c[key].as<double>(), value) << key;
+  };
+  visit.boolean = [&](const std::string& key, bool& value) {
+    fields.insert(key);
+    ASSERT_TRUE(c[key]) << file << ": no " << key;
+    EXPECT_EQ(c[key].as<bool>(), value) << key;
+  };
+  dv::visitFields(defaults, visit);
+  for (const std::string& key : keys(c))
+    EXPECT_TRUE(fields.count(key) + wrapper_keys.count(key) == 1)
+        << file << ": " << key << " is neither a field nor the wrapper's";
+  for (const std::string& key : wrapper_keys)
+    EXPECT_EQ(fields.count(key), 0u) << key << " is both";
+}
+
+TEST(VisionConfig, HSignDetectorFieldListIsTheFile) {
+  expectFieldsMatch<dv::HSignDetectorParams>(
+      "h_sign_detector.yaml", {"image_width", "image_height", "reject_frozen_frames"});
+}
+
+TEST(VisionConfig, LedDetectorFieldListIsTheFile) {
+  expectFieldsMatch<dv::LedDetectorParams>(
+      "led_detector.yaml", {"image_width", "image_height", "reject_frozen_frames"});
 }
 
 TEST(VisionConfig, LedDetectorDefaults) {
@@ -66,8 +110,11 @@ TEST(VisionConfig, LedDetectorDefaults) {
   EXPECT_DOUBLE_EQ(c["max_blob_size_fraction"].as<double>(), d.max_blob_size_fraction);
   EXPECT_DOUBLE_EQ(c["min_range_m"].as<double>(), d.min_range_m);
   EXPECT_DOUBLE_EQ(c["max_range_m"].as<double>(), d.max_range_m);
+  EXPECT_EQ(c["track"].as<bool>(), d.track);
+  EXPECT_EQ(c["track_min_age_frames"].as<int>(), d.track_min_age_frames);
+  EXPECT_EQ(c["track_full_search_every_frames"].as<int>(), d.track_full_search_every_frames);
   EXPECT_EQ(c["image_width"].as<int>(), 640);
   EXPECT_EQ(c["image_height"].as<int>(), 360);
   EXPECT_TRUE(c["reject_frozen_frames"].as<bool>());
-  EXPECT_EQ(keys(c).size(), 15u) << "a key without a check here";
+  EXPECT_EQ(keys(c).size(), 18u) << "a key without a check here";
 }
