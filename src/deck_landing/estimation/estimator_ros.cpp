@@ -136,6 +136,17 @@ Eigen::Matrix3d bodyToImuBody(const std::string& body_frame) {
   return m;
 }
 
+// New rejections since the last summary, as "source reason count, ..." and their sum.
+struct RejectionNews {
+  std::ostringstream text;
+  std::uint64_t total = 0;
+  void add(est::InputSource source, est::RejectReason reason, std::uint64_t count) {
+    text << (total ? ", " : "") << est::inputSourceName(source) << " "
+         << est::rejectReasonName(reason) << " " << count;
+    total += count;
+  }
+};
+
 }  // namespace
 
 bool EstimatorRos::toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
@@ -519,8 +530,9 @@ void EstimatorRos::reportRejections() {
   }
   const int sources = static_cast<int>(est::InputSource::kCount);
   const int reasons = static_cast<int>(est::RejectReason::kCount);
-  std::ostringstream news;
-  std::uint64_t new_total = 0;
+  // Malformed or implausible input is a warning; a reading the filter's own chi-square gate
+  // rejects is routine (a touchdown's step, a reflection) and only information.
+  RejectionNews faults, outliers;
   std_msgs::UInt64MultiArray table;
   table.layout.dim.resize(2);
   std::ostringstream source_label, reason_label;
@@ -542,22 +554,24 @@ void EstimatorRos::reportRejections() {
       const std::uint64_t now = counts.count(source, reason);
       const std::uint64_t before = reported_.count(source, reason);
       table.data.push_back(now);
-      if (now > before) {
-        news << (new_total ? ", " : "") << est::inputSourceName(source) << " "
-             << est::rejectReasonName(reason) << " " << (now - before);
-        new_total += now - before;
-      }
+      if (now > before)
+        (reason == est::RejectReason::kGated ? outliers : faults).add(source, reason, now - before);
     }
   }
   const bool first = !counters_published_;
   counters_published_ = true;
-  if (new_total > 0) {
-    // Called at most once a second: a throttled summary of everything rejected since the last.
+  // Called at most once a second: throttled summaries of everything rejected since the last.
+  if (faults.total > 0) {
     ROS_WARN("estimator: rejected %lu inputs in the last second (%s); %lu in all",
-             static_cast<unsigned long>(new_total), news.str().c_str(),
+             static_cast<unsigned long>(faults.total), faults.text.str().c_str(),
              static_cast<unsigned long>(counts.total()));
   }
-  if (new_total > 0 || first)
+  if (outliers.total > 0) {
+    ROS_INFO("estimator: gated %lu outliers in the last second (%s); %lu rejections in all",
+             static_cast<unsigned long>(outliers.total), outliers.text.str().c_str(),
+             static_cast<unsigned long>(counts.total()));
+  }
+  if (faults.total + outliers.total > 0 || first)
     rejected_pub_.publish(table);
   reported_ = counts;
   if (clock_resets != reported_clock_resets_ || first) {
