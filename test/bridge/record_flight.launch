@@ -12,8 +12,9 @@
     <arg name="interface" value="ardrone"/>
     <!-- strictly in lockstep however loaded the machine: the replay is compared with this run -->
     <arg name="lockstep_timeout" value="60.0"/>
-    <!-- the clock runs once the recorder has subscribed (it then advertises ~done) -->
-    <arg name="ardrone_hold_until_advertised" value="[flight_recorder/done]"/>
+    <!-- the clock runs once the recorder and the bridge have subscribed (each then advertises a
+         topic: in one process the driver's subscriber counts cannot tell the two apart) -->
+    <arg name="ardrone_hold_until_advertised" value="[flight_recorder/done, ardrone_bridge/driver_connected]"/>
   </include>
   <node pkg="nodelet" type="nodelet" name="flight_recorder"
         args="load deck_landing/BagRecord deck_landing_manager" output="screen" required="true">

@@ -76,7 +76,9 @@ class Replay(unittest.TestCase):
                         images += 1
             rospy.loginfo("replay: recorded %d images and %d live estimates", images, len(live))
             self.assertGreater(images, 10 * duration, "the bag holds too few images")
-            self.assertGreater(len(live), 10 * duration)
+            # In lockstep every frame is answered by its estimate; a frame without one means the
+            # live run lost it (a subscriber that connected late) and the replay cannot match.
+            self.assertEqual(len(live), images, "frames recorded without their live estimate")
 
             out = os.path.join(work, "replay")
             # Strictly in lockstep however loaded the machine, as the recorded flight was.

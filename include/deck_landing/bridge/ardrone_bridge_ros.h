@@ -143,7 +143,7 @@ class ArdroneBridge {
   double last_altitude_m_ = 0.0;  // a repeated altitude is not published again
   bool hovering_for_watchdog_ = false;
   std::array<std::uint64_t, kCounterCount> counters_{};
-  ros::Publisher counters_pub_, streaming_pub_;
+  ros::Publisher counters_pub_, streaming_pub_, driver_connected_pub_;
 
   ros::Publisher cmd_vel_pub_, takeoff_pub_, land_pub_, reset_pub_;
   ros::Publisher imu_pub_, sonar_pub_;

@@ -39,12 +39,11 @@ catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/replay_recorder
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # Through the bridge on the simulated driver: a landing. test/bridge/replay.test (a recorded
-  # flight replayed) is not in the suite: on a fresh clone it once replayed an estimate 14 mm off
-  # the live one (goal 1 mm) while it passed with 0 m in every local run; until that is understood
-  # it is run by hand (docs/ardrone.md, "Tests").
+  # Through the bridge on the simulated driver: a landing, and a recorded flight replayed.
   add_rostest(${PROJECT_SOURCE_DIR}/test/bridge/landing_ardrone.test
     DEPENDENCIES test_closed_loop_node deck_landing_bridge deck_sim_ardrone_driver)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/bridge/replay.test
+    DEPENDENCIES deck_landing_bridge deck_sim_ardrone_driver)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

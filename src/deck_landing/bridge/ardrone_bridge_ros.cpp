@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <sensor_msgs/Range.h>
+#include <std_msgs/Header.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt64MultiArray.h>
 #include <std_srvs/Empty.h>
@@ -206,6 +207,13 @@ void ArdroneBridge::connectDriver() {
                                      &ArdroneBridge::onFrontInfo, this, hints, onException);
   bottom_info_sub_ = subscribeGuarded(nh_, guard_, "ardrone/bottom/camera_info", 2,
                                       &ArdroneBridge::onBottomInfo, this, hints, onException);
+  // Advertised only now: in a process shared with another subscriber of the driver's topics (a
+  // recorder nodelet) the driver's subscriber counts cannot tell whether the bridge is one of
+  // them, and a lockstep driver holds its clock until this topic exists.
+  std_msgs::Header connected;
+  connected.stamp = ros::Time::now();
+  driver_connected_pub_ = private_nh_.advertise<std_msgs::Header>("driver_connected", 1, true);
+  driver_connected_pub_.publish(connected);
   ROS_INFO("ardrone_bridge: the ground side is connected; so is the driver");
 }
 
