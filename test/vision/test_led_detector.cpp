@@ -224,3 +224,32 @@ TEST(LedDetector, ReusesItsBuffers) {
     EXPECT_EQ(detector.redMask().data, mask);
   }
 }
+
+// The red mask is the paper's rule pixel for pixel (R > red_min, G < green_max, B < blue_max),
+// whatever the thresholds and the width (the SIMD loop's tail included), in paper mode (the
+// whole-image mask) as in the tracked search's region.
+TEST(LedDetector, RedMaskIsThePapersRuleForEveryPixel) {
+  std::mt19937 rng(7);
+  for (const cv::Size size : {cv::Size(640, 360), cv::Size(643, 359), cv::Size(17, 5)}) {
+    cv::Mat image(size, CV_8UC3);
+    cv::randu(image, 0, 256);
+    for (const int red_min : {0, 150, 254}) {
+      for (const int other_max : {1, 80, 255}) {
+        LedDetectorParams params;
+        params.mode = LedMode::kPaper;
+        params.red_min = red_min;
+        params.green_max = other_max;
+        params.blue_max = 256 - other_max;
+        LedDetector detector(params);
+        LedResult result;
+        detector.detect(image, &result);
+        cv::Mat expected;
+        cv::inRange(image, cv::Scalar(0, 0, red_min + 1),
+                    cv::Scalar(params.blue_max - 1, params.green_max - 1, 255), expected);
+        ASSERT_EQ(detector.redMask().size(), size);
+        EXPECT_EQ(cv::countNonZero(detector.redMask() != expected), 0)
+            << size << " red_min " << red_min << " green_max " << other_max;
+      }
+    }
+  }
+}

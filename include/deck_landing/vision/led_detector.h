@@ -145,6 +145,8 @@ class LedDetector {
   pad::LandingPad pad_;
   cv::Matx33d camera_matrix_;
   cv::Point2f leds_m_[4];  // LandingPad::ledCentres() [m]
+  // groupError's corner assignments s and s + 1 that a view of the plate's front can give: 0 or 2.
+  int first_front_assignment_ = 0;
 
   // Per-frame buffers, kept so that a frame allocates nothing once sizes settle.
   cv::Mat mask_;

@@ -281,7 +281,7 @@ int main() {
   printFigure("h_vs_aruco", h / ar, "ratio", ar_name, 1.0, "-");
   printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
   printFigure("aruco_detect_ms", ar, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
-  printFigure("led_detect_ms", led, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "<= 0.5");
+  printFigure("led_detect_ms", led, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "<= 0.25");
   const std::string led_full_name = "whole-frame LED search (detectFullFrame), same approach frames";
   printFigure("led_track_ms", led_flight.track_ms, "ms", led_full_name, led_flight.full_ms,
               "<= 0.25");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace deck_landing {
@@ -30,6 +31,35 @@ bool intersect(const cv::Point2d& a0, const cv::Point2d& a1, const cv::Point2d& 
     return false;
   *at = a0 + da * (cross(b0 - a0, db) / denominator);
   return true;
+}
+
+// The paper's red rule (Sec. 4.2), R > red_min, G < green_max and B < blue_max, as a 0/255 mask
+// of the BGR image's size written into *mask (a region of a larger mask is written in place).
+// The bounds are bytes (LedDetectorParams::isValid). cv::inRange on three channels took half of
+// the whole LED search; OpenCV's SIMD intrinsics test the deinterleaved channels many pixels at a
+// time, the same rule bit for bit.
+void writeRedMask(const cv::Mat& bgr, int red_min, int green_max, int blue_max, cv::Mat* mask) {
+  mask->create(bgr.size(), CV_8UC1);
+  for (int row = 0; row < bgr.rows; ++row) {
+    const uchar* pixel = bgr.ptr<uchar>(row);
+    uchar* out = mask->ptr<uchar>(row);
+    int col = 0;
+#if CV_SIMD
+    const cv::v_uint8 red_floor = cv::vx_setall_u8(static_cast<uchar>(red_min));
+    const cv::v_uint8 green_ceiling = cv::vx_setall_u8(static_cast<uchar>(green_max));
+    const cv::v_uint8 blue_ceiling = cv::vx_setall_u8(static_cast<uchar>(blue_max));
+    const int lanes = cv::v_uint8::nlanes;
+    for (; col + lanes <= bgr.cols; col += lanes) {
+      cv::v_uint8 b, g, r;
+      cv::v_load_deinterleave(pixel + 3 * col, b, g, r);
+      cv::v_store(out + col, (r > red_floor) & (g < green_ceiling) & (b < blue_ceiling));
+    }
+#endif
+    for (; col < bgr.cols; ++col) {
+      const uchar* p = pixel + 3 * col;
+      out[col] = (p[2] > red_min && p[1] < green_max && p[0] < blue_max) ? 255 : 0;
+    }
+  }
 }
 }  // namespace
 
@@ -102,6 +132,13 @@ LedDetector::LedDetector(const LedDetectorParams& params, const geometry::FrontC
   const auto leds = pad_.ledCentres();
   for (int i = 0; i < 4; ++i)
     leds_m_[i] = cv::Point2f(static_cast<float>(leds[i].x()), static_cast<float>(leds[i].y()));
+  // A view of the plate's front (the only side groupError accepts) keeps the LEDs' orientation in
+  // pad (x, y): a camera on the axis, looking along +z, images x as u and y as v. The image corners
+  // come in convex order of positive orientation, so only the two assignments of the LEDs' own
+  // orientation can fit; the two mirrored ones would fit a view from behind.
+  const double orientation =
+      cross(cv::Point2d(leds_m_[1] - leds_m_[0]), cv::Point2d(leds_m_[2] - leds_m_[1]));
+  first_front_assignment_ = orientation > 0.0 ? 0 : 2;
 }
 
 void LedDetector::setParams(const LedDetectorParams& params) {
@@ -160,9 +197,7 @@ void clearResult(LedMode mode, LedResult* result) {
 
 void LedDetector::fullSearch(const cv::Mat& image, LedResult* result) {
   clearResult(params_.mode, result);
-  // The paper's rule, R > red_min, G < green_max, B < blue_max (inRange bounds are inclusive).
-  cv::inRange(image, cv::Scalar(0, 0, params_.red_min + 1),
-              cv::Scalar(params_.blue_max - 1, params_.green_max - 1, 255), mask_);
+  writeRedMask(image, params_.red_min, params_.green_max, params_.blue_max, &mask_);
   findBlobs();
   if (params_.mode == LedMode::kPaper) {
     detectPaper(result);
@@ -191,8 +226,7 @@ bool LedDetector::trackedSearch(const cv::Mat& image, LedResult* result) {
   mask_.create(image.size(), CV_8UC1);
   mask_.setTo(0);
   cv::Mat region = mask_(roi);
-  cv::inRange(image(roi), cv::Scalar(0, 0, params_.red_min + 1),
-              cv::Scalar(params_.blue_max - 1, params_.green_max - 1, 255), region);
+  writeRedMask(image(roi), params_.red_min, params_.green_max, params_.blue_max, &region);
   findBlobs(roi);
   if (static_cast<int>(blobs_.size()) < 4)
     return false;  // the partial fall-back is the full search's to give
@@ -280,11 +314,11 @@ double LedDetector::groupError(const cv::Point2d (&corners)[4], const double (&a
   // Pinhole test: the pose of the LED rectangle that best explains the four blobs (IPPE, exact for
   // a planar target) must reproject them to within max_reprojection_error_px. Of the eight corner
   // assignments, rotations by a half turn are the same test; a mirrored order is a
-  // rectangle seen from behind.
+  // rectangle seen from behind, and is not tried (first_front_assignment_).
   double best = -1.0;
   for (int i = 0; i < 4; ++i)
     image_points_[i] = cv::Point2f(corners[i]);
-  for (int s = 0; s < 4; ++s) {
+  for (int s = first_front_assignment_; s < first_front_assignment_ + 2; ++s) {
     // s = 0, 1: image corner i is LED (i + s) % 4; s = 2, 3: LED (s - i) % 4 (mirrored order).
     for (int i = 0; i < 4; ++i) {
       const cv::Point2f& led = leds_m_[s < 2 ? (i + s) % 4 : (s - i + 4) % 4];
