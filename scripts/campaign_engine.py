@@ -141,7 +141,8 @@ class Progress(object):
         filled = int(round(width * self.done / max(1, self.total)))
         outcome = m["status"] if m["success"] else "%s (FAILED: %s)" % (m["status"], m["reason"])
         if m.get("infrastructure"):
-            outcome = "%s (INFRASTRUCTURE, %d attempts: %s)" % (m["status"], m["attempts"],
+            attempts = m["attempts"] if m["attempts"] is not None else "unknown"
+            outcome = "%s (INFRASTRUCTURE, %s attempts: %s)" % (m["status"], attempts,
                                                                 m["reason"])
         print("%s: [%d/%d] |%s%s| %s seed %s: %s%s; success so far %.0f%%%s; ~%.0f s left" % (
             self.label, self.done, self.total, "#" * filled, "." * (width - filled), name,
@@ -155,9 +156,14 @@ def start_client(jobs, scheduler):
     """A Dask client: of the cluster at `scheduler`, else of a LocalCluster of `jobs` workers."""
     from distributed import Client, LocalCluster
     import cloudpickle
-    # The engine travels with its tasks: a worker needs the package built, not this module on
-    # its Python path.
-    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    # The engine travels with its tasks, and so do the package's other script modules a measure
+    # uses (deck_landing_metrics): a worker needs the package built, not this folder on its
+    # Python path.
+    here = os.path.dirname(os.path.realpath(__file__))
+    for name, module in list(sys.modules.items()):
+        path = getattr(module, "__file__", None)
+        if name != "__main__" and path and os.path.dirname(os.path.realpath(path)) == here:
+            cloudpickle.register_pickle_by_value(module)
     if scheduler:
         return Client(scheduler), None
     # Worker processes, as a remote cluster's: the tasks and the measure travel pickled, as they

@@ -60,6 +60,23 @@ def approach_heading_truth(drone_position_n, drone_rotation_b_n, platform_n):
     return wrap(yaw - bearing)
 
 
+# A landing succeeds when the mission ends landed with the drone at rest on the 60 cm plate: its
+# centre within the plate's half size of the plate's centre, its height above the deck below
+# RESTING_HEIGHT_M (the simulator's drone rests at about 0.05 m).
+PLATE_HALF_SIZE_M = 0.30
+RESTING_HEIGHT_M = 0.10
+
+
+def landing_succeeded(status, drone_minus_deck_m):
+    """The one definition of a successful landing, used by the campaign, the demo and the trial
+    recorder's trial.json: `status` is the trial's ("landed" or another), `drone_minus_deck_m`
+    the drone's position less the plate centre's in N at the end (x, y, z) [m], None unknown."""
+    if status != "landed" or drone_minus_deck_m is None:
+        return False
+    dx, dy, dz = (float(v) for v in drone_minus_deck_m)
+    return abs(dz) < RESTING_HEIGHT_M and math.hypot(dx, dy) < PLATE_HALF_SIZE_M
+
+
 def stats(values):
     """mean, std and max absolute value of a sequence (NaN when empty)."""
     a = np.asarray(list(values), dtype=float)

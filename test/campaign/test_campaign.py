@@ -66,9 +66,11 @@ class CampaignQuick(unittest.TestCase):
 
     def test_landing_numbers_recompute_from_the_csvs(self):
         errors = []
+        flagged = 0  # trials whose trial.json says landing_succeeded (the recorder's verdict)
         for seed_dir in sorted(os.listdir(os.path.join(self.out, "landing_stationary"))):
             trial = os.path.join(self.out, "landing_stationary", seed_dir)
             outcome = json.load(open(os.path.join(trial, "trial.json")))
+            flagged += outcome["landing_succeeded"] is True
             if outcome["status"] != "landed":
                 continue
             last = rows(os.path.join(trial, "trial.csv"))[-1]
@@ -79,6 +81,7 @@ class CampaignQuick(unittest.TestCase):
                 errors.append(100 * offset_m)
         s = self.summary["landing_stationary"]
         self.assertEqual(s["successes"], len(errors))
+        self.assertEqual(flagged, s["successes"], "trial.json and the campaign disagree")
         self.assertGreater(len(errors), 0)
         m, sd = mean_std(errors)
         self.assertAlmostEqual(s["error_cm"]["mean"], m, places=9)
