@@ -66,6 +66,8 @@ class Mission {
   /// One step of the state machine at `now`; publishes the command when `publish_cmd` or the
   /// estimate is stale, stamped `cmd_stamp`.
   void step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp);
+  AttitudeCommand controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
+                                    const ros::Time& cmd_stamp, double* altitude_setpoint_m);
   mission::MissionInput makeInput(const ros::Time& now) const;
   void publishStatus(const ros::Time& now);
   void publishHover(const ros::Time& stamp);

@@ -219,8 +219,26 @@ class MissionStateMachine {
   unsigned goArounds() const { return go_arounds_; }
 
  private:
+  // What a step's transition reads of its input, worked out once.
+  struct Situation {
+    double time_s = 0.0;
+    bool estimate_fresh = false;  ///< the estimate is recent (stale_timeout_s)
+    bool altitude_ok = false;     ///< and its altitude plausible
+    double altitude_m = 0.0;
+    bool below_commit = false;    ///< a plausible altitude at or below commit_height_m
+    bool h_fresh = false;         ///< an H detection is recent
+    bool position_fresh = false;  ///< a recent estimate with a valid position
+    double time_in_phase_s = 0.0;
+  };
+  Situation situation(const MissionInput& in, bool estimate_fresh) const;
   void enter(Phase phase, const std::string& reason, double time_s);
+  void commit(const std::string& reason, double time_s);
   void transition(const MissionInput& in, bool estimate_fresh);
+  void transitionFromHover(const MissionInput& in, const Situation& now);
+  void transitionFromLand(const MissionInput& in, const Situation& now);
+  void transitionFromGoAround(const Situation& now);
+  void commandForPhase(const MissionInput& in, bool estimate_fresh, MissionOutput* out);
+  void sendLandIfDue(double time_s, MissionOutput* out);
   bool fresh(const DetectionSample& sample, double time_s) const;
   /// `stamp_s` at most `timeout_s` old at `time_s` and not from the future (see
   /// future_tolerance_s); false for non-finite values.

@@ -275,6 +275,71 @@ mission::MissionInput Mission::makeInput(const ros::Time& now) const {
   return in;
 }
 
+namespace {
+AttitudeCommand toMessage(const control::AttitudeSetpoint& setpoint, const ros::Time& stamp) {
+  AttitudeCommand cmd;
+  cmd.header.stamp = stamp;
+  cmd.header.frame_id = "B";
+  cmd.roll = setpoint.roll_rad;
+  cmd.pitch = setpoint.pitch_rad;
+  cmd.yaw_rate = setpoint.yaw_rate_radps;
+  cmd.vertical_speed = setpoint.vertical_speed_mps;
+  return cmd;
+}
+
+control::AttitudeSetpoint fromMessage(const AttitudeCommand& cmd) {
+  control::AttitudeSetpoint setpoint;
+  setpoint.roll_rad = cmd.roll;
+  setpoint.pitch_rad = cmd.pitch;
+  setpoint.yaw_rate_radps = cmd.yaw_rate;
+  setpoint.vertical_speed_mps = cmd.vertical_speed;
+  return setpoint;
+}
+}  // namespace
+
+// The approach or landing plugin's command for this step, within the platform's limits; its
+// `finished` flag and altitude setpoint are kept for the next step and the setpoint topic.
+AttitudeCommand Mission::controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
+                                           const ros::Time& cmd_stamp,
+                                           double* altitude_setpoint_m) {
+  FlightController& controller =
+      out.source == mission::CommandSource::kApproach ? *approach_ : *landing_;
+  ros::Duration dt(0.0);
+  if (out.reset_controller || out.source != last_source_) {
+    // Engaged afresh (or resumed after a hover command): no stale integral, no dt across a gap.
+    controller.reset();
+  } else if (cmd_stamp > last_control_stamp_) {
+    // Estimates are stale beyond stale_timeout_s: a longer step is a gap, not a dt.
+    dt.fromSec(std::min(secondsBetween(cmd_stamp, last_control_stamp_), 1.0));
+  }
+  ControlTarget target;
+  target.descend = out.descend;
+  target.hover_altitude_m = out.hover_altitude_m;
+  target.commit_height_m = out.commit_height_m;
+  target.leds_found =
+      leds_.found && now.toSec() - leds_.stamp_s <= machine_.params().detection_timeout_s;
+  target.led_u_px = led_u_px_;
+  AttitudeCommand cmd = controller.update(cmd_stamp, dt, estimate_, target);
+  // The platform's limits bound whatever the plugin asks for.
+  const control::AttitudeSetpoint asked = fromMessage(cmd);
+  const control::AttitudeSetpoint bounded = control::saturate(asked, machine_.params().limits);
+  if (bounded.roll_rad != asked.roll_rad || bounded.pitch_rad != asked.pitch_rad ||
+      bounded.yaw_rate_radps != asked.yaw_rate_radps ||
+      bounded.vertical_speed_mps != asked.vertical_speed_mps) {
+    ROS_WARN_THROTTLE(5.0, "mission: the %s controller's command exceeded the limits; saturated",
+                      controller.name().c_str());
+  }
+  const std_msgs::Header header = cmd.header;
+  cmd = toMessage(bounded, header.stamp);
+  cmd.header = header;
+  last_control_stamp_ = cmd_stamp;
+  const bool finished = controller.status().finished;
+  *altitude_setpoint_m = controller.status().altitude_setpoint_m;
+  approach_finished_ = out.source == mission::CommandSource::kApproach && finished;
+  land_requested_ = out.source == mission::CommandSource::kLanding && finished;
+  return cmd;
+}
+
 void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp) {
   const mission::MissionOutput out = machine_.step(makeInput(now));
   last_step_time_ = now;
@@ -283,57 +348,10 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
   if (out.send_land)
     land_pub_.publish(boost::make_shared<std_msgs::Empty>());
 
-  AttitudeCommand cmd;
   double altitude_setpoint_m = out.altitude_target_m;
-  if (out.source == mission::CommandSource::kMission) {
-    cmd.header.stamp = cmd_stamp;
-    cmd.header.frame_id = "B";
-    cmd.roll = out.command.roll_rad;
-    cmd.pitch = out.command.pitch_rad;
-    cmd.yaw_rate = out.command.yaw_rate_radps;
-    cmd.vertical_speed = out.command.vertical_speed_mps;
-  } else {
-    FlightController& controller =
-        out.source == mission::CommandSource::kApproach ? *approach_ : *landing_;
-    ros::Duration dt(0.0);
-    if (out.reset_controller || out.source != last_source_) {
-      // Engaged afresh (or resumed after a hover command): no stale integral, no dt across a gap.
-      controller.reset();
-    } else if (cmd_stamp > last_control_stamp_) {
-      // Estimates are stale beyond stale_timeout_s: a longer step is a gap, not a dt.
-      dt.fromSec(std::min(secondsBetween(cmd_stamp, last_control_stamp_), 1.0));
-    }
-    ControlTarget target;
-    target.descend = out.descend;
-    target.hover_altitude_m = out.hover_altitude_m;
-    target.commit_height_m = out.commit_height_m;
-    target.leds_found =
-        leds_.found && now.toSec() - leds_.stamp_s <= machine_.params().detection_timeout_s;
-    target.led_u_px = led_u_px_;
-    cmd = controller.update(cmd_stamp, dt, estimate_, target);
-    // The platform's limits bound whatever the plugin asks for.
-    control::AttitudeSetpoint asked;
-    asked.roll_rad = cmd.roll;
-    asked.pitch_rad = cmd.pitch;
-    asked.yaw_rate_radps = cmd.yaw_rate;
-    asked.vertical_speed_mps = cmd.vertical_speed;
-    const control::AttitudeSetpoint bounded = control::saturate(asked, machine_.params().limits);
-    if (bounded.roll_rad != asked.roll_rad || bounded.pitch_rad != asked.pitch_rad ||
-        bounded.yaw_rate_radps != asked.yaw_rate_radps ||
-        bounded.vertical_speed_mps != asked.vertical_speed_mps) {
-      ROS_WARN_THROTTLE(5.0, "mission: the %s controller's command exceeded the limits; saturated",
-                        controller.name().c_str());
-    }
-    cmd.roll = bounded.roll_rad;
-    cmd.pitch = bounded.pitch_rad;
-    cmd.yaw_rate = bounded.yaw_rate_radps;
-    cmd.vertical_speed = bounded.vertical_speed_mps;
-    last_control_stamp_ = cmd_stamp;
-    const bool finished = controller.status().finished;
-    altitude_setpoint_m = controller.status().altitude_setpoint_m;
-    approach_finished_ = out.source == mission::CommandSource::kApproach && finished;
-    land_requested_ = out.source == mission::CommandSource::kLanding && finished;
-  }
+  const AttitudeCommand cmd = out.source == mission::CommandSource::kMission
+                                  ? toMessage(out.command, cmd_stamp)
+                                  : controllerCommand(out, now, cmd_stamp, &altitude_setpoint_m);
   last_source_ = out.source;
   if (out.source == mission::CommandSource::kMission) {
     approach_finished_ = false;

@@ -286,121 +286,143 @@ void MissionStateMachine::goAroundOrSafeEnd(double time_s) {
   enter(Phase::kGoAround, "h_lost", time_s);
 }
 
-void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh) {
-  const double t = in.time_s;
-  const bool altitude_ok = estimate_fresh && altitudePlausible(in.estimate);
-  const double altitude = in.estimate.altitude_m;
-  const bool below_commit = altitude_ok && altitude <= params_.commit_height_m;
-  const double time_in_phase = t - phase_entry_s_;
-  const bool h_fresh = fresh(in.h, t);
+MissionStateMachine::Situation MissionStateMachine::situation(const MissionInput& in,
+                                                              bool estimate_fresh) const {
+  Situation now;
+  now.time_s = in.time_s;
+  now.estimate_fresh = estimate_fresh;
+  now.altitude_ok = estimate_fresh && altitudePlausible(in.estimate);
+  now.altitude_m = in.estimate.altitude_m;
+  now.below_commit = now.altitude_ok && now.altitude_m <= params_.commit_height_m;
+  now.h_fresh = fresh(in.h, in.time_s);
+  now.position_fresh = estimate_fresh && in.estimate.position_valid;
+  now.time_in_phase_s = in.time_s - phase_entry_s_;
+  return now;
+}
 
-  if (altitudeLost(altitude_ok, t)) {
+void MissionStateMachine::commit(const std::string& reason, double time_s) {
+  committed_ = true;
+  committed_s_ = time_s;
+  reason_ = reason;
+  changed_ = true;
+}
+
+void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh) {
+  const Situation now = situation(in, estimate_fresh);
+  const double t = now.time_s;
+  if (altitudeLost(now.altitude_ok, t)) {
     enter(Phase::kAborted, "altitude_lost", t);  // hover: a landing in place needs the altitude
     return;
   }
-
-  auto commit = [&](const std::string& reason) {
-    committed_ = true;
-    committed_s_ = t;
-    reason_ = reason;
-    changed_ = true;
-  };
-
   switch (phase_) {
     case Phase::kIdle:
     case Phase::kLanded:
       break;
     case Phase::kTakeoff:
-      if (altitude_ok && altitude >= params_.takeoff_altitude_m) {
+      if (now.altitude_ok && now.altitude_m >= params_.takeoff_altitude_m) {
         enter(Phase::kClimb, "airborne", t);
-      } else if (time_in_phase > params_.takeoff_timeout_s) {
+      } else if (now.time_in_phase_s > params_.takeoff_timeout_s) {
         enter(Phase::kAborted, "takeoff_timeout", t);
       }
       break;
     case Phase::kClimb:
-      if (altitude_ok && altitude >= params_.search_altitude_m - params_.altitude_tolerance_m) {
+      if (now.altitude_ok &&
+          now.altitude_m >= params_.search_altitude_m - params_.altitude_tolerance_m) {
         enter(Phase::kSearch, "search_altitude_reached", t);
       }
       break;
     case Phase::kSearch:
       if (fresh(in.leds, t) && estimate_fresh && in.estimate.approach_valid) {
         enter(Phase::kApproach, "leds_found", t);
-      } else if (params_.search_timeout_s > 0.0 && time_in_phase > params_.search_timeout_s) {
+      } else if (params_.search_timeout_s > 0.0 && now.time_in_phase_s > params_.search_timeout_s) {
         enter(Phase::kAborted, "search_timeout", t);
       }
       break;
     case Phase::kApproach:
       if (in.approach_finished) {
         enter(Phase::kHover, "switch_to_bottom_camera", t);
-      } else if (h_fresh && estimate_fresh && in.estimate.position_valid) {
+      } else if (now.h_fresh && now.position_fresh) {
         enter(Phase::kHover, "h_found", t);
       } else if (unseenFor(last_leds_seen_s_, t) > params_.leds_lost_timeout_s) {
         enter(Phase::kSearch, "leds_lost", t);
       }
       break;
-    case Phase::kHover: {
-      if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
-        if (below_commit) {
-          enter(Phase::kLand, "h_lost_below_commit_height", t);
-          commit("h_lost_below_commit_height");
-        } else {
-          goAroundOrSafeEnd(t);
-        }
-        break;
-      }
-      const bool settled = h_fresh && estimate_fresh && in.estimate.position_valid &&
-                           std::isfinite(in.estimate.horizontal_offset_m) &&
-                           in.estimate.horizontal_offset_m <= params_.hover_tolerance_m;
-      if (!settled) {
-        settled_since_s_ = kUnset;
-      } else {
-        if (std::isnan(settled_since_s_))
-          settled_since_s_ = t;
-        if (t - settled_since_s_ >= params_.hover_settle_s)
-          enter(Phase::kLand, "hover_settled", t);
-      }
+    case Phase::kHover:
+      transitionFromHover(in, now);
       break;
-    }
     case Phase::kLand:
-      if (!committed_) {
-        if (below_commit) {
-          commit("land_committed");
-        } else if (in.land_requested && h_fresh && estimate_fresh) {
-          commit("land_requested");
-        } else if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
-          goAroundOrSafeEnd(t);  // never land blind above the commit height
-        } else if (h_fresh && estimate_fresh && in.estimate.position_valid &&
-                   in.estimate.horizontal_offset_m > params_.land_drift_m) {
-          enter(Phase::kHover, "drifted", t);  // re-settle rather than land off the H
-        }
-      } else if (altitude_ok && altitude <= params_.touchdown_height_m) {
-        enter(Phase::kLanded, "touchdown", t);
-      } else if (t - committed_s_ >= params_.touchdown_timeout_s) {
-        enter(Phase::kLanded, "touchdown_timeout", t);
-      }
+      transitionFromLand(in, now);
       break;
-    case Phase::kGoAround: {
-      const bool at_altitude =
-          altitude_ok && altitude >= params_.hover_altitude_m - params_.altitude_tolerance_m;
-      if (at_altitude && h_fresh) {
-        enter(Phase::kHover, "h_reacquired", t);
-        break;
-      }
-      if (at_altitude && std::isnan(at_altitude_since_s_))
-        at_altitude_since_s_ = t;
-      if (!std::isnan(at_altitude_since_s_) &&
-          t - at_altitude_since_s_ >= params_.reacquire_timeout_s) {
-        enter(Phase::kSearch, "h_not_reacquired", t);
-      }
+    case Phase::kGoAround:
+      transitionFromGoAround(now);
       break;
-    }
     case Phase::kAborted:
       if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace && !committed_ &&
-          below_commit) {
-        commit("land_in_place_committed");
+          now.below_commit) {
+        commit("land_in_place_committed", t);
       }
       break;
   }
+}
+
+void MissionStateMachine::transitionFromHover(const MissionInput& in, const Situation& now) {
+  const double t = now.time_s;
+  if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
+    if (now.below_commit) {
+      enter(Phase::kLand, "h_lost_below_commit_height", t);
+      commit("h_lost_below_commit_height", t);
+    } else {
+      goAroundOrSafeEnd(t);
+    }
+    return;
+  }
+  const bool settled = now.h_fresh && now.position_fresh &&
+                       std::isfinite(in.estimate.horizontal_offset_m) &&
+                       in.estimate.horizontal_offset_m <= params_.hover_tolerance_m;
+  if (!settled) {
+    settled_since_s_ = kUnset;
+    return;
+  }
+  if (std::isnan(settled_since_s_))
+    settled_since_s_ = t;
+  if (t - settled_since_s_ >= params_.hover_settle_s)
+    enter(Phase::kLand, "hover_settled", t);
+}
+
+void MissionStateMachine::transitionFromLand(const MissionInput& in, const Situation& now) {
+  const double t = now.time_s;
+  if (committed_) {
+    if (now.altitude_ok && now.altitude_m <= params_.touchdown_height_m) {
+      enter(Phase::kLanded, "touchdown", t);
+    } else if (t - committed_s_ >= params_.touchdown_timeout_s) {
+      enter(Phase::kLanded, "touchdown_timeout", t);
+    }
+    return;
+  }
+  if (now.below_commit) {
+    commit("land_committed", t);
+  } else if (in.land_requested && now.h_fresh && now.estimate_fresh) {
+    commit("land_requested", t);
+  } else if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
+    goAroundOrSafeEnd(t);  // never land blind above the commit height
+  } else if (now.h_fresh && now.position_fresh &&
+             in.estimate.horizontal_offset_m > params_.land_drift_m) {
+    enter(Phase::kHover, "drifted", t);  // re-settle rather than land off the H
+  }
+}
+
+void MissionStateMachine::transitionFromGoAround(const Situation& now) {
+  const double t = now.time_s;
+  const bool at_altitude =
+      now.altitude_ok && now.altitude_m >= params_.hover_altitude_m - params_.altitude_tolerance_m;
+  if (at_altitude && now.h_fresh) {
+    enter(Phase::kHover, "h_reacquired", t);
+    return;
+  }
+  if (at_altitude && std::isnan(at_altitude_since_s_))
+    at_altitude_since_s_ = t;
+  if (!std::isnan(at_altitude_since_s_) && t - at_altitude_since_s_ >= params_.reacquire_timeout_s)
+    enter(Phase::kSearch, "h_not_reacquired", t);
 }
 
 double MissionStateMachine::altitudeHold(double target_m, const MissionInput& in,
@@ -420,6 +442,68 @@ double MissionStateMachine::searchAltitude(double time_in_search_s) const {
                   params_.search_altitude_m + turns * params_.search_climb_step_m);
 }
 
+void MissionStateMachine::sendLandIfDue(double time_s, MissionOutput* out) {
+  if (time_s - last_land_sent_s_ >= params_.land_repeat_s) {
+    out->send_land = true;
+    last_land_sent_s_ = time_s;
+  }
+}
+
+// The phase's own command: a source (approach or landing controller) or the mission's setpoint.
+void MissionStateMachine::commandForPhase(const MissionInput& in, bool estimate_fresh,
+                                          MissionOutput* out) {
+  const double t = in.time_s;
+  switch (phase_) {
+    case Phase::kIdle:
+    case Phase::kLanded:
+      break;
+    case Phase::kTakeoff:
+      if (t - last_takeoff_sent_s_ >= params_.takeoff_repeat_s) {
+        out->send_takeoff = true;
+        last_takeoff_sent_s_ = t;
+      }
+      break;
+    case Phase::kClimb:
+      out->command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
+      out->altitude_target_m = params_.search_altitude_m;
+      break;
+    case Phase::kSearch: {
+      const double altitude_m = searchAltitude(t - phase_entry_s_);
+      out->command.yaw_rate_radps = params_.search_yaw_rate_radps;
+      out->command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
+      out->altitude_target_m = altitude_m;
+      break;
+    }
+    case Phase::kApproach:
+      out->source = CommandSource::kApproach;
+      break;
+    case Phase::kHover:
+      out->source = CommandSource::kLanding;
+      break;
+    case Phase::kLand:
+      if (committed_) {
+        sendLandIfDue(t, out);
+      } else {
+        out->source = CommandSource::kLanding;
+        out->descend = true;
+      }
+      break;
+    case Phase::kGoAround:
+      out->command.vertical_speed_mps = altitudeHold(params_.hover_altitude_m, in, estimate_fresh);
+      out->altitude_target_m = params_.hover_altitude_m;
+      break;
+    case Phase::kAborted:
+      if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace) {
+        if (committed_) {
+          sendLandIfDue(t, out);
+        } else {
+          out->command.vertical_speed_mps = -params_.land_in_place_speed_mps;
+        }
+      }
+      break;
+  }
+}
+
 MissionOutput MissionStateMachine::step(const MissionInput& in) {
   const double t = in.time_s;
   if (fresh(in.leds, t))
@@ -433,62 +517,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
   MissionOutput out;
   out.hover_altitude_m = params_.hover_altitude_m;
   out.commit_height_m = params_.commit_height_m;
-  auto sendLand = [&] {
-    if (t - last_land_sent_s_ >= params_.land_repeat_s) {
-      out.send_land = true;
-      last_land_sent_s_ = t;
-    }
-  };
-
-  switch (phase_) {
-    case Phase::kIdle:
-    case Phase::kLanded:
-      break;
-    case Phase::kTakeoff:
-      if (t - last_takeoff_sent_s_ >= params_.takeoff_repeat_s) {
-        out.send_takeoff = true;
-        last_takeoff_sent_s_ = t;
-      }
-      break;
-    case Phase::kClimb:
-      out.command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
-      out.altitude_target_m = params_.search_altitude_m;
-      break;
-    case Phase::kSearch: {
-      const double altitude_m = searchAltitude(t - phase_entry_s_);
-      out.command.yaw_rate_radps = params_.search_yaw_rate_radps;
-      out.command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
-      out.altitude_target_m = altitude_m;
-      break;
-    }
-    case Phase::kApproach:
-      out.source = CommandSource::kApproach;
-      break;
-    case Phase::kHover:
-      out.source = CommandSource::kLanding;
-      break;
-    case Phase::kLand:
-      if (committed_) {
-        sendLand();
-      } else {
-        out.source = CommandSource::kLanding;
-        out.descend = true;
-      }
-      break;
-    case Phase::kGoAround:
-      out.command.vertical_speed_mps = altitudeHold(params_.hover_altitude_m, in, estimate_fresh);
-      out.altitude_target_m = params_.hover_altitude_m;
-      break;
-    case Phase::kAborted:
-      if (safe_end_active_ && params_.safe_end == SafeEnd::kLandInPlace) {
-        if (committed_) {
-          sendLand();
-        } else {
-          out.command.vertical_speed_mps = -params_.land_in_place_speed_mps;
-        }
-      }
-      break;
-  }
+  commandForPhase(in, estimate_fresh, &out);
 
   if (inFlight() && !estimate_fresh) {
     // Stale estimate: the hover command, whatever the phase (a committed land still repeats).
