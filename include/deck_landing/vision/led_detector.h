@@ -139,6 +139,9 @@ class LedDetector {
   /// (i + shift) % 4, `shift` >= 2 to LED (shift - i) % 4.
   double groupError(const cv::Point2d (&corners)[4], const double (&areas)[4], int* shift,
                     double* range_m) const;
+  void detectPartial(int n, LedResult* result) const;
+  bool convexOrder(const int (&group)[4], int (&order)[4]) const;
+  bool bestGroup(int n, int (&best)[4], int* shift, double* error, double* range_m) const;
 
   LedDetectorParams params_;
   geometry::FrontCameraModel camera_;

@@ -355,80 +355,13 @@ void LedDetector::detectPattern(LedResult* result) {
   if (n == 0)
     return;
   if (n < 4) {
-    // Partial fall-back: with two or three corners of the rectangle the farthest pair is most
-    // likely a diagonal, whose midpoint is the centre; with one, the blob itself.
-    cv::Point2d a = blobs_[0].centre, b = blobs_[0].centre;
-    double farthest = -1.0;
-    for (int i = 0; i < n; ++i) {
-      result->blobs.push_back({blobs_[i].centre.x, blobs_[i].centre.y, blobs_[i].area});
-      for (int j = i + 1; j < n; ++j) {
-        const double d = cv::norm(blobs_[i].centre - blobs_[j].centre);
-        if (d > farthest) {
-          farthest = d;
-          a = blobs_[i].centre;
-          b = blobs_[j].centre;
-        }
-      }
-    }
-    result->found = true;
-    result->u_px = 0.5 * (a.x + b.x);
-    result->v_px = 0.5 * (a.y + b.y);
-    result->score = 1.0;
+    detectPartial(n, result);
     return;
   }
-
-  double best_error = params_.max_reprojection_error_px;
-  int best[4] = {-1, -1, -1, -1};
+  int best[4];
   int best_shift = 0;
-  double best_range = 0.0;
-  cv::Point2d corners[4];
-  double areas[4];
-  int order[4];
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      for (int c = b + 1; c < n; ++c) {
-        for (int d = c + 1; d < n; ++d) {
-          const int group[4] = {a, b, c, d};
-          // Cyclic order around the group's mean, then a strictly convex quadrilateral.
-          cv::Point2d mean(0.0, 0.0);
-          for (int i : group)
-            mean += blobs_[i].centre * 0.25;
-          double angles[4];
-          int index[4] = {0, 1, 2, 3};
-          for (int i = 0; i < 4; ++i) {
-            const cv::Point2d r = blobs_[group[i]].centre - mean;
-            angles[i] = std::atan2(r.y, r.x);
-          }
-          std::sort(index, index + 4, [&](int x, int y) { return angles[x] < angles[y]; });
-          for (int i = 0; i < 4; ++i)
-            order[i] = group[index[i]];
-          bool convex = true;
-          for (int i = 0; i < 4 && convex; ++i) {
-            const cv::Point2d& p0 = blobs_[order[i]].centre;
-            const cv::Point2d& p1 = blobs_[order[(i + 1) % 4]].centre;
-            const cv::Point2d& p2 = blobs_[order[(i + 2) % 4]].centre;
-            convex = cross(p1 - p0, p2 - p1) > 0.0;
-          }
-          if (!convex)
-            continue;
-          for (int i = 0; i < 4; ++i) {
-            corners[i] = blobs_[order[i]].centre;
-            areas[i] = blobs_[order[i]].area;
-          }
-          int shift = 0;
-          double range = 0.0;
-          const double error = groupError(corners, areas, &shift, &range);
-          if (error >= 0.0 && error < best_error) {
-            best_error = error;
-            std::copy(order, order + 4, best);
-            best_shift = shift;
-            best_range = range;
-          }
-        }
-      }
-    }
-  }
-  if (best[0] < 0) {
+  double best_error = 0.0, best_range = 0.0;
+  if (!bestGroup(n, best, &best_shift, &best_error, &best_range)) {
     // Four or more red blobs but no group fits: nothing to trust. Report the blobs seen.
     for (int i = 0; i < n; ++i)
       result->blobs.push_back({blobs_[i].centre.x, blobs_[i].centre.y, blobs_[i].area});
@@ -452,6 +385,90 @@ void LedDetector::detectPattern(LedResult* result) {
     const Blob& blob = blobs_[best[corner]];
     result->blobs.push_back({blob.centre.x, blob.centre.y, blob.area});
   }
+}
+
+void LedDetector::detectPartial(int n, LedResult* result) const {
+  // With two or three corners of the rectangle the farthest pair is most likely a diagonal,
+  // whose midpoint is the centre; with one, the blob itself.
+  cv::Point2d a = blobs_[0].centre, b = blobs_[0].centre;
+  double farthest = -1.0;
+  for (int i = 0; i < n; ++i) {
+    result->blobs.push_back({blobs_[i].centre.x, blobs_[i].centre.y, blobs_[i].area});
+    for (int j = i + 1; j < n; ++j) {
+      const double d = cv::norm(blobs_[i].centre - blobs_[j].centre);
+      if (d > farthest) {
+        farthest = d;
+        a = blobs_[i].centre;
+        b = blobs_[j].centre;
+      }
+    }
+  }
+  result->found = true;
+  result->u_px = 0.5 * (a.x + b.x);
+  result->v_px = 0.5 * (a.y + b.y);
+  result->score = 1.0;
+}
+
+bool LedDetector::convexOrder(const int (&group)[4], int (&order)[4]) const {
+  // Cyclic order around the group's mean, then a strictly convex quadrilateral.
+  cv::Point2d mean(0.0, 0.0);
+  for (int i : group)
+    mean += blobs_[i].centre * 0.25;
+  double angles[4];
+  int index[4] = {0, 1, 2, 3};
+  for (int i = 0; i < 4; ++i) {
+    const cv::Point2d r = blobs_[group[i]].centre - mean;
+    angles[i] = std::atan2(r.y, r.x);
+  }
+  std::sort(index, index + 4, [&](int x, int y) { return angles[x] < angles[y]; });
+  for (int i = 0; i < 4; ++i)
+    order[i] = group[index[i]];
+  for (int i = 0; i < 4; ++i) {
+    const cv::Point2d& p0 = blobs_[order[i]].centre;
+    const cv::Point2d& p1 = blobs_[order[(i + 1) % 4]].centre;
+    const cv::Point2d& p2 = blobs_[order[(i + 2) % 4]].centre;
+    if (!(cross(p1 - p0, p2 - p1) > 0.0))
+      return false;
+  }
+  return true;
+}
+
+bool LedDetector::bestGroup(int n, int (&best)[4], int* shift, double* error,
+                            double* range_m) const {
+  // Every four of the n largest blobs, in convex order, through the pinhole test (groupError):
+  // the group that reprojects best under max_reprojection_error_px.
+  double best_error = params_.max_reprojection_error_px;
+  bool found = false;
+  cv::Point2d corners[4];
+  double areas[4];
+  int order[4];
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      for (int c = b + 1; c < n; ++c) {
+        for (int d = c + 1; d < n; ++d) {
+          const int group[4] = {a, b, c, d};
+          if (!convexOrder(group, order))
+            continue;
+          for (int i = 0; i < 4; ++i) {
+            corners[i] = blobs_[order[i]].centre;
+            areas[i] = blobs_[order[i]].area;
+          }
+          int group_shift = 0;
+          double range = 0.0;
+          const double group_error = groupError(corners, areas, &group_shift, &range);
+          if (group_error >= 0.0 && group_error < best_error) {
+            best_error = group_error;
+            std::copy(order, order + 4, best);
+            *shift = group_shift;
+            *range_m = range;
+            found = true;
+          }
+        }
+      }
+    }
+  }
+  *error = best_error;
+  return found;
 }
 
 void LedDetector::drawResult(const LedResult& result, cv::Mat* canvas) {
