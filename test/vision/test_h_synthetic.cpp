@@ -40,7 +40,7 @@ TEST(HSignDetectorSynthetic, FindsAnyCommonH) {
   std::string misses;
   for (int i = 0; i < kPositives; ++i) {
     const vt::HSceneTruth truth = vt::generateHScene(kSeed, i, false, &image);
-    const bool found = detector.detect(image, &result);
+    const bool found = detector.detectFullFrame(image, &result);  // unrelated scenes
     const double error =
         found ? std::hypot(result.u_px - truth.centre_px.x, result.v_px - truth.centre_px.y) : 0;
     if (found && error <= std::max(8.0, 0.25 * truth.height_px)) {
@@ -75,7 +75,7 @@ TEST(HSignDetectorSynthetic, NothingInTheNegatives) {
   std::string found;
   for (int i = 0; i < kNegatives; ++i) {
     const vt::HSceneTruth truth = vt::generateHScene(kSeed, i, true, &image);
-    if (!detector.detect(image, &result))
+    if (!detector.detectFullFrame(image, &result))
       continue;
     ++detections;
     found += "\n  " + std::to_string(i) + ": " + truth.description;

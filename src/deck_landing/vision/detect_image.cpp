@@ -101,13 +101,14 @@ int main(int argc, char** argv) {
     bool found = false;
     double u = 0.0, v = 0.0, angle = NAN, score = 0.0;
     if (h_detector) {
-      found = h_detector->detect(image, &h_result);
+      // Files are unrelated images, not a camera's stream: each is searched whole (no track).
+      found = h_detector->detectFullFrame(image, &h_result);
       u = h_result.u_px;
       v = h_result.v_px;
       angle = h_result.angle_rad;
       score = h_result.match_score;
     } else {
-      found = led_detector->detect(image, &led_result);
+      found = led_detector->detectFullFrame(image, &led_result);
       u = led_result.u_px;
       v = led_result.v_px;
       score = led_result.score;

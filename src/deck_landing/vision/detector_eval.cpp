@@ -130,7 +130,7 @@ std::vector<HOutcome> evaluateH(HSignDetector* detector, const std::vector<HLabe
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
-    outcome.found = detector->detect(image, &result);
+    outcome.found = detector->detectFullFrame(image, &result);  // unrelated images: no track
     outcome.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (outcome.found && label.visibility != HVisibility::kNo) {
