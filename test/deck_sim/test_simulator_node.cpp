@@ -219,9 +219,11 @@ TEST(Simulator, LockstepWaitsForTheAnswer) {
   EXPECT_LE(simNow() - frozen, 0.051) << "the simulation ran ahead without answers";
   // After the 3 s timeout it gives the tick up and steps on to the next (one period, not one
   // chunk).
+  // /clock comes in steps within a chunk: wait for the whole period, then see it wait again.
   const double before_timeout = simNow();
-  ASSERT_TRUE(waitFor([&] { return simNow() > before_timeout + 0.04; }, 8.0));
-  EXPECT_GE(simNow() - before_timeout, 0.05 - 1e-6);
+  ASSERT_TRUE(waitFor([&] { return simNow() >= before_timeout + 0.05 - 1e-6; }, 8.0));
+  waitFor([] { return false; }, 1.0);
+  EXPECT_LE(simNow() - before_timeout, 0.05 + 1e-6) << "more than one period without an answer";
   h.answering_ = true;
   deck_landing::AttitudeCommand c;
   c.header.stamp = h.clock_;
