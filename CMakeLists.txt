@@ -150,6 +150,7 @@ catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scri
   scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/deck_landing_metrics.py scripts/campaign_engine.py scripts/campaign_sweep.py
+  scripts/trial_plots.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -106,7 +106,8 @@ class Replay(unittest.TestCase):
             self.assertGreaterEqual(matched, min_fraction * len(live))
             self.assertLessEqual(worst_m, tolerance_m)
             self.assertLessEqual(worst_rad, tolerance_rad)
-            for plot in ("estimate.png", "commands.png"):
+            for plot in ("estimate.png", "commands.png", "trajectory.png", "altitude.png",
+                         "heading.png"):
                 self.assertTrue(os.path.exists(os.path.join(out, plot)), plot + " not written")
         finally:
             if os.environ.get("DECK_LANDING_KEEP_REPLAY") is None:
