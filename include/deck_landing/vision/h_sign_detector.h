@@ -39,6 +39,7 @@
 
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_landing/vision/h_shape.h"
+#include "deck_landing/vision/track.h"
 #include "deck_landing/vision/param_visitor.h"
 
 namespace deck_landing {
@@ -158,7 +159,7 @@ class HSignDetector {
   /// Forgets the track: the next frame is searched whole (a jump in time, another camera).
   void resetTrack();
   /// How the last detect() searched.
-  enum class Search { kFullFrame, kTracked, kTrackLost };  ///< kTrackLost: then the full frame
+  using Search = SearchKind;
   Search lastSearch() const { return last_search_; }
 
   /// The passes detect() runs on a frame of `size`, in order.
@@ -184,11 +185,7 @@ class HSignDetector {
 
  private:
   struct Track {
-    bool valid = false;
-    int age_frames = 0;          // found in this many frames in a row
-    int since_full_frames = 0;   // frames since the last full-frame search
-    cv::Size size;               // of the frames it was found in [px]
-    cv::Point2d centre_px, previous_centre_px;
+    TrackState state;
     std::vector<cv::Point2f> corners_px;  // the last H's 12 corners [px]
     HPass pass;                  // the pass and region source that found it
     RegionSource source = RegionSource::kBoxOtsu;

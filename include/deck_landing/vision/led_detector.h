@@ -24,6 +24,7 @@
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_landing/vision/param_visitor.h"
+#include "deck_landing/vision/track.h"
 
 namespace deck_landing {
 namespace vision {
@@ -104,7 +105,7 @@ class LedDetector {
   /// Forgets the track: the next frame is searched whole.
   void resetTrack() { track_ = Track(); }
   /// How the last detect() searched.
-  enum class Search { kFullFrame, kTracked, kTrackLost };  ///< kTrackLost: then the full frame
+  using Search = SearchKind;
   Search lastSearch() const { return last_search_; }
 
   /// The last frame's red mask (255 = red) for debug displays.
@@ -119,10 +120,7 @@ class LedDetector {
     double area = 0.0;
   };
   struct Track {
-    bool valid = false;
-    int age_frames = 0, since_full_frames = 0;
-    cv::Size size;
-    cv::Point2d centre_px, previous_centre_px;
+    TrackState state;
     cv::Rect2d leds_box_px;  // around the four LED blobs' centres [px]
     double blob_radius_px = 0.0;  // of the largest of them [px]
   };

@@ -306,21 +306,13 @@ void clearResult(HSignResult* result) {
 
 bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
   checkImage(image);
-  const bool young = track_.age_frames < params_.track_min_age_frames;
-  const bool due = track_.since_full_frames + 1 >= params_.track_full_search_every_frames;
-  if (params_.track && track_.valid && !young && !due && track_.size == image.size()) {
-    if (trackedSearch(image, result)) {
-      last_search_ = Search::kTracked;
-      updateTrack(image.size(), false, *result);
-      return true;
-    }
-    last_search_ = Search::kTrackLost;
-    track_ = Track();  // wherever the full search finds the H, its motion is not known
-  } else {
-    last_search_ = Search::kFullFrame;
-  }
-  fullSearch(image, result);
-  updateTrack(image.size(), true, *result);
+  const bool may_track =
+      track_.state.mayTrack(params_.track, params_.track_min_age_frames,
+                            params_.track_full_search_every_frames, image.size());
+  last_search_ = searchWithTrack(
+      may_track, [&] { return trackedSearch(image, result); }, [&] { track_ = Track(); },
+      [&] { fullSearch(image, result); },
+      [&](bool full) { updateTrack(image.size(), full, *result); });
   return result->found;
 }
 
@@ -335,24 +327,16 @@ bool HSignDetector::detectFullFrame(const cv::Mat& image, HSignResult* result) {
 void HSignDetector::resetTrack() { track_ = Track(); }
 
 void HSignDetector::updateTrack(const cv::Size& size, bool full, const HSignResult& result) {
-  track_.since_full_frames = full ? 0 : track_.since_full_frames + 1;
   if (!result.found || result.corners.size() != static_cast<size_t>(kHCorners)) {
-    track_.valid = false;
-    track_.age_frames = 0;
+    track_.state.lose(full);
     return;
   }
-  const cv::Point2d centre(result.u_px, result.v_px);
-  // The motion is known only from two frames of the same track.
-  track_.previous_centre_px = track_.valid ? track_.centre_px : centre;
-  track_.centre_px = centre;
+  track_.state.keep(full, cv::Point2d(result.u_px, result.v_px), size);
   track_.corners_px = result.corners;
-  track_.size = size;
   if (full) {
     track_.pass = best_pass_;
     track_.source = best_source_;
   }
-  track_.valid = true;
-  ++track_.age_frames;
 }
 
 bool HSignDetector::trackedSearch(const cv::Mat& image, HSignResult* result) {
@@ -361,7 +345,7 @@ bool HSignDetector::trackedSearch(const cv::Mat& image, HSignResult* result) {
   if (track_.source != RegionSource::kBoxOtsu && track_.source != RegionSource::kBoxOtsuNoLines)
     return false;
   // The box the pass would give: the last H's corners moved as the H moved in the last frame.
-  const cv::Point2f motion(track_.centre_px - track_.previous_centre_px);
+  const cv::Point2f motion(track_.state.motion());
   cv::Rect2f moved = cv::boundingRect(track_.corners_px);
   moved.x += motion.x;
   moved.y += motion.y;

@@ -158,22 +158,15 @@ void checkImage(const cv::Mat& image) {
 
 bool LedDetector::detect(const cv::Mat& image, LedResult* result) {
   checkImage(image);
-  const bool young = track_.age_frames < params_.track_min_age_frames;
-  const bool due = track_.since_full_frames + 1 >= params_.track_full_search_every_frames;
-  const bool pattern = params_.mode == LedMode::kPattern;
-  if (pattern && params_.track && track_.valid && !young && !due && track_.size == image.size()) {
-    if (trackedSearch(image, result)) {
-      last_search_ = Search::kTracked;
-      updateTrack(image.size(), false, *result);
-      return true;
-    }
-    last_search_ = Search::kTrackLost;
-    track_ = Track();  // wherever the full search finds the LEDs, their motion is not known
-  } else {
-    last_search_ = Search::kFullFrame;
-  }
-  fullSearch(image, result);
-  updateTrack(image.size(), true, *result);
+  // Only the pattern mode has four LEDs to track.
+  const bool may_track = params_.mode == LedMode::kPattern &&
+                         track_.state.mayTrack(params_.track, params_.track_min_age_frames,
+                                               params_.track_full_search_every_frames,
+                                               image.size());
+  last_search_ = searchWithTrack(
+      may_track, [&] { return trackedSearch(image, result); }, [&] { track_ = Track(); },
+      [&] { fullSearch(image, result); },
+      [&](bool full) { updateTrack(image.size(), full, *result); });
   return result->found;
 }
 
@@ -209,7 +202,7 @@ void LedDetector::fullSearch(const cv::Mat& image, LedResult* result) {
 bool LedDetector::trackedSearch(const cv::Mat& image, LedResult* result) {
   // The last LEDs' box moved as they moved in the last frame, with a margin for the motion's
   // change and a quarter of the rectangle for its growth as the pad nears.
-  const cv::Point2d motion = track_.centre_px - track_.previous_centre_px;
+  const cv::Point2d motion = track_.state.motion();
   const cv::Rect2d& last = track_.leds_box_px;
   const double margin = 0.25 * std::max(last.width, last.height) + 2.0 * track_.blob_radius_px +
                         0.5 * cv::norm(motion) + 8.0;
@@ -235,30 +228,19 @@ bool LedDetector::trackedSearch(const cv::Mat& image, LedResult* result) {
 }
 
 void LedDetector::updateTrack(const cv::Size& size, bool full, const LedResult& result) {
-  track_.since_full_frames = full ? 0 : track_.since_full_frames + 1;
   if (!result.pattern_matched || result.blobs.size() != 4) {
-    track_.valid = false;
-    track_.age_frames = 0;
+    track_.state.lose(full);
     return;
   }
-  const cv::Point2d centre(result.u_px, result.v_px);
-  track_.previous_centre_px = track_.valid ? track_.centre_px : centre;
-  track_.centre_px = centre;
-  std::vector<cv::Point2d> leds;
-  double largest = 0.0;
+  track_.state.keep(full, cv::Point2d(result.u_px, result.v_px), size);
+  double x0 = result.blobs[0].u_px, y0 = result.blobs[0].v_px, x1 = x0, y1 = y0, largest = 0.0;
   for (const LedBlobResult& blob : result.blobs) {
-    leds.emplace_back(blob.u_px, blob.v_px);
+    x0 = std::min(x0, blob.u_px), y0 = std::min(y0, blob.v_px);
+    x1 = std::max(x1, blob.u_px), y1 = std::max(y1, blob.v_px);
     largest = std::max(largest, blob.area_px2);
-  }
-  double x0 = leds[0].x, y0 = leds[0].y, x1 = x0, y1 = y0;
-  for (const cv::Point2d& p : leds) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   }
   track_.leds_box_px = cv::Rect2d(x0, y0, x1 - x0, y1 - y0);
   track_.blob_radius_px = std::sqrt(largest / M_PI);
-  track_.size = size;
-  track_.valid = true;
-  ++track_.age_frames;
 }
 
 void LedDetector::findBlobs(const cv::Rect& roi) {
