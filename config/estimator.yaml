@@ -1,6 +1,9 @@
 # deck_landing/Estimator: the shared estimator (paper Secs. 4.3 and 5.2). Every noise is a standard
 # deviation; "/sqrt(Hz)" marks a noise density (continuous white noise). Defaults match the
 # simulator's sensor envelope (AR.Drone-like); see docs/estimator.md for the models.
+# Each key is a field of the estimator's one list (estimation::fieldList and the wrapper's):
+# a key that is none stops the nodelet, naming it; test_estimator_config checks that this file
+# holds every field with the structs' default.
 
 publish_rate_hz: 30.0          # state_estimate rate, ROS time (sim time under /clock) [Hz], >= 20
 publish_on_detections: false   # instead: one estimate per camera tick, once both detections of the
@@ -86,9 +89,9 @@ kf2:
 front_camera:
   width_px: 640
   height_px: 360
-  axis_depression_rad: 1.3089969   # axis 75 deg below x_B (not in camera_info) [rad]
-  fov_u_rad: 1.0471976             # 60 deg across u [rad]
-  fov_v_rad: 0.5235988             # 30 deg across v [rad]
+  axis_depression_rad: 1.308996938995747  # axis 75 deg below x_B (not in camera_info) [rad]
+  fov_u_rad: 1.0471975511965976     # 60 deg across u [rad]
+  fov_v_rad: 0.5235987755982988     # 30 deg across v [rad]
   u0_px: 320.0
   v0_px: 180.0
 bottom_camera:

@@ -6,8 +6,14 @@
 #include <functional>
 #include <string>
 
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
+#include <nodelet/NodeletList.h>
+#include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
@@ -248,6 +254,71 @@ TEST(EstimatorRos, ABadParameterStopsStartUpNamingIt) {
   EXPECT_THROW(deck_landing::EstimatorRos(nh, bad), std::invalid_argument);
   bad.deleteParam("publish_rate_hz");
   EXPECT_NO_THROW(deck_landing::EstimatorRos(nh, bad));
+}
+
+// A key no field of the list has, under the namespace or in one of its groups, stops start-up
+// naming it: read by nobody, it would leave its field at the default without a word.
+TEST(EstimatorRos, AMisspeltKeyStopsStartUpNamingIt) {
+  ros::NodeHandle nh;
+  ros::NodeHandle ns("~misspelt_estimator");
+  for (const std::string key : {"kf1/sonar_sigma", "horizon", "approach/gate", "kf3/gate_nis"}) {
+    ns.setParam(key, 0.5);
+    try {
+      deck_landing::EstimatorRos estimator(nh, ns);
+      ADD_FAILURE() << "no exception for " << key;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find("~" + key + " is not a parameter of the estimator"),
+                std::string::npos)
+          << error.what();
+    }
+    ns.deleteParam(key);
+  }
+  // The right spelling of each loads.
+  ns.setParam("kf1/sonar_sigma_m", 0.02);
+  ns.setParam("horizon_s", 0.4);
+  EXPECT_NO_THROW(deck_landing::EstimatorRos(nh, ns));
+  ns.deleteParam("kf1/sonar_sigma_m");
+  ns.deleteParam("horizon_s");
+}
+
+// Every /rosout message seen so far (the nodelets log there through the manager).
+std::vector<rosgraph_msgs::Log> g_log;
+void onLog(const rosgraph_msgs::Log::ConstPtr& log) {
+  g_log.push_back(*log);
+}
+bool logged(std::uint8_t level, const std::string& text) {
+  return std::any_of(g_log.begin(), g_log.end(), [&](const rosgraph_msgs::Log& log) {
+    return log.level == level && log.msg.find(text) != std::string::npos;
+  });
+}
+
+// The same through the nodelet manager of estimator.test: the load fails and the fatal message in
+// /rosout names the key.
+TEST(EstimatorNodeletLoad, AMisspeltKeyFailsTheLoadNamingIt) {
+  ros::NodeHandle nh;
+  // Spun by waitFor() below, on this thread; connected to the manager (and to this process).
+  const ros::Subscriber log_sub = nh.subscribe("/rosout", 200, onLog);
+  ASSERT_TRUE(waitFor([] {}, [&] { return log_sub.getNumPublishers() >= 2; }, 10.0));
+  ros::param::set("/misspelt_estimator/kf2/gate_nis_99", 16.27);
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", 10000));
+  nodelet::NodeletLoad load;
+  load.request.name = "/misspelt_estimator";
+  load.request.type = "deck_landing/Estimator";
+  const bool answered = ros::service::call("/manager/load_nodelet", load);
+  EXPECT_FALSE(answered && load.response.success);
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& names = list.response.nodelets;
+  EXPECT_EQ(std::find(names.begin(), names.end(), "/misspelt_estimator"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "/estimator"), names.end());
+  EXPECT_TRUE(waitFor([] {},
+                      [] {
+                        return logged(rosgraph_msgs::Log::FATAL,
+                                      "estimator: parameter ~kf2/gate_nis_99 is not a parameter "
+                                      "of the estimator");
+                      },
+                      5.0));
+  ros::param::del("/misspelt_estimator");
 }
 
 TEST(EstimatorRos, ImuConventionsGiveTheSameSample) {

@@ -17,8 +17,8 @@
 // zero or negative or outside the sonar's limits (never wider than the configured ones), a value
 // is physically impossible (a body rate beyond 35 rad/s, a specific force beyond 16 g, an angle
 // outside its range, a detection outside the image), a stamp lies in the future or beyond the
-// horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets the
-// filters. No estimate ever carries a NaN.
+// horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets
+// the filters. No estimate ever carries a NaN.
 //
 // Time: seconds on the caller's clock (sim time under /clock), passed in. ROS-free: Eigen and std.
 #pragma once
@@ -66,9 +66,17 @@ struct EstimatorParams {
   double sonar_min_range_m = 0.02;  ///< used when a sample gives no valid limits [m]
   double sonar_max_range_m = 6.0;   ///< used when a sample gives no valid limits [m]
 
-  /// True when every field (and every nested struct) is valid; otherwise `why` names the field.
+  /// True when every field (and every nested struct) is valid: within its bounds in fieldList(),
+  /// the camera models valid, sonar_max_range_m above sonar_min_range_m; otherwise `why` names
+  /// the field ("kf1.sonar_sigma_m must be finite and positive").
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the estimator's parameters (those of the nested filters under "approach.",
+/// "kf1.", "kf2.", and of the cameras under "front_camera." and "bottom_camera."): its ROS
+/// wrapper loads through it (~kf1/sonar_sigma_m for "kf1.sonar_sigma_m") and rejects any other key,
+/// config/estimator.yaml holds exactly these fields with the struct's defaults (a test checks it).
+params::FieldList fieldList(EstimatorParams& params);
 
 // ---- inputs
 // --------------------------------------------------------------------------------------

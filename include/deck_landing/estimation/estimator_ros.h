@@ -23,6 +23,7 @@
 #include "deck_landing/LedDetection.h"
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/estimation/estimator.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
@@ -56,6 +57,10 @@ struct EstimatorRosParams {
   /// for at most this long.
   double max_clock_lead_s = 5.0;
 };
+
+/// The one list of the wrapper's parameters; loaded with the core's (estimation::fieldList), and
+/// config/estimator.yaml holds exactly the two lists' fields (a test checks it).
+params::FieldList fieldList(EstimatorRosParams& params);
 
 /// Why an IMU message gave no sample.
 enum class ImuRefusal { kNoOrientation, kNotUnitQuaternion };

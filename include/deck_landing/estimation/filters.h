@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "deck_landing/estimation/kalman_filter.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace estimation {
@@ -50,8 +51,13 @@ struct ApproachFilterParams {
   double gate_nis = 9.21;       ///< innovation gate on the 2-D point (chi-square 2 dof; 99%: 9.21)
   int reinit_after_gated = 10;  ///< this many gated detections in a row re-initialise the filter
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(ApproachFilterParams& params, const std::string& prefix = "approach.");
 
 class ApproachFilter {
  public:
@@ -126,8 +132,13 @@ struct AttitudeAltitudeParams {
   double floor_offset_m = 0.0;  ///< the floor's depth below the deck's mean surface [m]
   double initial_vertical_speed_sigma_mps = 0.3;  ///< std of w at the first sonar reading [m/s]
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(AttitudeAltitudeParams& params, const std::string& prefix = "kf1.");
 
 class AttitudeAltitudeFilter {
  public:
@@ -204,8 +215,13 @@ struct PositionYawParams {
   double gate_nis = 16.27;
   int reinit_after_gated = 10;  ///< gated H detections in a row that re-initialise
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(PositionYawParams& params, const std::string& prefix = "kf2.");
 
 /// One H detection turned into the level frame (Eqs. 25-27 with yaw 0).
 struct HObservation {

@@ -7,18 +7,14 @@
 // ROS-free: std only.
 #pragma once
 
-#include <functional>
-#include <string>
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace vision {
 
-/// Receives each field once, by its type. An enumeration is visited as its int.
-struct ParamVisitor {
-  std::function<void(const std::string& name, int& value)> integer;
-  std::function<void(const std::string& name, double& value)> real;
-  std::function<void(const std::string& name, bool& value)> boolean;
-};
+/// Receives each field once, by its type. An enumeration is visited as its int. (One visitor for
+/// every parameter set: params::ParamVisitor, whose field lists the estimator uses.)
+using ParamVisitor = params::ParamVisitor;
 
 }  // namespace vision
 }  // namespace deck_landing

@@ -34,6 +34,18 @@ deck_landing_ros_library(deck_landing_estimator
 target_link_libraries(deck_landing_estimator deck_landing_estimation)
 
 if(CATKIN_ENABLE_TESTING)
+  # The field lists against config/estimator.yaml (no roscore: the wrapper's list is plain data).
+  catkin_add_gtest(test_estimator_config ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator_config.cpp)
+  if(TARGET test_estimator_config)
+    target_include_directories(test_estimator_config PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_estimator_config SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_estimator_config ${PROJECT_NAME}_generate_messages_cpp)
+    target_link_libraries(test_estimator_config deck_landing_estimator deck_landing_estimation
+      yaml-cpp GTest::gtest_main)
+    target_compile_definitions(test_estimator_config PRIVATE
+      DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
+
   add_rostest_gtest(test_estimator_node
     ${PROJECT_SOURCE_DIR}/test/estimation/estimator.test
     ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator_node.cpp)

@@ -16,7 +16,6 @@ bool insideImage(double u_px, double v_px, int width_px, int height_px) {
          v_px >= -kDetectionMarginPx && v_px <= height_px + kDetectionMarginPx;
 }
 
-
 constexpr double kGravity = 9.80665;         // [m/s^2]
 constexpr double kUnknownVariance = 1e4;     // reported for a component never estimated
 constexpr double kAxisProbeLengthPx = 20.0;  // second point along the H's axis [px]
@@ -29,14 +28,77 @@ bool fail(std::string* why, const std::string& text) {
     *why = text;
   return false;
 }
-bool positiveFinite(double value) {
-  return std::isfinite(value) && value > 0.0;
-}
-bool nonNegativeFinite(double value) {
-  return std::isfinite(value) && value >= 0.0;
-}
 
 }  // namespace
+
+params::FieldList fieldList(EstimatorParams& p) {
+  using params::Bounds;
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  const Bounds finite = Bounds::finite();
+  params::FieldList list = {
+      params::choice("approach_model", p.approach_model,
+                     {{"exact", ApproachModel::kExact}, {"paper", ApproachModel::kPaper}},
+                     "exact: tilted, rolled pinhole; paper: Eqs. 14-18"),
+      params::real("led_pixel_sigma_px", p.led_pixel_sigma_px, "px", positive,
+                   "noise of the LED centroid (u, v)"),
+      params::real("h_pixel_sigma_px", p.h_pixel_sigma_px, "px", positive,
+                   "noise of the H centre (u, v)"),
+      params::real("h_angle_sigma_rad", p.h_angle_sigma_rad, "rad", positive,
+                   "noise of the H's angle gamma"),
+      params::real("pad_set_angle_rad", p.pad_set_angle_rad, "rad", finite,
+                   "delta of Eq. 24: the H's axis from north"),
+      params::real("deck_half_size_m", p.deck_half_size_m, "m", positive,
+                   "half the plate's side: the sonar sees the deck within it"),
+      params::real("imu_yaw_offset_rad", p.imu_yaw_offset_rad, "rad", finite,
+                   "north-referenced yaw minus the IMU's yaw at start"),
+      params::real("max_yaw_sigma_rad", p.max_yaw_sigma_rad, "rad", positive,
+                   "yaw_valid while the yaw's std is below this"),
+      params::real("horizon_s", p.horizon_s, "s", positive,
+                   "inputs stamped earlier than now - horizon are rejected"),
+      params::real("future_tolerance_s", p.future_tolerance_s, "s", non_negative,
+                   "inputs stamped later than now + this are rejected"),
+      params::real("clock_jump_tolerance_s", p.clock_jump_tolerance_s, "s", non_negative,
+                   "the clock going back by more than this resets the filters"),
+      params::real("imu_timeout_s", p.imu_timeout_s, "s", positive,
+                   "attitude_valid only with an IMU sample this recent"),
+      params::real("sonar_timeout_s", p.sonar_timeout_s, "s", positive,
+                   "altitude_valid only with a sonar reading this recent"),
+      params::real("sonar_min_range_m", p.sonar_min_range_m, "m", non_negative,
+                   "used when a sample gives no valid limits"),
+      params::real("sonar_max_range_m", p.sonar_max_range_m, "m", finite,
+                   "used when a sample gives no valid limits; above sonar_min_range_m"),
+  };
+  params::append(list, fieldList(p.approach));
+  params::append(list, fieldList(p.kf1));
+  params::append(list, fieldList(p.kf2));
+  // The camera models' own isValid() checks their fields (and how they relate: u0 within the
+  // width), so their entries here only ask for finite numbers.
+  geometry::FrontCameraModel& front = p.front_camera;
+  geometry::BottomCameraModel& bottom = p.bottom_camera;
+  const Bounds any = finite;
+  params::append(
+      list,
+      {
+          params::integer("front_camera.width_px", front.width_px, "px", any, "image width"),
+          params::integer("front_camera.height_px", front.height_px, "px", any, "image height"),
+          params::real("front_camera.axis_depression_rad", front.axis_depression_rad, "rad", any,
+                       "axis below x_B (not in camera_info)"),
+          params::real("front_camera.fov_u_rad", front.fov_u_rad, "rad", any,
+                       "field of view across u"),
+          params::real("front_camera.fov_v_rad", front.fov_v_rad, "rad", any,
+                       "field of view across v"),
+          params::real("front_camera.u0_px", front.u0_px, "px", any, "principal point, column"),
+          params::real("front_camera.v0_px", front.v0_px, "px", any, "principal point, row"),
+          params::integer("bottom_camera.width_px", bottom.width_px, "px", any, "image width"),
+          params::integer("bottom_camera.height_px", bottom.height_px, "px", any, "image height"),
+          params::real("bottom_camera.k_over_f", bottom.k_over_f, "1/px", any,
+                       "pixel size over focal length (Eqs. 9-12)"),
+          params::real("bottom_camera.u0_px", bottom.u0_px, "px", any, "principal point, column"),
+          params::real("bottom_camera.v0_px", bottom.v0_px, "px", any, "principal point, row"),
+      });
+  return list;
+}
 
 bool EstimatorParams::isValid(std::string* why) const {
   std::string nested;
@@ -44,35 +106,10 @@ bool EstimatorParams::isValid(std::string* why) const {
     return fail(why, "front_camera." + nested);
   if (!bottom_camera.isValid(&nested))
     return fail(why, "bottom_camera." + nested);
-  if (!approach.isValid(why) || !kf1.isValid(why) || !kf2.isValid(why))
+  EstimatorParams copy = *this;
+  if (!params::checkFields(fieldList(copy), why))
     return false;
-  if (!positiveFinite(led_pixel_sigma_px))
-    return fail(why, "led_pixel_sigma_px must be finite and positive");
-  if (!positiveFinite(h_pixel_sigma_px))
-    return fail(why, "h_pixel_sigma_px must be finite and positive");
-  if (!positiveFinite(h_angle_sigma_rad))
-    return fail(why, "h_angle_sigma_rad must be finite and positive");
-  if (!std::isfinite(pad_set_angle_rad))
-    return fail(why, "pad_set_angle_rad must be finite");
-  if (!positiveFinite(deck_half_size_m))
-    return fail(why, "deck_half_size_m must be finite and positive");
-  if (!std::isfinite(imu_yaw_offset_rad))
-    return fail(why, "imu_yaw_offset_rad must be finite");
-  if (!positiveFinite(max_yaw_sigma_rad))
-    return fail(why, "max_yaw_sigma_rad must be finite and positive");
-  if (!positiveFinite(horizon_s))
-    return fail(why, "horizon_s must be finite and positive");
-  if (!nonNegativeFinite(future_tolerance_s))
-    return fail(why, "future_tolerance_s must be finite and non-negative");
-  if (!nonNegativeFinite(clock_jump_tolerance_s))
-    return fail(why, "clock_jump_tolerance_s must be finite and non-negative");
-  if (!positiveFinite(imu_timeout_s))
-    return fail(why, "imu_timeout_s must be finite and positive");
-  if (!positiveFinite(sonar_timeout_s))
-    return fail(why, "sonar_timeout_s must be finite and positive");
-  if (!nonNegativeFinite(sonar_min_range_m))
-    return fail(why, "sonar_min_range_m must be finite and non-negative");
-  if (!std::isfinite(sonar_max_range_m) || sonar_max_range_m <= sonar_min_range_m)
+  if (sonar_max_range_m <= sonar_min_range_m)
     return fail(why, "sonar_max_range_m must be finite and above sonar_min_range_m");
   return true;
 }

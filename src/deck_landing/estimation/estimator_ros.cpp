@@ -11,6 +11,7 @@
 #include <boost/make_shared.hpp>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 #include "deck_landing/ros/safe_time.h"
 
@@ -20,112 +21,17 @@ namespace est = estimation;
 
 namespace {
 
-template <typename T>
-void load(ros::NodeHandle& nh, const std::string& name, T* value) {
-  nh.param(name, *value, *value);
-}
-
-void loadParams(ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParams* r) {
-  std::string model = p->approach_model == est::ApproachModel::kExact ? "exact" : "paper";
-  load(pnh, "approach_model", &model);
-  if (model == "exact") {
-    p->approach_model = est::ApproachModel::kExact;
-  } else if (model == "paper") {
-    p->approach_model = est::ApproachModel::kPaper;
-  } else {
-    throw std::invalid_argument(
-        "estimator: parameter ~approach_model must be \"exact\" or \"paper\", not \"" + model +
-        "\"");
-  }
-  load(pnh, "led_pixel_sigma_px", &p->led_pixel_sigma_px);
-  load(pnh, "h_pixel_sigma_px", &p->h_pixel_sigma_px);
-  load(pnh, "h_angle_sigma_rad", &p->h_angle_sigma_rad);
-  load(pnh, "pad_set_angle_rad", &p->pad_set_angle_rad);
-  load(pnh, "deck_half_size_m", &p->deck_half_size_m);
-  load(pnh, "imu_yaw_offset_rad", &p->imu_yaw_offset_rad);
-  load(pnh, "max_yaw_sigma_rad", &p->max_yaw_sigma_rad);
-  load(pnh, "horizon_s", &p->horizon_s);
-  load(pnh, "future_tolerance_s", &p->future_tolerance_s);
-  load(pnh, "clock_jump_tolerance_s", &p->clock_jump_tolerance_s);
-  load(pnh, "imu_timeout_s", &p->imu_timeout_s);
-  load(pnh, "sonar_timeout_s", &p->sonar_timeout_s);
-  load(pnh, "sonar_min_range_m", &p->sonar_min_range_m);
-  load(pnh, "sonar_max_range_m", &p->sonar_max_range_m);
-
-  load(pnh, "front_camera/width_px", &p->front_camera.width_px);
-  load(pnh, "front_camera/height_px", &p->front_camera.height_px);
-  load(pnh, "front_camera/axis_depression_rad", &p->front_camera.axis_depression_rad);
-  load(pnh, "front_camera/fov_u_rad", &p->front_camera.fov_u_rad);
-  load(pnh, "front_camera/fov_v_rad", &p->front_camera.fov_v_rad);
-  load(pnh, "front_camera/u0_px", &p->front_camera.u0_px);
-  load(pnh, "front_camera/v0_px", &p->front_camera.v0_px);
-  load(pnh, "bottom_camera/width_px", &p->bottom_camera.width_px);
-  load(pnh, "bottom_camera/height_px", &p->bottom_camera.height_px);
-  load(pnh, "bottom_camera/k_over_f", &p->bottom_camera.k_over_f);
-  load(pnh, "bottom_camera/u0_px", &p->bottom_camera.u0_px);
-  load(pnh, "bottom_camera/v0_px", &p->bottom_camera.v0_px);
-
-  load(pnh, "approach/acceleration_sigma_mps2", &p->approach.acceleration_sigma_mps2);
-  load(pnh, "approach/initial_velocity_sigma_mps", &p->approach.initial_velocity_sigma_mps);
-  load(pnh, "approach/lost_timeout_s", &p->approach.lost_timeout_s);
-  load(pnh, "approach/gate_nis", &p->approach.gate_nis);
-  load(pnh, "approach/reinit_after_gated", &p->approach.reinit_after_gated);
-
-  load(pnh, "kf1/attitude_sigma_rad", &p->kf1.attitude_sigma_rad);
-  load(pnh, "kf1/gyro_sigma_radps", &p->kf1.gyro_sigma_radps);
-  load(pnh, "kf1/attitude_rate_sigma_radps", &p->kf1.attitude_rate_sigma_radps);
-  load(pnh, "kf1/sonar_sigma_m", &p->kf1.sonar_sigma_m);
-  load(pnh, "kf1/sonar_gate_nis", &p->kf1.sonar_gate_nis);
-  load(pnh, "kf1/sonar_reinit_after_gated", &p->kf1.sonar_reinit_after_gated);
-  load(pnh, "kf1/acceleration_sigma_mps2", &p->kf1.acceleration_sigma_mps2);
-  load(pnh, "kf1/acceleration_sigma_no_imu_mps2", &p->kf1.acceleration_sigma_no_imu_mps2);
-  load(pnh, "kf1/accel_bias_sigma_mps2", &p->kf1.accel_bias_sigma_mps2);
-  load(pnh, "kf1/accel_bias_walk_mps2", &p->kf1.accel_bias_walk_mps2);
-  load(pnh, "kf1/heave_sigma_m", &p->kf1.heave_sigma_m);
-  load(pnh, "kf1/heave_period_s", &p->kf1.heave_period_s);
-  load(pnh, "kf1/heave_damping", &p->kf1.heave_damping);
-  load(pnh, "kf1/floor_offset_m", &p->kf1.floor_offset_m);
-  load(pnh, "kf1/initial_vertical_speed_sigma_mps", &p->kf1.initial_vertical_speed_sigma_mps);
-
-  load(pnh, "kf2/acceleration_sigma_mps2", &p->kf2.acceleration_sigma_mps2);
-  load(pnh, "kf2/acceleration_sigma_no_imu_mps2", &p->kf2.acceleration_sigma_no_imu_mps2);
-  load(pnh, "kf2/yaw_walk_rad2_per_s", &p->kf2.yaw_walk_rad2_per_s);
-  load(pnh, "kf2/initial_velocity_sigma_mps", &p->kf2.initial_velocity_sigma_mps);
-  load(pnh, "kf2/initial_yaw_sigma_rad", &p->kf2.initial_yaw_sigma_rad);
-  load(pnh, "kf2/lost_timeout_s", &p->kf2.lost_timeout_s);
-  load(pnh, "kf2/gate_nis", &p->kf2.gate_nis);
-  load(pnh, "kf2/reinit_after_gated", &p->kf2.reinit_after_gated);
-
-  load(pnh, "publish_rate_hz", &r->publish_rate_hz);
-  load(pnh, "publish_on_detections", &r->publish_on_detections);
-  load(pnh, "one_camera_per_tick", &r->one_camera_per_tick);
-  load(pnh, "clock_from_stamps", &r->clock_from_stamps);
-  load(pnh, "frame_id", &r->frame_id);
-  load(pnh, "imu_world_frame", &r->imu_world_frame);
-  load(pnh, "imu_body_frame", &r->imu_body_frame);
-  load(pnh, "use_camera_info", &r->use_camera_info);
-  load(pnh, "max_clock_lead_s", &r->max_clock_lead_s);
-
+void loadParams(const ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRosParams* r) {
+  const params::FieldList core = est::fieldList(*p);
+  const params::FieldList wrapper = fieldList(*r);
+  field_loading::loadFields(pnh, "estimator", {&core, &wrapper});
+  // The checks that relate fields: the core's names them "kf1.sonar_sigma_m" (~kf1/sonar_sigma_m).
   std::string why;
-  if (!p->isValid(&why)) {
-    // The core names fields "kf1.sonar_sigma_m"; the parameter is ~kf1/sonar_sigma_m.
-    const std::size_t space = why.find(' ');
-    std::string field = why.substr(0, space);
-    std::replace(field.begin(), field.end(), '.', '/');
-    throw std::invalid_argument("estimator: parameter ~" + field + why.substr(space));
-  }
-  if (!std::isfinite(r->publish_rate_hz) || r->publish_rate_hz < 20.0 ||
-      r->publish_rate_hz > 1000.0)
-    throw std::invalid_argument("estimator: parameter ~publish_rate_hz must lie in [20, 1000] Hz");
-  if (!std::isfinite(r->max_clock_lead_s) || r->max_clock_lead_s < p->future_tolerance_s)
+  if (!p->isValid(&why))
+    field_loading::failOnProblem("estimator", why);
+  if (r->max_clock_lead_s < p->future_tolerance_s)
     throw std::invalid_argument(
         "estimator: parameter ~max_clock_lead_s must be a number >= ~future_tolerance_s [s]");
-  if (r->frame_id.empty())
-    throw std::invalid_argument("estimator: parameter ~frame_id must not be empty");
-  if (r->imu_world_frame != "enu" && r->imu_world_frame != "ned")
-    throw std::invalid_argument("estimator: parameter ~imu_world_frame must be \"enu\" or \"ned\"");
-  if (r->imu_body_frame != "flu" && r->imu_body_frame != "frd")
-    throw std::invalid_argument("estimator: parameter ~imu_body_frame must be \"flu\" or \"frd\"");
 }
 
 // Takes B vectors to the IMU's body frame (and back: it is its own inverse).
@@ -148,6 +54,31 @@ struct RejectionNews {
 };
 
 }  // namespace
+
+params::FieldList fieldList(EstimatorRosParams& r) {
+  return {
+      params::real("publish_rate_hz", r.publish_rate_hz, "Hz", params::Bounds::within(20.0, 1000.0),
+                   "state_estimate rate in ROS time"),
+      params::boolean("publish_on_detections", r.publish_on_detections,
+                      "instead of the timer: one estimate per camera tick"),
+      params::boolean("one_camera_per_tick", r.one_camera_per_tick,
+                      "with publish_on_detections: one camera streams at a time"),
+      params::boolean("clock_from_stamps", r.clock_from_stamps,
+                      "the filters' clock from the newest plausible input stamp"),
+      params::text("frame_id", r.frame_id, "header.frame_id of state_estimate"),
+      params::choice<std::string>("imu_world_frame", r.imu_world_frame,
+                                  {{"enu", "enu"}, {"ned", "ned"}},
+                                  "the IMU's orientation is relative to: enu (REP-103) or ned (L)"),
+      params::choice<std::string>("imu_body_frame", r.imu_body_frame,
+                                  {{"flu", "flu"}, {"frd", "frd"}},
+                                  "its body frame: flu (REP-103 base_link) or frd (B)"),
+      params::boolean("use_camera_info", r.use_camera_info,
+                      "take the camera models from camera_info when valid"),
+      params::real("max_clock_lead_s", r.max_clock_lead_s, "s", params::Bounds::nonNegative(),
+                   "an input stamped further ahead of this node's clock is rejected; "
+                   ">= future_tolerance_s"),
+  };
+}
 
 bool EstimatorRos::toSample(const sensor_msgs::Imu& msg, const EstimatorRosParams& params,
                             est::ImuSample* sample, ImuRefusal* refusal) {

@@ -13,18 +13,7 @@ namespace estimation {
 
 namespace {
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
-
-bool positiveFinite(double value) {
-  return std::isfinite(value) && value > 0.0;
-}
-bool nonNegativeFinite(double value) {
-  return std::isfinite(value) && value >= 0.0;
-}
+using params::Bounds;
 
 // The position prior of a fix without any: wide enough that the measurement alone decides.
 constexpr double kUninformedPositionVariance = 1e4;  // [m^2]
@@ -58,18 +47,25 @@ template void discretise<5>(const Eigen::Matrix<double, 5, 5>&, const Eigen::Mat
                             double, Eigen::Matrix<double, 5, 5>*, Eigen::Matrix<double, 5, 5>*);
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(ApproachFilterParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  return {
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "white acceleration of the ground point beyond the IMU's"),
+      params::real(prefix + "initial_velocity_sigma_mps", p.initial_velocity_sigma_mps, "m/s",
+                   positive, "velocity std at the first sighting"),
+      params::real(prefix + "lost_timeout_s", p.lost_timeout_s, "s", positive,
+                   "no accepted LED detection for this long: not valid"),
+      params::real(prefix + "gate_nis", p.gate_nis, "-", positive,
+                   "innovation gate, chi-square 2 dof"),
+      params::integer(prefix + "reinit_after_gated", p.reinit_after_gated, "-", Bounds::atLeast(1),
+                      "gated detections in a row that restart the filter"),
+  };
+}
+
 bool ApproachFilterParams::isValid(std::string* why) const {
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "approach.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(initial_velocity_sigma_mps))
-    return fail(why, "approach.initial_velocity_sigma_mps must be finite and positive");
-  if (!positiveFinite(lost_timeout_s))
-    return fail(why, "approach.lost_timeout_s must be finite and positive");
-  if (!positiveFinite(gate_nis))
-    return fail(why, "approach.gate_nis must be finite and positive");
-  if (reinit_after_gated < 1)
-    return fail(why, "approach.reinit_after_gated must be at least 1");
-  return true;
+  ApproachFilterParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 ApproachFilter::ApproachFilter(const ApproachFilterParams& params) : params_(params) {
@@ -158,38 +154,46 @@ bool ApproachFilter::valid(double time_s) const {
 }
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(AttitudeAltitudeParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      params::real(prefix + "attitude_sigma_rad", p.attitude_sigma_rad, "rad", positive,
+                   "IMU roll/pitch noise"),
+      params::real(prefix + "gyro_sigma_radps", p.gyro_sigma_radps, "rad/s/sqrt(Hz)", positive,
+                   "gyro noise, drives the attitude prediction"),
+      params::real(prefix + "attitude_rate_sigma_radps", p.attitude_rate_sigma_radps,
+                   "rad/s/sqrt(Hz)", positive, "attitude random walk without gyro rates"),
+      params::real(prefix + "sonar_sigma_m", p.sonar_sigma_m, "m", positive, "sonar noise"),
+      params::real(prefix + "sonar_gate_nis", p.sonar_gate_nis, "-", positive,
+                   "sonar innovation gate, chi-square 1 dof"),
+      params::integer(prefix + "sonar_reinit_after_gated", p.sonar_reinit_after_gated, "-",
+                      Bounds::atLeast(1), "gated readings in a row that mean a new surface"),
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "noise of the IMU's vertical acceleration"),
+      params::real(prefix + "acceleration_sigma_no_imu_mps2", p.acceleration_sigma_no_imu_mps2,
+                   "m/s^2/sqrt(Hz)", positive,
+                   "the drone's vertical acceleration without an accelerometer"),
+      params::real(prefix + "accel_bias_sigma_mps2", p.accel_bias_sigma_mps2, "m/s^2", non_negative,
+                   "accelerometer bias std at start"),
+      params::real(prefix + "accel_bias_walk_mps2", p.accel_bias_walk_mps2, "m/s^2/sqrt(s)",
+                   non_negative, "random walk of that bias"),
+      params::real(prefix + "heave_sigma_m", p.heave_sigma_m, "m", non_negative,
+                   "steady-state std of the deck heave (0: no heave)"),
+      params::real(prefix + "heave_period_s", p.heave_period_s, "s", positive,
+                   "natural period of the heave model"),
+      params::real(prefix + "heave_damping", p.heave_damping, "-", positive,
+                   "damping ratio of the heave model"),
+      params::real(prefix + "floor_offset_m", p.floor_offset_m, "m", Bounds::finite(),
+                   "the floor's depth below the deck's mean surface"),
+      params::real(prefix + "initial_vertical_speed_sigma_mps", p.initial_vertical_speed_sigma_mps,
+                   "m/s", positive, "climb rate std at the first sonar reading"),
+  };
+}
+
 bool AttitudeAltitudeParams::isValid(std::string* why) const {
-  if (!positiveFinite(attitude_sigma_rad))
-    return fail(why, "kf1.attitude_sigma_rad must be finite and positive");
-  if (!positiveFinite(gyro_sigma_radps))
-    return fail(why, "kf1.gyro_sigma_radps must be finite and positive");
-  if (!positiveFinite(attitude_rate_sigma_radps))
-    return fail(why, "kf1.attitude_rate_sigma_radps must be finite and positive");
-  if (!positiveFinite(sonar_sigma_m))
-    return fail(why, "kf1.sonar_sigma_m must be finite and positive");
-  if (!positiveFinite(sonar_gate_nis))
-    return fail(why, "kf1.sonar_gate_nis must be finite and positive");
-  if (sonar_reinit_after_gated < 1)
-    return fail(why, "kf1.sonar_reinit_after_gated must be >= 1");
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "kf1.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(acceleration_sigma_no_imu_mps2))
-    return fail(why, "kf1.acceleration_sigma_no_imu_mps2 must be finite and positive");
-  if (!nonNegativeFinite(accel_bias_sigma_mps2))
-    return fail(why, "kf1.accel_bias_sigma_mps2 must be finite and non-negative");
-  if (!nonNegativeFinite(accel_bias_walk_mps2))
-    return fail(why, "kf1.accel_bias_walk_mps2 must be finite and non-negative");
-  if (!nonNegativeFinite(heave_sigma_m))
-    return fail(why, "kf1.heave_sigma_m must be finite and non-negative");
-  if (!positiveFinite(heave_period_s))
-    return fail(why, "kf1.heave_period_s must be finite and positive");
-  if (!positiveFinite(heave_damping))
-    return fail(why, "kf1.heave_damping must be finite and positive");
-  if (!std::isfinite(floor_offset_m))
-    return fail(why, "kf1.floor_offset_m must be finite");
-  if (!positiveFinite(initial_vertical_speed_sigma_mps))
-    return fail(why, "kf1.initial_vertical_speed_sigma_mps must be finite and positive");
-  return true;
+  AttitudeAltitudeParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 AttitudeAltitudeFilter::AttitudeAltitudeFilter(const AttitudeAltitudeParams& params)
@@ -359,24 +363,31 @@ double AttitudeAltitudeFilter::heightAboveDeckRate() const {
 }
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(PositionYawParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  return {
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "relative acceleration beyond the IMU's"),
+      params::real(prefix + "acceleration_sigma_no_imu_mps2", p.acceleration_sigma_no_imu_mps2,
+                   "m/s^2/sqrt(Hz)", positive, "the same without the IMU's acceleration"),
+      params::real(prefix + "yaw_walk_rad2_per_s", p.yaw_walk_rad2_per_s, "rad^2/s", positive,
+                   "yaw random walk: the IMU's drift"),
+      params::real(prefix + "initial_velocity_sigma_mps", p.initial_velocity_sigma_mps, "m/s",
+                   positive, "velocity std at a fix without a prior"),
+      params::real(prefix + "initial_yaw_sigma_rad", p.initial_yaw_sigma_rad, "rad", positive,
+                   "std of the IMU's yaw prior before the first H"),
+      params::real(prefix + "lost_timeout_s", p.lost_timeout_s, "s", positive,
+                   "without an accepted H for this long: position lost"),
+      params::real(prefix + "gate_nis", p.gate_nis, "-", positive,
+                   "innovation gate, chi-square 3 dof"),
+      params::integer(prefix + "reinit_after_gated", p.reinit_after_gated, "-", Bounds::atLeast(1),
+                      "gated H in a row that re-initialise the position"),
+  };
+}
+
 bool PositionYawParams::isValid(std::string* why) const {
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "kf2.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(acceleration_sigma_no_imu_mps2))
-    return fail(why, "kf2.acceleration_sigma_no_imu_mps2 must be finite and positive");
-  if (!positiveFinite(yaw_walk_rad2_per_s))
-    return fail(why, "kf2.yaw_walk_rad2_per_s must be finite and positive");
-  if (!positiveFinite(initial_velocity_sigma_mps))
-    return fail(why, "kf2.initial_velocity_sigma_mps must be finite and positive");
-  if (!positiveFinite(initial_yaw_sigma_rad))
-    return fail(why, "kf2.initial_yaw_sigma_rad must be finite and positive");
-  if (!positiveFinite(lost_timeout_s))
-    return fail(why, "kf2.lost_timeout_s must be finite and positive");
-  if (!positiveFinite(gate_nis))
-    return fail(why, "kf2.gate_nis must be finite and positive");
-  if (reinit_after_gated < 1)
-    return fail(why, "kf2.reinit_after_gated must be at least 1");
-  return true;
+  PositionYawParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 PositionYawFilter::PositionYawFilter(const PositionYawParams& params) : params_(params) {
