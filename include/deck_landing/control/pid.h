@@ -97,10 +97,6 @@ void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor&
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);
 
-/// Sets `*why` (when given) to `text` and returns false: the failing branch of the control core's
-/// isValid() functions.
-bool failWith(std::string* why, const std::string& text);
-
 /// One PID's gains in a law's parameters, with the prefix of its ROS parameters.
 struct NamedGains {
   const char* prefix;  ///< e.g. "heading": its parameters are heading_kp, heading_ki, ...

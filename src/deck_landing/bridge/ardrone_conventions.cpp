@@ -4,16 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace bridge {
 
 namespace {
 
-bool fail(std::string* why, const char* text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 bool within(double value, double low, double high) {
   return value >= low && value <= high;  // false for NaN

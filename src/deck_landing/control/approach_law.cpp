@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace control {
 
@@ -18,21 +20,22 @@ bool ApproachParams::isValid(std::string* why) const {
     return false;
   if (!std::isfinite(align_threshold_rad) || align_threshold_rad <= 0.0 ||
       align_threshold_rad > M_PI) {
-    return failWith(why, "align_threshold_rad must be in (0, pi]");
+    return params::fail(why, "align_threshold_rad must be in (0, pi]");
   }
   if (!finiteAtLeast(align_hysteresis_rad, 0.0) || align_hysteresis_rad >= align_threshold_rad) {
-    return failWith(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
+    return params::fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
   }
   if (!finiteAtLeast(min_forward_pitch_rad, 0.0) || min_forward_pitch_rad > distance.output_limit) {
-    return failWith(why, "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
+    return params::fail(why,
+                        "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
   }
   if (!finiteAtLeast(descend_u_px, 0.0))
-    return failWith(why, "descend_u_px must be a finite number >= 0");
+    return params::fail(why, "descend_u_px must be a finite number >= 0");
   if (!finiteAtLeast(descent_rate_mps, 0.0)) {
-    return failWith(why, "descent_rate_mps must be a finite number >= 0");
+    return params::fail(why, "descent_rate_mps must be a finite number >= 0");
   }
   if (!std::isfinite(min_altitude_m) || min_altitude_m <= 0.0) {
-    return failWith(why, "min_altitude_m must be a finite number > 0");
+    return params::fail(why, "min_altitude_m must be a finite number > 0");
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
@@ -13,10 +14,10 @@ bool LandingParams::isValid(std::string* why) const {
   if (!validGains({{"x", x}, {"y", y}, {"yaw", yaw}, {"altitude", altitude}}, why))
     return false;
   if (!std::isfinite(descent_rate_mps) || descent_rate_mps <= 0.0) {
-    return failWith(why, "descent_rate_mps must be a finite number > 0");
+    return params::fail(why, "descent_rate_mps must be a finite number > 0");
   }
   if (!std::isfinite(deck_heading_rad))
-    return failWith(why, "deck_heading_rad must be finite");
+    return params::fail(why, "deck_heading_rad must be finite");
   return true;
 }
 

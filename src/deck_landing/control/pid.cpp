@@ -4,14 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace control {
-
-bool failWith(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
 
 bool PidGains::isValid(std::string* why) const {
   const struct {
@@ -24,11 +20,11 @@ bool PidGains::isValid(std::string* why) const {
                       {"derivative_filter_s", derivative_filter_s}};
   for (const auto& field : non_negative) {
     if (!std::isfinite(field.value) || field.value < 0.0) {
-      return failWith(why, std::string(field.name) + " must be a finite number >= 0");
+      return params::fail(why, std::string(field.name) + " must be a finite number >= 0");
     }
   }
   if (!std::isfinite(output_limit) || output_limit <= 0.0) {
-    return failWith(why, "output_limit must be a finite number > 0");
+    return params::fail(why, "output_limit must be a finite number > 0");
   }
   return true;
 }
@@ -46,7 +42,7 @@ bool validGains(std::initializer_list<NamedGains> gains, std::string* why) {
   std::string field;
   for (const NamedGains& named : gains) {
     if (!named.gains.isValid(&field))
-      return failWith(why, std::string(named.prefix) + "_" + field);
+      return params::fail(why, std::string(named.prefix) + "_" + field);
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace estimation {
@@ -23,11 +24,7 @@ constexpr double kImuExtrapolationS = 0.05;  // an image this far past the last 
                                              // still takes that sample's attitude [s]
 constexpr double kImuHistoryMarginS = 0.5;   // kept beyond the horizon [s]
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 }  // namespace
 

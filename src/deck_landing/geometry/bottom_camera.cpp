@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace geometry {
 
@@ -11,11 +13,7 @@ namespace {
 // away to be of use, and the division of Eq. 27 loses all precision.
 constexpr double kMinDownComponent = 1e-6;
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 }  // namespace
 
 bool BottomCameraModel::isValid(std::string* why) const {

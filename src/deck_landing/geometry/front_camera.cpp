@@ -2,17 +2,15 @@
 
 #include <cmath>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace geometry {
 
 namespace {
 constexpr double kMinDownComponent = 1e-6;  // rays flatter than this never reach the deck plane
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 }  // namespace
 
 bool FrontCameraModel::isValid(std::string* why) const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace mission {
 
@@ -11,11 +13,7 @@ namespace {
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 const double kUnset = std::numeric_limits<double>::quiet_NaN();
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 CommandSource controllerOf(Phase phase) {
   switch (phase) {

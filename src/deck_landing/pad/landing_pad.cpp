@@ -4,34 +4,29 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace pad {
 
 namespace {
-bool fail(std::string* why, const char* text) {
-  if (why)
-    *why = text;
-  return false;
-}
-bool positive(double value) {
-  return std::isfinite(value) && value > 0.0;
-}
+using params::fail;
 }  // namespace
 
 bool LandingPad::isValid(std::string* why) const {
-  if (!positive(plate_size_m))
+  if (!params::positiveFinite(plate_size_m))
     return fail(why, "plate_size_m must be finite and positive");
-  if (!positive(h_length_m))
+  if (!params::positiveFinite(h_length_m))
     return fail(why, "h_length_m must be finite and positive");
-  if (!positive(h_width_m))
+  if (!params::positiveFinite(h_width_m))
     return fail(why, "h_width_m must be finite and positive");
-  if (!positive(h_bar_width_m) || 2.0 * h_bar_width_m >= h_width_m)
+  if (!params::positiveFinite(h_bar_width_m) || 2.0 * h_bar_width_m >= h_width_m)
     return fail(why, "h_bar_width_m must be positive and less than half of h_width_m");
-  if (!positive(h_crossbar_height_m) || h_crossbar_height_m >= h_length_m)
+  if (!params::positiveFinite(h_crossbar_height_m) || h_crossbar_height_m >= h_length_m)
     return fail(why, "h_crossbar_height_m must be positive and less than h_length_m");
   if (!std::isfinite(led_offset_m) || led_offset_m < 0.0)
     return fail(why, "led_offset_m must be finite and not negative");
-  if (!positive(led_radius_m))
+  if (!params::positiveFinite(led_radius_m))
     return fail(why, "led_radius_m must be finite and positive");
   const double led_extent = 0.5 * std::max(h_length_m, h_width_m) + led_offset_m + led_radius_m;
   if (led_extent > 0.5 * plate_size_m)

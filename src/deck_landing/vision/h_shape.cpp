@@ -8,15 +8,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace vision {
 
 namespace {
-bool fail(std::string* why, const char* text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 // hOutline()'s convex (true) and reflex (false) corners, from corner 0.
 constexpr bool kHConvex[kHCorners] = {true, true,  true, false, false, true,

@@ -8,16 +8,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "deck_landing/params/validation.h"
+
 
 namespace deck_landing {
 namespace vision {
 
 namespace {
-bool fail(std::string* why, const char* text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 // Gray level at a sub-pixel position, bilinear; the nearest edge pixel outside the image.
 double bilinear(const cv::Mat& gray, const cv::Point2f& p) {

@@ -7,15 +7,13 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace vision {
 
 namespace {
-bool fail(std::string* why, const char* text) {
-  if (why)
-    *why = text;
-  return false;
-}
+using params::fail;
 
 double cross(const cv::Point2d& a, const cv::Point2d& b) {
   return a.x * b.y - a.y * b.x;
