@@ -268,6 +268,16 @@ class Estimator {
   /// comes from (none when it is KF1's estimate).
   void attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
                   ImuSources* sources = nullptr) const;
+  /// The H detection `s` as KF2's observation (Eqs. 25-27 with the yaw 0, and its covariance from
+  /// the pixel, angle, attitude and height noise), measured `lag_s` before the filters' time;
+  /// false when its rays miss the deck.
+  bool hObservation(const HDetectionSample& s, double lag_s, HObservation* obs) const;
+  /// The estimate's roll, pitch and their validity (KF1's attitude), z_l and the heave (KF1's
+  /// vertical state), at `now_s`.
+  void fillAttitudeAndHeight(double now_s, Estimate* e) const;
+  /// The estimate's yaw and position (KF2 or, before the H, the approach stage) and the approach
+  /// outputs (heading and l), at `now_s`.
+  void fillPositionAndYaw(double now_s, Estimate* e) const;
   bool overDeck(double time_s) const;
   PositionPrior approachPrior() const;
   void checkFinite();

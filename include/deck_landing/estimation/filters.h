@@ -319,6 +319,27 @@ class PositionYawFilter {
                                             const Eigen::Matrix<double, 3, 2>& attitude_jacobian);
   /// After a position (re-)initialisation: the new position knows nothing of past attitude errors.
   void forgetPositionCorrelation();
+  /// An H observation as a measurement of the state: z = (x_l, y_l, psi now) with covariance r,
+  /// z = h x (the lag carried back by the velocity), and the yaw chosen of Eq. 24's two branches.
+  struct HMeasurement {
+    Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    Eigen::Matrix<double, 3, 5> h = Eigen::Matrix<double, 3, 5>::Zero();
+    /// d(z)/d(roll, pitch) of the observation's IMU samples.
+    Eigen::Matrix<double, 3, 2> attitude_jacobian = Eigen::Matrix<double, 3, 2>::Zero();
+    double measured_yaw_rad = 0.0;
+  };
+  /// Eqs. 24-25: `obs` in L, with the yaw branch nearest the prediction for the image's time.
+  HMeasurement measurementOf(const HObservation& obs) const;
+  /// The correlated-noise update with `m`, gated at `gate`; on acceptance the cross-covariances
+  /// with the IMU samples' attitude errors follow the state's.
+  UpdateResult fuse(const HObservation& obs, const HMeasurement& m, double gate);
+  /// Books an accepted update into `out` and the filter's bookkeeping.
+  void accept(const UpdateResult& result, bool initialised, double lag_s, HUpdate* out);
+  /// A fix from the measurement alone (ungated): the position forgets, the yaw keeps its estimate.
+  void initialiseFromMeasurement(const HObservation& obs, const HMeasurement& m, HUpdate* out);
+  /// The position and velocity (and their covariance with the yaw) from `prior`.
+  void startFromPrior(const PositionPrior& prior);
 
   PositionYawParams params_;
   LinearKalmanFilter<5> kf_;

@@ -548,57 +548,45 @@ PositionPrior Estimator::approachPrior() const {
   return prior;
 }
 
-bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
-  const bool finite =
-      !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px) && std::isfinite(s.angle_rad));
-  if (finite && s.found &&
-      (!insideImage(s.u_px, s.v_px, params_.bottom_camera.width_px,
-                    params_.bottom_camera.height_px) ||
-       std::fabs(s.angle_rad) > 2.0 * M_PI)) {
-    rejections_.add(InputSource::kH, RejectReason::kImplausible);
+namespace {
+// (u, v, gamma, roll, pitch, z_l) -> the H centre and the angle of its axis in the level frame:
+// Eqs. 25-27 with the yaw set to 0, for the centre and for a point along the H's axis, which
+// leaves the image along (sin gamma, cos gamma) in (u, v). False when a ray misses the deck.
+bool locateHInLevelFrame(const geometry::BottomCameraModel& camera,
+                         const Eigen::Matrix<double, 6, 1>& in, Eigen::Vector3d* out) {
+  geometry::EulerAngles level;
+  level.roll_rad = in(3);
+  level.pitch_rad = in(4);
+  geometry::PixelOnPlane centre, probe;
+  if (!geometry::locatePixel(camera, in(0), in(1), level, in(5), &centre))
     return false;
-  }
-  if (!admitDetection(InputSource::kH, s.stamp_s, finite, s.found,
-                      kf1_.verticalInitialised() && kf1_.attitudeInitialised(), now_s))
+  if (!geometry::locatePixel(camera, in(0) + kAxisProbeLengthPx * std::sin(in(2)),
+                             in(1) + kAxisProbeLengthPx * std::cos(in(2)), level, in(5), &probe))
     return false;
-  predictTo(s.stamp_s);
-  const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
+  const Eigen::Vector3d axis = probe.in_local_m - centre.in_local_m;
+  *out =
+      Eigen::Vector3d(centre.in_local_m.x(), centre.in_local_m.y(), std::atan2(axis.y(), axis.x()));
+  return true;
+}
+}  // namespace
+
+bool Estimator::hObservation(const HDetectionSample& s, double lag_s, HObservation* obs) const {
   double roll, pitch;
   Eigen::Matrix2d attitude_cov;
   ImuSources attitude_sources;
   attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov, &attitude_sources);
-  const double height = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag;
+  const double height = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag_s;
 
-  // (u, v, gamma, roll, pitch, z_l) -> the H centre and the angle of its axis in the level frame:
-  // Eqs. 25-27 with the yaw set to 0, for the centre and for a point along the H's axis, which
-  // leaves the image along (sin gamma, cos gamma) in (u, v).
   const geometry::BottomCameraModel& camera = params_.bottom_camera;
-  const auto locate = [&camera](const Eigen::Matrix<double, 6, 1>& in, Eigen::Vector3d* out) {
-    geometry::EulerAngles level;
-    level.roll_rad = in(3);
-    level.pitch_rad = in(4);
-    geometry::PixelOnPlane centre, probe;
-    if (!geometry::locatePixel(camera, in(0), in(1), level, in(5), &centre))
-      return false;
-    if (!geometry::locatePixel(camera, in(0) + kAxisProbeLengthPx * std::sin(in(2)),
-                               in(1) + kAxisProbeLengthPx * std::cos(in(2)), level, in(5), &probe))
-      return false;
-    const Eigen::Vector3d axis = probe.in_local_m - centre.in_local_m;
-    *out = Eigen::Vector3d(centre.in_local_m.x(), centre.in_local_m.y(),
-                           std::atan2(axis.y(), axis.x()));
-    return true;
-  };
   Eigen::Matrix<double, 6, 1> in, step;
   in << s.u_px, s.v_px, s.angle_rad, roll, pitch, height;
   step << 0.5, 0.5, 1e-3, 1e-4, 1e-4, 1e-4;
   Eigen::Vector3d reference;
-  if (!locate(in, &reference)) {
-    rejections_.add(InputSource::kH, RejectReason::kGeometry);
+  if (!locateHInLevelFrame(camera, in, &reference))
     return false;
-  }
   // Keep the angle continuous around the reference so the differences do not see a wrap.
   const auto located = [&](const Eigen::Matrix<double, 6, 1>& x, Eigen::Vector3d* out) {
-    if (!locate(x, out))
+    if (!locateHInLevelFrame(camera, x, out))
       return false;
     (*out)(2) = reference(2) + geometry::wrapAngle((*out)(2) - reference(2));
     return true;
@@ -615,25 +603,44 @@ bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
   Eigen::Matrix3d level_cov;
   Eigen::Matrix<double, 3, 6> level_jacobian;
   if (!propagateCovariance<6, 3>(located, in, step, in_cov, &level_obs, &level_cov,
-                                 &level_jacobian)) {
+                                 &level_jacobian))
+    return false;
+  obs->attitude_sample_count = attitude_sources.count;
+  for (int i = 0; i < attitude_sources.count; ++i) {
+    obs->attitude_stamps_s[i] = attitude_sources.stamps_s[i];
+    obs->attitude_weights[i] = attitude_sources.weights[i];
+  }
+  obs->attitude_jacobian = level_jacobian.middleCols<2>(3);
+  obs->point_level_m = level_obs.head<2>();
+  obs->axis_angle_level_rad = level_obs(2);
+  obs->covariance = level_cov;
+  obs->pad_set_angle_rad = params_.pad_set_angle_rad;
+  obs->lag_s = lag_s;
+  ImuRecord then;
+  obs->yaw_change_since_rad =
+      imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
+  return true;
+}
+
+bool Estimator::addHDetection(const HDetectionSample& s, double now_s) {
+  const bool finite =
+      !s.found || (std::isfinite(s.u_px) && std::isfinite(s.v_px) && std::isfinite(s.angle_rad));
+  if (finite && s.found &&
+      (!insideImage(s.u_px, s.v_px, params_.bottom_camera.width_px,
+                    params_.bottom_camera.height_px) ||
+       std::fabs(s.angle_rad) > 2.0 * M_PI)) {
+    rejections_.add(InputSource::kH, RejectReason::kImplausible);
+    return false;
+  }
+  if (!admitDetection(InputSource::kH, s.stamp_s, finite, s.found,
+                      kf1_.verticalInitialised() && kf1_.attitudeInitialised(), now_s))
+    return false;
+  predictTo(s.stamp_s);
+  HObservation obs;
+  if (!hObservation(s, std::max(0.0, filter_time_s_ - s.stamp_s), &obs)) {
     rejections_.add(InputSource::kH, RejectReason::kGeometry);
     return false;
   }
-  HObservation obs;
-  obs.attitude_sample_count = attitude_sources.count;
-  for (int i = 0; i < attitude_sources.count; ++i) {
-    obs.attitude_stamps_s[i] = attitude_sources.stamps_s[i];
-    obs.attitude_weights[i] = attitude_sources.weights[i];
-  }
-  obs.attitude_jacobian = level_jacobian.middleCols<2>(3);
-  obs.point_level_m = level_obs.head<2>();
-  obs.axis_angle_level_rad = level_obs(2);
-  obs.covariance = level_cov;
-  obs.pad_set_angle_rad = params_.pad_set_angle_rad;
-  obs.lag_s = lag;
-  ImuRecord then;
-  obs.yaw_change_since_rad =
-      imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
   PositionPrior prior;
   const bool use_prior = !kf2_.positionValid(filter_time_s_) && approach_.valid(filter_time_s_);
   if (use_prior)
@@ -659,86 +666,79 @@ void Estimator::checkFinite() {
   }
 }
 
-Estimate Estimator::estimate(double now_s) {
-  Estimate e;
-  if (!std::isfinite(now_s)) {
-    now_s = have_time_ ? filter_time_s_ : 0.0;
-  } else {
-    observeClock(now_s);
-    if (have_time_)
-      predictTo(now_s);
-    checkFinite();
-  }
-  e.stamp_s = now_s;
-  e.covariance.setZero();
-  e.covariance.diagonal().setConstant(kUnknownVariance);
-
-  e.attitude_valid = kf1_.attitudeInitialised() && now_s - last_imu_s_ <= params_.imu_timeout_s;
+void Estimator::fillAttitudeAndHeight(double now_s, Estimate* e) const {
+  e->attitude_valid = kf1_.attitudeInitialised() && now_s - last_imu_s_ <= params_.imu_timeout_s;
   if (kf1_.attitudeInitialised()) {
-    e.roll_rad = kf1_.roll();
-    e.pitch_rad = kf1_.pitch();
-    e.covariance.block<2, 2>(3, 3) = kf1_.attitudeCovariance();
+    e->roll_rad = kf1_.roll();
+    e->pitch_rad = kf1_.pitch();
+    e->covariance.block<2, 2>(3, 3) = kf1_.attitudeCovariance();
   }
-  e.altitude_valid = kf1_.verticalInitialised() && now_s - last_sonar_s_ <= params_.sonar_timeout_s;
+  e->altitude_valid =
+      kf1_.verticalInitialised() && now_s - last_sonar_s_ <= params_.sonar_timeout_s;
   if (kf1_.verticalInitialised()) {
     const auto& v = kf1_.vertical();
-    e.z_l_m = kf1_.heightAboveDeck();
-    e.vz_l_mps = kf1_.heightAboveDeckRate();
-    e.covariance(2, 2) = kf1_.heightAboveDeckVariance();
-    e.deck_heave_m = v(AttitudeAltitudeFilter::kHeave);
-    e.deck_heave_rate_mps = v(AttitudeAltitudeFilter::kHeaveRate);
-    e.drone_altitude_m = v(AttitudeAltitudeFilter::kAltitude);
-    e.drone_climb_rate_mps = v(AttitudeAltitudeFilter::kClimbRate);
+    e->z_l_m = kf1_.heightAboveDeck();
+    e->vz_l_mps = kf1_.heightAboveDeckRate();
+    e->covariance(2, 2) = kf1_.heightAboveDeckVariance();
+    e->deck_heave_m = v(AttitudeAltitudeFilter::kHeave);
+    e->deck_heave_rate_mps = v(AttitudeAltitudeFilter::kHeaveRate);
+    e->drone_altitude_m = v(AttitudeAltitudeFilter::kAltitude);
+    e->drone_climb_rate_mps = v(AttitudeAltitudeFilter::kClimbRate);
   }
+}
 
+void Estimator::fillPositionAndYaw(double now_s, Estimate* e) const {
   const auto& x2 = kf2_.state();
   const auto& p2 = kf2_.covariance();
   using K2 = PositionYawFilter;
-  e.yaw_rad = geometry::wrapAngle(x2(K2::kYaw));
-  e.covariance(5, 5) = p2(K2::kYaw, K2::kYaw);
-  e.yaw_valid = kf2_.yawFixed() && std::sqrt(p2(K2::kYaw, K2::kYaw)) < params_.max_yaw_sigma_rad;
+  e->yaw_rad = geometry::wrapAngle(x2(K2::kYaw));
+  e->covariance(5, 5) = p2(K2::kYaw, K2::kYaw);
+  e->yaw_valid = kf2_.yawFixed() && std::sqrt(p2(K2::kYaw, K2::kYaw)) < params_.max_yaw_sigma_rad;
 
-  e.position_valid = kf2_.positionValid(now_s);
+  e->position_valid = kf2_.positionValid(now_s);
   const bool leds = approach_.valid(now_s);
-  if (e.position_valid) {
-    e.stage = Estimate::Stage::kLanding;
-    e.x_l_m = x2(K2::kX);
-    e.y_l_m = x2(K2::kY);
-    e.vx_l_mps = x2(K2::kVx);
-    e.vy_l_mps = x2(K2::kVy);
-    e.covariance.block<2, 2>(0, 0) = p2.block<2, 2>(K2::kX, K2::kX);
-    e.covariance.block<2, 1>(0, 5) = p2.block<2, 1>(K2::kX, K2::kYaw);
-    e.covariance.block<1, 2>(5, 0) = p2.block<1, 2>(K2::kYaw, K2::kX);
+  if (e->position_valid) {
+    e->stage = Estimate::Stage::kLanding;
+    e->x_l_m = x2(K2::kX);
+    e->y_l_m = x2(K2::kY);
+    e->vx_l_mps = x2(K2::kVx);
+    e->vy_l_mps = x2(K2::kVy);
+    e->covariance.block<2, 2>(0, 0) = p2.block<2, 2>(K2::kX, K2::kX);
+    e->covariance.block<2, 1>(0, 5) = p2.block<2, 1>(K2::kX, K2::kYaw);
+    e->covariance.block<1, 2>(5, 0) = p2.block<1, 2>(K2::kYaw, K2::kX);
   } else if (leds) {
-    e.stage = Estimate::Stage::kApproach;
+    e->stage = Estimate::Stage::kApproach;
     const PositionPrior prior = approachPrior();
-    e.x_l_m = prior.position_m.x();
-    e.y_l_m = prior.position_m.y();
-    e.vx_l_mps = prior.velocity_mps.x();
-    e.vy_l_mps = prior.velocity_mps.y();
-    e.covariance.block<2, 2>(0, 0) = prior.covariance.topLeftCorner<2, 2>();
-    e.covariance.block<2, 1>(0, 5) = prior.yaw_covariance.head<2>();
-    e.covariance.block<1, 2>(5, 0) = prior.yaw_covariance.head<2>().transpose();
+    e->x_l_m = prior.position_m.x();
+    e->y_l_m = prior.position_m.y();
+    e->vx_l_mps = prior.velocity_mps.x();
+    e->vy_l_mps = prior.velocity_mps.y();
+    e->covariance.block<2, 2>(0, 0) = prior.covariance.topLeftCorner<2, 2>();
+    e->covariance.block<2, 1>(0, 5) = prior.yaw_covariance.head<2>();
+    e->covariance.block<1, 2>(5, 0) = prior.yaw_covariance.head<2>().transpose();
   }
 
   // Approach outputs: from the LEDs, or from KF2 once the H is seen, so that l and the heading stay
   // continuous through the handover.
   Eigen::Vector2d level = Eigen::Vector2d::Zero();
-  if (e.position_valid) {
-    level = yawRotation(-x2(K2::kYaw)) * Eigen::Vector2d(e.x_l_m, e.y_l_m);
-    e.approach_valid = true;
+  if (e->position_valid) {
+    level = yawRotation(-x2(K2::kYaw)) * Eigen::Vector2d(e->x_l_m, e->y_l_m);
+    e->approach_valid = true;
   } else if (leds) {
     level = approach_.state().head<2>();
-    e.approach_valid = true;
+    e->approach_valid = true;
   }
-  if (e.approach_valid) {
+  if (e->approach_valid) {
     const double forward =
         params_.approach_model == ApproachModel::kExact ? level.x() : std::fabs(level.x());
-    e.approach_heading_rad = -std::atan2(level.y(), forward);
-    e.approach_distance_m = level.x();
+    e->approach_heading_rad = -std::atan2(level.y(), forward);
+    e->approach_distance_m = level.x();
   }
+}
 
-  // Last line of defence: nothing non-finite leaves the estimator.
+namespace {
+/// True when no field of `e` is NaN or inf.
+bool allFinite(const Estimate& e) {
   const double scalars[] = {e.x_l_m,
                             e.y_l_m,
                             e.z_l_m,
@@ -757,7 +757,28 @@ Estimate Estimator::estimate(double now_s) {
   bool finite = e.covariance.allFinite();
   for (double value : scalars)
     finite = finite && std::isfinite(value);
-  if (!finite) {
+  return finite;
+}
+}  // namespace
+
+Estimate Estimator::estimate(double now_s) {
+  Estimate e;
+  if (!std::isfinite(now_s)) {
+    now_s = have_time_ ? filter_time_s_ : 0.0;
+  } else {
+    observeClock(now_s);
+    if (have_time_)
+      predictTo(now_s);
+    checkFinite();
+  }
+  e.stamp_s = now_s;
+  e.covariance.setZero();
+  e.covariance.diagonal().setConstant(kUnknownVariance);
+  fillAttitudeAndHeight(now_s, &e);
+  fillPositionAndYaw(now_s, &e);
+
+  // Last line of defence: nothing non-finite leaves the estimator.
+  if (!allFinite(e)) {
     ++numerical_resets_;
     reset();
     Estimate empty;

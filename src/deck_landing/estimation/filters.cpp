@@ -491,16 +491,15 @@ void PositionYawFilter::predict(double time_s, double yaw_change_rad,
   time_s_ = std::max(time_s_, time_s);
 }
 
-PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
-                                                     const PositionPrior* prior) {
-  HUpdate out;
+PositionYawFilter::HMeasurement PositionYawFilter::measurementOf(const HObservation& obs) const {
+  HMeasurement m;
   // Eq. 24, psi = gamma + delta, here with the exact axis angle in the level frame: psi = delta -
   // alpha (a level drone has alpha = -gamma). The H is symmetric: take the branch nearest the
   // yaw predicted for the time of the image.
   const double predicted_then = kf_.state()(kYaw) - obs.yaw_change_since_rad;
   const double raw = obs.pad_set_angle_rad - obs.axis_angle_level_rad;
   const double yaw_then = predicted_then + geometry::wrapHalfTurn(raw - predicted_then);
-  out.measured_yaw_rad = geometry::wrapAngle(yaw_then);
+  m.measured_yaw_rad = geometry::wrapAngle(yaw_then);
 
   // Eq. 25 in the horizontal: the point in L is R_z(psi) times the point in the level frame.
   const Eigen::Matrix2d rot = yawRotation(yaw_then);
@@ -510,98 +509,111 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
   jacobian.topLeftCorner<2, 2>() = rot;
   jacobian.topRightCorner<2, 1>() = -d_rot * obs.point_level_m;
   jacobian(2, 2) = -1.0;
-  const Eigen::Matrix3d r = jacobian * obs.covariance * jacobian.transpose();
-  Eigen::Vector3d z;
-  z.head<2>() = rot * obs.point_level_m;
-  z(2) = yaw_then + obs.yaw_change_since_rad;  // the yaw now
+  // noalias(): evaluated as a new matrix is; an aliased assignment sums in another order (1 ulp).
+  m.r.noalias() = jacobian * obs.covariance * jacobian.transpose();
+  m.z.head<2>() = rot * obs.point_level_m;
+  m.z(2) = yaw_then + obs.yaw_change_since_rad;  // the yaw now
 
   // Lag: x(t - lag) = x - vx lag; the yaw is carried to now by the IMU's increment.
-  Eigen::Matrix<double, 3, 5> h = Eigen::Matrix<double, 3, 5>::Zero();
-  h(0, kX) = h(1, kY) = h(2, kYaw) = 1.0;
-  h(0, kVx) = h(1, kVy) = -obs.lag_s;
-  const auto innovation = [&] {
-    Eigen::Vector3d y = z - h * kf_.state();
-    y(2) = geometry::wrapAngle(y(2));
-    return y;
-  };
+  m.h.setZero();
+  m.h(0, kX) = m.h(1, kY) = m.h(2, kYaw) = 1.0;
+  m.h(0, kVx) = m.h(1, kVy) = -obs.lag_s;
   // The measurement's attitude error, shared with the acceleration KF2 integrated since then.
-  const Eigen::Matrix<double, 3, 2> attitude_jacobian = jacobian * obs.attitude_jacobian;
-  const auto fuse = [&](double gate) {
-    Eigen::Matrix<double, 5, 3> cross = Eigen::Matrix<double, 5, 3>::Zero();
-    std::vector<std::pair<ImuAttitude*, double>> used;
-    for (int i = 0; i < obs.attitude_sample_count && i < 2; ++i) {
-      for (ImuAttitude& sample : imu_attitudes_) {
-        if (std::fabs(sample.stamp_s - obs.attitude_stamps_s[i]) < 1e-9) {
-          cross += obs.attitude_weights[i] * sample.cross * attitude_jacobian.transpose();
-          used.emplace_back(&sample, obs.attitude_weights[i]);
-          break;
-        }
+  m.attitude_jacobian = jacobian * obs.attitude_jacobian;
+  return m;
+}
+
+UpdateResult PositionYawFilter::fuse(const HObservation& obs, const HMeasurement& m, double gate) {
+  Eigen::Matrix<double, 5, 3> cross = Eigen::Matrix<double, 5, 3>::Zero();
+  std::vector<std::pair<ImuAttitude*, double>> used;
+  for (int i = 0; i < obs.attitude_sample_count && i < 2; ++i) {
+    for (ImuAttitude& sample : imu_attitudes_) {
+      if (std::fabs(sample.stamp_s - obs.attitude_stamps_s[i]) < 1e-9) {
+        cross += obs.attitude_weights[i] * sample.cross * m.attitude_jacobian.transpose();
+        used.emplace_back(&sample, obs.attitude_weights[i]);
+        break;
       }
     }
-    Eigen::Matrix<double, 5, 3> k;
-    const UpdateResult result = kf_.updateCorrelated<3>(innovation(), h, r, cross, gate, &k);
-    if (result.accepted) {
-      // e <- (I - K H) e - K v: the cross-covariances with each sample's attitude error follow.
-      const Covariance i_kh = Covariance::Identity() - k * h;
-      for (ImuAttitude& sample : imu_attitudes_)
-        sample.cross = i_kh * sample.cross;
-      for (const auto& entry : used)
-        entry.first->cross -= k * attitude_jacobian * (entry.second * entry.first->covariance);
-    }
-    return result;
-  };
-  const auto accept = [&](const UpdateResult& result, bool initialised) {
-    out.accepted = true;
-    out.initialised = initialised;
-    out.nis = result.nis;
-    position_initialised_ = yaw_fixed_ = true;
-    gated_in_a_row_ = 0;
-    last_accepted_s_ = std::max(last_accepted_s_, time_s_ - obs.lag_s);
-    kf_.mutableState()(kYaw) = geometry::wrapAngle(kf_.state()(kYaw));
-  };
-  // A fix from the measurement alone: the position block forgets, the yaw keeps its estimate.
-  const auto initialiseFromMeasurement = [&] {
-    State x = kf_.state();
-    Covariance p = kf_.covariance();
-    x.head<4>().setZero();
-    p.topRows<4>().setZero();
-    p.leftCols<4>().setZero();
-    p(kX, kX) = p(kY, kY) = kUninformedPositionVariance;
-    p(kVx, kVx) = p(kVy, kVy) =
-        params_.initial_velocity_sigma_mps * params_.initial_velocity_sigma_mps;
-    kf_.reset(x, p);
-    forgetPositionCorrelation();
-    accept(fuse(INFINITY), true);
-  };
+  }
+  Eigen::Vector3d innovation = m.z - m.h * kf_.state();
+  innovation(2) = geometry::wrapAngle(innovation(2));
+  Eigen::Matrix<double, 5, 3> k;
+  const UpdateResult result = kf_.updateCorrelated<3>(innovation, m.h, m.r, cross, gate, &k);
+  if (result.accepted) {
+    // e <- (I - K H) e - K v: the cross-covariances with each sample's attitude error follow.
+    const Covariance i_kh = Covariance::Identity() - k * m.h;
+    for (ImuAttitude& sample : imu_attitudes_)
+      sample.cross = i_kh * sample.cross;
+    for (const auto& entry : used)
+      entry.first->cross -= k * m.attitude_jacobian * (entry.second * entry.first->covariance);
+  }
+  return result;
+}
 
+void PositionYawFilter::accept(const UpdateResult& result, bool initialised, double lag_s,
+                               HUpdate* out) {
+  out->accepted = true;
+  out->initialised = initialised;
+  out->nis = result.nis;
+  position_initialised_ = yaw_fixed_ = true;
+  gated_in_a_row_ = 0;
+  last_accepted_s_ = std::max(last_accepted_s_, time_s_ - lag_s);
+  kf_.mutableState()(kYaw) = geometry::wrapAngle(kf_.state()(kYaw));
+}
+
+void PositionYawFilter::initialiseFromMeasurement(const HObservation& obs, const HMeasurement& m,
+                                                  HUpdate* out) {
+  // The position block forgets, the yaw keeps its estimate.
+  State x = kf_.state();
+  Covariance p = kf_.covariance();
+  x.head<4>().setZero();
+  p.topRows<4>().setZero();
+  p.leftCols<4>().setZero();
+  p(kX, kX) = p(kY, kY) = kUninformedPositionVariance;
+  p(kVx, kVx) = p(kVy, kVy) =
+      params_.initial_velocity_sigma_mps * params_.initial_velocity_sigma_mps;
+  kf_.reset(x, p);
+  forgetPositionCorrelation();
+  accept(fuse(obs, m, INFINITY), true, obs.lag_s, out);
+}
+
+void PositionYawFilter::startFromPrior(const PositionPrior& prior) {
+  State x = kf_.state();
+  Covariance p = kf_.covariance();
+  x.head<4>() << prior.position_m, prior.velocity_mps;
+  p.topRows<4>().setZero();
+  p.leftCols<4>().setZero();
+  p.topLeftCorner<4, 4>() = prior.covariance;
+  p.block<4, 1>(0, kYaw) = prior.yaw_covariance;
+  p.block<1, 4>(kYaw, 0) = prior.yaw_covariance.transpose();
+  kf_.reset(x, p);
+  forgetPositionCorrelation();
+}
+
+PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
+                                                     const PositionPrior* prior) {
+  HUpdate out;
+  const HMeasurement m = measurementOf(obs);
+  out.measured_yaw_rad = m.measured_yaw_rad;
   if (!positionValid(time_s_)) {
     if (prior) {
-      State x = kf_.state();
-      Covariance p = kf_.covariance();
-      x.head<4>() << prior->position_m, prior->velocity_mps;
-      p.topRows<4>().setZero();
-      p.leftCols<4>().setZero();
-      p.topLeftCorner<4, 4>() = prior->covariance;
-      p.block<4, 1>(0, kYaw) = prior->yaw_covariance;
-      p.block<1, 4>(kYaw, 0) = prior->yaw_covariance.transpose();
-      kf_.reset(x, p);
-      forgetPositionCorrelation();
-      const UpdateResult result = fuse(params_.gate_nis);
+      startFromPrior(*prior);
+      const UpdateResult result = fuse(obs, m, params_.gate_nis);
       if (result.accepted) {
-        accept(result, true);
+        accept(result, true, obs.lag_s, &out);
         return out;
       }
     }
-    initialiseFromMeasurement();
+    initialiseFromMeasurement(obs, m, &out);
     return out;
   }
-  const UpdateResult result = fuse(params_.gate_nis);
+  const UpdateResult result = fuse(obs, m, params_.gate_nis);
   out.nis = result.nis;
   if (result.accepted) {
-    accept(result, false);
+    accept(result, false, obs.lag_s, &out);
   } else if (++gated_in_a_row_ >= params_.reinit_after_gated) {
     // Many H in a row that the filter cannot explain: trust the detector again.
-    initialiseFromMeasurement();
+    initialiseFromMeasurement(obs, m, &out);
   }
   return out;
 }
