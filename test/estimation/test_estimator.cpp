@@ -88,7 +88,7 @@ void run(de::Estimator& estimator, synthetic::Sensors& sensors, const TruthFn& t
         estimator.addLedDetection(led, t);
     }
     if (k % 2 == 0)
-      check(estimator.estimate(t), truth);
+      check(estimator.advanceTo(t), truth);
   }
 }
 
@@ -507,7 +507,7 @@ TEST(Estimator, CovarianceStaysSymmetricPositiveSemiDefiniteThrough10000RandomSt
       led.v_px = 360.0 * unit(rng);
       estimator.addLedDetection(led, t);
     }
-    const de::Estimate e = estimator.estimate(t);
+    const de::Estimate e = estimator.advanceTo(t);
     ASSERT_TRUE(allFinite(e)) << "step " << step;
     checkPsd(e.covariance, "estimate", step);
     checkPsd(estimator.kf2().covariance(), "kf2", step);
@@ -554,7 +554,7 @@ TEST(Estimator, OutliersAreGated) {
       }
     }
     if (k % 2 == 0 && t > 3.0) {
-      const auto err = synthetic::error(estimator.estimate(t), truth);
+      const auto err = synthetic::error(estimator.advanceTo(t), truth);
       max_pos = std::max(max_pos, err.head<2>().cwiseAbs().maxCoeff());
       max_z = std::max(max_z, std::fabs(err(2)));
     }
@@ -922,13 +922,13 @@ class BadInput : public ::testing::Test {
         estimator_, sensors_, [&](double t) { return trajectory_.at(t); }, options,
         [](const de::Estimate&, const Truth&) {});
     now_ = 2.0;
-    ASSERT_EQ(estimator_.estimate(now_).stage, de::Estimate::Stage::kLanding);
+    ASSERT_EQ(estimator_.advanceTo(now_).stage, de::Estimate::Stage::kLanding);
   }
   std::uint64_t count(de::InputSource s, de::RejectReason r) const {
     return estimator_.rejections().count(s, r);
   }
   void expectHealthy() {
-    const de::Estimate e = estimator_.estimate(now_);
+    const de::Estimate e = estimator_.advanceTo(now_);
     ASSERT_TRUE(allFinite(e));
     const auto err = synthetic::error(e, trajectory_.at(now_));
     EXPECT_LT(err.head<3>().cwiseAbs().maxCoeff(), 0.03);
@@ -994,7 +994,7 @@ TEST_F(BadInput, NonFiniteFieldsAreRejectedAndCounted) {
   EXPECT_EQ(count(S::kLed, reason), 1u);
   // A NaN clock is refused too, and the estimate of a NaN time is still finite.
   EXPECT_FALSE(estimator_.addImu(imu, NAN));
-  EXPECT_TRUE(allFinite(estimator_.estimate(NAN)));
+  EXPECT_TRUE(allFinite(estimator_.advanceTo(NAN)));
   expectHealthy();
 }
 
@@ -1145,7 +1145,7 @@ TEST_F(BadInput, DetectionsBeforeTheSonarAreNotReady) {
   EXPECT_FALSE(estimator_.addLedDetection(led, 0.0));
   EXPECT_EQ(count(de::InputSource::kH, de::RejectReason::kNotReady), 1u);
   EXPECT_EQ(count(de::InputSource::kLed, de::RejectReason::kNotReady), 1u);
-  const de::Estimate e = estimator_.estimate(0.0);
+  const de::Estimate e = estimator_.advanceTo(0.0);
   EXPECT_EQ(e.stage, de::Estimate::Stage::kNone);
   EXPECT_FALSE(e.position_valid || e.altitude_valid || e.yaw_valid);
   EXPECT_TRUE(allFinite(e));
@@ -1161,7 +1161,7 @@ TEST_F(BadInput, RaysThatMissTheDeckAreRejected) {
   de::HDetectionSample h{now_ + 0.01, true, 639.0, 180.0, 0.0};
   EXPECT_FALSE(estimator_.addHDetection(h, now_ + 0.01));
   EXPECT_EQ(count(de::InputSource::kH, de::RejectReason::kGeometry), 1u);
-  EXPECT_TRUE(allFinite(estimator_.estimate(now_ + 0.02)));
+  EXPECT_TRUE(allFinite(estimator_.advanceTo(now_ + 0.02)));
 }
 
 TEST_F(BadInput, ABackwardClockJumpResetsTheFilters) {
@@ -1172,7 +1172,7 @@ TEST_F(BadInput, ABackwardClockJumpResetsTheFilters) {
   de::ImuSample imu = sensors_.imu(truth, kImuDt);
   EXPECT_TRUE(estimator_.addImu(imu, 0.5));
   EXPECT_EQ(estimator_.clockResets(), 1u);
-  const de::Estimate e = estimator_.estimate(0.5);
+  const de::Estimate e = estimator_.advanceTo(0.5);
   EXPECT_EQ(e.stage, de::Estimate::Stage::kNone) << "the old H fix must be forgotten";
   EXPECT_FALSE(e.position_valid || e.altitude_valid || e.yaw_valid);
   EXPECT_TRUE(e.attitude_valid);
@@ -1190,7 +1190,7 @@ TEST_F(BadInput, ABackwardClockJumpResetsTheFilters) {
       options, [&](const de::Estimate&, const Truth&) {});
   // run() uses its own time from 0: that is another backward jump (2.5 -> 0).
   EXPECT_EQ(estimator_.clockResets(), 2u);
-  last = estimator_.estimate(2.0);
+  last = estimator_.advanceTo(2.0);
   EXPECT_EQ(last.stage, de::Estimate::Stage::kLanding);
   EXPECT_TRUE(allFinite(last));
 }

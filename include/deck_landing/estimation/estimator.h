@@ -215,8 +215,9 @@ class Estimator {
   /// whose quaternion is not a unit one), so that every rejection shows in one table.
   void countRejection(InputSource source, RejectReason reason) { rejections_.add(source, reason); }
 
-  /// The estimate at `now_s` (the filters are predicted to it). Never NaN.
-  Estimate estimate(double now_s);
+  /// Advances the filters to `now_s` (predicts them; a clock gone backward resets them) and returns
+  /// the estimate there. Not a getter: every call moves the filters' time. Never NaN.
+  Estimate advanceTo(double now_s);
 
   /// Camera models from camera_info; false (and unchanged) when not valid.
   bool setFrontCamera(const geometry::FrontCameraModel& camera);

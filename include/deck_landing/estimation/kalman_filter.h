@@ -67,11 +67,11 @@ class LinearKalmanFilter {
     return updateCorrelated<M>(innovation, h, r, Eigen::Matrix<double, N, M>::Zero(), gate);
   }
 
-  /// As updateWithInnovation, for a measurement noise v correlated with the state's error e =
-  /// x_true
-  /// - x: `cross` = E[e v^T]. Then S = H P H^T + R + H C + C^T H^T, K = (P H^T + C) S^-1, and
-  /// P <- (I - K H) P (I - K H)^T + K R K^T - (I - K H) C K^T - K C^T (I - K H)^T (the Joseph form
-  /// with the cross terms). `gain`, when given, receives K (left unchanged when not accepted).
+  /// As updateWithInnovation, for a measurement noise v correlated with the state's error
+  /// e = x_true - x: `cross` = E[e v^T]. Then S = H P H^T + R + H C + C^T H^T,
+  /// K = (P H^T + C) S^-1, and P <- (I - K H) P (I - K H)^T + K R K^T - (I - K H) C K^T -
+  /// K C^T (I - K H)^T (the Joseph form with the cross terms). `gain`, when given, receives K
+  /// (left unchanged when not accepted).
   template <int M>
   UpdateResult updateCorrelated(const Eigen::Matrix<double, M, 1>& innovation,
                                 const Eigen::Matrix<double, M, N>& h,

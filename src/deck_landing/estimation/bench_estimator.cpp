@@ -59,7 +59,7 @@ int main() {
     imu.specific_force_mps2 = Eigen::Vector3d(0, 0, -9.80665);
     auto start = Clock::now();
     estimator.addImu(imu, t);
-    estimator.estimate(t);
+    estimator.advanceTo(t);
     imu_time += Clock::now() - start;
     if (k % 5 == 0) {
       de::SonarSample sonar;
@@ -99,7 +99,7 @@ int main() {
   print("estimator_imu_step_us", microseconds(imu_time) / kSteps, "LinearKalmanFilter<5> predict",
         microseconds(predict_time) / kSteps, "<= 100 us (200 Hz IMU)");
   // The figures only mean something if the H was being fused.
-  const de::Estimate last = estimator.estimate(0.01 * kSteps);
+  const de::Estimate last = estimator.advanceTo(0.01 * kSteps);
   if (last.stage != de::Estimate::Stage::kLanding || estimator.numericalResets() != 0) {
     std::fprintf(stderr, "bench_estimator: the estimator did not track the H\n");
     return 1;

@@ -761,7 +761,7 @@ bool allFinite(const Estimate& e) {
 }
 }  // namespace
 
-Estimate Estimator::estimate(double now_s) {
+Estimate Estimator::advanceTo(double now_s) {
   Estimate e;
   if (!std::isfinite(now_s)) {
     now_s = have_time_ ? filter_time_s_ : 0.0;

@@ -419,7 +419,7 @@ void EstimatorRos::publishEstimate(double now_s, const ros::Time& stamp) {
   StateEstimate msg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    msg = toMessage(estimator_->estimate(now_s), params_.frame_id);
+    msg = toMessage(estimator_->advanceTo(now_s), params_.frame_id);
   }
   msg.header.stamp = stamp;
   std::string why;

@@ -146,7 +146,7 @@ void fuzzEstimator(Draw& d) {
         break;
       }
     }
-    const est::Estimate e = estimator.estimate(now_s);
+    const est::Estimate e = estimator.advanceTo(now_s);
     require(allFinite(e), "estimator: a non-finite estimate");
   }
 }
