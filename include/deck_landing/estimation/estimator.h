@@ -17,8 +17,8 @@
 // zero or negative or outside the sonar's limits (never wider than the configured ones), a value
 // is physically impossible (a body rate beyond 35 rad/s, a specific force beyond 16 g, an angle
 // outside its range, a detection outside the image), a stamp lies in the future or beyond the
-// horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets the
-// filters. No estimate ever carries a NaN.
+// horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets
+// the filters. No estimate ever carries a NaN.
 //
 // Time: seconds on the caller's clock (sim time under /clock), passed in. ROS-free: Eigen and std.
 #pragma once
@@ -66,9 +66,17 @@ struct EstimatorParams {
   double sonar_min_range_m = 0.02;  ///< used when a sample gives no valid limits [m]
   double sonar_max_range_m = 6.0;   ///< used when a sample gives no valid limits [m]
 
-  /// True when every field (and every nested struct) is valid; otherwise `why` names the field.
+  /// True when every field (and every nested struct) is valid: within its bounds in fieldList(),
+  /// the camera models valid, sonar_max_range_m above sonar_min_range_m; otherwise `why` names
+  /// the field ("kf1.sonar_sigma_m must be finite and positive").
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the estimator's parameters (those of the nested filters under "approach.",
+/// "kf1.", "kf2.", and of the cameras under "front_camera." and "bottom_camera."): its ROS
+/// wrapper loads through it (~kf1/sonar_sigma_m for "kf1.sonar_sigma_m") and rejects any other key,
+/// config/estimator.yaml holds exactly these fields with the struct's defaults (a test checks it).
+params::FieldList fieldList(EstimatorParams& params);
 
 // ---- inputs
 // --------------------------------------------------------------------------------------
@@ -207,8 +215,9 @@ class Estimator {
   /// whose quaternion is not a unit one), so that every rejection shows in one table.
   void countRejection(InputSource source, RejectReason reason) { rejections_.add(source, reason); }
 
-  /// The estimate at `now_s` (the filters are predicted to it). Never NaN.
-  Estimate estimate(double now_s);
+  /// Advances the filters to `now_s` (predicts them; a clock gone backward resets them) and returns
+  /// the estimate there. Not a getter: every call moves the filters' time. Never NaN.
+  Estimate advanceTo(double now_s);
 
   /// Camera models from camera_info; false (and unchanged) when not valid.
   bool setFrontCamera(const geometry::FrontCameraModel& camera);
@@ -260,6 +269,16 @@ class Estimator {
   /// comes from (none when it is KF1's estimate).
   void attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
                   ImuSources* sources = nullptr) const;
+  /// The H detection `s` as KF2's observation (Eqs. 25-27 with the yaw 0, and its covariance from
+  /// the pixel, angle, attitude and height noise), measured `lag_s` before the filters' time;
+  /// false when its rays miss the deck.
+  bool hObservation(const HDetectionSample& s, double lag_s, HObservation* obs) const;
+  /// The estimate's roll, pitch and their validity (KF1's attitude), z_l and the heave (KF1's
+  /// vertical state), at `now_s`.
+  void fillAttitudeAndHeight(double now_s, Estimate* e) const;
+  /// The estimate's yaw and position (KF2 or, before the H, the approach stage) and the approach
+  /// outputs (heading and l), at `now_s`.
+  void fillPositionAndYaw(double now_s, Estimate* e) const;
   bool overDeck(double time_s) const;
   PositionPrior approachPrior() const;
   void checkFinite();

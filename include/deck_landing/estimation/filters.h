@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "deck_landing/estimation/kalman_filter.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace estimation {
@@ -50,8 +51,13 @@ struct ApproachFilterParams {
   double gate_nis = 9.21;       ///< innovation gate on the 2-D point (chi-square 2 dof; 99%: 9.21)
   int reinit_after_gated = 10;  ///< this many gated detections in a row re-initialise the filter
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(ApproachFilterParams& params, const std::string& prefix = "approach.");
 
 class ApproachFilter {
  public:
@@ -126,8 +132,13 @@ struct AttitudeAltitudeParams {
   double floor_offset_m = 0.0;  ///< the floor's depth below the deck's mean surface [m]
   double initial_vertical_speed_sigma_mps = 0.3;  ///< std of w at the first sonar reading [m/s]
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(AttitudeAltitudeParams& params, const std::string& prefix = "kf1.");
 
 class AttitudeAltitudeFilter {
  public:
@@ -204,8 +215,13 @@ struct PositionYawParams {
   double gate_nis = 16.27;
   int reinit_after_gated = 10;  ///< gated H detections in a row that re-initialise
 
+  /// True when every field lies within its bounds (fieldList()); otherwise `why` names it.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The one list of the fields of `params` (their bounds are what isValid() checks), named
+/// "<prefix><field>", the estimator's names by default.
+params::FieldList fieldList(PositionYawParams& params, const std::string& prefix = "kf2.");
 
 /// One H detection turned into the level frame (Eqs. 25-27 with yaw 0).
 struct HObservation {
@@ -303,6 +319,27 @@ class PositionYawFilter {
                                             const Eigen::Matrix<double, 3, 2>& attitude_jacobian);
   /// After a position (re-)initialisation: the new position knows nothing of past attitude errors.
   void forgetPositionCorrelation();
+  /// An H observation as a measurement of the state: z = (x_l, y_l, psi now) with covariance r,
+  /// z = h x (the lag carried back by the velocity), and the yaw chosen of Eq. 24's two branches.
+  struct HMeasurement {
+    Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    Eigen::Matrix<double, 3, 5> h = Eigen::Matrix<double, 3, 5>::Zero();
+    /// d(z)/d(roll, pitch) of the observation's IMU samples.
+    Eigen::Matrix<double, 3, 2> attitude_jacobian = Eigen::Matrix<double, 3, 2>::Zero();
+    double measured_yaw_rad = 0.0;
+  };
+  /// Eqs. 24-25: `obs` in L, with the yaw branch nearest the prediction for the image's time.
+  HMeasurement measurementOf(const HObservation& obs) const;
+  /// The correlated-noise update with `m`, gated at `gate`; on acceptance the cross-covariances
+  /// with the IMU samples' attitude errors follow the state's.
+  UpdateResult fuse(const HObservation& obs, const HMeasurement& m, double gate);
+  /// Books an accepted update into `out` and the filter's bookkeeping.
+  void accept(const UpdateResult& result, bool initialised, double lag_s, HUpdate* out);
+  /// A fix from the measurement alone (ungated): the position forgets, the yaw keeps its estimate.
+  void initialiseFromMeasurement(const HObservation& obs, const HMeasurement& m, HUpdate* out);
+  /// The position and velocity (and their covariance with the yaw) from `prior`.
+  void startFromPrior(const PositionPrior& prior);
 
   PositionYawParams params_;
   LinearKalmanFilter<5> kf_;

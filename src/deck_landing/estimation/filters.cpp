@@ -13,18 +13,7 @@ namespace estimation {
 
 namespace {
 
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
-
-bool positiveFinite(double value) {
-  return std::isfinite(value) && value > 0.0;
-}
-bool nonNegativeFinite(double value) {
-  return std::isfinite(value) && value >= 0.0;
-}
+using params::Bounds;
 
 // The position prior of a fix without any: wide enough that the measurement alone decides.
 constexpr double kUninformedPositionVariance = 1e4;  // [m^2]
@@ -58,18 +47,25 @@ template void discretise<5>(const Eigen::Matrix<double, 5, 5>&, const Eigen::Mat
                             double, Eigen::Matrix<double, 5, 5>*, Eigen::Matrix<double, 5, 5>*);
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(ApproachFilterParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  return {
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "white acceleration of the ground point beyond the IMU's"),
+      params::real(prefix + "initial_velocity_sigma_mps", p.initial_velocity_sigma_mps, "m/s",
+                   positive, "velocity std at the first sighting"),
+      params::real(prefix + "lost_timeout_s", p.lost_timeout_s, "s", positive,
+                   "no accepted LED detection for this long: not valid"),
+      params::real(prefix + "gate_nis", p.gate_nis, "-", positive,
+                   "innovation gate, chi-square 2 dof"),
+      params::integer(prefix + "reinit_after_gated", p.reinit_after_gated, "-", Bounds::atLeast(1),
+                      "gated detections in a row that restart the filter"),
+  };
+}
+
 bool ApproachFilterParams::isValid(std::string* why) const {
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "approach.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(initial_velocity_sigma_mps))
-    return fail(why, "approach.initial_velocity_sigma_mps must be finite and positive");
-  if (!positiveFinite(lost_timeout_s))
-    return fail(why, "approach.lost_timeout_s must be finite and positive");
-  if (!positiveFinite(gate_nis))
-    return fail(why, "approach.gate_nis must be finite and positive");
-  if (reinit_after_gated < 1)
-    return fail(why, "approach.reinit_after_gated must be at least 1");
-  return true;
+  ApproachFilterParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 ApproachFilter::ApproachFilter(const ApproachFilterParams& params) : params_(params) {
@@ -158,38 +154,46 @@ bool ApproachFilter::valid(double time_s) const {
 }
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(AttitudeAltitudeParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      params::real(prefix + "attitude_sigma_rad", p.attitude_sigma_rad, "rad", positive,
+                   "IMU roll/pitch noise"),
+      params::real(prefix + "gyro_sigma_radps", p.gyro_sigma_radps, "rad/s/sqrt(Hz)", positive,
+                   "gyro noise, drives the attitude prediction"),
+      params::real(prefix + "attitude_rate_sigma_radps", p.attitude_rate_sigma_radps,
+                   "rad/s/sqrt(Hz)", positive, "attitude random walk without gyro rates"),
+      params::real(prefix + "sonar_sigma_m", p.sonar_sigma_m, "m", positive, "sonar noise"),
+      params::real(prefix + "sonar_gate_nis", p.sonar_gate_nis, "-", positive,
+                   "sonar innovation gate, chi-square 1 dof"),
+      params::integer(prefix + "sonar_reinit_after_gated", p.sonar_reinit_after_gated, "-",
+                      Bounds::atLeast(1), "gated readings in a row that mean a new surface"),
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "noise of the IMU's vertical acceleration"),
+      params::real(prefix + "acceleration_sigma_no_imu_mps2", p.acceleration_sigma_no_imu_mps2,
+                   "m/s^2/sqrt(Hz)", positive,
+                   "the drone's vertical acceleration without an accelerometer"),
+      params::real(prefix + "accel_bias_sigma_mps2", p.accel_bias_sigma_mps2, "m/s^2", non_negative,
+                   "accelerometer bias std at start"),
+      params::real(prefix + "accel_bias_walk_mps2", p.accel_bias_walk_mps2, "m/s^2/sqrt(s)",
+                   non_negative, "random walk of that bias"),
+      params::real(prefix + "heave_sigma_m", p.heave_sigma_m, "m", non_negative,
+                   "steady-state std of the deck heave (0: no heave)"),
+      params::real(prefix + "heave_period_s", p.heave_period_s, "s", positive,
+                   "natural period of the heave model"),
+      params::real(prefix + "heave_damping", p.heave_damping, "-", positive,
+                   "damping ratio of the heave model"),
+      params::real(prefix + "floor_offset_m", p.floor_offset_m, "m", Bounds::finite(),
+                   "the floor's depth below the deck's mean surface"),
+      params::real(prefix + "initial_vertical_speed_sigma_mps", p.initial_vertical_speed_sigma_mps,
+                   "m/s", positive, "climb rate std at the first sonar reading"),
+  };
+}
+
 bool AttitudeAltitudeParams::isValid(std::string* why) const {
-  if (!positiveFinite(attitude_sigma_rad))
-    return fail(why, "kf1.attitude_sigma_rad must be finite and positive");
-  if (!positiveFinite(gyro_sigma_radps))
-    return fail(why, "kf1.gyro_sigma_radps must be finite and positive");
-  if (!positiveFinite(attitude_rate_sigma_radps))
-    return fail(why, "kf1.attitude_rate_sigma_radps must be finite and positive");
-  if (!positiveFinite(sonar_sigma_m))
-    return fail(why, "kf1.sonar_sigma_m must be finite and positive");
-  if (!positiveFinite(sonar_gate_nis))
-    return fail(why, "kf1.sonar_gate_nis must be finite and positive");
-  if (sonar_reinit_after_gated < 1)
-    return fail(why, "kf1.sonar_reinit_after_gated must be >= 1");
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "kf1.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(acceleration_sigma_no_imu_mps2))
-    return fail(why, "kf1.acceleration_sigma_no_imu_mps2 must be finite and positive");
-  if (!nonNegativeFinite(accel_bias_sigma_mps2))
-    return fail(why, "kf1.accel_bias_sigma_mps2 must be finite and non-negative");
-  if (!nonNegativeFinite(accel_bias_walk_mps2))
-    return fail(why, "kf1.accel_bias_walk_mps2 must be finite and non-negative");
-  if (!nonNegativeFinite(heave_sigma_m))
-    return fail(why, "kf1.heave_sigma_m must be finite and non-negative");
-  if (!positiveFinite(heave_period_s))
-    return fail(why, "kf1.heave_period_s must be finite and positive");
-  if (!positiveFinite(heave_damping))
-    return fail(why, "kf1.heave_damping must be finite and positive");
-  if (!std::isfinite(floor_offset_m))
-    return fail(why, "kf1.floor_offset_m must be finite");
-  if (!positiveFinite(initial_vertical_speed_sigma_mps))
-    return fail(why, "kf1.initial_vertical_speed_sigma_mps must be finite and positive");
-  return true;
+  AttitudeAltitudeParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 AttitudeAltitudeFilter::AttitudeAltitudeFilter(const AttitudeAltitudeParams& params)
@@ -359,24 +363,31 @@ double AttitudeAltitudeFilter::heightAboveDeckRate() const {
 }
 
 // ------------------------------------------------------------------------------------------------
+params::FieldList fieldList(PositionYawParams& p, const std::string& prefix) {
+  const Bounds positive = Bounds::positive();
+  return {
+      params::real(prefix + "acceleration_sigma_mps2", p.acceleration_sigma_mps2, "m/s^2/sqrt(Hz)",
+                   positive, "relative acceleration beyond the IMU's"),
+      params::real(prefix + "acceleration_sigma_no_imu_mps2", p.acceleration_sigma_no_imu_mps2,
+                   "m/s^2/sqrt(Hz)", positive, "the same without the IMU's acceleration"),
+      params::real(prefix + "yaw_walk_rad2_per_s", p.yaw_walk_rad2_per_s, "rad^2/s", positive,
+                   "yaw random walk: the IMU's drift"),
+      params::real(prefix + "initial_velocity_sigma_mps", p.initial_velocity_sigma_mps, "m/s",
+                   positive, "velocity std at a fix without a prior"),
+      params::real(prefix + "initial_yaw_sigma_rad", p.initial_yaw_sigma_rad, "rad", positive,
+                   "std of the IMU's yaw prior before the first H"),
+      params::real(prefix + "lost_timeout_s", p.lost_timeout_s, "s", positive,
+                   "without an accepted H for this long: position lost"),
+      params::real(prefix + "gate_nis", p.gate_nis, "-", positive,
+                   "innovation gate, chi-square 3 dof"),
+      params::integer(prefix + "reinit_after_gated", p.reinit_after_gated, "-", Bounds::atLeast(1),
+                      "gated H in a row that re-initialise the position"),
+  };
+}
+
 bool PositionYawParams::isValid(std::string* why) const {
-  if (!positiveFinite(acceleration_sigma_mps2))
-    return fail(why, "kf2.acceleration_sigma_mps2 must be finite and positive");
-  if (!positiveFinite(acceleration_sigma_no_imu_mps2))
-    return fail(why, "kf2.acceleration_sigma_no_imu_mps2 must be finite and positive");
-  if (!positiveFinite(yaw_walk_rad2_per_s))
-    return fail(why, "kf2.yaw_walk_rad2_per_s must be finite and positive");
-  if (!positiveFinite(initial_velocity_sigma_mps))
-    return fail(why, "kf2.initial_velocity_sigma_mps must be finite and positive");
-  if (!positiveFinite(initial_yaw_sigma_rad))
-    return fail(why, "kf2.initial_yaw_sigma_rad must be finite and positive");
-  if (!positiveFinite(lost_timeout_s))
-    return fail(why, "kf2.lost_timeout_s must be finite and positive");
-  if (!positiveFinite(gate_nis))
-    return fail(why, "kf2.gate_nis must be finite and positive");
-  if (reinit_after_gated < 1)
-    return fail(why, "kf2.reinit_after_gated must be at least 1");
-  return true;
+  PositionYawParams copy = *this;
+  return params::checkFields(fieldList(copy), why);
 }
 
 PositionYawFilter::PositionYawFilter(const PositionYawParams& params) : params_(params) {
@@ -480,16 +491,15 @@ void PositionYawFilter::predict(double time_s, double yaw_change_rad,
   time_s_ = std::max(time_s_, time_s);
 }
 
-PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
-                                                     const PositionPrior* prior) {
-  HUpdate out;
+PositionYawFilter::HMeasurement PositionYawFilter::measurementOf(const HObservation& obs) const {
+  HMeasurement m;
   // Eq. 24, psi = gamma + delta, here with the exact axis angle in the level frame: psi = delta -
   // alpha (a level drone has alpha = -gamma). The H is symmetric: take the branch nearest the
   // yaw predicted for the time of the image.
   const double predicted_then = kf_.state()(kYaw) - obs.yaw_change_since_rad;
   const double raw = obs.pad_set_angle_rad - obs.axis_angle_level_rad;
   const double yaw_then = predicted_then + geometry::wrapHalfTurn(raw - predicted_then);
-  out.measured_yaw_rad = geometry::wrapAngle(yaw_then);
+  m.measured_yaw_rad = geometry::wrapAngle(yaw_then);
 
   // Eq. 25 in the horizontal: the point in L is R_z(psi) times the point in the level frame.
   const Eigen::Matrix2d rot = yawRotation(yaw_then);
@@ -499,98 +509,111 @@ PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
   jacobian.topLeftCorner<2, 2>() = rot;
   jacobian.topRightCorner<2, 1>() = -d_rot * obs.point_level_m;
   jacobian(2, 2) = -1.0;
-  const Eigen::Matrix3d r = jacobian * obs.covariance * jacobian.transpose();
-  Eigen::Vector3d z;
-  z.head<2>() = rot * obs.point_level_m;
-  z(2) = yaw_then + obs.yaw_change_since_rad;  // the yaw now
+  // noalias(): evaluated as a new matrix is; an aliased assignment sums in another order (1 ulp).
+  m.r.noalias() = jacobian * obs.covariance * jacobian.transpose();
+  m.z.head<2>() = rot * obs.point_level_m;
+  m.z(2) = yaw_then + obs.yaw_change_since_rad;  // the yaw now
 
   // Lag: x(t - lag) = x - vx lag; the yaw is carried to now by the IMU's increment.
-  Eigen::Matrix<double, 3, 5> h = Eigen::Matrix<double, 3, 5>::Zero();
-  h(0, kX) = h(1, kY) = h(2, kYaw) = 1.0;
-  h(0, kVx) = h(1, kVy) = -obs.lag_s;
-  const auto innovation = [&] {
-    Eigen::Vector3d y = z - h * kf_.state();
-    y(2) = geometry::wrapAngle(y(2));
-    return y;
-  };
+  m.h.setZero();
+  m.h(0, kX) = m.h(1, kY) = m.h(2, kYaw) = 1.0;
+  m.h(0, kVx) = m.h(1, kVy) = -obs.lag_s;
   // The measurement's attitude error, shared with the acceleration KF2 integrated since then.
-  const Eigen::Matrix<double, 3, 2> attitude_jacobian = jacobian * obs.attitude_jacobian;
-  const auto fuse = [&](double gate) {
-    Eigen::Matrix<double, 5, 3> cross = Eigen::Matrix<double, 5, 3>::Zero();
-    std::vector<std::pair<ImuAttitude*, double>> used;
-    for (int i = 0; i < obs.attitude_sample_count && i < 2; ++i) {
-      for (ImuAttitude& sample : imu_attitudes_) {
-        if (std::fabs(sample.stamp_s - obs.attitude_stamps_s[i]) < 1e-9) {
-          cross += obs.attitude_weights[i] * sample.cross * attitude_jacobian.transpose();
-          used.emplace_back(&sample, obs.attitude_weights[i]);
-          break;
-        }
+  m.attitude_jacobian = jacobian * obs.attitude_jacobian;
+  return m;
+}
+
+UpdateResult PositionYawFilter::fuse(const HObservation& obs, const HMeasurement& m, double gate) {
+  Eigen::Matrix<double, 5, 3> cross = Eigen::Matrix<double, 5, 3>::Zero();
+  std::vector<std::pair<ImuAttitude*, double>> used;
+  for (int i = 0; i < obs.attitude_sample_count && i < 2; ++i) {
+    for (ImuAttitude& sample : imu_attitudes_) {
+      if (std::fabs(sample.stamp_s - obs.attitude_stamps_s[i]) < 1e-9) {
+        cross += obs.attitude_weights[i] * sample.cross * m.attitude_jacobian.transpose();
+        used.emplace_back(&sample, obs.attitude_weights[i]);
+        break;
       }
     }
-    Eigen::Matrix<double, 5, 3> k;
-    const UpdateResult result = kf_.updateCorrelated<3>(innovation(), h, r, cross, gate, &k);
-    if (result.accepted) {
-      // e <- (I - K H) e - K v: the cross-covariances with each sample's attitude error follow.
-      const Covariance i_kh = Covariance::Identity() - k * h;
-      for (ImuAttitude& sample : imu_attitudes_)
-        sample.cross = i_kh * sample.cross;
-      for (const auto& entry : used)
-        entry.first->cross -= k * attitude_jacobian * (entry.second * entry.first->covariance);
-    }
-    return result;
-  };
-  const auto accept = [&](const UpdateResult& result, bool initialised) {
-    out.accepted = true;
-    out.initialised = initialised;
-    out.nis = result.nis;
-    position_initialised_ = yaw_fixed_ = true;
-    gated_in_a_row_ = 0;
-    last_accepted_s_ = std::max(last_accepted_s_, time_s_ - obs.lag_s);
-    kf_.mutableState()(kYaw) = geometry::wrapAngle(kf_.state()(kYaw));
-  };
-  // A fix from the measurement alone: the position block forgets, the yaw keeps its estimate.
-  const auto initialiseFromMeasurement = [&] {
-    State x = kf_.state();
-    Covariance p = kf_.covariance();
-    x.head<4>().setZero();
-    p.topRows<4>().setZero();
-    p.leftCols<4>().setZero();
-    p(kX, kX) = p(kY, kY) = kUninformedPositionVariance;
-    p(kVx, kVx) = p(kVy, kVy) =
-        params_.initial_velocity_sigma_mps * params_.initial_velocity_sigma_mps;
-    kf_.reset(x, p);
-    forgetPositionCorrelation();
-    accept(fuse(INFINITY), true);
-  };
+  }
+  Eigen::Vector3d innovation = m.z - m.h * kf_.state();
+  innovation(2) = geometry::wrapAngle(innovation(2));
+  Eigen::Matrix<double, 5, 3> k;
+  const UpdateResult result = kf_.updateCorrelated<3>(innovation, m.h, m.r, cross, gate, &k);
+  if (result.accepted) {
+    // e <- (I - K H) e - K v: the cross-covariances with each sample's attitude error follow.
+    const Covariance i_kh = Covariance::Identity() - k * m.h;
+    for (ImuAttitude& sample : imu_attitudes_)
+      sample.cross = i_kh * sample.cross;
+    for (const auto& entry : used)
+      entry.first->cross -= k * m.attitude_jacobian * (entry.second * entry.first->covariance);
+  }
+  return result;
+}
 
+void PositionYawFilter::accept(const UpdateResult& result, bool initialised, double lag_s,
+                               HUpdate* out) {
+  out->accepted = true;
+  out->initialised = initialised;
+  out->nis = result.nis;
+  position_initialised_ = yaw_fixed_ = true;
+  gated_in_a_row_ = 0;
+  last_accepted_s_ = std::max(last_accepted_s_, time_s_ - lag_s);
+  kf_.mutableState()(kYaw) = geometry::wrapAngle(kf_.state()(kYaw));
+}
+
+void PositionYawFilter::initialiseFromMeasurement(const HObservation& obs, const HMeasurement& m,
+                                                  HUpdate* out) {
+  // The position block forgets, the yaw keeps its estimate.
+  State x = kf_.state();
+  Covariance p = kf_.covariance();
+  x.head<4>().setZero();
+  p.topRows<4>().setZero();
+  p.leftCols<4>().setZero();
+  p(kX, kX) = p(kY, kY) = kUninformedPositionVariance;
+  p(kVx, kVx) = p(kVy, kVy) =
+      params_.initial_velocity_sigma_mps * params_.initial_velocity_sigma_mps;
+  kf_.reset(x, p);
+  forgetPositionCorrelation();
+  accept(fuse(obs, m, INFINITY), true, obs.lag_s, out);
+}
+
+void PositionYawFilter::startFromPrior(const PositionPrior& prior) {
+  State x = kf_.state();
+  Covariance p = kf_.covariance();
+  x.head<4>() << prior.position_m, prior.velocity_mps;
+  p.topRows<4>().setZero();
+  p.leftCols<4>().setZero();
+  p.topLeftCorner<4, 4>() = prior.covariance;
+  p.block<4, 1>(0, kYaw) = prior.yaw_covariance;
+  p.block<1, 4>(kYaw, 0) = prior.yaw_covariance.transpose();
+  kf_.reset(x, p);
+  forgetPositionCorrelation();
+}
+
+PositionYawFilter::HUpdate PositionYawFilter::update(const HObservation& obs,
+                                                     const PositionPrior* prior) {
+  HUpdate out;
+  const HMeasurement m = measurementOf(obs);
+  out.measured_yaw_rad = m.measured_yaw_rad;
   if (!positionValid(time_s_)) {
     if (prior) {
-      State x = kf_.state();
-      Covariance p = kf_.covariance();
-      x.head<4>() << prior->position_m, prior->velocity_mps;
-      p.topRows<4>().setZero();
-      p.leftCols<4>().setZero();
-      p.topLeftCorner<4, 4>() = prior->covariance;
-      p.block<4, 1>(0, kYaw) = prior->yaw_covariance;
-      p.block<1, 4>(kYaw, 0) = prior->yaw_covariance.transpose();
-      kf_.reset(x, p);
-      forgetPositionCorrelation();
-      const UpdateResult result = fuse(params_.gate_nis);
+      startFromPrior(*prior);
+      const UpdateResult result = fuse(obs, m, params_.gate_nis);
       if (result.accepted) {
-        accept(result, true);
+        accept(result, true, obs.lag_s, &out);
         return out;
       }
     }
-    initialiseFromMeasurement();
+    initialiseFromMeasurement(obs, m, &out);
     return out;
   }
-  const UpdateResult result = fuse(params_.gate_nis);
+  const UpdateResult result = fuse(obs, m, params_.gate_nis);
   out.nis = result.nis;
   if (result.accepted) {
-    accept(result, false);
+    accept(result, false, obs.lag_s, &out);
   } else if (++gated_in_a_row_ >= params_.reinit_after_gated) {
     // Many H in a row that the filter cannot explain: trust the detector again.
-    initialiseFromMeasurement();
+    initialiseFromMeasurement(obs, m, &out);
   }
   return out;
 }
