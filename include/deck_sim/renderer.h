@@ -119,7 +119,10 @@ class SceneTextures {
   /// bgr8, the plate seen from above: the pad the renderer draws as polygons, as a texture (a
   /// reference picture, and bench_sim's baseline warp).
   const cv::Mat& pad() const { return pad_; }
-  const cv::Mat& floor() const { return floor_; }  ///< bgr8
+  /// The floor's brightness (CV_8UC1); its colour in bgr8 is this plus floorTint() per channel.
+  const cv::Mat& floor() const { return floor_; }
+  /// What the floor adds to its brightness in each channel (b, g, r) [grey levels, >= 0].
+  const cv::Scalar& floorTint() const { return floor_tint_; }
   /// Texture pixel (column, row, 1) -> floor point (x_N, y_N, 1) [m].
   const Eigen::Matrix3d& floorTextureToPlane() const { return floor_to_plane_; }
 
@@ -127,6 +130,7 @@ class SceneTextures {
   SceneParams params_;
   cv::Mat pad_;
   cv::Mat floor_;
+  cv::Scalar floor_tint_;
   Eigen::Matrix3d floor_to_plane_;
 };
 
@@ -155,6 +159,10 @@ class CameraRenderer {
  private:
   /// The floor, everywhere but inside `covered` (which the deck overwrites; empty for nowhere).
   void drawFloor(const CameraView& view, const cv::Rect& covered, cv::Mat* out);
+  /// The floor through `texture_to_reduced` (texture pixel -> reduced frame pixel) into `band` of
+  /// `out`, upsampled from the reduced pixels of `region` (which holds `band`).
+  void drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced, const cv::Rect& region,
+                       const cv::Rect& band, cv::Mat* out);
   /// An axis-aligned rectangle of pixels that drawPlanarQuad (or drawPad, for the plate) certainly
   /// overwrites for that quad (empty when none is found, or the quad crosses the near plane or
   /// faces away).
@@ -185,8 +193,8 @@ class CameraRenderer {
 
   std::shared_ptr<const SceneTextures> textures_;
   int width_px_, height_px_;
-  cv::Mat floor_half_;  // the floor at half resolution, upsampled into the frame
-  cv::Mat scratch_;     // the floor's upsampled bands
+  cv::Mat floor_reduced_;  // the floor's brightness at a quarter of the resolution
+  cv::Mat scratch_;        // its upsampled bands (CV_8UC1)
   struct PadShape {
     std::vector<Eigen::Vector2d> corners_m;  // in the pad's frame [m]
     cv::Scalar colour;

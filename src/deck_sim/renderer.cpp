@@ -41,6 +41,11 @@ const cv::Scalar kRimColour(170, 170, 170);    // its rim
 const cv::Scalar kHColour(28, 28, 28);         // the black H
 constexpr int kDiscSides = 24;                 // an LED's disc as a polygon
 const cv::Vec3d kLedGlow(50.0, 50.0, 255.0);
+constexpr int kFloorGrey = 123;     // the lab floor's tiles
+constexpr int kTileLineGrey = 100;  // and the lines between them
+// The floor is drawn at a quarter of the frame's resolution and upsampled (it has no detail a
+// detector needs, and its warp is what a frame costs most).
+constexpr int kFloorScale = 4;
 
 cv::Matx33d toCv(const Eigen::Matrix3d& m) {
   cv::Matx33d out;
@@ -65,18 +70,17 @@ void clipNear(const std::vector<Eigen::Vector3d>& polygon, std::vector<Eigen::Ve
   }
 }
 
-// Grey (equal in the three channels) Gaussian grain of `std_dev` grey levels, smooth over
-// `cell_px`.
+// Grey Gaussian grain of `std_dev` grey levels, smooth over `cell_px` (CV_8UC1 of `size`; one
+// channel, as the textures' grain is the same in the three).
 cv::Mat greyGrain(cv::RNG* rng, const cv::Size& size, int cell_px, double std_dev) {
-  cv::Mat small(size.height / cell_px + 2, size.width / cell_px + 2, CV_8UC1), grey, bgr;
+  cv::Mat small(size.height / cell_px + 2, size.width / cell_px + 2, CV_8UC1), grey;
   rng->fill(small, cv::RNG::NORMAL, cv::Scalar(0), cv::Scalar(std_dev));
   if (cell_px > 1) {
     cv::resize(small, grey, size, 0, 0, cv::INTER_CUBIC);
   } else {
     grey = small(cv::Rect(0, 0, size.width, size.height));
   }
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
+  return grey;
 }
 
 // The span [*left, *right] of row y (any real y) inside the convex polygon; false if the row misses
@@ -225,7 +229,9 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   const int side = std::max(8, static_cast<int>(std::lround(pad.plate_size_m * ppm)));
   cv::Mat plate(side, side, CV_8UC3);
   plate.setTo(kPlateColour);
-  cv::subtract(plate, greyGrain(&grain, plate.size(), 8, 4.0), plate);
+  cv::Mat plate_grain;
+  cv::cvtColor(greyGrain(&grain, plate.size(), 8, 4.0), plate_grain, cv::COLOR_GRAY2BGR);
+  cv::subtract(plate, plate_grain, plate);
   cv::rectangle(plate, cv::Rect(0, 0, side, side), kRimColour, 2);  // the plate's rim
   const double c = 0.5 * (side - 1);
   auto toTexture = [&](const Eigen::Vector2d& p) {
@@ -244,27 +250,31 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   }
   pad_ = plate;
 
-  // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves.
+  // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves. Its detail is
+  // grey, so the texture is one channel of brightness and the frame gets the colour by adding
+  // floorTint() to each channel: a third of the texture reads, and a grey upsampling.
   const double fppm = params_.floor_texture_pixels_per_m;
   const int fside = std::max(8, static_cast<int>(std::lround(params_.floor_extent_m * fppm)));
-  floor_.create(fside, fside, CV_8UC3);
-  const cv::Mat blotch = greyGrain(&grain, floor_.size(), 16, 10.0);
-  const cv::Mat fine = greyGrain(&grain, floor_.size(), 1, 5.0);
+  floor_.create(fside, fside, CV_8UC1);
+  cv::Mat blotch = greyGrain(&grain, floor_.size(), 16, 10.0);
+  cv::Mat fine = greyGrain(&grain, floor_.size(), 1, 5.0);
   if (params_.background == Background::kFloor) {
-    floor_.setTo(cv::Scalar(118, 124, 128));
+    floor_.setTo(cv::Scalar(kFloorGrey));
+    floor_tint_ = cv::Scalar::all(0);
     const int tile = std::max(2, static_cast<int>(std::lround(0.5 * fppm)));
     for (int k = 0; k < fside; k += tile) {
-      cv::line(floor_, cv::Point(k, 0), cv::Point(k, fside - 1), cv::Scalar(96, 100, 104), 1);
-      cv::line(floor_, cv::Point(0, k), cv::Point(fside - 1, k), cv::Scalar(96, 100, 104), 1);
+      cv::line(floor_, cv::Point(k, 0), cv::Point(k, fside - 1), cv::Scalar(kTileLineGrey), 1);
+      cv::line(floor_, cv::Point(0, k), cv::Point(fside - 1, k), cv::Scalar(kTileLineGrey), 1);
     }
   } else {
-    floor_.setTo(cv::Scalar(112, 74, 28));
-    cv::Mat waves(fside, fside, CV_8UC3);
+    // The sea's blue (112, 74, 28) as its red channel's grey plus a tint on blue and green.
+    floor_.setTo(cv::Scalar(28));
+    floor_tint_ = cv::Scalar(112 - 28, 74 - 28, 0);
+    cv::Mat waves(fside, fside, CV_8UC1);
     for (int r = 0; r < fside; ++r) {
       for (int col = 0; col < fside; ++col) {
         const double s = 12.0 * std::sin(0.11 * col + 0.05 * r) * std::sin(0.07 * r - 0.02 * col);
-        const int v = static_cast<int>(std::lround(std::max(0.0, s)));
-        waves.at<cv::Vec3b>(r, col) = cv::Vec3b(v, v, v);
+        waves.at<uchar>(r, col) = static_cast<uchar>(std::lround(std::max(0.0, s)));
       }
     }
     cv::add(floor_, waves, floor_);
@@ -309,8 +319,9 @@ CameraRenderer::CameraRenderer(std::shared_ptr<const SceneTextures> textures, in
     }
     pad_shapes_.push_back(disc);
   }
-  floor_half_.create((height_px_ + 1) / 2, (width_px_ + 1) / 2, CV_8UC3);
-  scratch_.create(height_px_, width_px_, CV_8UC3);
+  floor_reduced_.create((height_px_ + kFloorScale - 1) / kFloorScale,
+                        (width_px_ + kFloorScale - 1) / kFloorScale, CV_8UC1);
+  scratch_.create(height_px_, width_px_, CV_8UC1);
 }
 
 bool CameraRenderer::project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
@@ -331,27 +342,25 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
   plane_to_camera.col(0) = n_in_camera.linear().col(0);
   plane_to_camera.col(1) = n_in_camera.linear().col(1);
   plane_to_camera.col(2) = z_f * n_in_camera.linear().col(2) + n_in_camera.translation();
-  // Rendered at half resolution (the floor has no fine detail a detector needs): a half-size
-  // pixel (x, y) is full-size pixel (2x + 0.5, 2y + 0.5), cv::resize's convention.
-  Eigen::Matrix3d half;
-  half << 0.5, 0.0, -0.25, 0.0, 0.5, -0.25, 0.0, 0.0, 1.0;
+  // A reduced pixel (x, y) is full-size pixel (s_x x + (s_x - 1) / 2, s_y y + (s_y - 1) / 2)
+  // for scales s (cv::resize's convention): kFloorScale in a frame of sides divisible by it.
+  const double sx = static_cast<double>(out->cols) / floor_reduced_.cols;
+  const double sy = static_cast<double>(out->rows) / floor_reduced_.rows;
+  Eigen::Matrix3d reduce;
+  reduce << 1.0 / sx, 0.0, -(sx - 1.0) / (2.0 * sx), 0.0, 1.0 / sy, -(sy - 1.0) / (2.0 * sy), 0.0,
+      0.0, 1.0;
   const Eigen::Matrix3d h =
-      half * view.intrinsics * plane_to_camera * textures_->floorTextureToPlane();
-  const cv::Scalar far_floor = textures_->params().background == Background::kFloor
-                                   ? cv::Scalar(110, 116, 120)
-                                   : cv::Scalar(112, 74, 28);
+      reduce * view.intrinsics * plane_to_camera * textures_->floorTextureToPlane();
   const cv::Rect frame(0, 0, out->cols, out->rows);
-  const bool even = out->cols % 2 == 0 && out->rows % 2 == 0;
-  if (covered.empty() || !even) {
-    cv::warpPerspective(textures_->floor(), floor_half_, toCv(h), floor_half_.size(),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
-    cv::resize(floor_half_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+  const bool aligned = out->cols % kFloorScale == 0 && out->rows % kFloorScale == 0;
+  if (covered.empty() || !aligned) {
+    drawFloorRegion(h, frame, frame, out);
     return;
   }
   // Only around `covered`, which the plate overwrites: the four bands of the frame outside it.
-  // Each is upsampled from a half-size region one half pixel larger on every side and aligned to
-  // even full-size pixels, so that every pixel of the band gets the same two half-size neighbours,
-  // and the same weights, as in the upsampling of a whole frame.
+  // Each is upsampled from a reduced region one reduced pixel larger on every side and aligned to
+  // the scale, so that every pixel of the band gets the same reduced neighbours, and the same
+  // weights, as in the upsampling of a whole frame.
   const cv::Rect bands[] = {
       cv::Rect(0, 0, frame.width, covered.y),
       cv::Rect(0, covered.br().y, frame.width, frame.height - covered.br().y),
@@ -360,21 +369,39 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
   for (const cv::Rect& band : bands) {
     if (band.empty())
       continue;
-    const int x0 = std::max(0, (band.x - 2) & ~1), y0 = std::max(0, (band.y - 2) & ~1);
-    const int x1 = std::min(frame.width, (band.br().x + 3) & ~1);
-    const int y1 = std::min(frame.height, (band.br().y + 3) & ~1);
-    const cv::Rect full(x0, y0, x1 - x0, y1 - y0);
-    const cv::Rect half_roi(x0 / 2, y0 / 2, full.width / 2, full.height / 2);
-    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-    shift(0, 2) = -half_roi.x;
-    shift(1, 2) = -half_roi.y;
-    cv::Mat half_band = floor_half_(half_roi);
-    cv::warpPerspective(textures_->floor(), half_band, toCv(shift * h), half_roi.size(),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
-    cv::Mat upsampled = scratch_(cv::Rect(0, 0, full.width, full.height));
-    cv::resize(half_band, upsampled, full.size(), 0, 0, cv::INTER_LINEAR);
-    upsampled(band - full.tl()).copyTo((*out)(band));
+    const int x0 = std::max(0, (band.x / kFloorScale - 1) * kFloorScale);
+    const int y0 = std::max(0, (band.y / kFloorScale - 1) * kFloorScale);
+    const int x1 = std::min(frame.width, ((band.br().x + kFloorScale - 1) / kFloorScale + 1) *
+                                             kFloorScale);
+    const int y1 = std::min(frame.height, ((band.br().y + kFloorScale - 1) / kFloorScale + 1) *
+                                              kFloorScale);
+    drawFloorRegion(h, cv::Rect(x0, y0, x1 - x0, y1 - y0), band, out);
   }
+}
+
+void CameraRenderer::drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced,
+                                     const cv::Rect& region, const cv::Rect& band, cv::Mat* out) {
+  // The reduced pixels of `region` (aligned to the scale, or the whole frame), warped grey, then
+  // upsampled grey and coloured into `band`.
+  const cv::Rect reduced_roi(region.x / kFloorScale, region.y / kFloorScale,
+                             (region.width + kFloorScale - 1) / kFloorScale,
+                             (region.height + kFloorScale - 1) / kFloorScale);
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = -reduced_roi.x;
+  shift(1, 2) = -reduced_roi.y;
+  const bool sea = textures_->params().background == Background::kSea;
+  // Beyond the textured square: the far floor's (or sea's) brightness.
+  const cv::Scalar far_floor(sea ? 28 : kFloorGrey - 8);
+  cv::Mat reduced = floor_reduced_(reduced_roi);
+  cv::warpPerspective(textures_->floor(), reduced, toCv(shift * texture_to_reduced),
+                      reduced_roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+  cv::Mat upsampled = scratch_(cv::Rect(0, 0, region.width, region.height));
+  cv::resize(reduced, upsampled, region.size(), 0, 0, cv::INTER_LINEAR);
+  cv::Mat target = (*out)(band);
+  cv::cvtColor(upsampled(band - region.tl()), target, cv::COLOR_GRAY2BGR);
+  const cv::Scalar& tint = textures_->floorTint();
+  if (tint != cv::Scalar::all(0))
+    cv::add(target, tint, target);
 }
 
 cv::Rect CameraRenderer::coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
