@@ -174,13 +174,20 @@ class CameraRenderer {
                       const Eigen::Vector2d& half_size_m, const cv::Scalar& colour, cv::Mat* out);
   /// The polygon `shape_m` on the plane of `plane_pose` (its (x, y) [m], or pad points, x along
   /// the H's bars, when `pad_points`), cut at the near plane, filled anti-aliased.
-  void fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                       const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
-                       const cv::Scalar& colour, cv::Mat* out);
+  /// Returns the pixels it may have changed (empty for none).
+  cv::Rect fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                           const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
+                           const cv::Scalar& colour, cv::Mat* out);
   /// The plate, its rim, the H and the LEDs' unlit discs, as polygons.
   void drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose, cv::Mat* out);
-  void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
-                const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
+  /// Returns the pixels it changed (empty for none).
+  cv::Rect drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
+                    const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
+  /// blur_rois_ for the frame just drawn: what is within the blur's reach of a pixel that is
+  /// not flat (the floor aside, blurred at its own resolution); blur_everywhere_ when unknown.
+  void collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                          bool pad_visible, const cv::Rect& distractor_glows,
+                          const cv::Rect& led_glows);
   void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
   /// The scene's pixels (floor, deck, pad, lights) seen through `view`'s pinhole into `out`.
   void drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -200,6 +207,14 @@ class CameraRenderer {
     cv::Scalar colour;
   };
   std::vector<PadShape> pad_shapes_;      // plate, plate inside its rim, H, LED discs
+  std::vector<cv::Rect> pad_boxes_;       // the pixels each pad shape changed in the last frame
+  // The blur of the frame being drawn: its radius [px] when only the regions drawScene collects
+  // need it (0: everywhere or nowhere), the sigma the floor gets at its own resolution [px].
+  int blur_radius_px_ = 0;
+  double floor_blur_sigma_px_ = 0.0;
+  std::vector<cv::Rect> blur_rois_;
+  bool blur_everywhere_ = true;
+  cv::Mat sharp_;  // the frame before its blur
   std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
   std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);

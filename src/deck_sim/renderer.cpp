@@ -46,6 +46,8 @@ constexpr int kTileLineGrey = 100;  // and the lines between them
 // The floor is drawn at a quarter of the frame's resolution and upsampled (it has no detail a
 // detector needs, and its warp is what a frame costs most).
 constexpr int kFloorScale = 4;
+// Indices into the pad's shapes (CameraRenderer's constructor draws them in this order).
+constexpr size_t kPlateRimShape = 0, kHShape = 2;
 
 cv::Matx33d toCv(const Eigen::Matrix3d& m) {
   cv::Matx33d out;
@@ -395,6 +397,13 @@ void CameraRenderer::drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced,
   cv::Mat reduced = floor_reduced_(reduced_roi);
   cv::warpPerspective(textures_->floor(), reduced, toCv(shift * texture_to_reduced),
                       reduced_roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+  // The camera's blur, at the reduced resolution: the same blur after the upsampling, for a
+  // fraction of the pixels (render() then blurs only around what is drawn over the floor).
+  const double reduced_sigma = floor_blur_sigma_px_ / kFloorScale;
+  if (reduced_sigma > 0.0) {
+    const int radius = std::max(1, static_cast<int>(std::ceil(2.5 * reduced_sigma)));
+    cv::GaussianBlur(reduced, reduced, cv::Size(2 * radius + 1, 2 * radius + 1), reduced_sigma);
+  }
   cv::Mat upsampled = scratch_(cv::Rect(0, 0, region.width, region.height));
   cv::resize(reduced, upsampled, region.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat target = (*out)(band);
@@ -467,13 +476,14 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
   fillPlanarShape(view, plane_pose, shape_m_, false, colour, out);
 }
 
-void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                                     const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
-                                     const cv::Scalar& colour, cv::Mat* out) {
+cv::Rect CameraRenderer::fillPlanarShape(const CameraView& view,
+                                         const Eigen::Isometry3d& plane_pose,
+                                         const std::vector<Eigen::Vector2d>& shape_m,
+                                         bool pad_points, const cv::Scalar& colour, cv::Mat* out) {
   const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
   // Seen from below (the camera under the plane), the plane shows its underside: not drawn.
   if (!((plane_in_camera.inverse().translation()).z() > 0.0))
-    return;
+    return cv::Rect();
   shape_camera_.clear();
   for (const Eigen::Vector2d& p : shape_m) {
     shape_camera_.push_back(plane_in_camera *
@@ -484,7 +494,7 @@ void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isomet
   clipNear(shape_camera_, &shape_clipped_);
   const std::vector<Eigen::Vector3d>& clipped = shape_clipped_;
   if (clipped.size() < 3)
-    return;
+    return cv::Rect();
   std::vector<cv::Point>& polygon = shape_px_.front();
   polygon.clear();
   for (const Eigen::Vector3d& p : clipped) {
@@ -494,6 +504,13 @@ void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isomet
         static_cast<int>(std::lround(std::clamp(h.y() / h.z(), -1e5, 1e5) * kShiftScale)));
   }
   cv::fillPoly(*out, shape_px_, colour, cv::LINE_AA, kShiftBits);
+  // The pixels it changed: its sub-pixel bounding box, one more pixel for the anti-aliased edge.
+  const cv::Rect box = cv::boundingRect(polygon);
+  const cv::Rect px(static_cast<int>(std::floor(box.x / kShiftScale)) - 1,
+                    static_cast<int>(std::floor(box.y / kShiftScale)) - 1,
+                    static_cast<int>(std::ceil(box.width / kShiftScale)) + 3,
+                    static_cast<int>(std::ceil(box.height / kShiftScale)) + 3);
+  return px & cv::Rect(0, 0, out->cols, out->rows);
 }
 
 void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -501,20 +518,21 @@ void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& de
   // The plate, its rim, the H and the LEDs' unlit discs as polygons, filled anti-aliased: the same
   // picture as the pad texture (SceneTextures::pad()) warped into the view, exact at any distance
   // and several times cheaper than resampling a texture over most of the frame.
+  pad_boxes_.clear();
   for (const PadShape& shape : pad_shapes_)
-    fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out);
+    pad_boxes_.push_back(fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out));
 }
 
-void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
-                              double radius_m, const Eigen::Vector3d* surface_normal_n,
-                              cv::Mat* out) {
+cv::Rect CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
+                                  double radius_m, const Eigen::Vector3d* surface_normal_n,
+                                  cv::Mat* out) {
   const Eigen::Vector3d camera_n = view.optical_in_n.translation();
   // An LED on the plate lights the half-space above it only.
   if (surface_normal_n && !(surface_normal_n->dot(camera_n - centre_n) > 0.0))
-    return;
+    return cv::Rect();
   const Eigen::Vector3d p = view.optical_in_n.inverse() * centre_n;
   if (!(p.z() > kNearPlaneM))
-    return;
+    return cv::Rect();
   const Eigen::Vector3d h = view.intrinsics * p;
   const double u = h.x() / h.z(), v = h.y() / h.z();
   const SceneParams& sp = textures_->params();
@@ -544,6 +562,7 @@ void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& cen
       }
     }
   }
+  return r1 < r0 || c1 < c0 ? cv::Rect() : cv::Rect(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
 }
 
 void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out) {
@@ -567,9 +586,15 @@ void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out
   const int bank = static_cast<int>((*rng)() % kNoiseBanks);
   const int dx = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
   const int dy = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
-  const cv::Rect window(dx, dy, out->cols, out->rows);
-  cv::add(*out, noise_plus_[bank](window), *out);
-  cv::subtract(*out, noise_minus_[bank](window), *out);
+  // One pass: each byte plus its bank's positive half minus its negative half, saturated.
+  const int row_bytes = out->cols * out->channels();
+  for (int r = 0; r < out->rows; ++r) {
+    uchar* o = out->ptr<uchar>(r);
+    const uchar* plus = noise_plus_[bank].ptr<uchar>(dy + r) + 3 * dx;
+    const uchar* minus = noise_minus_[bank].ptr<uchar>(dy + r) + 3 * dx;
+    for (int i = 0; i < row_bytes; ++i)
+      o[i] = static_cast<uchar>(std::clamp(o[i] + plus[i] - minus[i], 0, 255));
+  }
 }
 
 void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffects& effects,
@@ -627,6 +652,13 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
                             const std::vector<RedLight>& distractors, const ImageEffects& effects,
                             std::mt19937_64* rng, cv::Mat* out, bool pad_visible) {
   out->create(height_px_, width_px_, CV_8UC3);
+  // Where the blur is needed is known from the pinhole drawing of the pad over the floor (not
+  // through a distortion, nor over a deck surface, which is blurred everywhere).
+  blur_everywhere_ = effects.distorted() || textures_->params().deck_surface_size_m.minCoeff() > 0.0;
+  blur_radius_px_ = effects.blur_sigma_px > 0.0 && !blur_everywhere_
+                        ? static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px))
+                        : 0;
+  floor_blur_sigma_px_ = blur_radius_px_ > 0 ? effects.blur_sigma_px : 0.0;
   if (effects.distorted()) {
     // A pinhole frame of the scene, then each distorted pixel looks up where its ray lands in it.
     CameraView pinhole_view;
@@ -648,7 +680,18 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
     // A kernel to 2.5 sigma each side: the tail it cuts holds under 0.2% of the weight (less than
     // half a grey level), where OpenCV's default of 3 sigma costs 7 taps for 0.8 px instead of 5.
     const int radius = static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px));
-    cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
+    const cv::Size kernel(2 * radius + 1, 2 * radius + 1);
+    if (blur_radius_px_ > 0 && !blur_everywhere_) {
+      // Only where the drawing is not flat (drawScene's blur_rois_), from a copy of the sharp
+      // frame: each region's border pixels read their true neighbours, and regions may overlap.
+      out->copyTo(sharp_);
+      for (const cv::Rect& roi : blur_rois_) {
+        cv::Mat target = (*out)(roi);
+        cv::GaussianBlur(sharp_(roi), target, kernel, effects.blur_sigma_px);
+      }
+    } else {
+      cv::GaussianBlur(*out, *out, kernel, effects.blur_sigma_px);
+    }
   }
   addNoise(effects.noise_std, rng, out);
   if (effects.sensor_scale < 1.0) {
@@ -685,15 +728,65 @@ void CameraRenderer::drawScene(const CameraView& view, const Eigen::Isometry3d& 
   if (deck_surface && under_plate != frame) {
     drawPlanarQuad(view, deck_pose, surface_half, cv::Scalar(92, 96, 98), out);
   }
+  cv::Rect led_glows;  // all of the LEDs' glows, which hold their discs
   if (pad_visible) {
     drawPad(view, deck_pose, out);
     const Eigen::Vector3d normal = deck_pose.linear().col(2);
     for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
-      drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+      led_glows |=
+          drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
     }
   }
+  cv::Rect glows;
   for (const RedLight& light : distractors)
-    drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+    glows |= drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+  if (blur_radius_px_ > 0)
+    collectBlurRegions(view, deck_pose, pad_visible, glows, led_glows);
+}
+
+void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                                        bool pad_visible, const cv::Rect& distractor_glows,
+                                        const cv::Rect& led_glows) {
+  // The pixels within the kernel's reach of a pixel that is not flat: the plate's edges and rim,
+  // the H, the LEDs, the distractors. The floor has been blurred at its own resolution (drawFloor)
+  // and the inside of the plate is flat but for the H and the LEDs.
+  const cv::Rect frame(0, 0, width_px_, height_px_);
+  const int reach = blur_radius_px_ + 1;
+  auto grown = [&](const cv::Rect& r) {
+    return r.empty() ? r : cv::Rect(r.x - reach, r.y - reach, r.width + 2 * reach,
+                                    r.height + 2 * reach) & frame;
+  };
+  blur_rois_.clear();
+  if (pad_visible && pad_boxes_.size() == pad_shapes_.size()) {
+    const cv::Rect pad = grown(pad_boxes_[kPlateRimShape]);
+    // The plate inside its rim, less the reach: flat.
+    const SceneParams& sp = textures_->params();
+    const double inner_half = 0.5 * sp.pad.plate_size_m - 2.0 / sp.pad_texture_pixels_per_m;
+    cv::Rect flat = coveredRect(view, deck_pose, Eigen::Vector2d(inner_half, inner_half));
+    if (!flat.empty())
+      flat = cv::Rect(flat.x + reach, flat.y + reach, flat.width - 2 * reach,
+                      flat.height - 2 * reach);
+    if (flat.width <= 0 || flat.height <= 0 || (flat & pad) != flat) {
+      blur_rois_.push_back(pad);
+    } else {
+      const cv::Rect bands[] = {
+          cv::Rect(pad.x, pad.y, pad.width, flat.y - pad.y),
+          cv::Rect(pad.x, flat.br().y, pad.width, pad.br().y - flat.br().y),
+          cv::Rect(pad.x, flat.y, flat.x - pad.x, flat.height),
+          cv::Rect(flat.br().x, flat.y, pad.br().x - flat.br().x, flat.height)};
+      for (const cv::Rect& band : bands) {
+        if (!band.empty())
+          blur_rois_.push_back(band);
+      }
+      blur_rois_.push_back(grown(pad_boxes_[kHShape]) & flat);
+      blur_rois_.push_back(grown(led_glows) & flat);
+    }
+  }
+  if (!distractor_glows.empty())
+    blur_rois_.push_back(grown(distractor_glows));
+  blur_rois_.erase(std::remove_if(blur_rois_.begin(), blur_rois_.end(),
+                                  [](const cv::Rect& r) { return r.empty(); }),
+                   blur_rois_.end());
 }
 
 }  // namespace deck_sim

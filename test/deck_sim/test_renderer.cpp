@@ -372,3 +372,60 @@ TEST(Renderer, FloorIsLeftOutOnlyUnderThePlate) {
   EXPECT_GT(skipped, 5);  // low over the plate: no floor at all
   EXPECT_GT(partial, 10);
 }
+
+// The camera's blur is drawn only around what is not flat (the pad's edges, the H, the LEDs, the
+// lights) and over the floor at the floor's own resolution: on and around the plate the frame is
+// the whole frame's blur to a grey level, and elsewhere the floor within 5 (its tile lines, drawn
+// at a quarter of the resolution) and half a grey level on average.
+TEST(Renderer, BlurAroundThePadIsTheWholeFramesBlur) {
+  Fixture f;
+  ImageEffects sharp_effects, blurred_effects;
+  sharp_effects.noise_std = blurred_effects.noise_std = 0.0;
+  blurred_effects.blur_sigma_px = 0.8;
+  const cv::Size kernel(5, 5);  // 2.5 sigma each side, as the renderer cuts it
+  std::mt19937_64 pose_rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double plate_m = f.textures->params().pad.plate_size_m;
+  int compared = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const double height = 0.3 + 1.5 * (0.5 + 0.5 * unit(pose_rng));  // [m]
+    const Eigen::Isometry3d body =
+        bodyPose(Eigen::Vector3d(0.4 * unit(pose_rng), 0.4 * unit(pose_rng) - 0.5, height),
+                 0.1 * unit(pose_rng), 0.1 * unit(pose_rng), M_PI * unit(pose_rng));
+    const Eigen::Isometry3d deck_pose = f.deck->poseAt(0.29 * trial);
+    const std::vector<RedLight> lights = {
+        {Eigen::Vector3d(0.3 * unit(pose_rng), 0.3 * unit(pose_rng), 0.05), 0.01}};
+    for (const bool front : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << (front ? " front" : " bottom"));
+      const CameraView view =
+          front ? frontCameraView(f.front, body) : bottomCameraView(f.bottom, body);
+      CameraRenderer& renderer = front ? *f.front_renderer : *f.bottom_renderer;
+      std::mt19937_64 rng(1);
+      cv::Mat blurred, reference;
+      renderer.render(view, deck_pose, lights, blurred_effects, &rng, &blurred);
+      renderer.render(view, deck_pose, lights, sharp_effects, &rng, &reference);
+      cv::GaussianBlur(reference, reference, kernel, blurred_effects.blur_sigma_px);
+      cv::Mat diff, channels[3];
+      cv::absdiff(blurred, reference, diff);
+      cv::split(diff, channels);
+      cv::max(channels[0], channels[1], diff);
+      cv::max(diff, channels[2], diff);
+      const cv::Mat near = nearThePlate(view, deck_pose, plate_m, 2);
+      if (near.empty())
+        continue;  // the plate crosses the camera's near plane
+      double worst_near = 0.0;
+      cv::minMaxLoc(diff, nullptr, &worst_near, nullptr, nullptr, near);
+      EXPECT_LE(worst_near, 1.0) << "the pad's blur differs from the whole frame's";
+      cv::Mat away;
+      cv::bitwise_not(near, away);
+      if (cv::countNonZero(away) > 0) {
+        double worst_away = 0.0;
+        cv::minMaxLoc(diff, nullptr, &worst_away, nullptr, nullptr, away);
+        EXPECT_LE(worst_away, 5.0) << "the floor's blur differs from the frame's";
+        EXPECT_LT(cv::mean(diff, away)[0], 0.5) << "the floor's blur differs from the frame's";
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 30);
+}
