@@ -218,7 +218,7 @@ class CameraRenderer {
   std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
   std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);
-  std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
+  cv::Mat noise_bank_;  // CV_8SC3 Gaussian noise, larger than a frame
   double noise_bank_std_ = -1.0;
   bool floor_drawn_ = true;
   std::uint64_t noise_seed_;

@@ -30,10 +30,9 @@ constexpr double kNearPlaneM = 0.02;
 // Sub-pixel bits for cv::fillConvexPoly.
 constexpr int kShiftBits = 4;
 constexpr double kShiftScale = 1 << kShiftBits;
-// Noise banks are this much larger than a frame on each side, so a random offset varies the
+// The noise bank is this much larger than a frame on each side, so a random offset varies the
 // pattern.
 constexpr int kNoiseMarginPx = 48;
-constexpr int kNoiseBanks = 3;
 
 const cv::Vec3b kLedCore(30, 30, 255);         // bgr: saturated red, passes R > 150, G < 80, B < 80
 const cv::Scalar kPlateColour(236, 238, 240);  // bgr: the white plate
@@ -545,15 +544,23 @@ cv::Rect CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d&
   const int r0 = std::max(0, static_cast<int>(std::floor(v - reach)));
   const int r1 = std::min(out->rows - 1, static_cast<int>(std::ceil(v + reach)));
   const double inv_two_sigma2 = 1.0 / (2.0 * sigma * sigma);
+  // Beyond this distance the glow's opacity is under 0.01 and leaves the pixel as it is: no exp().
+  const double faint = sp.led_glow_strength > 0.01
+                           ? core + sigma * std::sqrt(2.0 * std::log(sp.led_glow_strength / 0.01))
+                           : core;
+  const double core2 = core * core, faint2 = faint * faint;
   for (int r = r0; r <= r1; ++r) {
     cv::Vec3b* row = out->ptr<cv::Vec3b>(r);
+    const double dv2 = (r - v) * (r - v);
     for (int c = c0; c <= c1; ++c) {
-      const double d = std::hypot(c - u, r - v);
-      if (d <= core) {
+      const double d2 = (c - u) * (c - u) + dv2;
+      if (d2 <= core2) {
         row[c] = kLedCore;
         continue;
       }
-      const double excess = d - core;
+      if (d2 >= faint2)
+        continue;
+      const double excess = std::sqrt(d2) - core;
       const double alpha = sp.led_glow_strength * std::exp(-excess * excess * inv_two_sigma2);
       if (alpha < 0.01)
         continue;
@@ -569,31 +576,32 @@ void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out
   if (std_dev <= 0.0)
     return;
   if (std_dev != noise_bank_std_) {
-    // Drawn once per noise level: a frame adds a bank at a random offset, so noise costs two
-    // saturating additions per frame instead of a Gaussian draw per pixel.
+    // Drawn once per noise level: a frame adds the bank at a random offset, so noise costs one
+    // saturating addition per byte instead of a Gaussian draw. One signed byte per sample (a
+    // draw beyond +-127 grey levels, 2 sigma at the largest noise allowed, is cut there): the
+    // bank is read once per frame and is about the size of the core's cache.
     cv::RNG bank_rng(noise_seed_);
-    noise_plus_.assign(kNoiseBanks, cv::Mat());
-    noise_minus_.assign(kNoiseBanks, cv::Mat());
     cv::Mat noise(height_px_ + 2 * kNoiseMarginPx, width_px_ + 2 * kNoiseMarginPx, CV_32FC3);
-    for (int b = 0; b < kNoiseBanks; ++b) {
-      bank_rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(std_dev));
-      noise.convertTo(noise_plus_[b], CV_8UC3);  // saturates the negative half to 0
-      cv::Mat negated = -noise;
-      negated.convertTo(noise_minus_[b], CV_8UC3);
-    }
+    bank_rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(std_dev));
+    noise.convertTo(noise_bank_, CV_8SC3);  // rounds, and saturates to [-128, 127]
+    cv::max(noise_bank_, cv::Scalar::all(-127), noise_bank_);
     noise_bank_std_ = std_dev;
   }
-  const int bank = static_cast<int>((*rng)() % kNoiseBanks);
+  // The bank's sign and a random offset into it (the negated bank is as Gaussian as the bank).
+  const bool negated = (*rng)() % 2 == 1;
   const int dx = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
   const int dy = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
-  // One pass: each byte plus its bank's positive half minus its negative half, saturated.
   const int row_bytes = out->cols * out->channels();
   for (int r = 0; r < out->rows; ++r) {
     uchar* o = out->ptr<uchar>(r);
-    const uchar* plus = noise_plus_[bank].ptr<uchar>(dy + r) + 3 * dx;
-    const uchar* minus = noise_minus_[bank].ptr<uchar>(dy + r) + 3 * dx;
-    for (int i = 0; i < row_bytes; ++i)
-      o[i] = static_cast<uchar>(std::clamp(o[i] + plus[i] - minus[i], 0, 255));
+    const schar* noise = noise_bank_.ptr<schar>(dy + r) + 3 * dx;
+    if (negated) {
+      for (int i = 0; i < row_bytes; ++i)
+        o[i] = static_cast<uchar>(std::clamp(o[i] - noise[i], 0, 255));
+    } else {
+      for (int i = 0; i < row_bytes; ++i)
+        o[i] = static_cast<uchar>(std::clamp(o[i] + noise[i], 0, 255));
+    }
   }
 }
 
