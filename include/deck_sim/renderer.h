@@ -7,6 +7,12 @@
 // floor texture is drawn once; SceneTextures::pad() is the same pad as a texture (a reference and
 // a benchmark's baseline).
 //
+// What a frame costs: the floor, grey, is warped at a quarter of the resolution and upsampled
+// (it has no detail a detector needs) where the plate does not cover it; the blur is drawn at
+// the floor's resolution over the floor and at the frame's only within the kernel's reach of
+// what is not flat (the plate's edges, the H, the LEDs, the lights); the noise is one seeded bank
+// added at a random offset and sign. Each frame's pixels depend only on its generator.
+//
 // Pixel convention: a pixel's centre is at its integer coordinates, as in the geometry headers'
 // project(): the point projecting to (u, v) is drawn centred on pixel (u, v).
 //

@@ -401,7 +401,9 @@ void CameraRenderer::drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced,
   const double reduced_sigma = floor_blur_sigma_px_ / kFloorScale;
   if (reduced_sigma > 0.0) {
     const int radius = std::max(1, static_cast<int>(std::ceil(2.5 * reduced_sigma)));
-    cv::GaussianBlur(reduced, reduced, cv::Size(2 * radius + 1, 2 * radius + 1), reduced_sigma);
+    // Isolated: the reduced buffer around this region holds another frame's floor.
+    cv::GaussianBlur(reduced, reduced, cv::Size(2 * radius + 1, 2 * radius + 1), reduced_sigma,
+                     reduced_sigma, cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
   }
   cv::Mat upsampled = scratch_(cv::Rect(0, 0, region.width, region.height));
   cv::resize(reduced, upsampled, region.size(), 0, 0, cv::INTER_LINEAR);

@@ -429,3 +429,29 @@ TEST(Renderer, BlurAroundThePadIsTheWholeFramesBlur) {
   }
   EXPECT_GT(compared, 30);
 }
+
+// A frame depends on its view, its deck pose and its generator only: not on the frames the
+// renderer drew before it (its scratch buffers hold their leftovers), whatever the blur.
+TEST(Renderer, AFrameDoesNotDependOnTheFramesBefore) {
+  Fixture f;
+  ImageEffects effects;
+  effects.noise_std = 4.0;
+  effects.blur_sigma_px = 2.0;
+  const Eigen::Isometry3d before = bodyPose(Eigen::Vector3d(0.3, -0.6, 0.9), 0.1, -0.05, 0.7);
+  const Eigen::Isometry3d body = bodyPose(Eigen::Vector3d(-0.2, -0.9, 1.3), -0.05, 0.08, -0.4);
+  for (const bool front : {false, true}) {
+    SCOPED_TRACE(front ? "front" : "bottom");
+    CameraRenderer fresh(f.textures, 640, 360, 1);
+    auto view = [&](const Eigen::Isometry3d& b) {
+      return front ? frontCameraView(f.front, b) : bottomCameraView(f.bottom, b);
+    };
+    cv::Mat after_another, alone;
+    std::mt19937_64 other_rng(3), rng_a(9), rng_b(9);
+    f.bottom_renderer->render(view(before), f.deck->poseAt(0.0), {}, effects, &other_rng,
+                              &after_another);
+    f.bottom_renderer->render(view(body), f.deck->poseAt(1.0), {}, effects, &rng_a,
+                              &after_another);
+    fresh.render(view(body), f.deck->poseAt(1.0), {}, effects, &rng_b, &alone);
+    EXPECT_EQ(cv::norm(after_another, alone, cv::NORM_INF), 0.0);
+  }
+}
