@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
         baseline_rtf, ">= 200");
   print("sim_rtf_rendering", rendering_rtf, "sim s / wall s",
         "both cameras rendered every frame (two consumers); baseline: sim_rtf, idle cameras", rtf,
-        "none (issue 3's >= 200 is for no consumers)");
+        ">= 100 (issue 18)");
   const double streaming_rtf =
       realTimeFactor(simulated_s, Cameras::kBottomOnly, streaming_scenario);
   print("sim_rtf_streaming", streaming_rtf, "sim s / wall s",
@@ -167,8 +167,10 @@ int main(int argc, char** argv) {
     warp_ms.push_back(1e3 * seconds(Clock::now() - s));
   }
   const double warp = median(warp_ms);
-  print("render_ms_front", median(front_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
-  print("render_ms_bottom", median(bottom_ms), "ms", "cv::warpPerspective 640x360", warp, "<= 2");
+  print("render_ms_front", median(front_ms), "ms", "cv::warpPerspective 640x360", warp,
+        "<= 0.3 (issue 18)");
+  print("render_ms_bottom", median(bottom_ms), "ms", "cv::warpPerspective 640x360", warp,
+        "<= 0.3 (issue 18)");
   print("render_ms_bottom_real", median(bottom_real_ms), "ms", "render_ms_bottom",
         median(bottom_ms), "<= 1.5");
   return 0;
