@@ -7,6 +7,12 @@
 // floor texture is drawn once; SceneTextures::pad() is the same pad as a texture (a reference and
 // a benchmark's baseline).
 //
+// What a frame costs: the floor, grey, is warped at a quarter of the resolution and upsampled
+// (it has no detail a detector needs) where the plate does not cover it; the blur is drawn at
+// the floor's resolution over the floor and at the frame's only within the kernel's reach of
+// what is not flat (the plate's edges, the H, the LEDs, the lights); the noise is one seeded bank
+// added at a random offset and sign. Each frame's pixels depend only on its generator.
+//
 // Pixel convention: a pixel's centre is at its integer coordinates, as in the geometry headers'
 // project(): the point projecting to (u, v) is drawn centred on pixel (u, v).
 //
@@ -119,7 +125,10 @@ class SceneTextures {
   /// bgr8, the plate seen from above: the pad the renderer draws as polygons, as a texture (a
   /// reference picture, and bench_sim's baseline warp).
   const cv::Mat& pad() const { return pad_; }
-  const cv::Mat& floor() const { return floor_; }  ///< bgr8
+  /// The floor's brightness (CV_8UC1); its colour in bgr8 is this plus floorTint() per channel.
+  const cv::Mat& floor() const { return floor_; }
+  /// What the floor adds to its brightness in each channel (b, g, r) [grey levels, >= 0].
+  const cv::Scalar& floorTint() const { return floor_tint_; }
   /// Texture pixel (column, row, 1) -> floor point (x_N, y_N, 1) [m].
   const Eigen::Matrix3d& floorTextureToPlane() const { return floor_to_plane_; }
 
@@ -127,6 +136,7 @@ class SceneTextures {
   SceneParams params_;
   cv::Mat pad_;
   cv::Mat floor_;
+  cv::Scalar floor_tint_;
   Eigen::Matrix3d floor_to_plane_;
 };
 
@@ -155,6 +165,10 @@ class CameraRenderer {
  private:
   /// The floor, everywhere but inside `covered` (which the deck overwrites; empty for nowhere).
   void drawFloor(const CameraView& view, const cv::Rect& covered, cv::Mat* out);
+  /// The floor through `texture_to_reduced` (texture pixel -> reduced frame pixel) into `band` of
+  /// `out`, upsampled from the reduced pixels of `region` (which holds `band`).
+  void drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced, const cv::Rect& region,
+                       const cv::Rect& band, cv::Mat* out);
   /// An axis-aligned rectangle of pixels that drawPlanarQuad (or drawPad, for the plate) certainly
   /// overwrites for that quad (empty when none is found, or the quad crosses the near plane or
   /// faces away).
@@ -166,13 +180,20 @@ class CameraRenderer {
                       const Eigen::Vector2d& half_size_m, const cv::Scalar& colour, cv::Mat* out);
   /// The polygon `shape_m` on the plane of `plane_pose` (its (x, y) [m], or pad points, x along
   /// the H's bars, when `pad_points`), cut at the near plane, filled anti-aliased.
-  void fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                       const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
-                       const cv::Scalar& colour, cv::Mat* out);
+  /// Returns the pixels it may have changed (empty for none).
+  cv::Rect fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
+                           const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
+                           const cv::Scalar& colour, cv::Mat* out);
   /// The plate, its rim, the H and the LEDs' unlit discs, as polygons.
   void drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose, cv::Mat* out);
-  void drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
-                const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
+  /// Returns the pixels it changed (empty for none).
+  cv::Rect drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n, double radius_m,
+                    const Eigen::Vector3d* surface_normal_n, cv::Mat* out);
+  /// blur_rois_ for the frame just drawn: what is within the blur's reach of a pixel that is
+  /// not flat (the floor aside, blurred at its own resolution); blur_everywhere_ when unknown.
+  void collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                          bool pad_visible, const cv::Rect& distractor_glows,
+                          const cv::Rect& led_glows);
   void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
   /// The scene's pixels (floor, deck, pad, lights) seen through `view`'s pinhole into `out`.
   void drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -185,17 +206,25 @@ class CameraRenderer {
 
   std::shared_ptr<const SceneTextures> textures_;
   int width_px_, height_px_;
-  cv::Mat floor_half_;  // the floor at half resolution, upsampled into the frame
-  cv::Mat scratch_;     // the floor's upsampled bands
+  cv::Mat floor_reduced_;  // the floor's brightness at a quarter of the resolution
+  cv::Mat scratch_;        // its upsampled bands (CV_8UC1)
   struct PadShape {
     std::vector<Eigen::Vector2d> corners_m;  // in the pad's frame [m]
     cv::Scalar colour;
   };
   std::vector<PadShape> pad_shapes_;      // plate, plate inside its rim, H, LED discs
+  std::vector<cv::Rect> pad_boxes_;       // the pixels each pad shape changed in the last frame
+  // The blur of the frame being drawn: its radius [px] when only the regions drawScene collects
+  // need it (0: everywhere or nowhere), the sigma the floor gets at its own resolution [px].
+  int blur_radius_px_ = 0;
+  double floor_blur_sigma_px_ = 0.0;
+  std::vector<cv::Rect> blur_rois_;
+  bool blur_everywhere_ = true;
+  cv::Mat sharp_;  // the frame before its blur
   std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
   std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);
-  std::vector<cv::Mat> noise_plus_, noise_minus_;  // banks of |noise|, larger than a frame
+  cv::Mat noise_bank_;  // CV_8SC3 Gaussian noise, larger than a frame
   double noise_bank_std_ = -1.0;
   bool floor_drawn_ = true;
   std::uint64_t noise_seed_;

@@ -30,10 +30,9 @@ constexpr double kNearPlaneM = 0.02;
 // Sub-pixel bits for cv::fillConvexPoly.
 constexpr int kShiftBits = 4;
 constexpr double kShiftScale = 1 << kShiftBits;
-// Noise banks are this much larger than a frame on each side, so a random offset varies the
+// The noise bank is this much larger than a frame on each side, so a random offset varies the
 // pattern.
 constexpr int kNoiseMarginPx = 48;
-constexpr int kNoiseBanks = 3;
 
 const cv::Vec3b kLedCore(30, 30, 255);         // bgr: saturated red, passes R > 150, G < 80, B < 80
 const cv::Scalar kPlateColour(236, 238, 240);  // bgr: the white plate
@@ -41,6 +40,13 @@ const cv::Scalar kRimColour(170, 170, 170);    // its rim
 const cv::Scalar kHColour(28, 28, 28);         // the black H
 constexpr int kDiscSides = 24;                 // an LED's disc as a polygon
 const cv::Vec3d kLedGlow(50.0, 50.0, 255.0);
+constexpr int kFloorGrey = 123;     // the lab floor's tiles
+constexpr int kTileLineGrey = 100;  // and the lines between them
+// The floor is drawn at a quarter of the frame's resolution and upsampled (it has no detail a
+// detector needs, and its warp is what a frame costs most).
+constexpr int kFloorScale = 4;
+// Indices into the pad's shapes (CameraRenderer's constructor draws them in this order).
+constexpr size_t kPlateRimShape = 0, kHShape = 2;
 
 cv::Matx33d toCv(const Eigen::Matrix3d& m) {
   cv::Matx33d out;
@@ -65,18 +71,17 @@ void clipNear(const std::vector<Eigen::Vector3d>& polygon, std::vector<Eigen::Ve
   }
 }
 
-// Grey (equal in the three channels) Gaussian grain of `std_dev` grey levels, smooth over
-// `cell_px`.
+// Grey Gaussian grain of `std_dev` grey levels, smooth over `cell_px` (CV_8UC1 of `size`; one
+// channel, as the textures' grain is the same in the three).
 cv::Mat greyGrain(cv::RNG* rng, const cv::Size& size, int cell_px, double std_dev) {
-  cv::Mat small(size.height / cell_px + 2, size.width / cell_px + 2, CV_8UC1), grey, bgr;
+  cv::Mat small(size.height / cell_px + 2, size.width / cell_px + 2, CV_8UC1), grey;
   rng->fill(small, cv::RNG::NORMAL, cv::Scalar(0), cv::Scalar(std_dev));
   if (cell_px > 1) {
     cv::resize(small, grey, size, 0, 0, cv::INTER_CUBIC);
   } else {
     grey = small(cv::Rect(0, 0, size.width, size.height));
   }
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
+  return grey;
 }
 
 // The span [*left, *right] of row y (any real y) inside the convex polygon; false if the row misses
@@ -225,7 +230,9 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   const int side = std::max(8, static_cast<int>(std::lround(pad.plate_size_m * ppm)));
   cv::Mat plate(side, side, CV_8UC3);
   plate.setTo(kPlateColour);
-  cv::subtract(plate, greyGrain(&grain, plate.size(), 8, 4.0), plate);
+  cv::Mat plate_grain;
+  cv::cvtColor(greyGrain(&grain, plate.size(), 8, 4.0), plate_grain, cv::COLOR_GRAY2BGR);
+  cv::subtract(plate, plate_grain, plate);
   cv::rectangle(plate, cv::Rect(0, 0, side, side), kRimColour, 2);  // the plate's rim
   const double c = 0.5 * (side - 1);
   auto toTexture = [&](const Eigen::Vector2d& p) {
@@ -244,27 +251,31 @@ SceneTextures::SceneTextures(const SceneParams& params) : params_(params) {
   }
   pad_ = plate;
 
-  // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves.
+  // The floor: a lab floor of 0.5 m tiles with a blotchy grain, or a sea of waves. Its detail is
+  // grey, so the texture is one channel of brightness and the frame gets the colour by adding
+  // floorTint() to each channel: a third of the texture reads, and a grey upsampling.
   const double fppm = params_.floor_texture_pixels_per_m;
   const int fside = std::max(8, static_cast<int>(std::lround(params_.floor_extent_m * fppm)));
-  floor_.create(fside, fside, CV_8UC3);
-  const cv::Mat blotch = greyGrain(&grain, floor_.size(), 16, 10.0);
-  const cv::Mat fine = greyGrain(&grain, floor_.size(), 1, 5.0);
+  floor_.create(fside, fside, CV_8UC1);
+  cv::Mat blotch = greyGrain(&grain, floor_.size(), 16, 10.0);
+  cv::Mat fine = greyGrain(&grain, floor_.size(), 1, 5.0);
   if (params_.background == Background::kFloor) {
-    floor_.setTo(cv::Scalar(118, 124, 128));
+    floor_.setTo(cv::Scalar(kFloorGrey));
+    floor_tint_ = cv::Scalar::all(0);
     const int tile = std::max(2, static_cast<int>(std::lround(0.5 * fppm)));
     for (int k = 0; k < fside; k += tile) {
-      cv::line(floor_, cv::Point(k, 0), cv::Point(k, fside - 1), cv::Scalar(96, 100, 104), 1);
-      cv::line(floor_, cv::Point(0, k), cv::Point(fside - 1, k), cv::Scalar(96, 100, 104), 1);
+      cv::line(floor_, cv::Point(k, 0), cv::Point(k, fside - 1), cv::Scalar(kTileLineGrey), 1);
+      cv::line(floor_, cv::Point(0, k), cv::Point(fside - 1, k), cv::Scalar(kTileLineGrey), 1);
     }
   } else {
-    floor_.setTo(cv::Scalar(112, 74, 28));
-    cv::Mat waves(fside, fside, CV_8UC3);
+    // The sea's blue (112, 74, 28) as its red channel's grey plus a tint on blue and green.
+    floor_.setTo(cv::Scalar(28));
+    floor_tint_ = cv::Scalar(112 - 28, 74 - 28, 0);
+    cv::Mat waves(fside, fside, CV_8UC1);
     for (int r = 0; r < fside; ++r) {
       for (int col = 0; col < fside; ++col) {
         const double s = 12.0 * std::sin(0.11 * col + 0.05 * r) * std::sin(0.07 * r - 0.02 * col);
-        const int v = static_cast<int>(std::lround(std::max(0.0, s)));
-        waves.at<cv::Vec3b>(r, col) = cv::Vec3b(v, v, v);
+        waves.at<uchar>(r, col) = static_cast<uchar>(std::lround(std::max(0.0, s)));
       }
     }
     cv::add(floor_, waves, floor_);
@@ -309,8 +320,9 @@ CameraRenderer::CameraRenderer(std::shared_ptr<const SceneTextures> textures, in
     }
     pad_shapes_.push_back(disc);
   }
-  floor_half_.create((height_px_ + 1) / 2, (width_px_ + 1) / 2, CV_8UC3);
-  scratch_.create(height_px_, width_px_, CV_8UC3);
+  floor_reduced_.create((height_px_ + kFloorScale - 1) / kFloorScale,
+                        (width_px_ + kFloorScale - 1) / kFloorScale, CV_8UC1);
+  scratch_.create(height_px_, width_px_, CV_8UC1);
 }
 
 bool CameraRenderer::project(const CameraView& view, const Eigen::Vector3d& point_in_n_m,
@@ -331,27 +343,25 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
   plane_to_camera.col(0) = n_in_camera.linear().col(0);
   plane_to_camera.col(1) = n_in_camera.linear().col(1);
   plane_to_camera.col(2) = z_f * n_in_camera.linear().col(2) + n_in_camera.translation();
-  // Rendered at half resolution (the floor has no fine detail a detector needs): a half-size
-  // pixel (x, y) is full-size pixel (2x + 0.5, 2y + 0.5), cv::resize's convention.
-  Eigen::Matrix3d half;
-  half << 0.5, 0.0, -0.25, 0.0, 0.5, -0.25, 0.0, 0.0, 1.0;
+  // A reduced pixel (x, y) is full-size pixel (s_x x + (s_x - 1) / 2, s_y y + (s_y - 1) / 2)
+  // for scales s (cv::resize's convention): kFloorScale in a frame of sides divisible by it.
+  const double sx = static_cast<double>(out->cols) / floor_reduced_.cols;
+  const double sy = static_cast<double>(out->rows) / floor_reduced_.rows;
+  Eigen::Matrix3d reduce;
+  reduce << 1.0 / sx, 0.0, -(sx - 1.0) / (2.0 * sx), 0.0, 1.0 / sy, -(sy - 1.0) / (2.0 * sy), 0.0,
+      0.0, 1.0;
   const Eigen::Matrix3d h =
-      half * view.intrinsics * plane_to_camera * textures_->floorTextureToPlane();
-  const cv::Scalar far_floor = textures_->params().background == Background::kFloor
-                                   ? cv::Scalar(110, 116, 120)
-                                   : cv::Scalar(112, 74, 28);
+      reduce * view.intrinsics * plane_to_camera * textures_->floorTextureToPlane();
   const cv::Rect frame(0, 0, out->cols, out->rows);
-  const bool even = out->cols % 2 == 0 && out->rows % 2 == 0;
-  if (covered.empty() || !even) {
-    cv::warpPerspective(textures_->floor(), floor_half_, toCv(h), floor_half_.size(),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
-    cv::resize(floor_half_, *out, out->size(), 0, 0, cv::INTER_LINEAR);
+  const bool aligned = out->cols % kFloorScale == 0 && out->rows % kFloorScale == 0;
+  if (covered.empty() || !aligned) {
+    drawFloorRegion(h, frame, frame, out);
     return;
   }
   // Only around `covered`, which the plate overwrites: the four bands of the frame outside it.
-  // Each is upsampled from a half-size region one half pixel larger on every side and aligned to
-  // even full-size pixels, so that every pixel of the band gets the same two half-size neighbours,
-  // and the same weights, as in the upsampling of a whole frame.
+  // Each is upsampled from a reduced region one reduced pixel larger on every side and aligned to
+  // the scale, so that every pixel of the band gets the same reduced neighbours, and the same
+  // weights, as in the upsampling of a whole frame.
   const cv::Rect bands[] = {
       cv::Rect(0, 0, frame.width, covered.y),
       cv::Rect(0, covered.br().y, frame.width, frame.height - covered.br().y),
@@ -360,21 +370,48 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
   for (const cv::Rect& band : bands) {
     if (band.empty())
       continue;
-    const int x0 = std::max(0, (band.x - 2) & ~1), y0 = std::max(0, (band.y - 2) & ~1);
-    const int x1 = std::min(frame.width, (band.br().x + 3) & ~1);
-    const int y1 = std::min(frame.height, (band.br().y + 3) & ~1);
-    const cv::Rect full(x0, y0, x1 - x0, y1 - y0);
-    const cv::Rect half_roi(x0 / 2, y0 / 2, full.width / 2, full.height / 2);
-    Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
-    shift(0, 2) = -half_roi.x;
-    shift(1, 2) = -half_roi.y;
-    cv::Mat half_band = floor_half_(half_roi);
-    cv::warpPerspective(textures_->floor(), half_band, toCv(shift * h), half_roi.size(),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
-    cv::Mat upsampled = scratch_(cv::Rect(0, 0, full.width, full.height));
-    cv::resize(half_band, upsampled, full.size(), 0, 0, cv::INTER_LINEAR);
-    upsampled(band - full.tl()).copyTo((*out)(band));
+    const int x0 = std::max(0, (band.x / kFloorScale - 1) * kFloorScale);
+    const int y0 = std::max(0, (band.y / kFloorScale - 1) * kFloorScale);
+    const int x1 = std::min(frame.width, ((band.br().x + kFloorScale - 1) / kFloorScale + 1) *
+                                             kFloorScale);
+    const int y1 = std::min(frame.height, ((band.br().y + kFloorScale - 1) / kFloorScale + 1) *
+                                              kFloorScale);
+    drawFloorRegion(h, cv::Rect(x0, y0, x1 - x0, y1 - y0), band, out);
   }
+}
+
+void CameraRenderer::drawFloorRegion(const Eigen::Matrix3d& texture_to_reduced,
+                                     const cv::Rect& region, const cv::Rect& band, cv::Mat* out) {
+  // The reduced pixels of `region` (aligned to the scale, or the whole frame), warped grey, then
+  // upsampled grey and coloured into `band`.
+  const cv::Rect reduced_roi(region.x / kFloorScale, region.y / kFloorScale,
+                             (region.width + kFloorScale - 1) / kFloorScale,
+                             (region.height + kFloorScale - 1) / kFloorScale);
+  Eigen::Matrix3d shift = Eigen::Matrix3d::Identity();
+  shift(0, 2) = -reduced_roi.x;
+  shift(1, 2) = -reduced_roi.y;
+  const bool sea = textures_->params().background == Background::kSea;
+  // Beyond the textured square: the far floor's (or sea's) brightness.
+  const cv::Scalar far_floor(sea ? 28 : kFloorGrey - 8);
+  cv::Mat reduced = floor_reduced_(reduced_roi);
+  cv::warpPerspective(textures_->floor(), reduced, toCv(shift * texture_to_reduced),
+                      reduced_roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, far_floor);
+  // The camera's blur, at the reduced resolution: the same blur after the upsampling, for a
+  // fraction of the pixels (render() then blurs only around what is drawn over the floor).
+  const double reduced_sigma = floor_blur_sigma_px_ / kFloorScale;
+  if (reduced_sigma > 0.0) {
+    const int radius = std::max(1, static_cast<int>(std::ceil(2.5 * reduced_sigma)));
+    // Isolated: the reduced buffer around this region holds another frame's floor.
+    cv::GaussianBlur(reduced, reduced, cv::Size(2 * radius + 1, 2 * radius + 1), reduced_sigma,
+                     reduced_sigma, cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+  }
+  cv::Mat upsampled = scratch_(cv::Rect(0, 0, region.width, region.height));
+  cv::resize(reduced, upsampled, region.size(), 0, 0, cv::INTER_LINEAR);
+  cv::Mat target = (*out)(band);
+  cv::cvtColor(upsampled(band - region.tl()), target, cv::COLOR_GRAY2BGR);
+  const cv::Scalar& tint = textures_->floorTint();
+  if (tint != cv::Scalar::all(0))
+    cv::add(target, tint, target);
 }
 
 cv::Rect CameraRenderer::coveredRect(const CameraView& view, const Eigen::Isometry3d& plane_pose,
@@ -440,13 +477,14 @@ void CameraRenderer::drawPlanarQuad(const CameraView& view, const Eigen::Isometr
   fillPlanarShape(view, plane_pose, shape_m_, false, colour, out);
 }
 
-void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isometry3d& plane_pose,
-                                     const std::vector<Eigen::Vector2d>& shape_m, bool pad_points,
-                                     const cv::Scalar& colour, cv::Mat* out) {
+cv::Rect CameraRenderer::fillPlanarShape(const CameraView& view,
+                                         const Eigen::Isometry3d& plane_pose,
+                                         const std::vector<Eigen::Vector2d>& shape_m,
+                                         bool pad_points, const cv::Scalar& colour, cv::Mat* out) {
   const Eigen::Isometry3d plane_in_camera = view.optical_in_n.inverse() * plane_pose;
   // Seen from below (the camera under the plane), the plane shows its underside: not drawn.
   if (!((plane_in_camera.inverse().translation()).z() > 0.0))
-    return;
+    return cv::Rect();
   shape_camera_.clear();
   for (const Eigen::Vector2d& p : shape_m) {
     shape_camera_.push_back(plane_in_camera *
@@ -457,7 +495,7 @@ void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isomet
   clipNear(shape_camera_, &shape_clipped_);
   const std::vector<Eigen::Vector3d>& clipped = shape_clipped_;
   if (clipped.size() < 3)
-    return;
+    return cv::Rect();
   std::vector<cv::Point>& polygon = shape_px_.front();
   polygon.clear();
   for (const Eigen::Vector3d& p : clipped) {
@@ -467,6 +505,13 @@ void CameraRenderer::fillPlanarShape(const CameraView& view, const Eigen::Isomet
         static_cast<int>(std::lround(std::clamp(h.y() / h.z(), -1e5, 1e5) * kShiftScale)));
   }
   cv::fillPoly(*out, shape_px_, colour, cv::LINE_AA, kShiftBits);
+  // The pixels it changed: its sub-pixel bounding box, one more pixel for the anti-aliased edge.
+  const cv::Rect box = cv::boundingRect(polygon);
+  const cv::Rect px(static_cast<int>(std::floor(box.x / kShiftScale)) - 1,
+                    static_cast<int>(std::floor(box.y / kShiftScale)) - 1,
+                    static_cast<int>(std::ceil(box.width / kShiftScale)) + 3,
+                    static_cast<int>(std::ceil(box.height / kShiftScale)) + 3);
+  return px & cv::Rect(0, 0, out->cols, out->rows);
 }
 
 void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -474,20 +519,21 @@ void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& de
   // The plate, its rim, the H and the LEDs' unlit discs as polygons, filled anti-aliased: the same
   // picture as the pad texture (SceneTextures::pad()) warped into the view, exact at any distance
   // and several times cheaper than resampling a texture over most of the frame.
+  pad_boxes_.clear();
   for (const PadShape& shape : pad_shapes_)
-    fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out);
+    pad_boxes_.push_back(fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out));
 }
 
-void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
-                              double radius_m, const Eigen::Vector3d* surface_normal_n,
-                              cv::Mat* out) {
+cv::Rect CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
+                                  double radius_m, const Eigen::Vector3d* surface_normal_n,
+                                  cv::Mat* out) {
   const Eigen::Vector3d camera_n = view.optical_in_n.translation();
   // An LED on the plate lights the half-space above it only.
   if (surface_normal_n && !(surface_normal_n->dot(camera_n - centre_n) > 0.0))
-    return;
+    return cv::Rect();
   const Eigen::Vector3d p = view.optical_in_n.inverse() * centre_n;
   if (!(p.z() > kNearPlaneM))
-    return;
+    return cv::Rect();
   const Eigen::Vector3d h = view.intrinsics * p;
   const double u = h.x() / h.z(), v = h.y() / h.z();
   const SceneParams& sp = textures_->params();
@@ -500,15 +546,23 @@ void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& cen
   const int r0 = std::max(0, static_cast<int>(std::floor(v - reach)));
   const int r1 = std::min(out->rows - 1, static_cast<int>(std::ceil(v + reach)));
   const double inv_two_sigma2 = 1.0 / (2.0 * sigma * sigma);
+  // Beyond this distance the glow's opacity is under 0.01 and leaves the pixel as it is: no exp().
+  const double faint = sp.led_glow_strength > 0.01
+                           ? core + sigma * std::sqrt(2.0 * std::log(sp.led_glow_strength / 0.01))
+                           : core;
+  const double core2 = core * core, faint2 = faint * faint;
   for (int r = r0; r <= r1; ++r) {
     cv::Vec3b* row = out->ptr<cv::Vec3b>(r);
+    const double dv2 = (r - v) * (r - v);
     for (int c = c0; c <= c1; ++c) {
-      const double d = std::hypot(c - u, r - v);
-      if (d <= core) {
+      const double d2 = (c - u) * (c - u) + dv2;
+      if (d2 <= core2) {
         row[c] = kLedCore;
         continue;
       }
-      const double excess = d - core;
+      if (d2 >= faint2)
+        continue;
+      const double excess = std::sqrt(d2) - core;
       const double alpha = sp.led_glow_strength * std::exp(-excess * excess * inv_two_sigma2);
       if (alpha < 0.01)
         continue;
@@ -517,32 +571,40 @@ void CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& cen
       }
     }
   }
+  return r1 < r0 || c1 < c0 ? cv::Rect() : cv::Rect(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
 }
 
 void CameraRenderer::addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out) {
   if (std_dev <= 0.0)
     return;
   if (std_dev != noise_bank_std_) {
-    // Drawn once per noise level: a frame adds a bank at a random offset, so noise costs two
-    // saturating additions per frame instead of a Gaussian draw per pixel.
+    // Drawn once per noise level: a frame adds the bank at a random offset, so noise costs one
+    // saturating addition per byte instead of a Gaussian draw. One signed byte per sample (a
+    // draw beyond +-127 grey levels, 2 sigma at the largest noise allowed, is cut there): the
+    // bank is read once per frame and is about the size of the core's cache.
     cv::RNG bank_rng(noise_seed_);
-    noise_plus_.assign(kNoiseBanks, cv::Mat());
-    noise_minus_.assign(kNoiseBanks, cv::Mat());
     cv::Mat noise(height_px_ + 2 * kNoiseMarginPx, width_px_ + 2 * kNoiseMarginPx, CV_32FC3);
-    for (int b = 0; b < kNoiseBanks; ++b) {
-      bank_rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(std_dev));
-      noise.convertTo(noise_plus_[b], CV_8UC3);  // saturates the negative half to 0
-      cv::Mat negated = -noise;
-      negated.convertTo(noise_minus_[b], CV_8UC3);
-    }
+    bank_rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(std_dev));
+    noise.convertTo(noise_bank_, CV_8SC3);  // rounds, and saturates to [-128, 127]
+    cv::max(noise_bank_, cv::Scalar::all(-127), noise_bank_);
     noise_bank_std_ = std_dev;
   }
-  const int bank = static_cast<int>((*rng)() % kNoiseBanks);
+  // The bank's sign and a random offset into it (the negated bank is as Gaussian as the bank).
+  const bool negated = (*rng)() % 2 == 1;
   const int dx = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
   const int dy = static_cast<int>((*rng)() % (2 * kNoiseMarginPx + 1));
-  const cv::Rect window(dx, dy, out->cols, out->rows);
-  cv::add(*out, noise_plus_[bank](window), *out);
-  cv::subtract(*out, noise_minus_[bank](window), *out);
+  const int row_bytes = out->cols * out->channels();
+  for (int r = 0; r < out->rows; ++r) {
+    uchar* o = out->ptr<uchar>(r);
+    const schar* noise = noise_bank_.ptr<schar>(dy + r) + 3 * dx;
+    if (negated) {
+      for (int i = 0; i < row_bytes; ++i)
+        o[i] = static_cast<uchar>(std::clamp(o[i] - noise[i], 0, 255));
+    } else {
+      for (int i = 0; i < row_bytes; ++i)
+        o[i] = static_cast<uchar>(std::clamp(o[i] + noise[i], 0, 255));
+    }
+  }
 }
 
 void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffects& effects,
@@ -600,6 +662,13 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
                             const std::vector<RedLight>& distractors, const ImageEffects& effects,
                             std::mt19937_64* rng, cv::Mat* out, bool pad_visible) {
   out->create(height_px_, width_px_, CV_8UC3);
+  // Where the blur is needed is known from the pinhole drawing of the pad over the floor (not
+  // through a distortion, nor over a deck surface, which is blurred everywhere).
+  blur_everywhere_ = effects.distorted() || textures_->params().deck_surface_size_m.minCoeff() > 0.0;
+  blur_radius_px_ = effects.blur_sigma_px > 0.0 && !blur_everywhere_
+                        ? static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px))
+                        : 0;
+  floor_blur_sigma_px_ = blur_radius_px_ > 0 ? effects.blur_sigma_px : 0.0;
   if (effects.distorted()) {
     // A pinhole frame of the scene, then each distorted pixel looks up where its ray lands in it.
     CameraView pinhole_view;
@@ -621,7 +690,18 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
     // A kernel to 2.5 sigma each side: the tail it cuts holds under 0.2% of the weight (less than
     // half a grey level), where OpenCV's default of 3 sigma costs 7 taps for 0.8 px instead of 5.
     const int radius = static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px));
-    cv::GaussianBlur(*out, *out, cv::Size(2 * radius + 1, 2 * radius + 1), effects.blur_sigma_px);
+    const cv::Size kernel(2 * radius + 1, 2 * radius + 1);
+    if (blur_radius_px_ > 0 && !blur_everywhere_) {
+      // Only where the drawing is not flat (drawScene's blur_rois_), from a copy of the sharp
+      // frame: each region's border pixels read their true neighbours, and regions may overlap.
+      out->copyTo(sharp_);
+      for (const cv::Rect& roi : blur_rois_) {
+        cv::Mat target = (*out)(roi);
+        cv::GaussianBlur(sharp_(roi), target, kernel, effects.blur_sigma_px);
+      }
+    } else {
+      cv::GaussianBlur(*out, *out, kernel, effects.blur_sigma_px);
+    }
   }
   addNoise(effects.noise_std, rng, out);
   if (effects.sensor_scale < 1.0) {
@@ -658,15 +738,65 @@ void CameraRenderer::drawScene(const CameraView& view, const Eigen::Isometry3d& 
   if (deck_surface && under_plate != frame) {
     drawPlanarQuad(view, deck_pose, surface_half, cv::Scalar(92, 96, 98), out);
   }
+  cv::Rect led_glows;  // all of the LEDs' glows, which hold their discs
   if (pad_visible) {
     drawPad(view, deck_pose, out);
     const Eigen::Vector3d normal = deck_pose.linear().col(2);
     for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
-      drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+      led_glows |=
+          drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
     }
   }
+  cv::Rect glows;
   for (const RedLight& light : distractors)
-    drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+    glows |= drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+  if (blur_radius_px_ > 0)
+    collectBlurRegions(view, deck_pose, pad_visible, glows, led_glows);
+}
+
+void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
+                                        bool pad_visible, const cv::Rect& distractor_glows,
+                                        const cv::Rect& led_glows) {
+  // The pixels within the kernel's reach of a pixel that is not flat: the plate's edges and rim,
+  // the H, the LEDs, the distractors. The floor has been blurred at its own resolution (drawFloor)
+  // and the inside of the plate is flat but for the H and the LEDs.
+  const cv::Rect frame(0, 0, width_px_, height_px_);
+  const int reach = blur_radius_px_ + 1;
+  auto grown = [&](const cv::Rect& r) {
+    return r.empty() ? r : cv::Rect(r.x - reach, r.y - reach, r.width + 2 * reach,
+                                    r.height + 2 * reach) & frame;
+  };
+  blur_rois_.clear();
+  if (pad_visible && pad_boxes_.size() == pad_shapes_.size()) {
+    const cv::Rect pad = grown(pad_boxes_[kPlateRimShape]);
+    // The plate inside its rim, less the reach: flat.
+    const SceneParams& sp = textures_->params();
+    const double inner_half = 0.5 * sp.pad.plate_size_m - 2.0 / sp.pad_texture_pixels_per_m;
+    cv::Rect flat = coveredRect(view, deck_pose, Eigen::Vector2d(inner_half, inner_half));
+    if (!flat.empty())
+      flat = cv::Rect(flat.x + reach, flat.y + reach, flat.width - 2 * reach,
+                      flat.height - 2 * reach);
+    if (flat.width <= 0 || flat.height <= 0 || (flat & pad) != flat) {
+      blur_rois_.push_back(pad);
+    } else {
+      const cv::Rect bands[] = {
+          cv::Rect(pad.x, pad.y, pad.width, flat.y - pad.y),
+          cv::Rect(pad.x, flat.br().y, pad.width, pad.br().y - flat.br().y),
+          cv::Rect(pad.x, flat.y, flat.x - pad.x, flat.height),
+          cv::Rect(flat.br().x, flat.y, pad.br().x - flat.br().x, flat.height)};
+      for (const cv::Rect& band : bands) {
+        if (!band.empty())
+          blur_rois_.push_back(band);
+      }
+      blur_rois_.push_back(grown(pad_boxes_[kHShape]) & flat);
+      blur_rois_.push_back(grown(led_glows) & flat);
+    }
+  }
+  if (!distractor_glows.empty())
+    blur_rois_.push_back(grown(distractor_glows));
+  blur_rois_.erase(std::remove_if(blur_rois_.begin(), blur_rois_.end(),
+                                  [](const cv::Rect& r) { return r.empty(); }),
+                   blur_rois_.end());
 }
 
 }  // namespace deck_sim
