@@ -94,3 +94,33 @@ TEST(ChannelTracker, ALostToggleIsRetriedAfterTheTimeout) {
   EXPECT_EQ(t.retries(), 1u);
   EXPECT_THROW(db::ChannelTracker({0.0}), std::invalid_argument);
 }
+
+// A call that takes longer than the timeout to return (a busy driver; a lockstep clock running on
+// meanwhile) has not failed: the timeout counts from its return, so the camera is not toggled a
+// second time, back to where it was, before the new camera's first image could arrive.
+TEST(ChannelTracker, ASlowCallIsNotRetriedBeforeItsImagesCouldCome) {
+  db::ChannelTracker t({1.0});
+  t.onImage(db::VideoChannel::kFront, 0.0);
+  t.want(db::VideoChannel::kBottom);
+  ASSERT_TRUE(t.shouldToggle(0.0));
+  t.toggled(0.0);
+  t.callReturned(1.35);
+  EXPECT_FALSE(t.shouldToggle(1.4));
+  EXPECT_FALSE(t.shouldToggle(2.3));
+  t.onImage(db::VideoChannel::kBottom, 1.5);
+  EXPECT_FALSE(t.shouldToggle(3.0));
+  EXPECT_EQ(t.toggles(), 1u);
+  EXPECT_EQ(t.retries(), 0u);
+  // Lost after all: retried once the timeout has passed since the return.
+  db::ChannelTracker lost({1.0});
+  lost.onImage(db::VideoChannel::kFront, 0.0);
+  lost.want(db::VideoChannel::kBottom);
+  lost.toggled(0.0);
+  lost.callReturned(1.35);
+  EXPECT_TRUE(lost.shouldToggle(2.35));
+  // A return reported before the call's own stamp never moves the timeout back.
+  lost.toggled(2.35);
+  lost.callReturned(2.0);
+  EXPECT_FALSE(lost.shouldToggle(3.3));
+  EXPECT_TRUE(lost.shouldToggle(3.35));
+}

@@ -61,6 +61,10 @@ class ChannelTracker {
   /// toggled().
   bool shouldToggle(double now_s) const;
   void toggled(double now_s);
+  /// The togglecam call made at toggled() has returned at `now_s`: the images of its effect can
+  /// only come from now on, so toggle_timeout_s counts from here (a call slower than the timeout,
+  /// to a busy driver or under a lockstep clock that runs on meanwhile, has not failed).
+  void callReturned(double now_s);
 
   VideoChannel wanted() const { return wanted_; }
   VideoChannel streaming() const { return streaming_; }

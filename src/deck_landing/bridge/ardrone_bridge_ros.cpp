@@ -557,6 +557,8 @@ void ArdroneBridge::togglerLoop() {
     lock.lock();
     {
       std::lock_guard<std::mutex> state(mutex_);
+      if (ok)
+        tracker_.callReturned(ros::Time::now().toSec());
       counters_[kToggles] = tracker_.toggles();
       counters_[kToggleRetries] = tracker_.retries();
       if (!ok)

@@ -109,5 +109,10 @@ void ChannelTracker::toggled(double now_s) {
   streaming_at_toggle_ = streaming_;
 }
 
+void ChannelTracker::callReturned(double now_s) {
+  if (pending_)
+    pending_since_s_ = std::max(pending_since_s_, now_s);
+}
+
 }  // namespace bridge
 }  // namespace deck_landing
