@@ -6,6 +6,8 @@ seed: -1                     # overrides the scenario's seed when >= 0 [-]
 mode: lockstep               # lockstep: one control period per answered tick; paced: real time x factor
 real_time_factor: 1.0        # paced mode: simulated seconds per wall second [-]
 lockstep_timeout_s: 1.0      # lockstep: step on after this much wall time without an answering cmd [s]
+frameless_rate_factor: 10.0  # lockstep: without camera frames (a link cut) simulated s per wall s, so the
+                             # ground's timers see the outage as they would in flight [-]
 hold_until_connected: false # lockstep: hold the clock until cmd has a publisher and both cameras,
                              # the IMU and the sonar a subscriber (sim_landing.launch sets it: every run starts alike)
 hold_until_subscribed: []    # with hold_until_connected, these topics of the simulator too (trial.launch:

@@ -123,6 +123,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   lockstep_timeout_s_ = private_nh_.param("lockstep_timeout_s", 1.0);
   if (!std::isfinite(lockstep_timeout_s_) || lockstep_timeout_s_ <= 0.0)
     throw std::invalid_argument("parameter ~lockstep_timeout_s must be positive [s]");
+  frameless_rate_factor_ = private_nh_.param("frameless_rate_factor", 10.0);
+  if (!std::isfinite(frameless_rate_factor_) || frameless_rate_factor_ <= 0.0 ||
+      frameless_rate_factor_ > 1000.0)
+    throw std::invalid_argument("parameter ~frameless_rate_factor must lie in (0, 1000]");
   hold_until_connected_ = private_nh_.param("hold_until_connected", false);
   // More of this node's topics that must have a subscriber before the clock runs (a recorder's).
   XmlRpc::XmlRpcValue extra;
@@ -403,6 +407,7 @@ void SimulatorRos::loop() {
   double sim_start_s = 0.0;
   FlightMode last_mode = FlightMode::kEmergency;
   bool announced_done = false;
+  FramelessPacing frameless;
   while (!stop_ && ros::ok()) {
     double now_s;
     {
@@ -457,6 +462,8 @@ void SimulatorRos::loop() {
               static_cast<unsigned long long>(lockstep_timeouts_));
         }
       }
+      lock.unlock();
+      paceWithoutFrames(now_s, &frameless);
     } else {
       // Paced: simulated time runs at real_time_factor times the wall clock.
       const double due_wall = (now_s - sim_start_s) / real_time_factor_;
@@ -490,6 +497,7 @@ void SimulatorRos::loop() {
     for (const CameraFrame& f : out.frames)
       newest_frame_s = std::max(newest_frame_s, f.stamp_s);
     if (newest_frame_s >= 0.0) {
+      frameless.last_frame_s = now_s;
       std::lock_guard<std::mutex> lock(tick_mutex_);
       last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
       answered_ = false;
@@ -509,6 +517,28 @@ void SimulatorRos::loop() {
       last_mode = mode;
     }
   }
+}
+
+void SimulatorRos::paceWithoutFrames(double now_s, FramelessPacing* pacing) const {
+  // With no frame there is no tick to wait for, and the clock would run as fast as the CPU
+  // allows: the ground's timers (the mission's watchdog) would then see it at whatever moments
+  // the scheduler gives them, and a link cut would play out differently each run. A gap longer
+  // than a few frame periods (a working camera streams every 50 ms) is paced instead.
+  constexpr double kFramelessAfterS = 0.2;
+  if (now_s - pacing->last_frame_s <= kFramelessAfterS) {
+    pacing->active = false;
+    return;
+  }
+  const ros::WallTime wall_now = ros::WallTime::now();
+  if (!pacing->active) {
+    pacing->active = true;
+    pacing->start_s = now_s;
+    pacing->wall_start = wall_now;
+  }
+  const double due_wall = (now_s - pacing->start_s) / frameless_rate_factor_;
+  const double ahead = due_wall - (wall_now - pacing->wall_start).toSec();
+  if (ahead > 0.0)
+    ros::WallDuration(ahead).sleep();
 }
 
 ros::Time SimulatorRos::stampAt(double time_s) const {

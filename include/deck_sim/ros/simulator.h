@@ -56,6 +56,16 @@ class SimulatorRos {
 
  private:
   void loop();
+  /// Where the lockstep clock stands in a stretch without camera frames (paceWithoutFrames).
+  struct FramelessPacing {
+    double last_frame_s = 0.0;  ///< simulated time of the last published frame [s]
+    bool active = false;        ///< pacing since start_s / wall_start
+    double start_s = 0.0;
+    ros::WallTime wall_start;
+  };
+  /// Lockstep: past a few frame periods without a frame, hold simulated time to
+  /// ~frameless_rate_factor x wall time.
+  void paceWithoutFrames(double now_s, FramelessPacing* pacing) const;
   void publish(const SensorOutputs& out, double now_s);
   /// A simulated time as published: faults.clock_jumps added.
   ros::Time stampAt(double time_s) const;
@@ -84,6 +94,8 @@ class SimulatorRos {
   bool lockstep_ = true;
   double real_time_factor_ = 1.0;
   double lockstep_timeout_s_ = 1.0;
+  /// Lockstep without frames (a link cut, a camera off): simulated seconds per wall second.
+  double frameless_rate_factor_ = 10.0;
   /// Lockstep: hold the clock at its start until `cmd` has a publisher and both cameras, the IMU
   /// and the sonar have a subscriber, so that a whole pipeline starts from the same simulated
   /// instant every run.
