@@ -23,6 +23,14 @@ struct CameraFrame {
   cv::Mat image;
 };
 
+/// The firmware's optical-flow velocity over the surface below, as an AR.Drone's navdata reports it
+/// (vx, vy): in the level body frame (x along the heading, y to the right), with the flow's error
+/// (drone.optical_flow). It travels with the navdata, at the sonar's rate.
+struct FlowSample {
+  double stamp_s = 0.0;
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< [m/s]
+};
+
 struct TruthSample {
   double stamp_s = 0.0;
   DroneState drone;
@@ -35,6 +43,7 @@ struct TruthSample {
 struct SensorOutputs {
   std::vector<ImuSample> imu;
   std::vector<SonarSample> sonar;
+  std::vector<FlowSample> flow;
   std::vector<CameraFrame> frames;  ///< rendered frames of the active cameras
   /// Ticks of inactive cameras: what a frame would have been (camera, stamp, sequence; delayed
   /// and dropped like a frame), without an image. Nothing was rendered or drawn for them.

@@ -160,6 +160,9 @@ class World {
   /// The optical-flow velocity estimate's error (bias and noise) in the level body frame (x
   /// forward, y right) [m/s]; what the hover mode holds at zero is the true velocity plus this.
   void setFlowVelocityError(const Eigen::Vector2d& error_mps) { flow_error_mps_ = error_mps; }
+  /// The optical-flow velocity estimate over the surface below, level body frame (x along the
+  /// heading, y to the right), error included [m/s]: what the hover mode holds at zero.
+  Eigen::Vector2d flowVelocityEstimate() const;
   /// True when the last step's roll and pitch came from the hover mode's loop.
   bool hoverEngaged() const { return hover_engaged_; }
 

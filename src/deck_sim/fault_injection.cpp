@@ -119,6 +119,11 @@ void FaultInjector::apply(double now_s, SensorOutputs* fresh, SensorOutputs* out
     for (CameraFrame& frame : *frames)
       applyFrame(std::move(frame), out);
   }
+  // The flow velocity comes down the link with the navdata: lost in a cut, untouched otherwise.
+  for (const FlowSample& flow : fresh->flow) {
+    if (!linkCutAt(cuts_, flow.stamp_s))
+      out->flow.push_back(flow);
+  }
   out->truth.insert(out->truth.end(), fresh->truth.begin(), fresh->truth.end());
   fresh->clear();
   releaseDue(now_s, out);

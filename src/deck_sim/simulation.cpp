@@ -57,6 +57,7 @@ double uniform(std::mt19937_64* rng, double half_width) {
 void SensorOutputs::clear() {
   imu.clear();
   sonar.clear();
+  flow.clear();
   frames.clear();
   idle_frames.clear();
   truth.clear();
@@ -405,8 +406,7 @@ void Simulation::stepInto(std::int64_t steps, SensorOutputs* out) {
     if (!immediate_commands_)
       deliverCommands();
     watchCommandLink();
-    if (scenario_.drone.hover_mode)
-      world_->setFlowVelocityError(flow_->errorAt(timeS()));
+    world_->setFlowVelocityError(flow_->errorAt(timeS()));
     world_->step(physics_step_s_);
     ++step_;
     ++counters_.physics_steps;
@@ -422,8 +422,11 @@ void Simulation::stepInto(std::int64_t steps, SensorOutputs* out) {
       sample.contact = world_->contact();
       out->truth.push_back(sample);
     }
-    if (step_ % sonar_divider_ == 0)
+    if (step_ % sonar_divider_ == 0) {
       out->sonar.push_back(sonar_->sample(*world_, t));
+      if (world_->rotorsOn())
+        out->flow.push_back(FlowSample{t, world_->flowVelocityEstimate()});
+    }
     if (step_ % camera_divider_ == 0) {
       // One drop decision for both cameras: the drone's video link loses a tick, so that a
       // controller answering either camera in lockstep is never left waiting for a lost frame.

@@ -16,6 +16,7 @@
 #include <nodelet/NodeletLoad.h>
 #include <nodelet/NodeletUnload.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -208,6 +209,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   // 7 simulated seconds of a trial's rows gone). In this process messages are handed over at once.
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", kTcpQueue);
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", kTcpQueue);
+  flow_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("flow_velocity", kTcpQueue);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/drone", kTcpQueue);
   deck_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("ground_truth/deck", kTcpQueue);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -712,6 +714,15 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     range.max_range = scenario.sonar.max_range_m;
     range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
     sonar_pub_.publish(boost::make_shared<sensor_msgs::Range>(range));
+  }
+  for (const FlowSample& s : out.flow) {
+    // The firmware's flow velocity, as navdata's vx, vy: axes of the level body frame.
+    geometry_msgs::TwistStamped flow;
+    flow.header.stamp = stampAt(s.stamp_s);
+    flow.header.frame_id = body_frame_;
+    flow.twist.linear.x = s.velocity_mps.x();
+    flow.twist.linear.y = s.velocity_mps.y();
+    flow_pub_.publish(boost::make_shared<geometry_msgs::TwistStamped>(flow));
   }
   // camera_info for every tick, rendered or idle; the image only for a rendered frame.
   for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {

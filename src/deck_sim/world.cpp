@@ -419,8 +419,7 @@ Eigen::Vector2d World::surfaceVelocityBelow() const {
   return Eigen::Vector2d::Zero();
 }
 
-void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
-  const DroneParams& p = drone_params_;
+Eigen::Vector2d World::flowVelocityEstimate() const {
   // The flow camera sees the velocity over the surface below, in the level body frame (x along
   // the heading, y to the right): N's east-north components turned by the Eq. 6 yaw.
   const double yaw = yaw_target_rad_;
@@ -429,7 +428,12 @@ void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
   const Eigen::Vector2d north_east(v_n.y(), v_n.x());
   const Eigen::Vector2d v_level(std::cos(yaw) * north_east.x() + std::sin(yaw) * north_east.y(),
                                 -std::sin(yaw) * north_east.x() + std::cos(yaw) * north_east.y());
-  const Eigen::Vector2d v_est = v_level + flow_error_mps_;
+  return v_level + flow_error_mps_;
+}
+
+void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
+  const DroneParams& p = drone_params_;
+  const Eigen::Vector2d v_est = flowVelocityEstimate();
   // A PI velocity loop: the acceleration that brings the estimate (and its integral) to zero.
   const double g = world_params_.gravity_mps2;
   const double max_accel = g * std::tan(p.max_tilt_rad);

@@ -90,6 +90,34 @@ TEST(Simulation, EverySensorAtItsRate) {
   // Hovering 1 m above the H: the sonar sees the deck about 1 m below.
   EXPECT_EQ(out.sonar.back().surface, Surface::kDeck);
   EXPECT_NEAR(out.sonar.back().range_m, 1.0, 0.03);
+  // The firmware's flow velocity comes with each sonar reading (navdata): hovering, about zero.
+  ASSERT_EQ(out.flow.size(), out.sonar.size());
+  EXPECT_NEAR(out.flow.back().stamp_s, out.sonar.back().stamp_s, 1e-12);
+  EXPECT_LT(out.flow.back().velocity_mps.norm(), 0.05);
+}
+
+TEST(Simulation, TheFlowVelocityIsTheGroundSpeedInTheLevelBodyFrame) {
+  Scenario s = loadScenario(kDir + "/hover_stationary.yaml");
+  s.initial.yaw_rad = M_PI_2;  // facing east
+  s.initial.yaw_spread_rad = 0.0;
+  Simulation sim(s);
+  SensorOutputs out;
+  sim.advance(0.5, &out);
+  // Pitched forward 0.1 rad for a second: the drone speeds up along its heading (east).
+  AttitudeSetpoint forward;
+  forward.pitch_rad = -0.1;
+  for (int i = 0; i < 20; ++i) {
+    sim.command(forward);
+    out.clear();
+    sim.advance(0.05, &out);
+  }
+  ASSERT_FALSE(out.flow.empty());
+  ASSERT_FALSE(out.truth.empty());
+  const Eigen::Vector3d v_n = out.truth.back().drone.velocity_mps;  // N: east, north, up
+  const Eigen::Vector2d flow = out.flow.back().velocity_mps;
+  EXPECT_GT(v_n.x(), 0.3);
+  EXPECT_NEAR(flow.x(), v_n.x(), 0.05);   // forward: east
+  EXPECT_NEAR(flow.y(), -v_n.y(), 0.05);  // right of east: south
 }
 
 TEST(Simulation, InitialDrawsStayInTheirRanges) {

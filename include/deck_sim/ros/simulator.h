@@ -142,7 +142,7 @@ class SimulatorRos {
   std::vector<sensor_msgs::ImagePtr> front_images_, bottom_images_;  // reused messages
   ros::Publisher frames_rendered_pub_;
   std::uint64_t frames_rendered_ = 0;
-  ros::Publisher imu_pub_, sonar_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
+  ros::Publisher imu_pub_, sonar_pub_, flow_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
       timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
   deck_landing::CallbackGuard guard_{"simulator"};
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_;
