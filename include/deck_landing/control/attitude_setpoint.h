@@ -23,6 +23,13 @@ struct AttitudeSetpoint {
   }
 };
 
+/// True when every channel is exactly zero: the AR.Drone's hover command, which its firmware
+/// flies as a hold over the ground (ardrone_autonomy: an all-zero cmd_vel).
+inline bool isHoverCommand(const AttitudeSetpoint& c) {
+  return c.roll_rad == 0.0 && c.pitch_rad == 0.0 && c.yaw_rate_radps == 0.0 &&
+         c.vertical_speed_mps == 0.0;
+}
+
 /// The platform's limits, applied to every command whatever law produced it.
 struct CommandLimits {
   double max_tilt_rad = 0.35;           ///< |roll| and |pitch| [rad], > 0

@@ -2,7 +2,8 @@
 deck_landing_core_library(deck_landing_control
   pid.cpp
   approach_law.cpp
-  landing_law.cpp)
+  landing_law.cpp
+  velocity_hold.cpp)
 target_link_libraries(deck_landing_control deck_landing_geometry)
 install(TARGETS deck_landing_control
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -20,7 +21,8 @@ deck_landing_core_gtest(test_control
   ${PROJECT_SOURCE_DIR}/test/control/test_approach_law.cpp
   ${PROJECT_SOURCE_DIR}/test/control/test_landing_law.cpp
   ${PROJECT_SOURCE_DIR}/test/control/test_controllers_config.cpp
-  ${PROJECT_SOURCE_DIR}/test/control/test_toy_closed_loop.cpp)
+  ${PROJECT_SOURCE_DIR}/test/control/test_toy_closed_loop.cpp
+  ${PROJECT_SOURCE_DIR}/test/control/test_velocity_hold.cpp)
 if(TARGET test_control)
   target_link_libraries(test_control deck_landing_control yaml-cpp)
   target_compile_definitions(test_control PRIVATE
