@@ -51,3 +51,13 @@ altitude_hold_kd: 0.1          # [m/s per m/s]
 altitude_hold_output_limit: 0.7  # |vertical speed| [m/s]
 altitude_hold_integral_limit: 0.0  # [m/s]
 altitude_hold_derivative_filter_s: 0.1  # [s]
+# The mission's own commands in flight (climb, search, go-around, a landing in place) hold the drone
+# still over the ground from the firmware's flow velocity (topic flow_velocity; control/velocity_hold.h);
+# kp and ki both 0 turn the hold off (the commands fly level, as the paper's)
+velocity_hold_kp_rad_per_mps: 0.1  # lean per m/s of velocity [rad s/m]
+velocity_hold_ki_rad_per_m: 0.15   # lean per m of drift since the hold began [rad/m]
+velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
+velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
+flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]
+velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: the wind's lean, on
+                                   # top of which the approach and landing laws fly [s]

@@ -32,6 +32,9 @@ class Script {
   bool altitude_valid = true;  ///< false: the sonar has no reading (the estimate says so)
   bool approach_valid = false;
   bool position_valid = false;
+  double yaw_rad = 0.0;         ///< the estimated heading [rad]
+  bool flow_live = false;       ///< the firmware's flow velocity arrives, stamped now
+  double flow_forward_mps = 0.0, flow_right_mps = 0.0;
   double offset_m = 0.0;
   bool leds_visible = false;
   bool h_visible = false;
@@ -50,8 +53,12 @@ class Script {
       input_.estimate.approach_valid = approach_valid;
       input_.estimate.position_valid = position_valid;
       input_.estimate.horizontal_offset_m = offset_m;
+      input_.estimate.attitude_valid = true;
+      input_.estimate.yaw_rad = yaw_rad;
     }
     input_.time_s = t;
+    if (flow_live)
+      input_.flow = {t, flow_forward_mps, flow_right_mps};
     input_.leds = {t, leds_visible};  // the detectors publish every frame, found or not
     input_.h = {t + h_lead_s, h_visible};
     input_.approach_finished = approach_finished;
@@ -164,6 +171,54 @@ TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
   EXPECT_EQ(s.last.phase, Phase::kSearch);
   EXPECT_EQ(s.last.reason, "search_altitude_reached");
   EXPECT_EQ(s.takeoffs_sent, 3);
+}
+
+TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVelocity) {
+  Script s;
+  s.toSearch();
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);  // no flow velocity: level, as the paper's
+  // Drifting right (east, facing north) at 0.5 m/s: the search leans left against it while it turns.
+  s.flow_live = true;
+  s.flow_right_mps = 0.5;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kSearch);
+  EXPECT_NE(s.last.command.yaw_rate_radps, 0.0);
+  EXPECT_LT(s.last.command.roll_rad, -0.04);
+  EXPECT_NEAR(s.last.command.pitch_rad, 0.0, 1e-9);
+  const double first_roll = s.last.command.roll_rad;
+  s.runFor(1.0);
+  EXPECT_LT(s.last.command.roll_rad, first_roll);  // the drift adds up: the integral leans more
+  // Stopped: what the integral learnt holds the lean against the wind.
+  s.flow_right_mps = 0.0;
+  s.step();
+  EXPECT_LT(s.last.command.roll_rad, -0.05);
+  EXPECT_NEAR(s.last.command.roll_rad, s.machine.windFeedforward().roll_rad, 0.06);
+  // The flow velocity lost (older than flow_timeout_s): level again.
+  s.flow_live = false;
+  s.runFor(params().flow_timeout_s + 0.1);
+  EXPECT_EQ(s.last.command.roll_rad, 0.0);
+  EXPECT_EQ(s.last.command.pitch_rad, 0.0);
+  // The lean the hold flew stays the laws' feedforward: against the wind, to the west.
+  EXPECT_LT(s.machine.windFeedforward().roll_rad, 0.0);
+  // A stale estimate: the hover command, all zero, whatever the flow says.
+  s.flow_live = true;
+  s.flow_right_mps = 0.5;
+  s.estimate_live = false;
+  s.runFor(params().stale_timeout_s + 0.1);
+  EXPECT_TRUE(s.last.estimate_stale);
+  EXPECT_TRUE(deck_landing::control::isHoverCommand(s.last.command));
+}
+
+TEST(MissionStateMachine, VelocityHoldParametersAreValidated) {
+  std::string why;
+  dm::MissionParams p;
+  p.velocity_hold.ki_rad_per_m = -0.1;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_NE(why.find("velocity_hold_ki_rad_per_m"), std::string::npos) << why;
+  p = dm::MissionParams();
+  p.flow_timeout_s = 0.0;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_NE(why.find("flow_timeout_s"), std::string::npos) << why;
 }
 
 TEST(MissionStateMachine, TakeoffTimesOut) {

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <string>
 
+#include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <pluginlib/class_loader.hpp>
@@ -79,6 +80,7 @@ class Mission {
   void rejectEstimate(const char* why, const ros::Time& now);
   /// False (counted) for a detection stamped more than max_clock_lead_s_ ahead of `now`.
   bool detectionStampUsable(const ros::Time& stamp, const ros::Time& now);
+  void onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow);
   /// Runs `callback` inside guard_; publishes ~callback_exceptions when it threw.
   template <typename Callback>
   void guarded(const char* where, Callback&& callback);
@@ -106,6 +108,8 @@ class Mission {
   mission::DetectionSample leds_;
   double led_u_px_ = 0.0;
   mission::DetectionSample h_;
+  mission::FlowSample flow_;
+  std::uint64_t rejected_flow_ = 0;
 
   mission::CommandSource last_source_ = mission::CommandSource::kMission;
   ros::Time last_control_stamp_;
@@ -125,6 +129,7 @@ class Mission {
   ros::Subscriber estimate_sub_;
   ros::Subscriber leds_sub_;
   ros::Subscriber h_sub_;
+  ros::Subscriber flow_sub_;
   ros::Publisher cmd_pub_;
   ros::Publisher takeoff_pub_;
   ros::Publisher land_pub_;
@@ -132,6 +137,7 @@ class Mission {
   ros::Publisher camera_pub_;
   ros::Publisher phase_marker_pub_;  ///< ~phase_marker: the phase as text above the drone (lazy)
   ros::Publisher rejected_pub_;
+  ros::Publisher rejected_flow_pub_;
   ros::Publisher exceptions_pub_;
   ros::Publisher setpoint_pub_;
   ros::ServiceServer start_srv_;

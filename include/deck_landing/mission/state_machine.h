@@ -48,6 +48,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
+#include "deck_landing/control/velocity_hold.h"
 
 namespace deck_landing {
 namespace mission {
@@ -135,6 +136,11 @@ struct MissionParams {
   /// outages the mission rides out (a 5 s link cut) [s] (0: never).
   double altitude_lost_timeout_s = 10.0;
   control::CommandLimits limits;         ///< every command sent is saturated to these
+  /// The mission's own commands in flight (climb, search, go-around, a landing in place) hold the
+  /// drone still over the ground from the firmware's flow velocity (control/velocity_hold.h),
+  /// rather than flying level with the wind; without a flow velocity they fly level.
+  control::VelocityHoldParams velocity_hold;
+  double flow_timeout_s = 0.3;  ///< a flow velocity older than this does not count [s]
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
 
@@ -155,6 +161,17 @@ struct EstimateSample {
   bool approach_valid = false;       ///< the approach stage's heading and distance are estimated
   bool position_valid = false;       ///< x_l, y_l are estimated
   double horizontal_offset_m = 0.0;  ///< hypot(x_l, y_l): the H's horizontal distance [m]
+  bool attitude_valid = false;       ///< roll and pitch are estimated (yaw always propagates)
+  double roll_rad = 0.0;             ///< B relative to L (Eq. 6) [rad]
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;              ///< heading of x_B from north, clockwise [rad]
+};
+
+/// The firmware's optical-flow velocity over the surface below (navdata vx, vy).
+struct FlowSample {
+  double stamp_s = -std::numeric_limits<double>::infinity();  ///< [s]
+  double forward_mps = 0.0;  ///< along the heading, level body frame [m/s]
+  double right_mps = 0.0;    ///< to the right [m/s]
 };
 
 /// The latest detection of one detector.
@@ -168,6 +185,7 @@ struct MissionInput {
   EstimateSample estimate;         ///< the latest estimate (its stamp tells its age)
   DetectionSample leds;            ///< the latest LED detection
   DetectionSample h;               ///< the latest H detection
+  FlowSample flow;                 ///< the latest flow velocity (none: stamp -inf)
   bool approach_finished = false;  ///< the approach controller's last step reported l < 0
   bool land_requested = false;     ///< the landing controller's last step asked for land
 };
@@ -200,6 +218,10 @@ class MissionStateMachine {
   explicit MissionStateMachine(const MissionParams& params = MissionParams());
 
   const MissionParams& params() const { return params_; }
+  /// The lean the velocity holds flew against the wind (VelocityHold::windLeanInLocal), as roll and pitch at the latest
+  /// estimate's heading (zero before any hold): the approach and landing controllers' commands fly
+  /// on top of it, so that the wind does not carry the drone off while they track the platform.
+  control::AttitudeSetpoint windFeedforward() const;
 
   /// Starts a mission from idle; false (and `why`) in any other phase.
   bool requestStart(double time_s, std::string* why = nullptr);
@@ -251,6 +273,9 @@ class MissionStateMachine {
   bool altitudeLost(bool altitude_ok, double time_s);
   void goAroundOrSafeEnd(double time_s);
   double altitudeHold(double target_m, const MissionInput& in, bool estimate_fresh);
+  /// The mission's own command in flight: roll and pitch from the velocity hold when the flow
+  /// velocity and the attitude are fresh.
+  void holdVelocity(const MissionInput& in, MissionOutput* out);
   bool inFlight() const;
 
   /// The search altitude `time_in_search_s` into the current search: one climb step higher for
@@ -264,6 +289,11 @@ class MissionStateMachine {
   /// view, then losing them, add up to a climb: the platform is farther than the camera sees
   /// well from this altitude.
   double searched_s_ = 0.0;
+  control::VelocityHold velocity_hold_;
+  bool holding_velocity_ = false;
+  bool held_velocity_ = false;  // a hold has run: its integral is the wind's lean
+  double last_yaw_rad_ = 0.0;   // the latest fresh estimate's heading [rad]
+  double last_hold_s_ = 0.0;
   control::Pid altitude_hold_;
 
   Phase phase_ = Phase::kIdle;

@@ -102,6 +102,7 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
     camera_pub_ = nh_.advertise<CameraChannel>("camera_channel", 1, true);
   phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
+  rejected_flow_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_flow", 1, true);
   exceptions_pub_ = private_nh_.advertise<std_msgs::UInt64>("callback_exceptions", 1, true);
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 2000);
   // Every callback runs inside guard_: an exception is counted and reported, never the end of
@@ -119,6 +120,8 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
                                ros::TransportHints(), countException);
   h_sub_ = subscribeGuarded(nh_, guard_, "h_detection", 10, &Mission::onH, this,
                             ros::TransportHints(), countException);
+  flow_sub_ = subscribeGuarded(nh_, guard_, "flow_velocity", 10, &Mission::onFlow, this,
+                               ros::TransportHints(), countException);
   watchdog_timer_ = nh_.createTimer(
       ros::Duration(1.0 / watchdog_rate_hz),
       [this](const ros::TimerEvent& e) { guarded("watchdog", [&] { onWatchdog(e); }); });
@@ -243,6 +246,31 @@ void Mission::onH(const HSignDetection::ConstPtr& detection) {
   h_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
 }
 
+void Mission::onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow) {
+  const ros::Time now = ros::Time::now();
+  // Faster than any AR.Drone flies: a wrong message, not a velocity [m/s].
+  constexpr double kMaxPlausibleSpeedMps = 20.0;
+  const double forward = flow->twist.linear.x;
+  const double right = flow->twist.linear.y;
+  if (!std::isfinite(forward) || !std::isfinite(right) ||
+      std::hypot(forward, right) > kMaxPlausibleSpeedMps ||
+      ros_time::checkStamp(flow->header.stamp, now, max_clock_lead_s_, INFINITY) ==
+          ros_time::StampCheck::kFromFuture) {
+    ++rejected_flow_;
+    std_msgs::UInt64 count;
+    count.data = rejected_flow_;
+    rejected_flow_pub_.publish(count);
+    ROS_WARN_THROTTLE(1.0,
+                      "mission: ignored a flow velocity (NaN, inf, faster than %.0f m/s or "
+                      "stamped ahead; %lu so far)",
+                      kMaxPlausibleSpeedMps, static_cast<unsigned long>(rejected_flow_));
+    return;
+  }
+  flow_.stamp_s = stampOr(flow->header.stamp, now).toSec();
+  flow_.forward_mps = forward;
+  flow_.right_mps = right;
+}
+
 void Mission::onWatchdog(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   const mission::Phase phase = machine_.phase();
@@ -267,9 +295,14 @@ mission::MissionInput Mission::makeInput(const ros::Time& now) const {
     in.estimate.approach_valid = estimate_.approach_valid;
     in.estimate.position_valid = estimate_.position_valid;
     in.estimate.horizontal_offset_m = std::hypot(estimate_.x_l, estimate_.y_l);
+    in.estimate.attitude_valid = estimate_.attitude_valid;
+    in.estimate.roll_rad = estimate_.roll;
+    in.estimate.pitch_rad = estimate_.pitch;
+    in.estimate.yaw_rad = estimate_.yaw;
   }
   in.leds = leds_;
   in.h = h_;
+  in.flow = flow_;
   in.approach_finished = approach_finished_;
   in.land_requested = land_requested_;
   return in;
@@ -321,7 +354,11 @@ AttitudeCommand Mission::controllerCommand(const mission::MissionOutput& out, co
   target.led_u_px = led_u_px_;
   AttitudeCommand cmd = controller.update(cmd_stamp, dt, estimate_, target);
   // The platform's limits bound whatever the plugin asks for.
-  const control::AttitudeSetpoint asked = fromMessage(cmd);
+  // On top of the lean the last velocity hold settled on against the wind (state_machine.h).
+  control::AttitudeSetpoint asked = fromMessage(cmd);
+  const control::AttitudeSetpoint wind = machine_.windFeedforward();
+  asked.roll_rad += wind.roll_rad;
+  asked.pitch_rad += wind.pitch_rad;
   const control::AttitudeSetpoint bounded = control::saturate(asked, machine_.params().limits);
   if (bounded.roll_rad != asked.roll_rad || bounded.pitch_rad != asked.pitch_rad ||
       bounded.yaw_rate_radps != asked.yaw_rate_radps ||

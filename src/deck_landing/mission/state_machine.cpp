@@ -131,6 +131,11 @@ bool MissionParams::isValid(std::string* why) const {
   std::string field;
   if (!altitude_hold.isValid(&field))
     return fail(why, "altitude_hold_" + field);
+  if (!velocity_hold.isValid(&field))
+    return fail(why, "velocity_hold_" + field);
+  if (!std::isfinite(flow_timeout_s) || flow_timeout_s <= 0.0)
+    return fail(why, "flow_timeout_s must be a finite number > 0");
+
   return true;
 }
 
@@ -166,9 +171,16 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("max_yaw_rate_radps", p.limits.max_yaw_rate_radps);
   visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
   control::visitFields(p.altitude_hold, "altitude_hold", visit);
+  visit("velocity_hold_kp_rad_per_mps", p.velocity_hold.kp_rad_per_mps);
+  visit("velocity_hold_ki_rad_per_m", p.velocity_hold.ki_rad_per_m);
+  visit("velocity_hold_max_tilt_rad", p.velocity_hold.max_tilt_rad);
+  visit("velocity_hold_yaw_jump_rad", p.velocity_hold.yaw_jump_rad);
+  visit("flow_timeout_s", p.flow_timeout_s);
+  visit("velocity_hold_wind_time_constant_s", p.velocity_hold.wind_time_constant_s);
 }
 
-MissionStateMachine::MissionStateMachine(const MissionParams& params) : params_(params) {
+MissionStateMachine::MissionStateMachine(const MissionParams& params)
+    : params_(params), velocity_hold_(params.velocity_hold) {
   std::string why;
   if (!params.isValid(&why))
     throw std::invalid_argument("mission: " + why);
@@ -223,6 +235,8 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
   }
   go_arounds_ = 0;
   searched_s_ = 0.0;
+  velocity_hold_.reset();  // a new flight: what the last one learnt of the wind is gone
+  held_velocity_ = holding_velocity_ = false;
   enter(Phase::kTakeoff, "start_requested", time_s);
   return true;
 }
@@ -502,6 +516,48 @@ void MissionStateMachine::commandForPhase(const MissionInput& in, bool estimate_
   }
 }
 
+control::AttitudeSetpoint MissionStateMachine::windFeedforward() const {
+  control::AttitudeSetpoint lean;
+  if (!held_velocity_)
+    return lean;
+  // The lean in L, turned into B at the heading.
+  const Eigen::Vector2d l = velocity_hold_.windLeanInLocal();
+  const double c = std::cos(last_yaw_rad_), s = std::sin(last_yaw_rad_);
+  const Eigen::Vector2d body(c * l.x() + s * l.y(), -s * l.x() + c * l.y());
+  lean.roll_rad = body.y();
+  lean.pitch_rad = -body.x();
+  return lean;
+}
+
+void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* out) {
+  const double t = in.time_s;
+  if (recent(in.estimate.stamp_s, t, params_.stale_timeout_s) && in.estimate.attitude_valid) {
+    last_yaw_rad_ = in.estimate.yaw_rad;
+    velocity_hold_.followHeading(last_yaw_rad_);
+  }
+  // The hover command is the firmware's own hold; the takeoff is the firmware's too.
+  const bool own_command_in_flight = out->source == CommandSource::kMission && !out->estimate_stale &&
+                                     inFlight() && phase_ != Phase::kTakeoff &&
+                                     !control::isHoverCommand(out->command);
+  const bool hold_on = params_.velocity_hold.kp_rad_per_mps > 0.0 ||
+                       params_.velocity_hold.ki_rad_per_m > 0.0;
+  if (!hold_on || !own_command_in_flight || !recent(in.flow.stamp_s, t, params_.flow_timeout_s) ||
+      !in.estimate.attitude_valid) {
+    holding_velocity_ = false;
+    return;
+  }
+  if (!holding_velocity_) {
+    holding_velocity_ = held_velocity_ = true;  // from the lean the last hold left
+    last_hold_s_ = t;
+  }
+  const double dt_s = std::clamp(t - last_hold_s_, 0.0, params_.flow_timeout_s);
+  last_hold_s_ = t;
+  const control::AttitudeSetpoint lean = velocity_hold_.update(
+      dt_s, Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps), in.estimate.yaw_rad);
+  out->command.roll_rad = lean.roll_rad;
+  out->command.pitch_rad = lean.pitch_rad;
+}
+
 MissionOutput MissionStateMachine::step(const MissionInput& in) {
   const double t = in.time_s;
   if (fresh(in.leds, t))
@@ -525,6 +581,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
     out.command = control::AttitudeSetpoint();
     out.altitude_target_m = std::numeric_limits<double>::quiet_NaN();
   }
+  holdVelocity(in, &out);
   out.command = control::saturate(out.command, params_.limits);
   if (out.source != CommandSource::kMission) {
     out.reset_controller = reset_controller_;
