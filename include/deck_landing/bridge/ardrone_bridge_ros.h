@@ -6,7 +6,8 @@
 //   mission side, in:  cmd (deck_landing/AttitudeCommand), takeoff, land, reset (std_msgs/Empty),
 //                      camera_channel (deck_landing/CameraChannel), state_estimate
 //   mission side, out: imu (sensor_msgs/Imu: B in N, frame ~body_frame), sonar (sensor_msgs/Range
-//                      along z_B, frame ~sonar_frame), front_camera/image_raw + camera_info,
+//                      along z_B, frame ~sonar_frame), flow_velocity (geometry_msgs/TwistStamped:
+//                      navdata's vx, vy as forward, right), front_camera/image_raw + camera_info,
 //                      bottom_camera/image_raw + camera_info (frames ~front_camera_frame,
 //                      ~bottom_camera_frame)
 //   driver side, out:  cmd_vel (geometry_msgs/Twist), ardrone/takeoff, ardrone/land, ardrone/reset
@@ -33,6 +34,7 @@
 #include <thread>
 
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -146,7 +148,7 @@ class ArdroneBridge {
   ros::Publisher counters_pub_, streaming_pub_, driver_connected_pub_;
 
   ros::Publisher cmd_vel_pub_, takeoff_pub_, land_pub_, reset_pub_;
-  ros::Publisher imu_pub_, sonar_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, flow_pub_;
   ros::Publisher front_image_pub_, front_info_pub_, bottom_image_pub_, bottom_info_pub_;
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_, estimate_sub_;
   ros::Subscriber imu_sub_, odom_sub_, front_image_sub_, bottom_image_sub_, front_info_sub_,

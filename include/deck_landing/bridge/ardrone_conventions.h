@@ -96,6 +96,9 @@ ImuReading bodyImuToDriver(const ImuReading& body, double yaw_zero_heading_rad);
 double rangeFromAltitude(double altitude_m, double roll_rad, double pitch_rad);
 /// The firmware's vertical altitude from a range along z_B [m].
 double altitudeFromRange(double range_m, double roll_rad, double pitch_rad);
+/// The firmware's flow velocity (navdata vx, vy: the driver's odometry twist, REP-103 body axes,
+/// y to the left) as the mission takes it: (forward, right) [m/s].
+Eigen::Vector2d flowFromDriverTwist(double twist_x_mps, double twist_y_mps);
 /// REP 117: -inf below `min_range_m`, +inf above `max_range_m`, else `range_m`.
 double rep117Range(double range_m, double min_range_m, double max_range_m);
 

@@ -139,6 +139,7 @@ ArdroneBridge::ArdroneBridge(ros::NodeHandle nh, ros::NodeHandle private_nh)
   reset_pub_ = nh_.advertise<std_msgs::Empty>("ardrone/reset", 10);
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 2000);
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 2000);
+  flow_pub_ = nh_.advertise<geometry_msgs::TwistStamped>("flow_velocity", 2000);
   front_image_pub_ = nh_.advertise<sensor_msgs::Image>("front_camera/image_raw", 2);
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
   bottom_image_pub_ = nh_.advertise<sensor_msgs::Image>("bottom_camera/image_raw", 2);
@@ -436,6 +437,16 @@ void ArdroneBridge::onDriverOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   out->range =
       static_cast<float>(db::rep117Range(range_m, params_.min_range_m, params_.max_range_m));
   sonar_pub_.publish(out);
+  // The navdata's flow velocity with it (the mission holds the drone still with it).
+  const Eigen::Vector2d flow = db::flowFromDriverTwist(msg->twist.twist.linear.x, msg->twist.twist.linear.y);
+  if (flow.allFinite()) {
+    auto velocity = boost::make_shared<geometry_msgs::TwistStamped>();
+    velocity->header.stamp = stamp;
+    velocity->header.frame_id = params_.body_frame;
+    velocity->twist.linear.x = flow.x();
+    velocity->twist.linear.y = flow.y();
+    flow_pub_.publish(velocity);
+  }
 }
 
 void ArdroneBridge::onFrontImage(const sensor_msgs::Image::ConstPtr& msg) {

@@ -127,6 +127,10 @@ ImuReading bodyImuToDriver(const ImuReading& body, double yaw_zero_heading_rad) 
   return convert(body, driverWorldToInertial(yaw_zero_heading_rad).transpose(), bodyToRep103());
 }
 
+Eigen::Vector2d flowFromDriverTwist(double twist_x_mps, double twist_y_mps) {
+  return Eigen::Vector2d(twist_x_mps, -twist_y_mps);
+}
+
 double rangeFromAltitude(double altitude_m, double roll_rad, double pitch_rad) {
   const double level = std::cos(roll_rad) * std::cos(pitch_rad);
   // Beyond 80 degrees of tilt the sonar sees no floor: nothing to convert.
