@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -33,12 +34,25 @@ double bilinear(const cv::Mat& gray, const cv::Point2f& p) {
 // Otsu's threshold of the pixels on a `stride` grid: the level maximising the between-class
 // variance of the histogram.
 double otsuLevel(const cv::Mat& gray, int stride) {
-  double histogram[256] = {0.0};
+  // Counted in four integer histograms, one per column in turn: a flat plate puts run after run
+  // of samples in one bin, and a single histogram would wait on each increment's store before
+  // the next.
+  constexpr int kLanes = 4;
+  std::uint32_t counts[kLanes][256] = {};
   for (int r = 0; r < gray.rows; r += stride) {
     const uchar* row = gray.ptr<uchar>(r);
-    for (int c = 0; c < gray.cols; c += stride)
-      histogram[row[c]] += 1.0;
+    int c = 0, lane = 0;
+    for (; c + (kLanes - 1) * stride < gray.cols; c += kLanes * stride) {
+      for (lane = 0; lane < kLanes; ++lane)
+        ++counts[lane][row[c + lane * stride]];
+    }
+    for (lane = 0; c < gray.cols; c += stride, ++lane)
+      ++counts[lane][row[c]];
   }
+  double histogram[256];
+  for (int level = 0; level < 256; ++level)
+    histogram[level] = static_cast<double>(counts[0][level]) + counts[1][level] +
+                       counts[2][level] + counts[3][level];
   double total = 0.0, sum = 0.0;
   for (int level = 0; level < 256; ++level) {
     total += histogram[level];
@@ -73,6 +87,24 @@ void fitEdgeLine(std::vector<cv::Point2f>& points, cv::Vec4f* line) {
   if (kept != points.end() && kept - points.begin() >= 3) {
     points.erase(kept, points.end());
     cv::fitLine(points, *line, cv::DIST_L2, 0, 0.01, 0.01);
+  }
+}
+
+// The points where the closed pixel chain `chain` turns (or turns back): repeats and the points
+// inside straight runs, which lie between two points kept, are left out. The convex hull, and so
+// cv::minAreaRect, is the same; the hull sorts every point it is given, and a region's chain has
+// many times more points than turns.
+void turningPoints(const std::vector<cv::Point>& chain, std::vector<cv::Point>* turns) {
+  turns->clear();
+  const int n = static_cast<int>(chain.size());
+  for (int i = 0; i < n; ++i) {
+    const cv::Point& here = chain[i];
+    if (!turns->empty()) {
+      const cv::Point in = here - turns->back(), out = chain[(i + 1) % n] - here;
+      if (in == cv::Point() || (in.cross(out) == 0 && in.dot(out) > 0))
+        continue;  // a repeat, or straight on
+    }
+    turns->push_back(here);
   }
 }
 }  // namespace
@@ -841,7 +873,9 @@ void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
   }
   for (const cv::Point2f& p : ordered_)
     result->corners.emplace_back(toImage(p));
-  result->rect = cv::minAreaRect(result->contour);
+  std::vector<cv::Point> turns;
+  turningPoints(result->contour, &turns);
+  result->rect = cv::minAreaRect(turns);
   // The rectangle's side closer to the H's axis is its length.
   cv::Point2f p[4];
   result->rect.points(p);
