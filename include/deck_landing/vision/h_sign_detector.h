@@ -6,6 +6,9 @@
 // as a seam crosses the plate. Here, per frame:
 //   1. Binarisations (passes), the configured one first (the paper's fixed level, Otsu's level of
 //      the frame by default, or an adaptive one; dark H on a light plate, as the configured pad):
+//      the configured one is first run at half resolution (2x2 means: a quarter of the pixels to
+//      binarise and trace, each candidate's region still taken from the full-resolution image),
+//      then at full resolution for a small H;
 //      when it finds no H, the same level for a light H on a dark pad, Otsu's level of the
 //      smallest and of the largest of B, G, R (a white H on a green, blue or orange pad; a black
 //      one on yellow), local-mean thresholds for uneven light, and Otsu's level with an opening
@@ -115,6 +118,10 @@ struct HPass {
   /// on a green, blue or orange pad stands out in the smallest: the pad's colour is dark in one
   /// channel; a black H on a yellow one in the largest).
   enum class Channel { kGray, kMinRgb, kMaxRgb } channel = Channel::kGray;
+  /// The candidates from the image at half resolution (2x2 means), without opening or closing;
+  /// each region still re-extracted from the full-resolution image, with the pass's opening and
+  /// closing. A quarter of the pixels to binarise and trace; a small H's bars are blurred away.
+  bool half_resolution = false;
 };
 
 /// Applies `pass`'s opening and closing to `binary` in place, their sides times `scale`.
@@ -169,10 +176,13 @@ class HSignDetector {
   /// and `result` filled when it is an H. Public for the tests of the steps.
   bool examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
                         const HPass& pass, HSignResult* result);
+  /// The same for a candidate's bounding box [px of `gray`].
+  bool examineBox(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
+                  HSignResult* result);
 
   /// The reference H contour [px of the reference image].
   const std::vector<cv::Point>& referenceContour() const { return reference_contour_; }
-  /// The last pass's binary image (255 = H candidates) for debug displays.
+  /// The last full-resolution pass's binary image (255 = H candidates) for debug displays.
   const cv::Mat& binaryImage() const { return binary_; }
   /// Passes the last detect() ran.
   int lastPassCount() const { return last_pass_count_; }
@@ -198,8 +208,9 @@ class HSignDetector {
   bool plausibleOutline(const cv::Size& size) const;
   double matchScore(const std::vector<cv::Point>& outline) const;
   void setReference(const cv::Mat& reference);
-  void binarise(const cv::Mat& gray, const HPass& pass);
-  bool plausibleCandidate(int index, const cv::Size& size) const;
+  void binarise(const cv::Mat& gray, const HPass& pass, cv::Mat* binary);
+  const cv::Mat& halfResolution(const cv::Mat& source);
+  bool plausibleCandidate(int index, const cv::Size& size, double scale) const;
   bool searchPass(const cv::Mat& gray, const HPass& pass, HSignResult* best, double* best_score);
   bool extractRegion(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
                      RegionSource source, double* level);
@@ -235,6 +246,7 @@ class HSignDetector {
   std::function<void(const std::string&)> trace_;
   cv::Rect current_box_;  // the candidate being examined [px]
   cv::Mat gray_, binary_;
+  cv::Mat half_, half_binary_;  // a half-resolution pass's image and binary image
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Vec4i> hierarchy_;
   std::vector<cv::Point> hull_;

@@ -241,7 +241,20 @@ double HSignDetector::matchScore(const std::vector<cv::Point>& outline) const {
 
 std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
   using Level = HPass::Level;
-  std::vector<HPass> list{{Level::kConfigured, false, params_.morph_kernel_px}};
+  std::vector<HPass> list;
+  // The configured pass first at half resolution: all but a small H are found there for a
+  // quarter of the binarisation and tracing. The 2x2 means blend a line one pixel wide into the
+  // plate, as the full-resolution pass's opening cuts it off; a small H (its bars blurred away),
+  // or one that a wider line joins to its surround, is left to the same pass at full resolution
+  // next. (A local level's block is in pixels: that mode starts at full resolution.)
+  constexpr int kHalfResolutionMinSidePx = 240;
+  if (params_.threshold_mode != ThresholdMode::kAdaptive &&
+      std::min(size.width, size.height) >= kHalfResolutionMinSidePx) {
+    HPass half{Level::kConfigured, false, params_.morph_kernel_px};
+    half.half_resolution = true;
+    list.push_back(half);
+  }
+  list.push_back({Level::kConfigured, false, params_.morph_kernel_px});
   if (!params_.search_all_passes)
     return list;
   // Thin lines (seams, ropes, markings) are a few pixels wide whatever the frame's size, the H's
@@ -277,33 +290,34 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
   return list;
 }
 
-void HSignDetector::binarise(const cv::Mat& gray, const HPass& pass) {
+void HSignDetector::binarise(const cv::Mat& gray, const HPass& pass, cv::Mat* binary) {
   // 255 marks the polarity looked for: dark (THRESH_BINARY_INV) or light.
   const int type = pass.light ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV;
   const int short_side = std::min(gray.cols, gray.rows);
   HPass::Level level = pass.level;
   if (level == HPass::Level::kConfigured) {
     if (params_.threshold_mode == ThresholdMode::kFixed) {
-      cv::threshold(gray, binary_, params_.fixed_threshold - 1, 255, type);
+      cv::threshold(gray, *binary, params_.fixed_threshold - 1, 255, type);
     } else if (params_.threshold_mode == ThresholdMode::kAdaptive) {
       const double offset = pass.light ? -params_.adaptive_offset : params_.adaptive_offset;
-      cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, type,
+      cv::adaptiveThreshold(gray, *binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, type,
                             params_.adaptive_block_px, offset);
     } else {
       level = HPass::Level::kOtsu;
     }
   }
   if (level == HPass::Level::kOtsu) {
-    cv::threshold(gray, binary_, otsu_level_, 255, type);
+    cv::threshold(gray, *binary, otsu_level_, 255, type);
   } else if (level == HPass::Level::kLocalWide || level == HPass::Level::kLocalNarrow) {
     // Local means over a quarter and a sixteenth of the short side: the pad against its nearby
     // ground under uneven light; a small offset keeps flat areas out.
     const int divisor = level == HPass::Level::kLocalWide ? 4 : 16;
     const int block = std::max(15, (short_side / divisor) | 1);
-    cv::adaptiveThreshold(gray, binary_, 255, cv::ADAPTIVE_THRESH_MEAN_C, type, block,
+    cv::adaptiveThreshold(gray, *binary, 255, cv::ADAPTIVE_THRESH_MEAN_C, type, block,
                           pass.light ? -6.0 : 6.0);
   }
-  applyMorphology(pass, 1.0, &binary_);
+  if (!pass.half_resolution)
+    applyMorphology(pass, 1.0, binary);
 }
 
 void applyMorphology(const HPass& pass, double scale, cv::Mat* binary) {
@@ -462,14 +476,23 @@ bool HSignDetector::fullSearch(const cv::Mat& image, HSignResult* result) {
     if (level < 0.0)
       level = otsuLevel(source, 2);
     otsu_level_ = level;
-    binarise(source, pass);
+    cv::Mat& binary = pass.half_resolution ? half_binary_ : binary_;
+    binarise(pass.half_resolution ? halfResolution(source) : source, pass, &binary);
     // Two levels: outer boundaries and their holes. An H inside a ring's hole is again an outer
     // boundary.
-    cv::findContours(binary_, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    cv::findContours(binary, contours_, hierarchy_, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
     if (searchPass(source, pass, result, &best_score))
       break;  // the first pass to find an H ends the search
   }
   return result->found;
+}
+
+const cv::Mat& HSignDetector::halfResolution(const cv::Mat& source) {
+  // The 2x2 means of the even part (an odd last column or row is at the border, where no
+  // candidate is taken): a candidate's box maps back by a factor of 2 exactly.
+  cv::resize(source(cv::Rect(0, 0, source.cols & ~1, source.rows & ~1)), half_,
+             cv::Size(source.cols / 2, source.rows / 2), 0, 0, cv::INTER_AREA);
+  return half_;
 }
 
 const cv::Mat& HSignDetector::channelImage(const cv::Mat& image, HPass::Channel channel) {
@@ -493,12 +516,13 @@ const cv::Mat& HSignDetector::channelImage(const cv::Mat& image, HPass::Channel 
   return out;
 }
 
-bool HSignDetector::plausibleCandidate(int index, const cv::Size& size) const {
+bool HSignDetector::plausibleCandidate(int index, const cv::Size& size, double scale) const {
+  // `size`: the pass's binary image; `scale`: its pixels per frame pixel.
   if (hierarchy_[index][3] >= 0)
     return false;  // a hole, not an outer boundary
   const std::vector<cv::Point>& contour = contours_[index];
   const double area = cv::contourArea(contour);
-  if (area < params_.min_contour_area_px ||
+  if (area < params_.min_contour_area_px * scale * scale ||
       area > params_.max_contour_area_fraction * size.width * size.height)
     return false;
   // A candidate touching the border is cut: its centre and shape would be wrong.
@@ -521,8 +545,12 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
   constexpr int kMaxCandidates = 40;
   constexpr double kConfidentScore = 0.04;  // model residual plus the prior's distance [-]
   ranked_.clear();
+  // The contours are in the pass's binary image: at half resolution, half the frame's pixels.
+  const double scale = pass.half_resolution ? 0.5 : 1.0;
+  const cv::Size binary_size(static_cast<int>(gray.cols * scale),
+                             static_cast<int>(gray.rows * scale));
   for (int i = 0; i < static_cast<int>(contours_.size()); ++i) {
-    if (!plausibleCandidate(i, gray.size()))
+    if (!plausibleCandidate(i, binary_size, scale))
       continue;
     // An H fills 37-79% of its convex hull (bars 15-35% of its width, crossbar 10-30% of its
     // height): a solid blob or a thin line is none. And it has two deep notches.
@@ -540,9 +568,15 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
     // The same region, seen by an earlier pass of the same image, polarity and clean-up, was
     // examined: the region is re-extracted with the pass's opening and closing, so another
     // clean-up of the same box is another look (a line both joining and cutting the H needs both).
-    const cv::Rect box = cv::boundingRect(contours_[i]);
+    // (A box the half-resolution pass examined is examined again at full resolution: its box
+    // was the half image's, doubled.)
+    const cv::Rect pass_box = cv::boundingRect(contours_[i]);
+    const int factor = pass.half_resolution ? 2 : 1;
+    const cv::Rect box(pass_box.x * factor, pass_box.y * factor, pass_box.width * factor,
+                       pass_box.height * factor);
     const int key = static_cast<int>(pass.light) + 2 * static_cast<int>(pass.channel) +
-                    8 * (pass.open_px + 64 * (pass.close_px + 64 * pass.close_first));
+                    8 * (pass.open_px + 64 * (pass.close_px + 64 * pass.close_first)) +
+                    (1 << 24) * static_cast<int>(pass.half_resolution);
     bool seen = false;
     for (const auto& [other_key, other] : examined_)
       seen = seen || (other_key == key &&
@@ -550,7 +584,7 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
     if (seen)
       continue;
     examined_.push_back({key, box});
-    if (!examineCandidate(gray, contours_[i], pass, &candidate_))
+    if (!examineBox(gray, box, pass, &candidate_))
       continue;
     const double score = candidate_.shape.residual + priorScore(candidate_.shape);
     if (score < *best_score) {
@@ -747,8 +781,13 @@ void HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
 
 bool HSignDetector::examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
                                      const HPass& pass, HSignResult* result) {
+  return examineBox(gray, cv::boundingRect(contour), pass, result);
+}
+
+bool HSignDetector::examineBox(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
+                               HSignResult* result) {
   double level = 0.0;
-  current_box_ = cv::boundingRect(contour);
+  current_box_ = box;
   double global = 0.0;
   const bool local = !globalLevel(pass, &global);
   for (const RegionSource source :
@@ -838,10 +877,11 @@ void HSignDetector::note(const HPass& pass, const std::string& what) const {
   static const char* const kLevels[] = {"configured", "otsu", "local wide", "local narrow"};
   static const char* const kChannels[] = {"gray", "min rgb", "max rgb"};
   char text[192];
-  std::snprintf(text, sizeof(text), "%s %s %s open %d close %d%s: candidate %d,%d %dx%d: ",
+  std::snprintf(text, sizeof(text), "%s %s %s open %d close %d%s%s: candidate %d,%d %dx%d: ",
                 kChannels[static_cast<int>(pass.channel)], kLevels[static_cast<int>(pass.level)],
                 pass.light ? "light" : "dark",
                 pass.open_px, pass.close_px, pass.close_first ? " (close first)" : "",
+                pass.half_resolution ? " (half resolution)" : "",
                 current_box_.x, current_box_.y, current_box_.width, current_box_.height);
   trace_(text + what);
 }
