@@ -23,7 +23,7 @@ const std::string kReference = std::string(DECK_LANDING_DATA_DIR) + "/h_referenc
 constexpr std::uint64_t kSeed = 20261216;
 constexpr int kPositives = 300;
 constexpr int kNegatives = 200;
-// Issue 13's bars on this set (reached: 294/300 found, centre error median 0.18 px, p95 2.90 px).
+// Issue 13's bars on this set (reached: 294/300 found, centre error median 0.19 px, p95 2.90 px).
 constexpr double kGoalFoundRate = 0.98, kGoalMedianPx = 1.0, kGoalP95Px = 3.0;
 
 double angleErrorDeg(double a_rad, double b_rad) {

@@ -24,7 +24,7 @@ constexpr int kFrames = 150;
 constexpr int kJumpFrame = 97;
 // The same detection: the tracked region's box is the predicted one, not the pass contour's, which
 // moves the region's own Otsu level by a gray level or so and the pose by some hundredths of a
-// pixel (0.064 px at most here), below the detector's error on such frames (0.16 px median).
+// pixel (0.030 px at most here), below the detector's error on such frames (0.16 px median).
 constexpr double kSameCentrePx = 0.1, kSameAngleDeg = 0.1;
 
 std::vector<cv::Mat> renderFlight(int jump_frame, std::vector<vt::GroundTruth>* truths) {

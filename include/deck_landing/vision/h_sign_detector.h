@@ -223,7 +223,7 @@ class HSignDetector {
                      double level);
   void note(const HPass& pass, const std::string& what) const;
   double priorScore(const HShape& shape) const;
-  void fillResult(const HPass& pass, HSignResult* result) const;
+  void fillResult(const HPass& pass, HSignResult* result);
 
   HSignDetectorParams params_;
   pad::LandingPad pad_;
@@ -259,6 +259,7 @@ class HSignDetector {
   std::vector<std::vector<cv::Point>> local_contours_;
   std::vector<cv::Vec4i> local_hierarchy_;
   std::vector<cv::Point> outline_;
+  std::vector<cv::Point> turns_;  // the result contour's turning points (its rectangle)
   std::vector<int> vertex_index_;
   std::vector<cv::Vec4f> lines_;
   std::vector<cv::Point> edge_points_;

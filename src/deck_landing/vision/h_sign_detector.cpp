@@ -886,7 +886,7 @@ void HSignDetector::note(const HPass& pass, const std::string& what) const {
   trace_(text + what);
 }
 
-void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
+void HSignDetector::fillResult(const HPass& pass, HSignResult* result) {
   // Region pixels back to image pixels: the pixel centres of both grids line up under
   // cv::resize's INTER_LINEAR, (x + 0.5) / scale - 0.5.
   const double s = roi_scale_;
@@ -906,16 +906,20 @@ void HSignDetector::fillResult(const HPass& pass, HSignResult* result) const {
   result->match_score = matchScore(outline_);
   result->contour_area_px2 = cv::contourArea(outline_) / (s * s);
   result->contour.reserve(outline_.size());
-  for (const cv::Point& p : outline_) {
-    const cv::Point2d q = toImage(p);
-    result->contour.emplace_back(static_cast<int>(std::lround(q.x)),
-                                 static_cast<int>(std::lround(q.y)));
+  if (s == 1.0) {
+    for (const cv::Point& p : outline_)
+      result->contour.push_back(p + roi_.tl());  // the same pixels, moved by the region's corner
+  } else {
+    for (const cv::Point& p : outline_) {
+      const cv::Point2d q = toImage(p);
+      result->contour.emplace_back(static_cast<int>(std::lround(q.x)),
+                                   static_cast<int>(std::lround(q.y)));
+    }
   }
   for (const cv::Point2f& p : ordered_)
     result->corners.emplace_back(toImage(p));
-  std::vector<cv::Point> turns;
-  turningPoints(result->contour, &turns);
-  result->rect = cv::minAreaRect(turns);
+  turningPoints(result->contour, &turns_);
+  result->rect = cv::minAreaRect(turns_);
   // The rectangle's side closer to the H's axis is its length.
   cv::Point2f p[4];
   result->rect.points(p);
