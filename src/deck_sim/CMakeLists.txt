@@ -7,6 +7,7 @@ deck_landing_core_library(deck_sim_core
   renderer.cpp
   render_queue.cpp
   scenario.cpp
+  scenario_fields.cpp
   simulation.cpp
   fault_injection.cpp
   wind.cpp

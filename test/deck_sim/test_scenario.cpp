@@ -1,13 +1,22 @@
-// Scenario YAML: the reference file lists exactly the defaults; the shipped experiment files load;
-// an unknown key, a wrong type or an out-of-range value fails with a message naming the key.
+// Scenario YAML: the reference file lists exactly the field list's keys with their defaults; the
+// shipped files load and read back from their YAML unchanged; an unknown key, a wrong type or an
+// out-of-range value fails with a message naming the key.
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "deck_sim/scenario.h"
+#include "deck_sim/scenario_fields.h"
 
 using deck_sim::Scenario;
 using deck_sim::ScenarioError;
+namespace dp = deck_landing::params;
+using Type = dp::Field::Type;
 
 namespace {
 
@@ -23,11 +32,223 @@ std::string errorOf(const std::string& yaml) {
   return "";
 }
 
+// The leaves of `node` by their nested name ("deck.ship.sea.sea_state"); a list is a leaf.
+void flatten(const YAML::Node& node, const std::string& prefix,
+             std::map<std::string, YAML::Node>* leaves) {
+  for (const auto& entry : node) {
+    const std::string name = prefix + entry.first.as<std::string>();
+    if (entry.second.IsMap())
+      flatten(entry.second, name + ".", leaves);
+    else
+      (*leaves)[name] = entry.second;
+  }
+}
+
+// Expects the file's `value` to be the field's value, exactly.
+void expectEqual(const dp::Field& field, const YAML::Node& value) {
+  switch (field.type) {
+    case Type::kReal:
+      EXPECT_EQ(value.as<double>(), *field.real) << field.name;
+      break;
+    case Type::kInteger:
+      EXPECT_EQ(value.as<int>(), *field.integer) << field.name;
+      break;
+    case Type::kUnsigned:
+      EXPECT_EQ(value.as<std::uint64_t>(), *field.unsigned_integer) << field.name;
+      break;
+    case Type::kBoolean:
+      EXPECT_EQ(value.as<bool>(), *field.boolean) << field.name;
+      break;
+    case Type::kText:
+      EXPECT_EQ(value.as<std::string>(), *field.text) << field.name;
+      break;
+    case Type::kChoice:
+      EXPECT_EQ(value.as<std::string>(), field.choice.get()) << field.name;
+      break;
+    case Type::kVector:
+      ASSERT_TRUE(value.IsSequence()) << field.name;
+      ASSERT_EQ(value.size(), static_cast<std::size_t>(field.size)) << field.name;
+      for (int i = 0; i < field.size; ++i)
+        EXPECT_EQ(value[i].as<double>(), field.vector[i]) << field.name << "[" << i << "]";
+      break;
+  }
+}
+
+// A list's items in the file equal the list's, field by field.
+void expectEqual(const deck_sim::ItemList& list, const YAML::Node& value) {
+  ASSERT_TRUE(value.IsSequence()) << list.name;
+  ASSERT_EQ(value.size(), list.size()) << list.name;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    std::map<std::string, YAML::Node> keys;
+    flatten(value[i], "", &keys);
+    for (const dp::Field& field : list.item(i)) {
+      const auto key = keys.find(field.name);
+      if (key == keys.end())
+        ADD_FAILURE() << list.name << "[" << i << "] has no " << field.name;
+      else
+        expectEqual(field, key->second);
+    }
+    EXPECT_EQ(keys.size(), list.item(i).size()) << list.name << "[" << i << "]";
+  }
+}
+
+// The defaults with one valid item in each list (a ship's deck, for its lists).
+Scenario withOneItemInEachList() {
+  Scenario s;
+  s.deck.model = deck_sim::DeckModelType::kShip;
+  s.deck.ship.heave.resize(1);
+  s.deck.ship.roll.resize(1);
+  s.deck.ship.pitch.resize(1);
+  s.faults.distractor_lights.resize(1);
+  s.faults.occlusions.push_back({deck_sim::Camera::kBottom, 1.0, 2.0});
+  s.faults.sensor_faults.resize(1);
+  s.faults.link_cuts.resize(1);
+  s.faults.clock_jumps.push_back({1.0, 2.0});
+  s.faults.node_restarts.push_back({"mission", 1.0, 2.0});
+  return s;
+}
+
 }  // namespace
 
-TEST(Scenario, ReferenceFileEqualsTheDefaults) {
-  const Scenario reference = deck_sim::loadScenario(kDir + "/reference.yaml");
-  EXPECT_EQ(deck_sim::scenarioToYaml(reference), deck_sim::scenarioToYaml(Scenario()));
+// Key for key: every entry of the field list is in config/scenarios/reference.yaml with the
+// default, and the file has no key the list lacks (but `include`, resolved before the list).
+TEST(Scenario, ReferenceFileHoldsExactlyTheFieldsWithTheirDefaults) {
+  std::map<std::string, YAML::Node> file;
+  flatten(YAML::LoadFile(kDir + "/reference.yaml"), "", &file);
+  Scenario defaults;
+  std::set<std::string> names;
+  for (const deck_sim::ScenarioEntry& entry : deck_sim::scenarioFields(defaults)) {
+    EXPECT_TRUE(names.insert(entry.name()).second) << entry.name() << " listed twice";
+    const auto value = file.find(entry.name());
+    if (value == file.end()) {
+      ADD_FAILURE() << "reference.yaml has no " << entry.name();
+    } else if (entry.list) {
+      expectEqual(*entry.list, value->second);
+    } else {
+      expectEqual(entry.field, value->second);
+    }
+  }
+  for (const auto& entry : file) {
+    if (entry.first != "include")
+      EXPECT_EQ(names.count(entry.first), 1u) << "reference.yaml: " << entry.first
+                                              << " is no key of the field list";
+  }
+  EXPECT_GT(names.size(), 130u);  // the list was walked, not an empty one
+  // The reader agrees: the file read is the defaults.
+  EXPECT_EQ(deck_sim::scenarioToYaml(deck_sim::loadScenario(kDir + "/reference.yaml")),
+            deck_sim::scenarioToYaml(Scenario()));
+}
+
+TEST(Scenario, EveryFieldHasADocAndAUnitOrIsNoNumber) {
+  Scenario s = withOneItemInEachList();
+  const auto expectDocumented = [](const dp::Field& field, const std::string& name) {
+    const bool number = field.type == Type::kReal || field.type == Type::kInteger ||
+                        field.type == Type::kVector || field.type == Type::kUnsigned;
+    EXPECT_EQ(std::string(field.unit).empty(), !number) << name;
+    EXPECT_FALSE(std::string(field.doc).empty()) << name;
+  };
+  int lists = 0;
+  for (const deck_sim::ScenarioEntry& entry : deck_sim::scenarioFields(s)) {
+    if (!entry.list) {
+      expectDocumented(entry.field, entry.field.name);
+      continue;
+    }
+    ++lists;
+    ASSERT_GE(entry.list->size(), 1u) << entry.name();
+    for (const dp::Field& field : entry.list->item(0))
+      expectDocumented(field, entry.name() + "[0]." + field.name);
+  }
+  EXPECT_EQ(lists, 10);
+}
+
+// Each number set beyond its bounds (NaN for a real or a vector's element, one below the lowest
+// for an integer) fails validate() naming that key: the list's bounds are the range checks.
+TEST(Scenario, EachBoundIsCheckedAndNamesItsKey) {
+  const std::size_t count = [] {
+    Scenario s;
+    return deck_sim::scenarioFields(s).size();
+  }();
+  int checked = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    Scenario s;
+    const deck_sim::ScenarioEntry entry = deck_sim::scenarioFields(s)[i];
+    const dp::Field& field = entry.field;
+    if (entry.list)
+      continue;
+    if (field.type == Type::kReal) {
+      *field.real = NAN;
+    } else if (field.type == Type::kVector) {
+      field.vector[field.size - 1] = NAN;
+    } else if (field.type == Type::kInteger) {
+      *field.integer = static_cast<int>(field.bounds.low) - 1;
+    } else {
+      continue;
+    }
+    ++checked;
+    try {
+      s.validate();
+      ADD_FAILURE() << field.name << " out of bounds passes";
+    } catch (const ScenarioError& error) {
+      EXPECT_NE(std::string(error.what()).find("'" + field.name + "'"), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_GT(checked, 110);
+}
+
+// Likewise each number of a list's item, named by the item's path.
+TEST(Scenario, EachBoundOfAnItemIsCheckedAndNamesItsKey) {
+  const Scenario valid = withOneItemInEachList();
+  ASSERT_NO_THROW(valid.validate());
+  const std::size_t count = [&] {
+    Scenario s = valid;
+    return deck_sim::scenarioFields(s).size();
+  }();
+  int checked = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    Scenario probe = valid;
+    const deck_sim::ScenarioEntry entry = deck_sim::scenarioFields(probe)[i];
+    if (!entry.list)
+      continue;
+    const std::size_t fields = entry.list->item(0).size();
+    for (std::size_t k = 0; k < fields; ++k) {
+      Scenario s = valid;
+      const deck_sim::ScenarioEntry item_entry = deck_sim::scenarioFields(s)[i];
+      const dp::Field field = item_entry.list->item(0)[k];
+      if (field.type == Type::kReal)
+        *field.real = NAN;
+      else if (field.type == Type::kVector)
+        field.vector[0] = NAN;
+      else
+        continue;
+      ++checked;
+      const std::string key = "'" + entry.name() + "[0]." + field.name + "'";
+      try {
+        s.validate();
+        ADD_FAILURE() << key << " out of bounds passes";
+      } catch (const ScenarioError& error) {
+        EXPECT_NE(std::string(error.what()).find(key), std::string::npos) << error.what();
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+// Every shipped file (scenarios and envelopes): its YAML reads back as the same scenario, and
+// writing that again gives the same text.
+TEST(Scenario, EveryShippedFileReadsBackFromItsYaml) {
+  int files = 0;
+  for (const std::string dir : {kDir, kDir + "/../envelopes"}) {
+    for (const auto& file : std::filesystem::recursive_directory_iterator(dir)) {
+      if (file.path().extension() != ".yaml")
+        continue;
+      SCOPED_TRACE(file.path().string());
+      ++files;
+      const std::string yaml = deck_sim::scenarioToYaml(deck_sim::loadScenario(file.path()));
+      EXPECT_EQ(deck_sim::scenarioToYaml(deck_sim::parseScenario(yaml)), yaml);
+    }
+  }
+  EXPECT_GT(files, 40);
 }
 
 TEST(Scenario, YamlRoundTrip) {

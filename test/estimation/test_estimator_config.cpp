@@ -50,6 +50,10 @@ void expectEqual(const dp::Field& field, const YAML::Node& value) {
     case Type::kChoice:
       EXPECT_EQ(value.as<std::string>(), field.choice.get()) << field.name;
       break;
+    case Type::kUnsigned:
+    case Type::kVector:
+      ADD_FAILURE() << field.name << ": the estimator has no seeds or vectors";
+      break;
   }
 }
 

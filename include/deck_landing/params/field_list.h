@@ -13,8 +13,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,22 +32,36 @@ struct ParamVisitor {
   std::function<void(const std::string& name, bool& value)> boolean;
   /// Strings and named choices; may be left empty by a visitor of a list without any.
   std::function<void(const std::string& name, std::string& value)> text;
+  /// Seeds; may be left empty by a visitor of a list without any.
+  std::function<void(const std::string& name, std::uint64_t& value)> unsigned_integer;
+  /// Fixed-size vectors (`size` numbers at `values`); may be left empty by a visitor of a list
+  /// without any.
+  std::function<void(const std::string& name, double* values, int size)> vector;
 };
 
-/// What a number may be: finite (always) and within [low, high], low excluded when `low_open`.
+/// What a number may be: finite (always) and within [low, high], low excluded when `low_open`,
+/// high when `high_open`.
 struct Bounds {
   double low = -INFINITY;
   double high = INFINITY;
   bool low_open = false;
+  bool high_open = false;
 
   static Bounds finite() { return Bounds(); }
   static Bounds positive() { return Bounds{0.0, INFINITY, true}; }
   static Bounds nonNegative() { return Bounds{0.0, INFINITY, false}; }
   static Bounds atLeast(double low) { return Bounds{low, INFINITY, false}; }
   static Bounds within(double low, double high) { return Bounds{low, high, false}; }
+  /// (low, high]
+  static Bounds aboveUpTo(double low, double high) { return Bounds{low, high, true}; }
+  /// [low, high)
+  static Bounds fromBelow(double low, double high) { return Bounds{low, high, false, true}; }
+  /// (low, high)
+  static Bounds between(double low, double high) { return Bounds{low, high, true, true}; }
 
   bool contains(double value) const {
-    return std::isfinite(value) && (low_open ? value > low : value >= low) && value <= high;
+    return std::isfinite(value) && (low_open ? value > low : value >= low) &&
+           (high_open ? value < high : value <= high);
   }
   /// "finite and positive", "finite and non-negative", "at least 1", "within [20, 1000]", ...
   std::string text() const {
@@ -57,7 +73,7 @@ struct Bounds {
     } else if (high == INFINITY) {
       out << (low_open ? "above " : "at least ") << low;
     } else {
-      out << "within " << (low_open ? "(" : "[") << low << ", " << high << "]";
+      out << "within " << (low_open ? "(" : "[") << low << ", " << high << (high_open ? ")" : "]");
     }
     return out.str();
   }
@@ -72,7 +88,7 @@ struct Choice {
 
 /// One field of the list.
 struct Field {
-  enum class Type { kReal, kInteger, kBoolean, kText, kChoice };
+  enum class Type { kReal, kInteger, kBoolean, kText, kChoice, kUnsigned, kVector };
 
   std::string name;  ///< nested with '.', e.g. "kf1.sonar_sigma_m"
   Type type = Type::kReal;
@@ -80,6 +96,9 @@ struct Field {
   int* integer = nullptr;
   bool* boolean = nullptr;
   std::string* text = nullptr;  ///< kText: must not be empty
+  std::uint64_t* unsigned_integer = nullptr;  ///< kUnsigned: any value (a seed)
+  double* vector = nullptr;  ///< kVector: `size` numbers, each within `bounds`
+  int size = 0;
   Choice choice;
   const char* unit = "";  ///< "m", "rad", "px", "s", "Hz", "-" (none); "" for non-numbers
   const char* doc = "";   ///< what it is, in a few words
@@ -96,7 +115,14 @@ struct Field {
         return text->empty() ? name + " must not be empty" : "";
       case Type::kChoice:
         return choice.set(choice.get()) ? "" : name + " must be " + choiceText();
+      case Type::kVector:
+        for (int i = 0; i < size; ++i) {
+          if (!bounds.contains(vector[i]))
+            return name + " must be " + std::to_string(size) + " numbers, each " + bounds.text();
+        }
+        break;
       case Type::kBoolean:
+      case Type::kUnsigned:
         break;
     }
     return "";
@@ -145,6 +171,31 @@ inline Field boolean(const std::string& name, bool& value, const char* doc) {
   f.name = name;
   f.type = Field::Type::kBoolean;
   f.boolean = &value;
+  f.doc = doc;
+  return f;
+}
+
+/// An unsigned 64-bit integer (a seed), any value.
+inline Field unsignedInteger(const std::string& name, std::uint64_t& value, const char* doc) {
+  Field f;
+  f.name = name;
+  f.type = Field::Type::kUnsigned;
+  f.unsigned_integer = &value;
+  f.unit = "-";
+  f.doc = doc;
+  return f;
+}
+
+/// `size` numbers at `values` (an Eigen vector's data()), each within `bounds`.
+inline Field vector(const std::string& name, double* values, int size, const char* unit,
+                    Bounds bounds, const char* doc) {
+  Field f;
+  f.name = name;
+  f.type = Field::Type::kVector;
+  f.vector = values;
+  f.size = size;
+  f.unit = unit;
+  f.bounds = bounds;
   f.doc = doc;
   return f;
 }
@@ -212,7 +263,8 @@ inline bool checkFields(const FieldList& list, std::string* why) {
 
 /// Calls `visit` with each field of `list`, by its type; a choice goes to `visit.text` by its name
 /// and is set from the name the visitor leaves (an unknown one leaves the field unchanged: the
-/// visitor checks Field::choice.names itself when it reads names from outside).
+/// visitor checks Field::choice.names itself when it reads names from outside). A list with seeds
+/// or vectors needs a visitor that has `unsigned_integer` or `vector` (std::logic_error otherwise).
 inline void visitFields(const FieldList& list, const ParamVisitor& visit) {
   for (const Field& field : list) {
     switch (field.type) {
@@ -234,6 +286,16 @@ inline void visitFields(const FieldList& list, const ParamVisitor& visit) {
         field.choice.set(name);
         break;
       }
+      case Field::Type::kUnsigned:
+        if (!visit.unsigned_integer)
+          throw std::logic_error("visitFields: no visitor for the seed " + field.name);
+        visit.unsigned_integer(field.name, *field.unsigned_integer);
+        break;
+      case Field::Type::kVector:
+        if (!visit.vector)
+          throw std::logic_error("visitFields: no visitor for the vector " + field.name);
+        visit.vector(field.name, field.vector, field.size);
+        break;
     }
   }
 }
