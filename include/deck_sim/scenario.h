@@ -2,7 +2,9 @@
 // deck model and its parameters, the drone, noise levels, faults, seed), read from one YAML file.
 // config/scenarios/reference.yaml lists every key with its default and unit; a scenario file sets
 // only the keys it changes. An unknown key, a wrong type or an out-of-range value throws
-// ScenarioError whose message names the key (e.g. "deck.emulator.servos[1].period_s").
+// ScenarioError whose message names the key (e.g. "deck.emulator.servos[1].period_s"). The keys,
+// their bounds and units are one field list (deck_sim/scenario_fields.h), which the reading, the
+// writing and validate() walk.
 //
 // ROS-free: yaml-cpp, Eigen and std only.
 #pragma once

@@ -66,6 +66,16 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_simulator)
     target_link_libraries(test_simulator_node deck_sim_simulator ${catkin_LIBRARIES})
   endif()
+  # The wrapper's field list against config/sim.yaml (no roscore: the list is plain data).
+  catkin_add_gtest(test_sim_config ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sim_config.cpp)
+  if(TARGET test_sim_config)
+    target_include_directories(test_sim_config PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_sim_config SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_sim_config ${PROJECT_NAME}_generate_messages_cpp)
+    target_link_libraries(test_sim_config deck_sim_simulator yaml-cpp GTest::gtest_main)
+    target_compile_definitions(test_sim_config PRIVATE
+      DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
 endif()
 
 add_executable(bench_sim bench/bench_sim.cpp)

@@ -29,19 +29,12 @@
 
 #include <ros/topic_manager.h>
 
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 
 namespace deck_sim {
 
 namespace {
-
-std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::string& fallback) {
-  const std::string value = nh.param(name, fallback);
-  if (value.empty())
-    throw std::invalid_argument("parameter ~" + name + " must not be empty");
-  return value;
-}
-
 
 geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
   geometry_msgs::Quaternion m;
@@ -100,81 +93,49 @@ const char* const kHoldableTopics[] = {"imu",
 
 }  // namespace
 
+namespace dp = deck_landing::params;
+
+dp::FieldList fieldList(SimulatorRosParams& p) {
+  const auto frame = [](const char* name, std::string& value) {
+    return dp::text(name, value, "a tf frame the simulator publishes");
+  };
+  return {
+      dp::integer("seed", p.seed, "-", dp::Bounds::finite(),
+                  "overrides the scenario's seed when >= 0"),
+      dp::choice<std::string>("mode", p.mode, {{"lockstep", "lockstep"}, {"paced", "paced"}},
+                              "lockstep: one control period per answered tick; paced: real time"),
+      dp::real("real_time_factor", p.real_time_factor, "-", dp::Bounds::aboveUpTo(0.0, 1000.0),
+               "paced mode: simulated seconds per wall second"),
+      dp::real("lockstep_timeout_s", p.lockstep_timeout_s, "s", dp::Bounds::positive(),
+               "lockstep: step on after this much wall time without an answering cmd"),
+      dp::real("frameless_rate_factor", p.frameless_rate_factor, "-",
+               dp::Bounds::aboveUpTo(0.0, 1000.0),
+               "lockstep without camera frames: simulated seconds per wall second"),
+      dp::boolean("hold_until_connected", p.hold_until_connected,
+                  "lockstep: hold the clock until cmd, the cameras, IMU and sonar connect"),
+      dp::integer("opencv_threads", p.opencv_threads, "-", dp::Bounds::finite(),
+                  "cv::setNumThreads for the process; <= 0: OpenCV's default"),
+      dp::choice<std::string>("camera_channel", p.camera_channel,
+                              {{"both", "both"}, {"front", "front"}, {"bottom", "bottom"}},
+                              "video channel until camera_channel selects one"),
+      dp::real("duration_s", p.duration_s, "s", dp::Bounds::nonNegative(),
+               "stop stepping after this much simulated time; 0 runs forever"),
+      frame("inertial_frame", p.inertial_frame),
+      frame("body_truth_frame", p.body_truth_frame),
+      frame("body_frame", p.body_frame),
+      frame("deck_frame", p.deck_frame),
+      frame("front_camera_frame", p.front_camera_frame),
+      frame("bottom_camera_frame", p.bottom_camera_frame),
+      frame("sonar_frame", p.sonar_frame),
+      dp::boolean("body_from_truth", p.body_from_truth,
+                  "also publish tf B_truth -> B (identity): only when no estimator publishes B"),
+  };
+}
+
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh), it_(nh) {
-  // The scenario, and the seed that overrides its own when >= 0.
-  const std::string scenario_path = private_nh_.param<std::string>("scenario", "");
-  Scenario scenario;
-  if (!scenario_path.empty()) {
-    scenario = loadScenario(scenario_path);  // ScenarioError (std::invalid_argument) names the key
-  }
-  int seed = private_nh_.param("seed", -1);
-  if (seed >= 0)
-    scenario.seed = static_cast<std::uint64_t>(seed);
-
-  const std::string mode = private_nh_.param<std::string>("mode", "lockstep");
-  if (mode != "lockstep" && mode != "paced")
-    throw std::invalid_argument("parameter ~mode must be 'lockstep' or 'paced', not '" + mode +
-                                "'");
-  lockstep_ = mode == "lockstep";
-  real_time_factor_ = private_nh_.param("real_time_factor", 1.0);
-  if (!std::isfinite(real_time_factor_) || real_time_factor_ <= 0.0 || real_time_factor_ > 1000.0)
-    throw std::invalid_argument("parameter ~real_time_factor must lie in (0, 1000]");
-  lockstep_timeout_s_ = private_nh_.param("lockstep_timeout_s", 1.0);
-  if (!std::isfinite(lockstep_timeout_s_) || lockstep_timeout_s_ <= 0.0)
-    throw std::invalid_argument("parameter ~lockstep_timeout_s must be positive [s]");
-  frameless_rate_factor_ = private_nh_.param("frameless_rate_factor", 10.0);
-  if (!std::isfinite(frameless_rate_factor_) || frameless_rate_factor_ <= 0.0 ||
-      frameless_rate_factor_ > 1000.0)
-    throw std::invalid_argument("parameter ~frameless_rate_factor must lie in (0, 1000]");
-  hold_until_connected_ = private_nh_.param("hold_until_connected", false);
-  // More of this node's topics that must have a subscriber before the clock runs (a recorder's).
-  XmlRpc::XmlRpcValue extra;
-  if (private_nh_.getParam("hold_until_subscribed", extra)) {
-    const std::string bad =
-        "parameter ~hold_until_subscribed must be a list of topic names this node publishes";
-    if (extra.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      throw std::invalid_argument(bad);
-    for (int i = 0; i < extra.size(); ++i) {
-      if (extra[i].getType() != XmlRpc::XmlRpcValue::TypeString)
-        throw std::invalid_argument(bad);
-      const std::string topic = static_cast<std::string>(extra[i]);
-      const auto known = std::find(std::begin(kHoldableTopics), std::end(kHoldableTopics), topic);
-      if (known == std::end(kHoldableTopics)) {
-        std::string names;
-        for (const char* name : kHoldableTopics)
-          names += (names.empty() ? "" : ", ") + std::string(name);
-        throw std::invalid_argument("parameter ~hold_until_subscribed: '" + topic +
-                                    "' is not one of " + names);
-      }
-      hold_topics_.push_back(static_cast<std::size_t>(known - std::begin(kHoldableTopics)));
-    }
-  }
-  duration_s_ = private_nh_.param("duration_s", 0.0);
-  if (!std::isfinite(duration_s_) || duration_s_ < 0.0)
-    throw std::invalid_argument("parameter ~duration_s must not be negative (0: run forever) [s]");
-  inertial_frame_ = frameParam(private_nh_, "inertial_frame", "N");
-  body_truth_frame_ = frameParam(private_nh_, "body_truth_frame", "B_truth");
-  body_frame_ = frameParam(private_nh_, "body_frame", "B");
-  deck_frame_ = frameParam(private_nh_, "deck_frame", "deck");
-  front_optical_frame_ = frameParam(private_nh_, "front_camera_frame", "front_camera_optical");
-  bottom_optical_frame_ = frameParam(private_nh_, "bottom_camera_frame", "bottom_camera_optical");
-  sonar_frame_ = frameParam(private_nh_, "sonar_frame", "sonar");
-  body_from_truth_ = private_nh_.param("body_from_truth", false);
-  const std::string channel = private_nh_.param<std::string>("camera_channel", "both");
-  if (channel != "both" && channel != "front" && channel != "bottom")
-    throw std::invalid_argument(
-        "parameter ~camera_channel must be 'both', 'front' or 'bottom', not '" + channel + "'");
-  stream_front_ = channel != "bottom";
-  stream_bottom_ = channel != "front";
-
-  // OpenCV's threads, for the whole process: the simulator renders on a thread of its own beside
-  // the detectors (rendering ahead), and OpenCV's pool splitting each warp and blur over the cores
-  // as well only made the threads spin against each other (measured: loop_rtf 28 with the pool,
-  // 31 without; two campaign trials side by side, 2.9 s against 2.65 s each).
-  const int opencv_threads = private_nh_.param("opencv_threads", 1);
-  if (opencv_threads > 0)
-    cv::setNumThreads(opencv_threads);
+  std::string scenario_path;
+  const Scenario scenario = loadParams(&scenario_path);
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
       sim_->stepsPerCameraFrame(),
@@ -187,11 +148,98 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       "yaw %.3f rad, %s",
       scenario_path.empty() ? "<defaults>" : scenario_path.c_str(),
       static_cast<unsigned long long>(scenario.seed), deckModelName(scenario.deck.model),
-      mode.c_str(), lockstep_ ? "" : (" x" + std::to_string(real_time_factor_)).c_str(),
+      lockstep_ ? "lockstep" : "paced",
+      lockstep_ ? "" : (" x" + std::to_string(real_time_factor_)).c_str(),
       sim_->start().position_m.x(), sim_->start().position_m.y(), sim_->start().position_m.z(),
       sim_->start().yaw_rad, sim_->start().flying ? "flying" : "landed");
   ROS_DEBUG_STREAM("simulator: scenario in effect:\n" << scenarioToYaml(scenario));
 
+  advertise(scenario);
+  subscribe();
+  publishStatic();
+  std_msgs::UInt64 zero;
+  rejected_pub_.publish(zero);
+  timeouts_pub_.publish(zero);
+  frames_rendered_pub_.publish(zero);
+  rejected_channels_pub_.publish(zero);
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    publishActiveCamera();
+  }
+
+  thread_ = std::thread(&SimulatorRos::loop, this);
+}
+
+Scenario SimulatorRos::loadParams(std::string* scenario_path) {
+  SimulatorRosParams p;
+  const dp::FieldList list = fieldList(p);
+  // Read before anything is advertised: a start-up that throws leaves no topic behind.
+  deck_landing::field_loading::loadFields(private_nh_, "simulator", {&list},
+                                          {"scenario", "hold_until_subscribed"});
+  XmlRpc::XmlRpcValue path;
+  if (private_nh_.getParam("scenario", path)) {
+    if (path.getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument("simulator: parameter ~scenario must be a string (a path)");
+    *scenario_path = static_cast<std::string>(path);
+  }
+  loadHoldTopics();
+  lockstep_ = p.mode == "lockstep";
+  real_time_factor_ = p.real_time_factor;
+  lockstep_timeout_s_ = p.lockstep_timeout_s;
+  frameless_rate_factor_ = p.frameless_rate_factor;
+  hold_until_connected_ = p.hold_until_connected;
+  duration_s_ = p.duration_s;
+  inertial_frame_ = p.inertial_frame;
+  body_truth_frame_ = p.body_truth_frame;
+  body_frame_ = p.body_frame;
+  deck_frame_ = p.deck_frame;
+  front_optical_frame_ = p.front_camera_frame;
+  bottom_optical_frame_ = p.bottom_camera_frame;
+  sonar_frame_ = p.sonar_frame;
+  body_from_truth_ = p.body_from_truth;
+  stream_front_ = p.camera_channel != "bottom";
+  stream_bottom_ = p.camera_channel != "front";
+  // OpenCV's threads, for the whole process: the simulator renders on a thread of its own beside
+  // the detectors (rendering ahead), and OpenCV's pool splitting each warp and blur over the cores
+  // as well only made the threads spin against each other (measured: loop_rtf 28 with the pool,
+  // 31 without; two campaign trials side by side, 2.9 s against 2.65 s each).
+  if (p.opencv_threads > 0)
+    cv::setNumThreads(p.opencv_threads);
+
+  Scenario scenario;
+  if (!scenario_path->empty())
+    scenario = loadScenario(*scenario_path);  // ScenarioError (std::invalid_argument) names the key
+  if (p.seed >= 0)
+    scenario.seed = static_cast<std::uint64_t>(p.seed);
+  return scenario;
+}
+
+void SimulatorRos::loadHoldTopics() {
+  // More of this node's topics that must have a subscriber before the clock runs (a recorder's).
+  XmlRpc::XmlRpcValue extra;
+  if (!private_nh_.getParam("hold_until_subscribed", extra))
+    return;
+  const std::string bad =
+      "parameter ~hold_until_subscribed must be a list of topic names this node publishes";
+  if (extra.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw std::invalid_argument(bad);
+  for (int i = 0; i < extra.size(); ++i) {
+    if (extra[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument(bad);
+    const std::string topic = static_cast<std::string>(extra[i]);
+    const auto known = std::find(std::begin(kHoldableTopics), std::end(kHoldableTopics), topic);
+    if (known == std::end(kHoldableTopics)) {
+      std::string names;
+      for (const char* name : kHoldableTopics)
+        names += (names.empty() ? "" : ", ") + std::string(name);
+      throw std::invalid_argument("parameter ~hold_until_subscribed: '" + topic +
+                                  "' is not one of " + names);
+    }
+    hold_topics_.push_back(static_cast<std::size_t>(known - std::begin(kHoldableTopics)));
+  }
+}
+
+void SimulatorRos::advertise(const Scenario& scenario) {
   front_image_pub_ = it_.advertise("front_camera/image_raw", 2);
   bottom_image_pub_ = it_.advertise("bottom_camera/image_raw", 2);
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
@@ -225,6 +273,9 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   static_assert(std::size(holdable) == std::size(kHoldableTopics), "one publisher per name");
   for (const std::size_t index : hold_topics_)
     hold_publishers_.push_back(holdable[index]);
+}
+
+void SimulatorRos::subscribe() {
   // Every input callback runs inside guard_: an exception is counted and logged, never the end of
   // the nodelet manager.
   cmd_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "cmd", 10, &SimulatorRos::onCommand, this,
@@ -238,18 +289,6 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   // when that command answers the tick, so a lockstep run does not depend on thread timing.
   channel_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "camera_channel", 5,
                                                 &SimulatorRos::onCameraChannel, this);
-  publishStatic();
-  std_msgs::UInt64 zero;
-  rejected_pub_.publish(zero);
-  timeouts_pub_.publish(zero);
-  frames_rendered_pub_.publish(zero);
-  rejected_channels_pub_.publish(zero);
-  {
-    std::lock_guard<std::mutex> lock(sim_mutex_);
-    publishActiveCamera();
-  }
-
-  thread_ = std::thread(&SimulatorRos::loop, this);
 }
 
 SimulatorRos::~SimulatorRos() {

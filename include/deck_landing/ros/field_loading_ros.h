@@ -110,10 +110,12 @@ inline void rejectUnknownKeys(const ros::NodeHandle& nh, const std::string& who,
 }
 
 /// Every field of `lists` from `nh` (see the file comment), each then checked against its bounds
-/// (and a choice against its names). Checks that relate fields are the caller's (isValid()).
+/// (and a choice against its names). Checks that relate fields are the caller's (isValid()), and
+/// so are the parameters `other_keys` (read by the caller, not unknown).
 inline void loadFields(const ros::NodeHandle& nh, const std::string& who,
-                       std::initializer_list<const params::FieldList*> lists) {
-  std::set<std::string> known;
+                       std::initializer_list<const params::FieldList*> lists,
+                       const std::set<std::string>& other_keys = {}) {
+  std::set<std::string> known = other_keys;
   const params::ParamVisitor reader = rosReader(nh, who, &known);
   for (const params::FieldList* list : lists) {
     params::visitFields(*list, reader);

@@ -40,10 +40,37 @@
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/CameraChannel.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
 #include "deck_sim/simulation.h"
 
 namespace deck_sim {
+
+/// The simulator's ~parameters with their defaults (config/sim.yaml documents the same). Two more
+/// are read beside the field list: ~scenario (a path; "" for the built-in defaults) and
+/// ~hold_until_subscribed (a list of this node's topics).
+struct SimulatorRosParams {
+  int seed = -1;                  ///< overrides the scenario's seed when >= 0
+  std::string mode = "lockstep";  ///< "lockstep" or "paced"
+  double real_time_factor = 1.0;  ///< paced: simulated seconds per wall second [-]
+  double lockstep_timeout_s = 1.0;
+  double frameless_rate_factor = 10.0;
+  bool hold_until_connected = false;
+  int opencv_threads = 1;                ///< cv::setNumThreads; <= 0: OpenCV's default
+  std::string camera_channel = "both";   ///< "both", "front" or "bottom"
+  double duration_s = 0.0;               ///< 0 runs forever [s]
+  std::string inertial_frame = "N";
+  std::string body_truth_frame = "B_truth";
+  std::string body_frame = "B";
+  std::string deck_frame = "deck";
+  std::string front_camera_frame = "front_camera_optical";
+  std::string bottom_camera_frame = "bottom_camera_optical";
+  std::string sonar_frame = "sonar";
+  bool body_from_truth = false;
+};
+
+/// The one list of SimulatorRosParams' fields: the ROS loading and the test of config/sim.yaml.
+deck_landing::params::FieldList fieldList(SimulatorRosParams& params);
 
 class SimulatorRos {
  public:
@@ -55,6 +82,13 @@ class SimulatorRos {
   SimulatorRos& operator=(const SimulatorRos&) = delete;
 
  private:
+  /// ~parameters through the field list (strict: an unknown ~key fails) into the members; returns
+  /// the scenario, ~seed applied, and sets `scenario_path` to ~scenario.
+  Scenario loadParams(std::string* scenario_path);
+  /// ~hold_until_subscribed into hold_topics_.
+  void loadHoldTopics();
+  void advertise(const Scenario& scenario);
+  void subscribe();
   void loop();
   /// Where the lockstep clock stands in a stretch without camera frames (paceWithoutFrames).
   struct FramelessPacing {
