@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include "deck_landing/params/field_list.h"
 
 namespace deck_sim {
 
@@ -38,6 +39,8 @@ struct Sinusoid {
   /// `name`).
   bool isValid(const std::string& name, std::string* why) const;
 };
+/// Its fields, the amplitude named `amplitude_key` in `amplitude_unit` ("amplitude_m", "m").
+deck_landing::params::FieldList fieldList(Sinusoid& params, const char* amplitude_key, const char* amplitude_unit);
 
 /// Rotation of the deck frame about z_N that puts the pad's +x (the H's bars) at `pad_angle_rad`
 /// clockwise from north.
@@ -84,6 +87,9 @@ struct EmulatorParams {
   /// True when every field is finite and consistent; otherwise `why` names the field.
   bool isValid(std::string* why = nullptr) const;
 };
+/// The scalar fields with their units and bounds (isValid() checks them, how they relate, and
+/// the servos), each named `prefix` + its key ("deck.emulator." in a scenario).
+deck_landing::params::FieldList fieldList(EmulatorParams& params, const std::string& prefix = "");
 
 class EmulatorDeck : public DeckMotionModel {
  public:
@@ -120,6 +126,9 @@ struct ShipParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The scalar fields with their units and bounds (isValid() checks them and the sinusoids), each
+/// named `prefix` + its key ("deck.ship." in a scenario).
+deck_landing::params::FieldList fieldList(ShipParams& params, const std::string& prefix = "");
 
 class ShipDeck : public DeckMotionModel {
  public:

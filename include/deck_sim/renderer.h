@@ -32,6 +32,7 @@
 #include "deck_landing/geometry/bottom_camera.h"
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_sim {
 
@@ -54,6 +55,9 @@ struct SceneParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields a scenario sets, with their units and bounds (isValid() checks them, the pad, the
+/// floor and the deck surface), each named `prefix` + its key ("render." in a scenario).
+deck_landing::params::FieldList fieldList(SceneParams& params, const std::string& prefix = "");
 
 /// Per-frame image effects, and how the real camera differs from the model the estimator is given
 /// (the camera_info): none of it by default.
@@ -83,12 +87,19 @@ struct ImageEffects {
   bool distorted() const { return distortion_k1 != 0.0 || distortion_k2 != 0.0; }
   bool isValid(std::string* why = nullptr) const;
 };
+/// The frame's noise, blur and gain, each named `prefix` + its key ("cameras.front." in a
+/// scenario); isValid() checks both lists.
+deck_landing::params::FieldList fieldList(ImageEffects& params, const std::string& prefix = "");
+/// The real camera's errors and the frame's effects beyond noise, blur and gain.
+deck_landing::params::FieldList cameraErrorFieldList(ImageEffects& params, const std::string& prefix = "");
 
 /// A red light that is not the pad's (a distractor, paper Sec. 4.2's limitation).
 struct RedLight {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  ///< in N
   double radius_m = 0.01;                                ///< of the lit disc
 };
+/// Its fields (a scenario's faults.distractor_lights item).
+deck_landing::params::FieldList fieldList(RedLight& light);
 
 /// A pinhole camera for one frame.
 struct CameraView {

@@ -45,27 +45,14 @@ using ScenarioFields = std::vector<ScenarioEntry>;
 /// Every key of `scenario`, pointing into it, in the files' order (a section's keys together).
 ScenarioFields scenarioFields(Scenario& scenario);
 
-// The parts' lists, each key named `prefix` + its key.
-deck_landing::params::FieldList fieldList(EmulatorParams& p, const std::string& prefix);
-deck_landing::params::FieldList fieldList(SeaStateParams& p, const std::string& prefix);
+// The lists of the parts whose structs are the scenario's own or have no isValid() (the others
+// are declared beside their structs: deck_motion.h, sea_state.h, world.h, sensors.h, renderer.h),
+// each key named `prefix` + its key.
 deck_landing::params::FieldList fieldList(deck_landing::pad::LandingPad& p,
                                           const std::string& prefix);
-deck_landing::params::FieldList fieldList(DroneParams& p, const std::string& prefix);
-deck_landing::params::FieldList fieldList(OpticalFlowParams& p, const std::string& prefix);
 deck_landing::params::FieldList fieldList(CommandLinkConfig& p, const std::string& prefix);
-deck_landing::params::FieldList fieldList(ImuParams& p, const std::string& prefix);
-/// The sonar's own keys; its outlier and dropout probabilities are set under faults.
-deck_landing::params::FieldList fieldList(SonarParams& p, const std::string& prefix);
-/// The frame's noise, blur and gain (the rest of ImageEffects: cameraErrorFieldList).
-deck_landing::params::FieldList fieldList(ImageEffects& p, const std::string& prefix);
-/// The real camera's errors and the frame's effects beyond noise, blur and gain.
-deck_landing::params::FieldList cameraErrorFieldList(ImageEffects& p, const std::string& prefix);
-deck_landing::params::FieldList fieldList(SceneParams& p, const std::string& prefix);
 
 /// Item lists' fields (one item each).
-deck_landing::params::FieldList fieldList(Sinusoid& p, const char* amplitude_key,
-                                          const char* amplitude_unit);
-deck_landing::params::FieldList fieldList(RedLight& p);
 deck_landing::params::FieldList fieldList(OcclusionWindow& p);
 deck_landing::params::FieldList fieldList(SensorFault& p);
 deck_landing::params::FieldList fieldList(LinkCut& p);

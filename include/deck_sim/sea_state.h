@@ -26,6 +26,7 @@
 #include <string>
 
 #include "deck_sim/deck_motion.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_sim {
 
@@ -43,6 +44,9 @@ struct SeaStateParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields with their units and bounds (isValid() checks them, and how they relate), each
+/// named `prefix` + its key ("deck.ship.sea." in a scenario).
+deck_landing::params::FieldList fieldList(SeaStateParams& params, const std::string& prefix = "");
 
 /// Significant wave height [m] and peak period [s] of a WMO sea state (2-6).
 double seaStateSignificantHeightM(int sea_state);

@@ -16,6 +16,7 @@
 
 #include "deck_landing/geometry/frames.h"
 #include "deck_sim/world.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_sim {
 
@@ -41,6 +42,9 @@ struct ImuParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields with their units and bounds (isValid() checks them, and how they relate), each
+/// named `prefix` + its key ("imu." in a scenario).
+deck_landing::params::FieldList fieldList(ImuParams& params, const std::string& prefix = "");
 
 /// One IMU reading, as the drone's firmware reports it.
 struct ImuSample {
@@ -98,6 +102,9 @@ struct OpticalFlowParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields with their units and bounds (isValid() checks them, and how they relate), each
+/// named `prefix` + its key ("drone.optical_flow." in a scenario).
+deck_landing::params::FieldList fieldList(OpticalFlowParams& params, const std::string& prefix = "");
 
 /// Draws the flow estimate's error (bias and noise); a new estimate every 1 / rate_hz.
 class OpticalFlowErrorModel {
@@ -129,6 +136,11 @@ struct SonarParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields with their units and bounds (isValid() checks them, and how they relate), each
+/// named `prefix` + its key ("sonar." in a scenario).
+/// (outlier_probability and dropout_probability are not in it: a scenario sets them under
+/// faults; isValid() checks them.)
+deck_landing::params::FieldList fieldList(SonarParams& params, const std::string& prefix = "");
 
 struct SonarSample {
   double stamp_s = 0.0;

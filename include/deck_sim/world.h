@@ -19,6 +19,7 @@
 
 #include "deck_landing/geometry/frames.h"
 #include "deck_sim/deck_motion.h"
+#include "deck_landing/params/field_list.h"
 
 class btBroadphaseInterface;
 class btCollisionDispatcher;
@@ -66,6 +67,9 @@ struct DroneParams {
 
   bool isValid(std::string* why = nullptr) const;
 };
+/// The fields with their units and bounds (isValid() checks them, and how they relate), each
+/// named `prefix` + its key ("drone." in a scenario).
+deck_landing::params::FieldList fieldList(DroneParams& params, const std::string& prefix = "");
 
 /// The four control channels (Eqs. 1-4); signs as in deck_landing/AttitudeCommand.msg.
 struct AttitudeSetpoint {

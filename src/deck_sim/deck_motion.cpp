@@ -5,14 +5,15 @@
 
 namespace deck_sim {
 
+namespace dp = deck_landing::params;
+using dp::Bounds;
+using dp::FieldList;
+
 namespace {
 bool fail(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
-}
-bool finite(double v) {
-  return std::isfinite(v);
 }
 
 // Half-width of the central difference that turns poses into velocities [s]: small against the
@@ -24,14 +25,20 @@ double Sinusoid::valueAt(double t_s) const {
   return amplitude * std::sin(2.0 * M_PI * t_s / period_s + phase_rad);
 }
 
+FieldList fieldList(Sinusoid& p, const char* amplitude_key, const char* amplitude_unit) {
+  return {
+      dp::real(amplitude_key, p.amplitude, amplitude_unit, Bounds::finite(), "amplitude"),
+      dp::real("period_s", p.period_s, "s", Bounds::positive(), "period"),
+      dp::real("phase_rad", p.phase_rad, "rad", Bounds::finite(), "phase at t = 0"),
+  };
+}
+
 bool Sinusoid::isValid(const std::string& name, std::string* why) const {
-  if (!finite(amplitude))
-    return fail(why, name + ".amplitude must be finite");
-  if (!finite(period_s) || period_s <= 0.0)
-    return fail(why, name + ".period_s must be positive");
-  if (!finite(phase_rad))
-    return fail(why, name + ".phase_rad must be finite");
-  return true;
+  Sinusoid copy = *this;
+  std::string problem;
+  if (dp::checkFields(fieldList(copy, "amplitude", "-"), &problem))
+    return true;
+  return fail(why, name + "." + problem);
 }
 
 Eigen::Matrix3d padYawRotation(double pad_angle_rad) {
@@ -73,19 +80,29 @@ Eigen::Isometry3d StationaryDeck::poseAt(double) const {
 
 // ---------------------------------------------------------------------------------------------
 
+FieldList fieldList(EmulatorParams& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "plate_size_m", p.plate_size_m, "m", Bounds::positive(), "side of the square plate"),
+      dp::real(prefix + "triangle_side_m", p.triangle_side_m, "m", Bounds::positive(),
+               "side of the servos' equilateral triangle"),
+      dp::real(prefix + "arm_length_m", p.arm_length_m, "m", Bounds::positive(), "l of Eq. 13"),
+      dp::real(prefix + "joint_offset_m", p.joint_offset_m, "m", Bounds::nonNegative(),
+               "d of Eq. 13, below arm_length_m"),
+      dp::real(prefix + "mean_height_m", p.mean_height_m, "m", Bounds::nonNegative(),
+               "centre of each servo's height set-point, at most arm_length_m - joint_offset_m"),
+  };
+}
+
 bool EmulatorParams::isValid(std::string* why) const {
-  if (!finite(plate_size_m) || plate_size_m <= 0.0)
-    return fail(why, "plate_size_m must be positive");
-  if (!finite(triangle_side_m) || triangle_side_m <= 0.0)
-    return fail(why, "triangle_side_m must be positive");
+  EmulatorParams copy = *this;
+  if (!dp::checkFields(fieldList(copy), why))
+    return false;
   // The triangle's vertices must lie on the plate.
   if (triangle_side_m / std::sqrt(3.0) > 0.5 * std::sqrt(2.0) * plate_size_m)
     return fail(why, "triangle_side_m is too large for plate_size_m");
-  if (!finite(arm_length_m) || arm_length_m <= 0.0)
-    return fail(why, "arm_length_m must be positive");
-  if (!finite(joint_offset_m) || joint_offset_m < 0.0 || joint_offset_m >= arm_length_m)
+  if (joint_offset_m >= arm_length_m)
     return fail(why, "joint_offset_m must lie in [0, arm_length_m)");
-  if (!finite(mean_height_m) || mean_height_m < 0.0 || mean_height_m > maxHeightM())
+  if (mean_height_m > maxHeightM())
     return fail(why, "mean_height_m must lie in [0, arm_length_m - joint_offset_m]");
   for (int i = 0; i < 3; ++i) {
     if (!servos[i].isValid("servos[" + std::to_string(i) + "]", why))
@@ -155,6 +172,17 @@ Eigen::Isometry3d EmulatorDeck::poseAt(double t_s) const {
 
 // ---------------------------------------------------------------------------------------------
 
+FieldList fieldList(ShipParams& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "forward_speed_mps", p.forward_speed_mps, "m/s", Bounds::finite(),
+               "along the pad's +x"),
+      dp::real(prefix + "deck_length_m", p.deck_length_m, "m", Bounds::positive(),
+               "along the pad's +x"),
+      dp::real(prefix + "deck_width_m", p.deck_width_m, "m", Bounds::positive(),
+               "along the pad's +y"),
+  };
+}
+
 bool ShipParams::isValid(std::string* why) const {
   const std::pair<const char*, const std::vector<Sinusoid>*> groups[] = {
       {"heave", &heave}, {"roll", &roll}, {"pitch", &pitch}};
@@ -165,13 +193,8 @@ bool ShipParams::isValid(std::string* why) const {
         return false;
     }
   }
-  if (!finite(forward_speed_mps))
-    return fail(why, "forward_speed_mps must be finite");
-  if (!finite(deck_length_m) || deck_length_m <= 0.0)
-    return fail(why, "deck_length_m must be positive");
-  if (!finite(deck_width_m) || deck_width_m <= 0.0)
-    return fail(why, "deck_width_m must be positive");
-  return true;
+  ShipParams copy = *this;
+  return dp::checkFields(fieldList(copy), why);
 }
 
 ShipDeck::ShipDeck(const ShipParams& params, const Eigen::Vector3d& start_position_m,

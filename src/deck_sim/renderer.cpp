@@ -14,15 +14,16 @@
 
 namespace deck_sim {
 
+namespace dp = deck_landing::params;
+using dp::Bounds;
+using dp::FieldList;
+
 namespace {
 
 bool fail(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
-}
-bool positive(double v) {
-  return std::isfinite(v) && v > 0.0;
 }
 
 // Points closer to the lens than this are clipped away (a quad crossing the near plane) [m].
@@ -104,6 +105,28 @@ bool rowSpan(const std::vector<Eigen::Vector2d>& polygon, double y, double* left
 
 }  // namespace
 
+FieldList fieldList(SceneParams& p, const std::string& prefix) {
+  return {
+      dp::choice<Background>(prefix + "background", p.background,
+                             {{"floor", Background::kFloor}, {"sea", Background::kSea}},
+                             "what lies around the deck"),
+      dp::real(prefix + "pad_texture_pixels_per_m", p.pad_texture_pixels_per_m, "px/m",
+               Bounds::aboveUpTo(0.0, 5000.0), "resolution of the pad texture"),
+      dp::real(prefix + "floor_texture_pixels_per_m", p.floor_texture_pixels_per_m, "px/m",
+               Bounds::aboveUpTo(0.0, 1000.0), "resolution of the floor texture"),
+      dp::real(prefix + "floor_extent_m", p.floor_extent_m, "m", Bounds::positive(),
+               "textured floor square around N's origin, at most 8000 texture pixels"),
+      dp::real(prefix + "led_core_min_radius_px", p.led_core_min_radius_px, "px", Bounds::positive(),
+               "an LED's saturated core is never smaller"),
+      dp::real(prefix + "led_glow_sigma_px", p.led_glow_sigma_px, "px", Bounds::positive(),
+               "minimum spread of the glow around the core"),
+      dp::real(prefix + "led_glow_strength", p.led_glow_strength, "-", Bounds::within(0.0, 1.0),
+               "peak opacity of the glow"),
+      dp::unsignedInteger(prefix + "texture_seed", p.texture_seed,
+                          "seeds the floor's and plate's grain"),
+  };
+}
+
 bool SceneParams::isValid(std::string* why) const {
   std::string pad_why;
   if (!pad.isValid(&pad_why))
@@ -113,45 +136,50 @@ bool SceneParams::isValid(std::string* why) const {
   if (!std::isfinite(deck_surface_size_m.x()) || !std::isfinite(deck_surface_size_m.y()) ||
       deck_surface_size_m.minCoeff() < 0.0)
     return fail(why, "deck_surface_size_m must be two sizes >= 0");
-  if (!positive(pad_texture_pixels_per_m) || pad_texture_pixels_per_m > 5000.0)
-    return fail(why, "pad_texture_pixels_per_m must lie in (0, 5000]");
-  if (!positive(floor_texture_pixels_per_m) || floor_texture_pixels_per_m > 1000.0)
-    return fail(why, "floor_texture_pixels_per_m must lie in (0, 1000]");
-  if (!positive(floor_extent_m) || floor_extent_m * floor_texture_pixels_per_m > 8000.0)
+  SceneParams copy = *this;
+  if (!dp::checkFields(fieldList(copy), why))
+    return false;
+  if (floor_extent_m * floor_texture_pixels_per_m > 8000.0)
     return fail(why, "floor_extent_m must be positive and at most 8000 texture pixels");
-  if (!positive(led_core_min_radius_px))
-    return fail(why, "led_core_min_radius_px must be positive");
-  if (!positive(led_glow_sigma_px))
-    return fail(why, "led_glow_sigma_px must be positive");
-  if (!std::isfinite(led_glow_strength) || led_glow_strength < 0.0 || led_glow_strength > 1.0)
-    return fail(why, "led_glow_strength must lie in [0, 1]");
   return true;
 }
 
+FieldList fieldList(ImageEffects& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "noise_std", p.noise_std, "grey levels", Bounds::within(0.0, 60.0),
+               "additive Gaussian noise"),
+      dp::real(prefix + "blur_sigma_px", p.blur_sigma_px, "px", Bounds::within(0.0, 10.0),
+               "Gaussian blur; 0 for none"),
+      dp::real(prefix + "exposure_gain", p.exposure_gain, "-", Bounds::aboveUpTo(0.0, 4.0),
+               "multiplies every channel"),
+  };
+}
+
+FieldList cameraErrorFieldList(ImageEffects& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "focal_error", p.focal_error, "-", Bounds::within(-0.2, 0.2),
+               "the true focal length is the model's x (1 + this)"),
+      dp::vector(prefix + "principal_point_offset_px", p.principal_point_offset_px.data(), 2,
+                 "px", Bounds::within(-50.0, 50.0), "the true principal point minus the model's"),
+      dp::real(prefix + "distortion_k1", p.distortion_k1, "-", Bounds::within(-1.0, 1.0),
+               "radial distortion of the true lens, r^2 term"),
+      dp::real(prefix + "distortion_k2", p.distortion_k2, "-", Bounds::within(-1.0, 1.0),
+               "radial distortion of the true lens, r^4 term"),
+      dp::vector(prefix + "misalignment_rad", p.misalignment_rad.data(), 3, "rad",
+                 Bounds::within(-0.2, 0.2), "the true optical frame turned about its x, y, z"),
+      dp::real(prefix + "exposure_s", p.exposure_s, "s", Bounds::within(0.0, 0.05),
+               "motion blur over this exposure"),
+      dp::real(prefix + "sensor_scale", p.sensor_scale, "-", Bounds::within(0.1, 1.0),
+               "the sensor's resolution over the frame's"),
+      dp::integer(prefix + "jpeg_quality", p.jpeg_quality, "-", Bounds::within(0, 100),
+                  "JPEG at this quality (1-100); 0: none"),
+  };
+}
+
 bool ImageEffects::isValid(std::string* why) const {
-  if (!std::isfinite(noise_std) || noise_std < 0.0 || noise_std > 60.0)
-    return fail(why, "noise_std must lie in [0, 60]");
-  if (!std::isfinite(blur_sigma_px) || blur_sigma_px < 0.0 || blur_sigma_px > 10.0)
-    return fail(why, "blur_sigma_px must lie in [0, 10]");
-  if (!std::isfinite(exposure_gain) || exposure_gain <= 0.0 || exposure_gain > 4.0)
-    return fail(why, "exposure_gain must lie in (0, 4]");
-  if (!std::isfinite(focal_error) || std::fabs(focal_error) > 0.2)
-    return fail(why, "focal_error must lie in [-0.2, 0.2]");
-  if (!principal_point_offset_px.allFinite() || principal_point_offset_px.cwiseAbs().maxCoeff() > 50)
-    return fail(why, "principal_point_offset_px must lie within 50 px");
-  if (!std::isfinite(distortion_k1) || std::fabs(distortion_k1) > 1.0)
-    return fail(why, "distortion_k1 must lie in [-1, 1]");
-  if (!std::isfinite(distortion_k2) || std::fabs(distortion_k2) > 1.0)
-    return fail(why, "distortion_k2 must lie in [-1, 1]");
-  if (!misalignment_rad.allFinite() || misalignment_rad.cwiseAbs().maxCoeff() > 0.2)
-    return fail(why, "misalignment_rad must lie within 0.2 rad");
-  if (!std::isfinite(exposure_s) || exposure_s < 0.0 || exposure_s > 0.05)
-    return fail(why, "exposure_s must lie in [0, 0.05] s");
-  if (jpeg_quality < 0 || jpeg_quality > 100)
-    return fail(why, "jpeg_quality must lie in [0, 100] (0: none)");
-  if (!std::isfinite(sensor_scale) || sensor_scale < 0.1 || sensor_scale > 1.0)
-    return fail(why, "sensor_scale must lie in [0.1, 1]");
-  return true;
+  ImageEffects copy = *this;
+  return dp::checkFields(fieldList(copy), why) &&
+         dp::checkFields(cameraErrorFieldList(copy), why);
 }
 
 CameraView trueCameraView(const CameraView& model, const ImageEffects& effects) {
@@ -797,6 +825,13 @@ void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Iso
   blur_rois_.erase(std::remove_if(blur_rois_.begin(), blur_rois_.end(),
                                   [](const cv::Rect& r) { return r.empty(); }),
                    blur_rois_.end());
+}
+
+FieldList fieldList(RedLight& p) {
+  return {
+      dp::vector("position_m", p.position_m.data(), 3, "m", Bounds::finite(), "the light's centre in N"),
+      dp::real("radius_m", p.radius_m, "m", Bounds::aboveUpTo(0.0, 1.0), "of the lit disc"),
+  };
 }
 
 }  // namespace deck_sim

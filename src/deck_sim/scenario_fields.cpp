@@ -111,14 +111,7 @@ void appendDeck(Scenario& s, ScenarioFields* all) {
              [](Sinusoid& t) { return sinusoidFields(t, "amplitude_rad", "rad"); });
   appendList(all, "deck.ship.pitch", &d.ship.pitch,
              [](Sinusoid& t) { return sinusoidFields(t, "amplitude_rad", "rad"); });
-  appendFields(
-      all,
-      {dp::real("deck.ship.forward_speed_mps", d.ship.forward_speed_mps, "m/s", kFinite,
-                "along the pad's +x"),
-       dp::real("deck.ship.deck_length_m", d.ship.deck_length_m, "m", kPositive,
-                "along the pad's +x"),
-       dp::real("deck.ship.deck_width_m", d.ship.deck_width_m, "m", kPositive,
-                "along the pad's +y")});
+  appendFields(all, fieldList(d.ship, "deck.ship."));
   appendFields(all, fieldList(d.sea, "deck.ship.sea."));
 }
 
@@ -212,43 +205,6 @@ ScenarioFields scenarioFields(Scenario& s) {
   return all;
 }
 
-FieldList fieldList(EmulatorParams& p, const std::string& prefix) {
-  return {
-      dp::real(prefix + "plate_size_m", p.plate_size_m, "m", kPositive, "side of the square plate"),
-      dp::real(prefix + "triangle_side_m", p.triangle_side_m, "m", kPositive,
-               "side of the servos' equilateral triangle"),
-      dp::real(prefix + "arm_length_m", p.arm_length_m, "m", kPositive, "l of Eq. 13"),
-      dp::real(prefix + "joint_offset_m", p.joint_offset_m, "m", kNonNegative,
-               "d of Eq. 13, below arm_length_m"),
-      dp::real(prefix + "mean_height_m", p.mean_height_m, "m", kNonNegative,
-               "centre of each servo's height set-point, at most arm_length_m - joint_offset_m"),
-  };
-}
-
-FieldList fieldList(SeaStateParams& p, const std::string& prefix) {
-  return {
-      dp::integer(prefix + "sea_state", p.sea_state, "-", Bounds::within(0, 6),
-                  "WMO sea state 2-6; 0: no sea"),
-      dp::choice<WaveSpectrum>(prefix + "spectrum", p.spectrum,
-                               {{"pierson_moskowitz", WaveSpectrum::kPiersonMoskowitz},
-                                {"jonswap", WaveSpectrum::kJonswap}},
-                               "the waves' spectrum"),
-      dp::real(prefix + "jonswap_gamma", p.jonswap_gamma, "-", Bounds::within(1.0, 7.0),
-               "JONSWAP's peak enhancement"),
-      dp::real(prefix + "wave_heading_rad", p.wave_heading_rad, "rad",
-               Bounds::within(-2.0 * M_PI, 2.0 * M_PI),
-               "the waves' direction from the bow: 0 head seas"),
-      dp::integer(prefix + "components", p.components, "-", Bounds::within(1, 500),
-                  "sinusoids the spectrum is split into"),
-      dp::real(prefix + "ship_length_m", p.ship_length_m, "m", Bounds::within(2.0, 400.0),
-               "sets the heave and pitch transfer functions"),
-      dp::real(prefix + "roll_period_s", p.roll_period_s, "s", Bounds::within(1.0, 40.0),
-               "natural roll period"),
-      dp::real(prefix + "roll_damping", p.roll_damping, "-", Bounds::aboveUpTo(0.0, 1.0),
-               "damping ratio of the roll resonance"),
-  };
-}
-
 FieldList fieldList(deck_landing::pad::LandingPad& p, const std::string& prefix) {
   return {
       dp::real(prefix + "plate_size_m", p.plate_size_m, "m", kPositive, "side of the pad"),
@@ -264,64 +220,6 @@ FieldList fieldList(deck_landing::pad::LandingPad& p, const std::string& prefix)
   };
 }
 
-FieldList fieldList(DroneParams& p, const std::string& prefix) {
-  const auto tc = [&](const char* key, double& value, const char* doc) {
-    return dp::real(prefix + key, value, "s", kPositive, doc);
-  };
-  return {
-      dp::real(prefix + "mass_kg", p.mass_kg, "kg", kPositive, "the drone's mass"),
-      dp::vector(prefix + "body_size_m", p.body_size_m.data(), 3, "m", kPositive,
-                 "collision box along x_B, y_B, z_B"),
-      dp::real(prefix + "lens_above_bottom_m", p.lens_above_bottom_m, "m", kNonNegative,
-               "bottom lens above the box's bottom face, below body_size_m[2]"),
-      tc("attitude_time_constant_s", p.attitude_time_constant_s, "first-order roll/pitch response"),
-      tc("yaw_rate_time_constant_s", p.yaw_rate_time_constant_s, "first-order yaw-rate response"),
-      tc("vertical_speed_time_constant_s", p.vertical_speed_time_constant_s,
-         "first-order vertical-speed response"),
-      dp::real(prefix + "max_tilt_rad", p.max_tilt_rad, "rad", Bounds::aboveUpTo(0.0, 0.6),
-               "saturation of u1, u2"),
-      dp::real(prefix + "max_yaw_rate_radps", p.max_yaw_rate_radps, "rad/s", kPositive,
-               "saturation of u3"),
-      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s", kPositive,
-               "saturation of u4"),
-      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2", kPositive,
-               "vertical acceleration limit"),
-      dp::real(prefix + "max_thrust_to_weight", p.max_thrust_to_weight, "-",
-               Bounds{1.0, INFINITY, true}, "thrust limit over weight, above 1"),
-      dp::real(prefix + "horizontal_drag_n_s_per_m", p.horizontal_drag_n_s_per_m, "N s/m",
-               kNonNegative, "linear drag on the air-relative velocity"),
-      dp::real(prefix + "vertical_drag_n_s_per_m", p.vertical_drag_n_s_per_m, "N s/m",
-               kNonNegative, "linear vertical drag"),
-      dp::real(prefix + "takeoff_height_m", p.takeoff_height_m, "m", kPositive,
-               "takeoff climbs to this height above the surface"),
-      dp::real(prefix + "takeoff_speed_mps", p.takeoff_speed_mps, "m/s", kPositive,
-               "climb speed of the takeoff"),
-      dp::real(prefix + "land_speed_mps", p.land_speed_mps, "m/s", kPositive,
-               "descent speed of the landing"),
-      tc("command_timeout_s", p.command_timeout_s, "no command for this long: hover"),
-      dp::real(prefix + "friction", p.friction, "-", kNonNegative, "contact friction"),
-      dp::real(prefix + "restitution", p.restitution, "-", Bounds::within(0.0, 1.0),
-               "contact restitution"),
-      dp::boolean(prefix + "hover_mode", p.hover_mode,
-                  "firmware hover: an all-zero command holds the optical-flow velocity at zero"),
-      dp::real(prefix + "hover_velocity_time_constant_s", p.hover_velocity_time_constant_s, "s",
-               Bounds::aboveUpTo(0.0, 10.0), "the hover loop's velocity response"),
-      dp::real(prefix + "hover_integral_time_s", p.hover_integral_time_s, "s",
-               Bounds::aboveUpTo(0.0, 100.0), "the hover loop's integral time"),
-  };
-}
-
-FieldList fieldList(OpticalFlowParams& p, const std::string& prefix) {
-  return {
-      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", Bounds::aboveUpTo(0.0, 1000.0),
-               "velocity estimates per second"),
-      dp::real(prefix + "noise_std_mps", p.noise_std_mps, "m/s", Bounds::within(0.0, 5.0),
-               "white noise of each estimate"),
-      dp::real(prefix + "bias_walk_mps_per_sqrt_s", p.bias_walk_mps_per_sqrt_s, "m/s/sqrt(s)",
-               Bounds::within(0.0, 1.0), "random walk of the estimate's bias"),
-  };
-}
-
 FieldList fieldList(CommandLinkConfig& p, const std::string& prefix) {
   return {
       dp::real(prefix + "latency_s", p.latency_s, "s", Bounds::within(0.0, 2.0),
@@ -332,115 +230,6 @@ FieldList fieldList(CommandLinkConfig& p, const std::string& prefix) {
                "the firmware takes the newest command this often; 0: at once"),
       dp::real(prefix + "loss_hover_s", p.loss_hover_s, "s", Bounds::within(0.0, 60.0),
                "the firmware's watchdog: no command for this long, hover; 0: none"),
-  };
-}
-
-FieldList fieldList(ImuParams& p, const std::string& prefix) {
-  const auto noise = [&](const char* key, double& value, const char* unit, const char* doc) {
-    return dp::real(prefix + key, value, unit, kNonNegative, doc);
-  };
-  return {
-      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", kPositive, "readings per second"),
-      noise("roll_pitch_noise_std_rad", p.roll_pitch_noise_std_rad, "rad", "attitude noise"),
-      noise("yaw_noise_std_rad", p.yaw_noise_std_rad, "rad", "heading noise"),
-      noise("yaw_drift_flying_radps", p.yaw_drift_flying_radps, "rad/s", "heading drift, flying"),
-      noise("yaw_drift_ground_radps", p.yaw_drift_ground_radps, "rad/s", "heading drift, landed"),
-      noise("gyro_noise_std_radps", p.gyro_noise_std_radps, "rad/s", "rate noise"),
-      noise("accel_noise_std_mps2", p.accel_noise_std_mps2, "m/s^2", "specific-force noise"),
-      dp::real(prefix + "gyro_bias_std_radps", p.gyro_bias_std_radps, "rad/s",
-               Bounds::within(0.0, 1.0), "turn-on gyro bias, drawn per axis"),
-      dp::real(prefix + "gyro_bias_walk_radps_per_sqrt_s", p.gyro_bias_walk_radps_per_sqrt_s,
-               "rad/s/sqrt(s)", Bounds::within(0.0, 0.1), "random walk of the gyro bias"),
-      dp::real(prefix + "accel_bias_std_mps2", p.accel_bias_std_mps2, "m/s^2",
-               Bounds::within(0.0, 2.0), "turn-on accelerometer bias, drawn per axis"),
-      dp::real(prefix + "accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s,
-               "m/s^2/sqrt(s)", Bounds::within(0.0, 0.5), "random walk of the accelerometer bias"),
-      dp::real(prefix + "misalignment_std_rad", p.misalignment_std_rad, "rad",
-               Bounds::within(0.0, 0.2), "the IMU frame turned from B, each axis drawn once"),
-  };
-}
-
-FieldList fieldList(SonarParams& p, const std::string& prefix) {
-  return {
-      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", kPositive, "readings per second"),
-      dp::real(prefix + "noise_std_m", p.noise_std_m, "m", kNonNegative, "range noise"),
-      dp::real(prefix + "min_range_m", p.min_range_m, "m", kNonNegative,
-               "shorter readings are -inf (REP 117)"),
-      dp::real(prefix + "max_range_m", p.max_range_m, "m", kFinite,
-               "no echo beyond: +inf; above min_range_m"),
-      dp::real(prefix + "field_of_view_rad", p.field_of_view_rad, "rad",
-               Bounds::between(0.0, M_PI), "the beam's full opening"),
-      dp::boolean(prefix + "beam_cone", p.beam_cone,
-                  "true: the nearest surface in the beam; false: straight along z_B"),
-  };
-}
-
-FieldList fieldList(ImageEffects& p, const std::string& prefix) {
-  return {
-      dp::real(prefix + "noise_std", p.noise_std, "grey levels", Bounds::within(0.0, 60.0),
-               "additive Gaussian noise"),
-      dp::real(prefix + "blur_sigma_px", p.blur_sigma_px, "px", Bounds::within(0.0, 10.0),
-               "Gaussian blur; 0 for none"),
-      dp::real(prefix + "exposure_gain", p.exposure_gain, "-", Bounds::aboveUpTo(0.0, 4.0),
-               "multiplies every channel"),
-  };
-}
-
-FieldList cameraErrorFieldList(ImageEffects& p, const std::string& prefix) {
-  return {
-      dp::real(prefix + "focal_error", p.focal_error, "-", Bounds::within(-0.2, 0.2),
-               "the true focal length is the model's x (1 + this)"),
-      dp::vector(prefix + "principal_point_offset_px", p.principal_point_offset_px.data(), 2,
-                 "px", Bounds::within(-50.0, 50.0), "the true principal point minus the model's"),
-      dp::real(prefix + "distortion_k1", p.distortion_k1, "-", Bounds::within(-1.0, 1.0),
-               "radial distortion of the true lens, r^2 term"),
-      dp::real(prefix + "distortion_k2", p.distortion_k2, "-", Bounds::within(-1.0, 1.0),
-               "radial distortion of the true lens, r^4 term"),
-      dp::vector(prefix + "misalignment_rad", p.misalignment_rad.data(), 3, "rad",
-                 Bounds::within(-0.2, 0.2), "the true optical frame turned about its x, y, z"),
-      dp::real(prefix + "exposure_s", p.exposure_s, "s", Bounds::within(0.0, 0.05),
-               "motion blur over this exposure"),
-      dp::real(prefix + "sensor_scale", p.sensor_scale, "-", Bounds::within(0.1, 1.0),
-               "the sensor's resolution over the frame's"),
-      dp::integer(prefix + "jpeg_quality", p.jpeg_quality, "-", Bounds::within(0, 100),
-                  "JPEG at this quality (1-100); 0: none"),
-  };
-}
-
-FieldList fieldList(SceneParams& p, const std::string& prefix) {
-  return {
-      dp::choice<Background>(prefix + "background", p.background,
-                             {{"floor", Background::kFloor}, {"sea", Background::kSea}},
-                             "what lies around the deck"),
-      dp::real(prefix + "pad_texture_pixels_per_m", p.pad_texture_pixels_per_m, "px/m",
-               Bounds::aboveUpTo(0.0, 5000.0), "resolution of the pad texture"),
-      dp::real(prefix + "floor_texture_pixels_per_m", p.floor_texture_pixels_per_m, "px/m",
-               Bounds::aboveUpTo(0.0, 1000.0), "resolution of the floor texture"),
-      dp::real(prefix + "floor_extent_m", p.floor_extent_m, "m", kPositive,
-               "textured floor square around N's origin, at most 8000 texture pixels"),
-      dp::real(prefix + "led_core_min_radius_px", p.led_core_min_radius_px, "px", kPositive,
-               "an LED's saturated core is never smaller"),
-      dp::real(prefix + "led_glow_sigma_px", p.led_glow_sigma_px, "px", kPositive,
-               "minimum spread of the glow around the core"),
-      dp::real(prefix + "led_glow_strength", p.led_glow_strength, "-", Bounds::within(0.0, 1.0),
-               "peak opacity of the glow"),
-      dp::unsignedInteger(prefix + "texture_seed", p.texture_seed,
-                          "seeds the floor's and plate's grain"),
-  };
-}
-
-FieldList fieldList(Sinusoid& p, const char* amplitude_key, const char* amplitude_unit) {
-  return {
-      dp::real(amplitude_key, p.amplitude, amplitude_unit, kFinite, "amplitude"),
-      dp::real("period_s", p.period_s, "s", kPositive, "period"),
-      dp::real("phase_rad", p.phase_rad, "rad", kFinite, "phase at t = 0"),
-  };
-}
-
-FieldList fieldList(RedLight& p) {
-  return {
-      dp::vector("position_m", p.position_m.data(), 3, "m", kFinite, "the light's centre in N"),
-      dp::real("radius_m", p.radius_m, "m", Bounds::aboveUpTo(0.0, 1.0), "of the lit disc"),
   };
 }
 

@@ -5,6 +5,10 @@
 
 namespace deck_sim {
 
+namespace dp = deck_landing::params;
+using dp::Bounds;
+using dp::FieldList;
+
 namespace {
 
 constexpr double kGravityMps2 = 9.81;
@@ -27,21 +31,36 @@ double slopeAveraging(double x) {
 
 }  // namespace
 
+FieldList fieldList(SeaStateParams& p, const std::string& prefix) {
+  return {
+      dp::integer(prefix + "sea_state", p.sea_state, "-", Bounds::within(0, 6),
+                  "WMO sea state 2-6; 0: no sea"),
+      dp::choice<WaveSpectrum>(prefix + "spectrum", p.spectrum,
+                               {{"pierson_moskowitz", WaveSpectrum::kPiersonMoskowitz},
+                                {"jonswap", WaveSpectrum::kJonswap}},
+                               "the waves' spectrum"),
+      dp::real(prefix + "jonswap_gamma", p.jonswap_gamma, "-", Bounds::within(1.0, 7.0),
+               "JONSWAP's peak enhancement"),
+      dp::real(prefix + "wave_heading_rad", p.wave_heading_rad, "rad",
+               Bounds::within(-2.0 * M_PI, 2.0 * M_PI),
+               "the waves' direction from the bow: 0 head seas"),
+      dp::integer(prefix + "components", p.components, "-", Bounds::within(1, 500),
+                  "sinusoids the spectrum is split into"),
+      dp::real(prefix + "ship_length_m", p.ship_length_m, "m", Bounds::within(2.0, 400.0),
+               "sets the heave and pitch transfer functions"),
+      dp::real(prefix + "roll_period_s", p.roll_period_s, "s", Bounds::within(1.0, 40.0),
+               "natural roll period"),
+      dp::real(prefix + "roll_damping", p.roll_damping, "-", Bounds::aboveUpTo(0.0, 1.0),
+               "damping ratio of the roll resonance"),
+  };
+}
+
 bool SeaStateParams::isValid(std::string* why) const {
-  if (sea_state != 0 && (sea_state < 2 || sea_state > 6))
+  SeaStateParams copy = *this;
+  if (!dp::checkFields(fieldList(copy), why))
+    return false;
+  if (sea_state == 1)
     return fail(why, "sea_state must be 0 (none) or a WMO sea state 2-6");
-  if (!std::isfinite(jonswap_gamma) || jonswap_gamma < 1.0 || jonswap_gamma > 7.0)
-    return fail(why, "jonswap_gamma must lie in [1, 7]");
-  if (!std::isfinite(wave_heading_rad) || std::fabs(wave_heading_rad) > 2.0 * M_PI)
-    return fail(why, "wave_heading_rad must lie in [-2 pi, 2 pi]");
-  if (components < 1 || components > 500)
-    return fail(why, "components must lie in [1, 500]");
-  if (!std::isfinite(ship_length_m) || ship_length_m < 2.0 || ship_length_m > 400.0)
-    return fail(why, "ship_length_m must lie in [2, 400] m");
-  if (!std::isfinite(roll_period_s) || roll_period_s < 1.0 || roll_period_s > 40.0)
-    return fail(why, "roll_period_s must lie in [1, 40] s");
-  if (!std::isfinite(roll_damping) || roll_damping <= 0.0 || roll_damping > 1.0)
-    return fail(why, "roll_damping must lie in (0, 1]");
   return true;
 }
 

@@ -6,14 +6,15 @@
 
 namespace deck_sim {
 
+namespace dp = deck_landing::params;
+using dp::Bounds;
+using dp::FieldList;
+
 namespace {
 bool fail(std::string* why, const std::string& text) {
   if (why)
     *why = text;
   return false;
-}
-bool nonNegative(double v) {
-  return std::isfinite(v) && v >= 0.0;
 }
 
 double gaussian(std::mt19937_64* rng, double std_dev) {
@@ -23,32 +24,34 @@ double gaussian(std::mt19937_64* rng, double std_dev) {
 }
 }  // namespace
 
+FieldList fieldList(ImuParams& p, const std::string& prefix) {
+  const auto noise = [&](const char* key, double& value, const char* unit, const char* doc) {
+    return dp::real(prefix + key, value, unit, Bounds::nonNegative(), doc);
+  };
+  return {
+      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", Bounds::positive(), "readings per second"),
+      noise("roll_pitch_noise_std_rad", p.roll_pitch_noise_std_rad, "rad", "attitude noise"),
+      noise("yaw_noise_std_rad", p.yaw_noise_std_rad, "rad", "heading noise"),
+      noise("yaw_drift_flying_radps", p.yaw_drift_flying_radps, "rad/s", "heading drift, flying"),
+      noise("yaw_drift_ground_radps", p.yaw_drift_ground_radps, "rad/s", "heading drift, landed"),
+      noise("gyro_noise_std_radps", p.gyro_noise_std_radps, "rad/s", "rate noise"),
+      noise("accel_noise_std_mps2", p.accel_noise_std_mps2, "m/s^2", "specific-force noise"),
+      dp::real(prefix + "gyro_bias_std_radps", p.gyro_bias_std_radps, "rad/s",
+               Bounds::within(0.0, 1.0), "turn-on gyro bias, drawn per axis"),
+      dp::real(prefix + "gyro_bias_walk_radps_per_sqrt_s", p.gyro_bias_walk_radps_per_sqrt_s,
+               "rad/s/sqrt(s)", Bounds::within(0.0, 0.1), "random walk of the gyro bias"),
+      dp::real(prefix + "accel_bias_std_mps2", p.accel_bias_std_mps2, "m/s^2",
+               Bounds::within(0.0, 2.0), "turn-on accelerometer bias, drawn per axis"),
+      dp::real(prefix + "accel_bias_walk_mps2_per_sqrt_s", p.accel_bias_walk_mps2_per_sqrt_s,
+               "m/s^2/sqrt(s)", Bounds::within(0.0, 0.5), "random walk of the accelerometer bias"),
+      dp::real(prefix + "misalignment_std_rad", p.misalignment_std_rad, "rad",
+               Bounds::within(0.0, 0.2), "the IMU frame turned from B, each axis drawn once"),
+  };
+}
+
 bool ImuParams::isValid(std::string* why) const {
-  if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
-    return fail(why, "rate_hz must be positive");
-  if (!nonNegative(roll_pitch_noise_std_rad))
-    return fail(why, "roll_pitch_noise_std_rad must not be negative");
-  if (!nonNegative(yaw_noise_std_rad))
-    return fail(why, "yaw_noise_std_rad must not be negative");
-  if (!nonNegative(yaw_drift_flying_radps))
-    return fail(why, "yaw_drift_flying_radps must not be negative");
-  if (!nonNegative(yaw_drift_ground_radps))
-    return fail(why, "yaw_drift_ground_radps must not be negative");
-  if (!nonNegative(gyro_noise_std_radps))
-    return fail(why, "gyro_noise_std_radps must not be negative");
-  if (!nonNegative(accel_noise_std_mps2))
-    return fail(why, "accel_noise_std_mps2 must not be negative");
-  if (!nonNegative(gyro_bias_std_radps) || gyro_bias_std_radps > 1.0)
-    return fail(why, "gyro_bias_std_radps must lie in [0, 1] rad/s");
-  if (!nonNegative(gyro_bias_walk_radps_per_sqrt_s) || gyro_bias_walk_radps_per_sqrt_s > 0.1)
-    return fail(why, "gyro_bias_walk_radps_per_sqrt_s must lie in [0, 0.1]");
-  if (!nonNegative(accel_bias_std_mps2) || accel_bias_std_mps2 > 2.0)
-    return fail(why, "accel_bias_std_mps2 must lie in [0, 2] m/s^2");
-  if (!nonNegative(accel_bias_walk_mps2_per_sqrt_s) || accel_bias_walk_mps2_per_sqrt_s > 0.5)
-    return fail(why, "accel_bias_walk_mps2_per_sqrt_s must lie in [0, 0.5]");
-  if (!nonNegative(misalignment_std_rad) || misalignment_std_rad > 0.2)
-    return fail(why, "misalignment_std_rad must lie in [0, 0.2] rad");
-  return true;
+  ImuParams copy = *this;
+  return dp::checkFields(fieldList(copy), why);
 }
 
 ImuModel::ImuModel(const ImuParams& params, double gravity_mps2, std::mt19937_64* rng,
@@ -127,14 +130,20 @@ ImuSample ImuModel::sample(const DroneState& truth, bool rotors_on, double stamp
   return s;
 }
 
+FieldList fieldList(OpticalFlowParams& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", Bounds::aboveUpTo(0.0, 1000.0),
+               "velocity estimates per second"),
+      dp::real(prefix + "noise_std_mps", p.noise_std_mps, "m/s", Bounds::within(0.0, 5.0),
+               "white noise of each estimate"),
+      dp::real(prefix + "bias_walk_mps_per_sqrt_s", p.bias_walk_mps_per_sqrt_s, "m/s/sqrt(s)",
+               Bounds::within(0.0, 1.0), "random walk of the estimate's bias"),
+  };
+}
+
 bool OpticalFlowParams::isValid(std::string* why) const {
-  if (!std::isfinite(rate_hz) || rate_hz <= 0.0 || rate_hz > 1000.0)
-    return fail(why, "rate_hz must lie in (0, 1000] Hz");
-  if (!nonNegative(noise_std_mps) || noise_std_mps > 5.0)
-    return fail(why, "noise_std_mps must lie in [0, 5] m/s");
-  if (!nonNegative(bias_walk_mps_per_sqrt_s) || bias_walk_mps_per_sqrt_s > 1.0)
-    return fail(why, "bias_walk_mps_per_sqrt_s must lie in [0, 1] m/s/sqrt(s)");
-  return true;
+  OpticalFlowParams copy = *this;
+  return dp::checkFields(fieldList(copy), why);
 }
 
 OpticalFlowErrorModel::OpticalFlowErrorModel(const OpticalFlowParams& params,
@@ -157,20 +166,31 @@ const Eigen::Vector2d& OpticalFlowErrorModel::errorAt(double time_s) {
   return error_mps_;
 }
 
+FieldList fieldList(SonarParams& p, const std::string& prefix) {
+  return {
+      dp::real(prefix + "rate_hz", p.rate_hz, "Hz", Bounds::positive(), "readings per second"),
+      dp::real(prefix + "noise_std_m", p.noise_std_m, "m", Bounds::nonNegative(), "range noise"),
+      dp::real(prefix + "min_range_m", p.min_range_m, "m", Bounds::nonNegative(),
+               "shorter readings are -inf (REP 117)"),
+      dp::real(prefix + "max_range_m", p.max_range_m, "m", Bounds::finite(),
+               "no echo beyond: +inf; above min_range_m"),
+      dp::real(prefix + "field_of_view_rad", p.field_of_view_rad, "rad",
+               Bounds::between(0.0, M_PI), "the beam's full opening"),
+      dp::boolean(prefix + "beam_cone", p.beam_cone,
+                  "true: the nearest surface in the beam; false: straight along z_B"),
+  };
+}
+
 bool SonarParams::isValid(std::string* why) const {
-  if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
-    return fail(why, "rate_hz must be positive");
-  if (!nonNegative(noise_std_m))
-    return fail(why, "noise_std_m must not be negative");
-  if (!nonNegative(min_range_m))
-    return fail(why, "min_range_m must not be negative");
-  if (!std::isfinite(max_range_m) || max_range_m <= min_range_m)
+  SonarParams copy = *this;
+  if (!dp::checkFields(fieldList(copy), why))
+    return false;
+  if (max_range_m <= min_range_m)
     return fail(why, "max_range_m must be greater than min_range_m");
-  if (!std::isfinite(outlier_probability) || outlier_probability < 0.0 || outlier_probability > 1.0)
+  // Not in the list: a scenario sets them under faults.
+  if (!Bounds::within(0.0, 1.0).contains(outlier_probability))
     return fail(why, "outlier_probability must lie in [0, 1]");
-  if (!std::isfinite(field_of_view_rad) || field_of_view_rad <= 0.0 || field_of_view_rad >= M_PI)
-    return fail(why, "field_of_view_rad must lie in (0, pi)");
-  if (!std::isfinite(dropout_probability) || dropout_probability < 0.0 || dropout_probability > 1.0)
+  if (!Bounds::within(0.0, 1.0).contains(dropout_probability))
     return fail(why, "dropout_probability must lie in [0, 1]");
   return true;
 }

@@ -8,6 +8,10 @@
 
 namespace deck_sim {
 
+namespace dp = deck_landing::params;
+using dp::Bounds;
+using dp::FieldList;
+
 namespace dg = deck_landing::geometry;
 
 namespace {
@@ -94,52 +98,59 @@ dg::EulerAngles eulerFromBodyToInertial(const Eigen::Matrix3d& body_to_inertial)
   return dg::eulerAnglesFromRotation(dg::rotationLocalToInertial().transpose() * body_to_inertial);
 }
 
+FieldList fieldList(DroneParams& p, const std::string& prefix) {
+  const auto tc = [&](const char* key, double& value, const char* doc) {
+    return dp::real(prefix + key, value, "s", Bounds::positive(), doc);
+  };
+  return {
+      dp::real(prefix + "mass_kg", p.mass_kg, "kg", Bounds::positive(), "the drone's mass"),
+      dp::vector(prefix + "body_size_m", p.body_size_m.data(), 3, "m", Bounds::positive(),
+                 "collision box along x_B, y_B, z_B"),
+      dp::real(prefix + "lens_above_bottom_m", p.lens_above_bottom_m, "m", Bounds::nonNegative(),
+               "bottom lens above the box's bottom face, below body_size_m[2]"),
+      tc("attitude_time_constant_s", p.attitude_time_constant_s, "first-order roll/pitch response"),
+      tc("yaw_rate_time_constant_s", p.yaw_rate_time_constant_s, "first-order yaw-rate response"),
+      tc("vertical_speed_time_constant_s", p.vertical_speed_time_constant_s,
+         "first-order vertical-speed response"),
+      dp::real(prefix + "max_tilt_rad", p.max_tilt_rad, "rad", Bounds::aboveUpTo(0.0, 0.6),
+               "saturation of u1, u2"),
+      dp::real(prefix + "max_yaw_rate_radps", p.max_yaw_rate_radps, "rad/s", Bounds::positive(),
+               "saturation of u3"),
+      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s", Bounds::positive(),
+               "saturation of u4"),
+      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2", Bounds::positive(),
+               "vertical acceleration limit"),
+      dp::real(prefix + "max_thrust_to_weight", p.max_thrust_to_weight, "-",
+               Bounds{1.0, INFINITY, true}, "thrust limit over weight, above 1"),
+      dp::real(prefix + "horizontal_drag_n_s_per_m", p.horizontal_drag_n_s_per_m, "N s/m",
+               Bounds::nonNegative(), "linear drag on the air-relative velocity"),
+      dp::real(prefix + "vertical_drag_n_s_per_m", p.vertical_drag_n_s_per_m, "N s/m",
+               Bounds::nonNegative(), "linear vertical drag"),
+      dp::real(prefix + "takeoff_height_m", p.takeoff_height_m, "m", Bounds::positive(),
+               "takeoff climbs to this height above the surface"),
+      dp::real(prefix + "takeoff_speed_mps", p.takeoff_speed_mps, "m/s", Bounds::positive(),
+               "climb speed of the takeoff"),
+      dp::real(prefix + "land_speed_mps", p.land_speed_mps, "m/s", Bounds::positive(),
+               "descent speed of the landing"),
+      tc("command_timeout_s", p.command_timeout_s, "no command for this long: hover"),
+      dp::real(prefix + "friction", p.friction, "-", Bounds::nonNegative(), "contact friction"),
+      dp::real(prefix + "restitution", p.restitution, "-", Bounds::within(0.0, 1.0),
+               "contact restitution"),
+      dp::boolean(prefix + "hover_mode", p.hover_mode,
+                  "firmware hover: an all-zero command holds the optical-flow velocity at zero"),
+      dp::real(prefix + "hover_velocity_time_constant_s", p.hover_velocity_time_constant_s, "s",
+               Bounds::aboveUpTo(0.0, 10.0), "the hover loop's velocity response"),
+      dp::real(prefix + "hover_integral_time_s", p.hover_integral_time_s, "s",
+               Bounds::aboveUpTo(0.0, 100.0), "the hover loop's integral time"),
+  };
+}
+
 bool DroneParams::isValid(std::string* why) const {
-  if (!positive(mass_kg))
-    return fail(why, "mass_kg must be positive");
-  for (int i = 0; i < 3; ++i) {
-    if (!positive(body_size_m[i]))
-      return fail(why, "body_size_m must be three positive sizes");
-  }
-  if (!std::isfinite(lens_above_bottom_m) || lens_above_bottom_m < 0.0 ||
-      lens_above_bottom_m >= body_size_m.z())
+  DroneParams copy = *this;
+  if (!dp::checkFields(fieldList(copy), why))
+    return false;
+  if (lens_above_bottom_m >= body_size_m.z())
     return fail(why, "lens_above_bottom_m must lie in [0, body_size_m[2])");
-  if (!positive(attitude_time_constant_s))
-    return fail(why, "attitude_time_constant_s must be positive");
-  if (!positive(yaw_rate_time_constant_s))
-    return fail(why, "yaw_rate_time_constant_s must be positive");
-  if (!positive(vertical_speed_time_constant_s))
-    return fail(why, "vertical_speed_time_constant_s must be positive");
-  if (!positive(max_tilt_rad) || max_tilt_rad > 0.6)
-    return fail(why, "max_tilt_rad must lie in (0, 0.6]");
-  if (!positive(max_yaw_rate_radps))
-    return fail(why, "max_yaw_rate_radps must be positive");
-  if (!positive(max_vertical_speed_mps))
-    return fail(why, "max_vertical_speed_mps must be positive");
-  if (!positive(max_vertical_accel_mps2))
-    return fail(why, "max_vertical_accel_mps2 must be positive");
-  if (!std::isfinite(max_thrust_to_weight) || max_thrust_to_weight <= 1.0)
-    return fail(why, "max_thrust_to_weight must be greater than 1");
-  if (!std::isfinite(horizontal_drag_n_s_per_m) || horizontal_drag_n_s_per_m < 0.0)
-    return fail(why, "horizontal_drag_n_s_per_m must not be negative");
-  if (!std::isfinite(vertical_drag_n_s_per_m) || vertical_drag_n_s_per_m < 0.0)
-    return fail(why, "vertical_drag_n_s_per_m must not be negative");
-  if (!positive(takeoff_height_m))
-    return fail(why, "takeoff_height_m must be positive");
-  if (!positive(takeoff_speed_mps))
-    return fail(why, "takeoff_speed_mps must be positive");
-  if (!positive(land_speed_mps))
-    return fail(why, "land_speed_mps must be positive");
-  if (!positive(command_timeout_s))
-    return fail(why, "command_timeout_s must be positive");
-  if (!std::isfinite(friction) || friction < 0.0)
-    return fail(why, "friction must not be negative");
-  if (!std::isfinite(restitution) || restitution < 0.0 || restitution > 1.0)
-    return fail(why, "restitution must lie in [0, 1]");
-  if (!positive(hover_velocity_time_constant_s) || hover_velocity_time_constant_s > 10.0)
-    return fail(why, "hover_velocity_time_constant_s must lie in (0, 10] s");
-  if (!positive(hover_integral_time_s) || hover_integral_time_s > 100.0)
-    return fail(why, "hover_integral_time_s must lie in (0, 100] s");
   return true;
 }
 

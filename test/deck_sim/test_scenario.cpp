@@ -384,3 +384,58 @@ TEST(Scenario, MissingFileIsNamed) {
     EXPECT_NE(std::string(error.what()).find("/nonexistent/x.yaml"), std::string::npos);
   }
 }
+
+namespace {
+
+// Each number of `list(params)` set beyond its bounds (NaN, or one below an integer's lowest) makes
+// Params::isValid() false with a message that starts with the field's name: the part's own
+// validation walks the same list as the scenario's.
+template <typename Params, typename List>
+void expectIsValidChecksEachBound(const char* part, List list) {
+  SCOPED_TRACE(part);
+  const Params defaults;
+  std::string why;
+  ASSERT_TRUE(defaults.isValid(&why)) << why;
+  const std::size_t count = [&] {
+    Params p;
+    return list(p).size();
+  }();
+  int checked = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    Params p = defaults;
+    const dp::Field field = list(p)[i];
+    if (field.type == Type::kReal)
+      *field.real = NAN;
+    else if (field.type == Type::kVector)
+      field.vector[0] = NAN;
+    else if (field.type == Type::kInteger)
+      *field.integer = static_cast<int>(field.bounds.low) - 1;
+    else
+      continue;
+    ++checked;
+    EXPECT_FALSE(p.isValid(&why)) << field.name;
+    EXPECT_EQ(why.rfind(field.name + " ", 0), 0u) << field.name << ": " << why;
+  }
+  EXPECT_GE(checked, 1);
+}
+
+}  // namespace
+
+TEST(ScenarioParts, EachIsValidChecksTheBoundsOfItsList) {
+  using namespace deck_sim;
+  expectIsValidChecksEachBound<ImuParams>("imu", [](ImuParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<OpticalFlowParams>(
+      "optical_flow", [](OpticalFlowParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<SonarParams>("sonar", [](SonarParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<DroneParams>("drone", [](DroneParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<SeaStateParams>("sea",
+                                               [](SeaStateParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<EmulatorParams>("emulator",
+                                               [](EmulatorParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<ShipParams>("ship", [](ShipParams& p) { return fieldList(p); });
+  expectIsValidChecksEachBound<ImageEffects>("camera", [](ImageEffects& p) {
+    dp::FieldList list = fieldList(p);
+    return dp::append(list, cameraErrorFieldList(p));
+  });
+  expectIsValidChecksEachBound<SceneParams>("render", [](SceneParams& p) { return fieldList(p); });
+}
