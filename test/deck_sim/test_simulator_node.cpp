@@ -405,6 +405,8 @@ TEST(SimulatorLazy, TheVideoChannelStreamsOneCameraAtATime) {
   ASSERT_TRUE(
       waitFor([&] { return images["front"].size() > 3 && images["bottom"].size() > 3; }, 20.0))
       << "both cameras stream before any selection";
+  // ~active_camera is latched, on a connection of its own: it may land after the images.
+  ASSERT_TRUE(waitFor([&] { return !active.empty(); }, 10.0)) << "no ~active_camera";
   EXPECT_EQ(active, "both");
   ros::Publisher channel_pub = h.nh_.advertise<deck_landing::CameraChannel>("camera_channel", 1);
   ASSERT_TRUE(waitFor([&] { return channel_pub.getNumSubscribers() > 0; }, 10.0));
