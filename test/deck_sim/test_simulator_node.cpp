@@ -277,6 +277,12 @@ TEST(Simulator, ABadParameterStopsStartUpNamingIt) {
   };
   bad.setParam("camera_channel", "side");
   expectStartUpError("camera_channel", "~camera_channel");
+  bad.setParam("lockstep_timout_s", 2.0);  // misspelt: would silently keep the default
+  expectStartUpError("lockstep_timout_s", "~lockstep_timout_s");
+  bad.setParam("real_time_factor", "fast");
+  expectStartUpError("real_time_factor", "~real_time_factor");
+  bad.setParam("body_frame", "");
+  expectStartUpError("body_frame", "~body_frame");
   bad.setParam("hold_until_subscribed", "imu");  // not a list
   expectStartUpError("hold_until_subscribed", "~hold_until_subscribed");
   bad.setParam("hold_until_subscribed", std::vector<std::string>{"imu", "cmd"});  // not published
@@ -399,6 +405,8 @@ TEST(SimulatorLazy, TheVideoChannelStreamsOneCameraAtATime) {
   ASSERT_TRUE(
       waitFor([&] { return images["front"].size() > 3 && images["bottom"].size() > 3; }, 20.0))
       << "both cameras stream before any selection";
+  // ~active_camera is latched, on a connection of its own: it may land after the images.
+  ASSERT_TRUE(waitFor([&] { return !active.empty(); }, 10.0)) << "no ~active_camera";
   EXPECT_EQ(active, "both");
   ros::Publisher channel_pub = h.nh_.advertise<deck_landing::CameraChannel>("camera_channel", 1);
   ASSERT_TRUE(waitFor([&] { return channel_pub.getNumSubscribers() > 0; }, 10.0));
