@@ -54,8 +54,10 @@ altitude_hold_derivative_filter_s: 0.1  # [s]
 # The mission's own commands in flight (climb, search, go-around, a landing in place) hold the drone
 # still over the ground from the firmware's flow velocity (topic flow_velocity; control/velocity_hold.h);
 # kp and ki both 0 turn the hold off (the commands fly level, as the paper's)
-velocity_hold_kp_rad_per_mps: 0.1  # lean per m/s of velocity [rad s/m]
-velocity_hold_ki_rad_per_m: 0.15   # lean per m of drift since the hold began [rad/m]
+# Off for now (both 0): the wind lean it learns also takes in the braking after an interrupted approach,
+# which stalls the next approach; in a breeze set 0.1 and 0.15 (docs/control-and-mission.md)
+velocity_hold_kp_rad_per_mps: 0.0  # lean per m/s of velocity [rad s/m]
+velocity_hold_ki_rad_per_m: 0.0    # lean per m of drift since the hold began [rad/m]
 velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
 velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
 flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]

@@ -174,7 +174,10 @@ TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
 }
 
 TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVelocity) {
-  Script s;
+  dm::MissionParams with_hold;
+  with_hold.velocity_hold.kp_rad_per_mps = 0.1;
+  with_hold.velocity_hold.ki_rad_per_m = 0.15;
+  Script s(with_hold);
   s.toSearch();
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);  // no flow velocity: level, as the paper's
   // Drifting right (east, facing north) at 0.5 m/s: the search leans left against it while it turns.
@@ -195,7 +198,7 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   EXPECT_NEAR(s.last.command.roll_rad, s.machine.windFeedforward().roll_rad, 0.06);
   // The flow velocity lost (older than flow_timeout_s): level again.
   s.flow_live = false;
-  s.runFor(params().flow_timeout_s + 0.1);
+  s.runFor(with_hold.flow_timeout_s + 0.1);
   EXPECT_EQ(s.last.command.roll_rad, 0.0);
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);
   // The lean the hold flew stays the laws' feedforward: against the wind, to the west.
@@ -204,9 +207,17 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   s.flow_live = true;
   s.flow_right_mps = 0.5;
   s.estimate_live = false;
-  s.runFor(params().stale_timeout_s + 0.1);
+  s.runFor(with_hold.stale_timeout_s + 0.1);
   EXPECT_TRUE(s.last.estimate_stale);
   EXPECT_TRUE(deck_landing::control::isHoverCommand(s.last.command));
+  // Off (the default, both gains 0): the search flies level whatever the flow says.
+  Script off;
+  off.toSearch();
+  off.flow_live = true;
+  off.flow_right_mps = 0.5;
+  off.runFor(1.0);
+  EXPECT_EQ(off.last.command.roll_rad, 0.0);
+  EXPECT_EQ(off.machine.windFeedforward().roll_rad, 0.0);
 }
 
 TEST(MissionStateMachine, VelocityHoldParametersAreValidated) {
