@@ -148,18 +148,21 @@ class BridgeIo : public ::testing::Test {
     return twists_.size();
   }
 
-  ros::NodeHandle nh_;
-  std::unique_ptr<deck_landing::ArdroneBridge> bridge_;
-  ros::Publisher cmd_pub_, estimate_pub_, imu_pub_, odom_pub_, front_pub_, bottom_pub_,
-      channel_pub_;
-  ros::Subscriber twist_sub_, imu_sub_, sonar_sub_, front_image_sub_, image_sub_, counters_sub_;
-  ros::ServiceServer toggle_srv_;
+  // What the callbacks write, declared first so that it is destroyed last: the spinner's
+  // threads run the callbacks until their subscriptions (below) are gone.
   std::mutex mutex_;
   std::deque<geometry_msgs::Twist> twists_;
   std::vector<std::uint64_t> counters_;
   std::atomic<int> imus_{0}, ranges_{0}, front_images_{0}, bottom_images_{0}, toggles_{0};
   float last_range_ = 0.0f;
   std::string bottom_frame_id_;
+
+  ros::NodeHandle nh_;
+  ros::Publisher cmd_pub_, estimate_pub_, imu_pub_, odom_pub_, front_pub_, bottom_pub_,
+      channel_pub_;
+  std::unique_ptr<deck_landing::ArdroneBridge> bridge_;
+  ros::Subscriber twist_sub_, imu_sub_, sonar_sub_, front_image_sub_, image_sub_, counters_sub_;
+  ros::ServiceServer toggle_srv_;
 };
 
 using Counter = deck_landing::ArdroneBridge::Counter;

@@ -142,7 +142,6 @@ class ClosedLoop : public ::testing::Test {
   }
 
   ros::NodeHandle nh_;
-  ros::Subscriber status_sub_, drone_sub_, deck_sub_, estimate_sub_;
   std::mutex mutex_;
   std::string mode_;
   double deadline_wall_s_ = 240.0;
@@ -156,6 +155,8 @@ class ClosedLoop : public ::testing::Test {
   std::vector<double> errors_[6];
   std::deque<std::pair<double, std::pair<Eigen::Vector3d, Eigen::Matrix3d>>> drone_history_;
   std::deque<std::pair<double, Eigen::Vector3d>> deck_history_;
+  // Last, so that they are destroyed first: the spinner's callbacks write the members above.
+  ros::Subscriber status_sub_, drone_sub_, deck_sub_, estimate_sub_;
 };
 
 struct Stat {
