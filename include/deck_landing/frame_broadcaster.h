@@ -34,7 +34,6 @@ class FrameBroadcaster {
   std::string body_frame_;
   Eigen::Vector3d h_centre_in_inertial_m_ = Eigen::Vector3d::Zero();
 
-  ros::Subscriber estimate_sub_;
   ros::Publisher rejected_pub_;
   tf2_ros::TransformBroadcaster broadcaster_;
   std::uint64_t rejected_count_ = 0;
@@ -42,6 +41,7 @@ class FrameBroadcaster {
   // tf holds one transform per frame and stamp: a second estimate of the same stamp (two camera
   // ticks' estimates at once) is not broadcast, which a listener would reject with a warning.
   ros::Time last_local_stamp_, last_body_stamp_;
+  ros::Subscriber estimate_sub_;  // last, so destroyed first: no callback on destroyed members
 };
 
 }  // namespace deck_landing

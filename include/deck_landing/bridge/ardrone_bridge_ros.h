@@ -150,11 +150,6 @@ class ArdroneBridge {
   ros::Publisher cmd_vel_pub_, takeoff_pub_, land_pub_, reset_pub_;
   ros::Publisher imu_pub_, sonar_pub_, flow_pub_;
   ros::Publisher front_image_pub_, front_info_pub_, bottom_image_pub_, bottom_info_pub_;
-  ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_, estimate_sub_;
-  ros::Subscriber imu_sub_, odom_sub_, front_image_sub_, bottom_image_sub_, front_info_sub_,
-      bottom_info_sub_;
-  ros::Timer watchdog_timer_;
-  ros::WallTimer hold_timer_;
   bool driver_connected_ = false;
 
   // togglecam runs on a thread of its own: in one nodelet manager with one worker, a call made
@@ -165,6 +160,14 @@ class ArdroneBridge {
   bool toggle_requested_ = false;
   bool stop_ = false;
   std::thread toggler_;
+
+  // The inputs last, so that they are destroyed first: a callback on another thread must not run
+  // while the members it uses are destroyed (the toggler's state above, a publisher).
+  ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_, estimate_sub_;
+  ros::Subscriber imu_sub_, odom_sub_, front_image_sub_, bottom_image_sub_, front_info_sub_,
+      bottom_info_sub_;
+  ros::Timer watchdog_timer_;
+  ros::WallTimer hold_timer_;
 };
 
 }  // namespace deck_landing

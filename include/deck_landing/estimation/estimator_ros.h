@@ -124,8 +124,9 @@ class EstimatorRos {
   double stamp_clock_s_ = 0.0;        ///< clock_from_stamps: the newest plausible input stamp [s]
   double future_tolerance_s_ = 0.02;  ///< the core's future tolerance [s]
 
-  ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
   ros::Publisher estimate_pub_, rejected_pub_, clock_resets_pub_, exceptions_pub_, implausible_pub_;
+  // The inputs last, so that they are destroyed first: no callback runs on destroyed members.
+  ros::Subscriber imu_sub_, sonar_sub_, led_sub_, h_sub_, front_info_sub_, bottom_info_sub_;
   ros::Timer timer_;
 };
 

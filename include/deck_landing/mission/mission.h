@@ -126,10 +126,6 @@ class Mission {
   double max_clock_lead_s_ = 5.0;
   CallbackGuard guard_;
 
-  ros::Subscriber estimate_sub_;
-  ros::Subscriber leds_sub_;
-  ros::Subscriber h_sub_;
-  ros::Subscriber flow_sub_;
   ros::Publisher cmd_pub_;
   ros::Publisher takeoff_pub_;
   ros::Publisher land_pub_;
@@ -140,6 +136,12 @@ class Mission {
   ros::Publisher rejected_flow_pub_;
   ros::Publisher exceptions_pub_;
   ros::Publisher setpoint_pub_;
+  // The inputs last, so that they are destroyed first: a callback on another thread must not
+  // run while the members it uses are destroyed (a nodelet unloaded, a restart).
+  ros::Subscriber estimate_sub_;
+  ros::Subscriber leds_sub_;
+  ros::Subscriber h_sub_;
+  ros::Subscriber flow_sub_;
   ros::ServiceServer start_srv_;
   ros::ServiceServer abort_srv_;
   ros::ServiceServer reset_srv_;

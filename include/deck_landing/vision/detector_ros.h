@@ -227,8 +227,6 @@ class DetectorRos {
   cv::Mat rgb_buffer_;
 
   image_transport::ImageTransport transport_;
-  image_transport::Subscriber image_sub_;
-  ros::Subscriber info_sub_;
   mutable std::mutex info_mutex_;  // camera_info and images may arrive on two threads
   int info_width_px_ = 0, info_height_px_ = 0;  // the last camera_info's size [px], 0 before one
   boost::array<double, 9> info_k_{};            // and its intrinsic matrix [px]
@@ -243,6 +241,10 @@ class DetectorRos {
 
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;
+  // The inputs last, so that they are destroyed first: an image callback on another thread must
+  // not run while the members it uses are destroyed (a nodelet unloaded, a restart).
+  image_transport::Subscriber image_sub_;
+  ros::Subscriber info_sub_;
 };
 
 }  // namespace vision

@@ -104,7 +104,6 @@ class ArdroneDriverSim {
   /// Frames relayed (arrival, capture) that no estimate has answered yet, oldest first.
   std::deque<std::pair<ros::Time, ros::Time>> unanswered_frames_;
   ros::Time answered_capture_;  ///< the newest frame the ground side has an estimate of
-  ros::Subscriber estimate_sub_;
   double last_navdata_s_ = -1.0;
   double roll_rad_ = 0.0, pitch_rad_ = 0.0;  ///< the newest IMU attitude (Eq. 6)
   Eigen::Quaterniond driver_orientation_ = Eigen::Quaterniond::Identity();  ///< the same, driver's
@@ -114,15 +113,18 @@ class ArdroneDriverSim {
   sensor_msgs::CameraInfo front_info_, bottom_info_;
   std::uint64_t rejected_twists_ = 0;
 
-  ros::WallTimer hold_timer_;
   std::atomic<bool> connected_{false};  ///< the simulator side is up (set by the hold timer)
-  ros::Subscriber cmd_vel_sub_, takeoff_sub_, land_sub_, reset_sub_;
-  ros::ServiceServer togglecam_srv_;
   ros::Publisher imu_pub_, odom_pub_, image_pub_, info_pub_, front_image_pub_, front_info_pub_,
       bottom_image_pub_, bottom_info_pub_;
+  ros::Publisher sim_cmd_pub_, sim_takeoff_pub_, sim_land_pub_, sim_reset_pub_, sim_channel_pub_;
+  // The inputs last, so that they are destroyed first: a callback on another thread must not run
+  // while the members it uses are destroyed.
+  ros::Subscriber estimate_sub_;
+  ros::WallTimer hold_timer_;
+  ros::Subscriber cmd_vel_sub_, takeoff_sub_, land_sub_, reset_sub_;
+  ros::ServiceServer togglecam_srv_;
   ros::Subscriber sim_imu_sub_, sim_sonar_sub_, sim_truth_sub_, sim_front_sub_, sim_bottom_sub_,
       sim_front_info_sub_, sim_bottom_info_sub_;
-  ros::Publisher sim_cmd_pub_, sim_takeoff_pub_, sim_land_pub_, sim_reset_pub_, sim_channel_pub_;
 };
 
 }  // namespace deck_sim
