@@ -54,12 +54,12 @@ altitude_hold_derivative_filter_s: 0.1  # [s]
 # The mission's own commands in flight (climb, search, go-around, a landing in place) hold the drone
 # still over the ground from the firmware's flow velocity (topic flow_velocity; control/velocity_hold.h);
 # kp and ki both 0 turn the hold off (the commands fly level, as the paper's)
-# Off for now (both 0): the wind lean it learns also takes in the braking after an interrupted approach,
-# which stalls the next approach; in a breeze set 0.1 and 0.15 (docs/control-and-mission.md)
-velocity_hold_kp_rad_per_mps: 0.0  # lean per m/s of velocity [rad s/m]
-velocity_hold_ki_rad_per_m: 0.0    # lean per m of drift since the hold began [rad/m]
+velocity_hold_kp_rad_per_mps: 0.1  # lean per m/s of velocity [rad s/m]
+velocity_hold_ki_rad_per_m: 0.15   # lean per m of drift since the hold began [rad/m]
 velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
 velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
-flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]
 velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: the wind's lean, on
                                    # top of which the approach and landing laws fly [s]
+velocity_hold_wind_learning_max_speed_mps: 0.15  # the wind's lean is learnt only while the drone
+velocity_hold_wind_learning_still_s: 1.0         # has been this still [m/s] for this long [s]
+flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]

@@ -174,9 +174,7 @@ TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
 }
 
 TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVelocity) {
-  dm::MissionParams with_hold;
-  with_hold.velocity_hold.kp_rad_per_mps = 0.1;
-  with_hold.velocity_hold.ki_rad_per_m = 0.15;
+  const dm::MissionParams with_hold;  // on by default
   Script s(with_hold);
   s.toSearch();
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);  // no flow velocity: level, as the paper's
@@ -191,11 +189,16 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   const double first_roll = s.last.command.roll_rad;
   s.runFor(1.0);
   EXPECT_LT(s.last.command.roll_rad, first_roll);  // the drift adds up: the integral leans more
-  // Stopped: what the integral learnt holds the lean against the wind.
+  // The drift still braking: none of it is learnt as the wind's lean.
+  EXPECT_EQ(s.machine.windFeedforward().roll_rad, 0.0);
+  // Stopped: what the integral learnt holds the lean against the wind, and held still for a while
+  // that lean is the wind's.
   s.flow_right_mps = 0.0;
   s.step();
   EXPECT_LT(s.last.command.roll_rad, -0.05);
-  EXPECT_NEAR(s.last.command.roll_rad, s.machine.windFeedforward().roll_rad, 0.06);
+  s.runFor(with_hold.velocity_hold.wind_learning_still_s +
+           3.0 * with_hold.velocity_hold.wind_time_constant_s);
+  EXPECT_NEAR(s.last.command.roll_rad, s.machine.windFeedforward().roll_rad, 0.01);
   // The flow velocity lost (older than flow_timeout_s): level again.
   s.flow_live = false;
   s.runFor(with_hold.flow_timeout_s + 0.1);
@@ -210,8 +213,11 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   s.runFor(with_hold.stale_timeout_s + 0.1);
   EXPECT_TRUE(s.last.estimate_stale);
   EXPECT_TRUE(deck_landing::control::isHoverCommand(s.last.command));
-  // Off (the default, both gains 0): the search flies level whatever the flow says.
-  Script off;
+  // Off (both gains 0): the search flies level whatever the flow says.
+  dm::MissionParams without_hold;
+  without_hold.velocity_hold.kp_rad_per_mps = 0.0;
+  without_hold.velocity_hold.ki_rad_per_m = 0.0;
+  Script off(without_hold);
   off.toSearch();
   off.flow_live = true;
   off.flow_right_mps = 0.5;

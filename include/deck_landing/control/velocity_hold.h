@@ -21,7 +21,10 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 #include "deck_landing/control/attitude_setpoint.h"
+#include "deck_landing/control/pid.h"
 
 namespace deck_landing {
 namespace control {
@@ -32,6 +35,11 @@ struct VelocityHoldParams {
   double max_tilt_rad = 0.2;    ///< bound on the lean asked for, and on its integral part [rad]
   /// Low-pass of the lean the hold flies, the wind's estimate (windLeanInLocal) [s].
   double wind_time_constant_s = 0.7;
+  /// The wind's estimate learns only while the drone has been still, below this ground speed
+  /// [m/s] for wind_learning_still_s [s]: the lean that brakes an interrupted approach, or swings
+  /// the drone back to where the hold began, is not the wind's.
+  double wind_learning_max_speed_mps = 0.15;
+  double wind_learning_still_s = 1.0;
   /// A heading step larger than this between two updates is the estimate's yaw being re-fixed
   /// (from the H, Eq. 24), not a turn: the integral turns with it so that it stays put in B [rad].
   double yaw_jump_rad = 0.3;
@@ -39,6 +47,12 @@ struct VelocityHoldParams {
   /// True when every field is valid; otherwise false and `why` names the field.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The parameters' one field list, each name after `prefix` and an underscore.
+void visitFields(VelocityHoldParams& params, const std::string& prefix, const FieldVisitor& visit);
+
+/// A lean in L (north, east) [rad] as the roll and pitch that fly it at heading yaw_rad [rad].
+AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad);
 
 class VelocityHold {
  public:
@@ -57,20 +71,26 @@ class VelocityHold {
   /// The integral part of the lean, in L (north, east) [rad]: the lean that holds the drone
   /// against the wind, as far as the holds have found it.
   const Eigen::Vector2d& integralLeanInLocal() const { return integral_lean_local_; }
-  /// The lean the hold has been flying, low-passed (wind_time_constant_s), in L [rad]: the lean that
-  /// holds the drone against the wind. Unlike the integral it carries no memory of where the hold
-  /// began: in still air, where the drone drifts a few centimetres and comes back, it is about zero.
+  /// The lean the hold has been flying while the drone was still (wind_learning_*), low-passed
+  /// (wind_time_constant_s), in L [rad]: the lean that holds the drone against the wind. Unlike the
+  /// integral it carries no memory of where the hold began or of a braking: in still air, where
+  /// the drone drifts a few centimetres and comes back, it is about zero.
   const Eigen::Vector2d& windLeanInLocal() const { return wind_lean_local_; }
   /// Forgets what was learnt (a new flight).
   void reset();
 
  private:
+  /// Low-passes the lean flown into the wind's estimate while the drone has been still.
+  void learnWind(double dt_s, const Eigen::Vector2d& velocity_local,
+                 const Eigen::Vector2d& lean_local);
+
   VelocityHoldParams params_;
   Eigen::Vector2d integral_lean_local_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d wind_lean_local_ = Eigen::Vector2d::Zero();
   AttitudeSetpoint last_;
   bool have_yaw_ = false;
   double last_yaw_rad_ = 0.0;
+  double still_for_s_ = 0.0;  ///< how long the ground speed has been below the learning bound [s]
 };
 
 }  // namespace control

@@ -138,10 +138,9 @@ struct MissionParams {
   control::CommandLimits limits;         ///< every command sent is saturated to these
   /// The mission's own commands in flight (climb, search, go-around, a landing in place) hold the
   /// drone still over the ground from the firmware's flow velocity (control/velocity_hold.h),
-  /// rather than flying level with the wind; without a flow velocity they fly level. Off by
-  /// default (both gains 0): the lean it learns of the wind also takes in the braking after an
-  /// interrupted approach, which then stalls the next approach (fault_front_camera_stuck).
-  control::VelocityHoldParams velocity_hold{0.0, 0.0};
+  /// rather than flying level with the wind; without a flow velocity, or with both gains 0, they
+  /// fly level, as the paper's do.
+  control::VelocityHoldParams velocity_hold;
   double flow_timeout_s = 0.3;  ///< a flow velocity older than this does not count [s]
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]

@@ -41,7 +41,29 @@ bool VelocityHoldParams::isValid(std::string* why) const {
     return fail(why, "yaw_jump_rad must be > 0");
   if (!std::isfinite(wind_time_constant_s) || wind_time_constant_s <= 0.0)
     return fail(why, "wind_time_constant_s must be > 0");
+  if (!std::isfinite(wind_learning_max_speed_mps) || wind_learning_max_speed_mps <= 0.0)
+    return fail(why, "wind_learning_max_speed_mps must be > 0");
+  if (!non_negative(wind_learning_still_s))
+    return fail(why, "wind_learning_still_s must be >= 0");
   return true;
+}
+
+void visitFields(VelocityHoldParams& p, const std::string& prefix, const FieldVisitor& visit) {
+  visit(prefix + "_kp_rad_per_mps", p.kp_rad_per_mps);
+  visit(prefix + "_ki_rad_per_m", p.ki_rad_per_m);
+  visit(prefix + "_max_tilt_rad", p.max_tilt_rad);
+  visit(prefix + "_yaw_jump_rad", p.yaw_jump_rad);
+  visit(prefix + "_wind_time_constant_s", p.wind_time_constant_s);
+  visit(prefix + "_wind_learning_max_speed_mps", p.wind_learning_max_speed_mps);
+  visit(prefix + "_wind_learning_still_s", p.wind_learning_still_s);
+}
+
+AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad) {
+  const Eigen::Vector2d lean_body = bodyToLocal(yaw_rad).transpose() * lean_local;
+  AttitudeSetpoint setpoint;
+  setpoint.roll_rad = lean_body.y();
+  setpoint.pitch_rad = -lean_body.x();
+  return setpoint;
 }
 
 VelocityHold::VelocityHold(const VelocityHoldParams& params) : params_(params) {
@@ -55,6 +77,7 @@ void VelocityHold::reset() {
   wind_lean_local_.setZero();
   last_ = AttitudeSetpoint();
   have_yaw_ = false;
+  still_for_s_ = 0.0;
 }
 
 void VelocityHold::followHeading(double yaw_rad) {
@@ -83,13 +106,19 @@ AttitudeSetpoint VelocityHold::update(double dt_s, const Eigen::Vector2d& veloci
   boundNorm(&integral_lean_local_, params_.max_tilt_rad);  // anti-windup
   Eigen::Vector2d lean_local = integral_lean_local_ - params_.kp_rad_per_mps * velocity_local;
   boundNorm(&lean_local, params_.max_tilt_rad);
+  learnWind(dt_s, velocity_local, lean_local);
+  last_ = leanInLocalToSetpoint(lean_local, yaw_rad);
+  return last_;
+}
+
+void VelocityHold::learnWind(double dt_s, const Eigen::Vector2d& velocity_local,
+                             const Eigen::Vector2d& lean_local) {
+  still_for_s_ =
+      velocity_local.norm() < params_.wind_learning_max_speed_mps ? still_for_s_ + dt_s : 0.0;
+  if (still_for_s_ < params_.wind_learning_still_s)
+    return;
   wind_lean_local_ +=
       (1.0 - std::exp(-dt_s / params_.wind_time_constant_s)) * (lean_local - wind_lean_local_);
-  const Eigen::Vector2d lean_body = bodyToLocal(yaw_rad).transpose() * lean_local;
-  last_ = AttitudeSetpoint();
-  last_.roll_rad = lean_body.y();
-  last_.pitch_rad = -lean_body.x();
-  return last_;
 }
 
 }  // namespace control

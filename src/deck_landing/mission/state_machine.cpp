@@ -171,12 +171,8 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("max_yaw_rate_radps", p.limits.max_yaw_rate_radps);
   visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
   control::visitFields(p.altitude_hold, "altitude_hold", visit);
-  visit("velocity_hold_kp_rad_per_mps", p.velocity_hold.kp_rad_per_mps);
-  visit("velocity_hold_ki_rad_per_m", p.velocity_hold.ki_rad_per_m);
-  visit("velocity_hold_max_tilt_rad", p.velocity_hold.max_tilt_rad);
-  visit("velocity_hold_yaw_jump_rad", p.velocity_hold.yaw_jump_rad);
+  control::visitFields(p.velocity_hold, "velocity_hold", visit);
   visit("flow_timeout_s", p.flow_timeout_s);
-  visit("velocity_hold_wind_time_constant_s", p.velocity_hold.wind_time_constant_s);
 }
 
 MissionStateMachine::MissionStateMachine(const MissionParams& params)
@@ -517,16 +513,9 @@ void MissionStateMachine::commandForPhase(const MissionInput& in, bool estimate_
 }
 
 control::AttitudeSetpoint MissionStateMachine::windFeedforward() const {
-  control::AttitudeSetpoint lean;
   if (!held_velocity_)
-    return lean;
-  // The lean in L, turned into B at the heading.
-  const Eigen::Vector2d l = velocity_hold_.windLeanInLocal();
-  const double c = std::cos(last_yaw_rad_), s = std::sin(last_yaw_rad_);
-  const Eigen::Vector2d body(c * l.x() + s * l.y(), -s * l.x() + c * l.y());
-  lean.roll_rad = body.y();
-  lean.pitch_rad = -body.x();
-  return lean;
+    return control::AttitudeSetpoint();
+  return control::leanInLocalToSetpoint(velocity_hold_.windLeanInLocal(), last_yaw_rad_);
 }
 
 void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* out) {
