@@ -60,6 +60,6 @@ velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
 velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
 velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: the wind's lean, on
                                    # top of which the approach and landing laws fly [s]
-velocity_hold_wind_learning_max_speed_mps: 0.15  # the wind's lean is learnt only while the drone
-velocity_hold_wind_learning_still_s: 1.0         # has been this still [m/s] for this long [s]
+velocity_hold_wind_learning_max_speed_mps: 0.3  # a hold that begins faster [m/s] learns nothing
+                                                # of the wind (it brakes a flight)
 flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]

@@ -98,7 +98,7 @@ TEST(VelocityHold, KeepsItsLeanFromOneHoldToTheNextAndThroughATurn) {
   EXPECT_EQ(hold.integralLeanInLocal().norm(), 0.0);
 }
 
-TEST(VelocityHold, LearnsTheWindsLeanOnlyWhileStill) {
+TEST(VelocityHold, OnlyAHoldThatBeganSlowlyLearnsTheWindsLean) {
   const double dt = 0.05;
   // Still air, a drone coming in at 2 m/s (an approach interrupted): the hold brakes it and swings
   // it back to where the hold began; none of that lean is the wind's.
@@ -107,17 +107,19 @@ TEST(VelocityHold, LearnsTheWindsLeanOnlyWhileStill) {
   braked.yaw_rate = 0.0;
   braked.velocity = Eigen::Vector2d(2.0 * std::cos(braked.yaw), 2.0 * std::sin(braked.yaw));
   dc::VelocityHold hold;
+  hold.startHold(braked.levelVelocity());
   double largest_wind_lean_rad = 0.0;
   for (double t = 0.0; t < 30.0; t += dt) {
     braked.step(dt, hold.update(dt, braked.levelVelocity(), braked.yaw));
     largest_wind_lean_rad = std::max(largest_wind_lean_rad, hold.windLeanInLocal().norm());
   }
   EXPECT_LT(braked.velocity.norm(), 0.05);
-  EXPECT_LT(largest_wind_lean_rad, 0.02);
+  EXPECT_EQ(largest_wind_lean_rad, 0.0);
   // In the 3 m/s wind of the first test, the estimate finds the drag's tilt once the drone holds.
   ToyDrone windy;
   windy.yaw_rate = 0.0;
   dc::VelocityHold learner;
+  learner.startHold(windy.levelVelocity());
   for (double t = 0.0; t < 60.0; t += dt)
     windy.step(dt, learner.update(dt, windy.levelVelocity(), windy.yaw));
   const double lean_rad = std::atan(0.244 * 3.0 / (0.42 * kG));

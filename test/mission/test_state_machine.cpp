@@ -178,26 +178,23 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   Script s(with_hold);
   s.toSearch();
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);  // no flow velocity: level, as the paper's
-  // Drifting right (east, facing north) at 0.5 m/s: the search leans left against it while it turns.
+  // Drifting right (east, facing north) at 0.25 m/s: the search leans left against it while it
+  // turns.
   s.flow_live = true;
-  s.flow_right_mps = 0.5;
+  s.flow_right_mps = 0.25;
   s.step();
   EXPECT_EQ(s.last.phase, Phase::kSearch);
   EXPECT_NE(s.last.command.yaw_rate_radps, 0.0);
-  EXPECT_LT(s.last.command.roll_rad, -0.04);
+  EXPECT_LT(s.last.command.roll_rad, -0.02);
   EXPECT_NEAR(s.last.command.pitch_rad, 0.0, 1e-9);
   const double first_roll = s.last.command.roll_rad;
   s.runFor(1.0);
   EXPECT_LT(s.last.command.roll_rad, first_roll);  // the drift adds up: the integral leans more
-  // The drift still braking: none of it is learnt as the wind's lean.
-  EXPECT_EQ(s.machine.windFeedforward().roll_rad, 0.0);
-  // Stopped: what the integral learnt holds the lean against the wind, and held still for a while
-  // that lean is the wind's.
+  // Stopped: what the integral learnt holds the lean against the wind, and that lean is the wind's.
   s.flow_right_mps = 0.0;
   s.step();
-  EXPECT_LT(s.last.command.roll_rad, -0.05);
-  s.runFor(with_hold.velocity_hold.wind_learning_still_s +
-           3.0 * with_hold.velocity_hold.wind_time_constant_s);
+  EXPECT_LT(s.last.command.roll_rad, -0.03);
+  s.runFor(3.0 * with_hold.velocity_hold.wind_time_constant_s);
   EXPECT_NEAR(s.last.command.roll_rad, s.machine.windFeedforward().roll_rad, 0.01);
   // The flow velocity lost (older than flow_timeout_s): level again.
   s.flow_live = false;

@@ -35,11 +35,10 @@ struct VelocityHoldParams {
   double max_tilt_rad = 0.2;    ///< bound on the lean asked for, and on its integral part [rad]
   /// Low-pass of the lean the hold flies, the wind's estimate (windLeanInLocal) [s].
   double wind_time_constant_s = 0.7;
-  /// The wind's estimate learns only while the drone has been still, below this ground speed
-  /// [m/s] for wind_learning_still_s [s]: the lean that brakes an interrupted approach, or swings
-  /// the drone back to where the hold began, is not the wind's.
-  double wind_learning_max_speed_mps = 0.15;
-  double wind_learning_still_s = 1.0;
+  /// A hold that begins faster than this over the ground [m/s] learns nothing of the wind: its
+  /// lean brakes a flight (an interrupted approach) and swings the drone back to where the hold
+  /// began, and is not the wind's.
+  double wind_learning_max_speed_mps = 0.3;
   /// A heading step larger than this between two updates is the estimate's yaw being re-fixed
   /// (from the H, Eq. 24), not a turn: the integral turns with it so that it stays put in B [rad].
   double yaw_jump_rad = 0.3;
@@ -59,6 +58,9 @@ class VelocityHold {
   /// Throws std::invalid_argument naming the field when `params` is not valid.
   explicit VelocityHold(const VelocityHoldParams& params = VelocityHoldParams());
 
+  /// A hold begins at this flow velocity [m/s] (level body frame): whether it learns the wind.
+  void startHold(const Eigen::Vector2d& velocity_level_mps);
+
   /// Follows the estimate's heading between updates too [rad]: a step larger than yaw_jump_rad is
   /// the yaw being re-fixed, and the integral turns with it so that it stays put in B.
   void followHeading(double yaw_rad);
@@ -71,26 +73,22 @@ class VelocityHold {
   /// The integral part of the lean, in L (north, east) [rad]: the lean that holds the drone
   /// against the wind, as far as the holds have found it.
   const Eigen::Vector2d& integralLeanInLocal() const { return integral_lean_local_; }
-  /// The lean the hold has been flying while the drone was still (wind_learning_*), low-passed
-  /// (wind_time_constant_s), in L [rad]: the lean that holds the drone against the wind. Unlike the
-  /// integral it carries no memory of where the hold began or of a braking: in still air, where
-  /// the drone drifts a few centimetres and comes back, it is about zero.
+  /// The lean the holds have been flying, low-passed (wind_time_constant_s), in L [rad]: the lean
+  /// that holds the drone against the wind. Only holds that began slowly learn it
+  /// (wind_learning_max_speed_mps), and unlike the integral it carries no memory of where the hold
+  /// began: in still air, where the drone drifts a few centimetres and comes back, it is about zero.
   const Eigen::Vector2d& windLeanInLocal() const { return wind_lean_local_; }
   /// Forgets what was learnt (a new flight).
   void reset();
 
  private:
-  /// Low-passes the lean flown into the wind's estimate while the drone has been still.
-  void learnWind(double dt_s, const Eigen::Vector2d& velocity_local,
-                 const Eigen::Vector2d& lean_local);
-
   VelocityHoldParams params_;
   Eigen::Vector2d integral_lean_local_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d wind_lean_local_ = Eigen::Vector2d::Zero();
   AttitudeSetpoint last_;
   bool have_yaw_ = false;
   double last_yaw_rad_ = 0.0;
-  double still_for_s_ = 0.0;  ///< how long the ground speed has been below the learning bound [s]
+  bool learning_wind_ = true;  ///< this hold began slowly enough to learn the wind
 };
 
 }  // namespace control

@@ -43,8 +43,6 @@ bool VelocityHoldParams::isValid(std::string* why) const {
     return fail(why, "wind_time_constant_s must be > 0");
   if (!std::isfinite(wind_learning_max_speed_mps) || wind_learning_max_speed_mps <= 0.0)
     return fail(why, "wind_learning_max_speed_mps must be > 0");
-  if (!non_negative(wind_learning_still_s))
-    return fail(why, "wind_learning_still_s must be >= 0");
   return true;
 }
 
@@ -55,7 +53,6 @@ void visitFields(VelocityHoldParams& p, const std::string& prefix, const FieldVi
   visit(prefix + "_yaw_jump_rad", p.yaw_jump_rad);
   visit(prefix + "_wind_time_constant_s", p.wind_time_constant_s);
   visit(prefix + "_wind_learning_max_speed_mps", p.wind_learning_max_speed_mps);
-  visit(prefix + "_wind_learning_still_s", p.wind_learning_still_s);
 }
 
 AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad) {
@@ -77,7 +74,12 @@ void VelocityHold::reset() {
   wind_lean_local_.setZero();
   last_ = AttitudeSetpoint();
   have_yaw_ = false;
-  still_for_s_ = 0.0;
+  learning_wind_ = true;
+}
+
+void VelocityHold::startHold(const Eigen::Vector2d& velocity_level_mps) {
+  learning_wind_ =
+      velocity_level_mps.allFinite() && velocity_level_mps.norm() < params_.wind_learning_max_speed_mps;
 }
 
 void VelocityHold::followHeading(double yaw_rad) {
@@ -106,19 +108,12 @@ AttitudeSetpoint VelocityHold::update(double dt_s, const Eigen::Vector2d& veloci
   boundNorm(&integral_lean_local_, params_.max_tilt_rad);  // anti-windup
   Eigen::Vector2d lean_local = integral_lean_local_ - params_.kp_rad_per_mps * velocity_local;
   boundNorm(&lean_local, params_.max_tilt_rad);
-  learnWind(dt_s, velocity_local, lean_local);
+  if (learning_wind_) {
+    wind_lean_local_ +=
+        (1.0 - std::exp(-dt_s / params_.wind_time_constant_s)) * (lean_local - wind_lean_local_);
+  }
   last_ = leanInLocalToSetpoint(lean_local, yaw_rad);
   return last_;
-}
-
-void VelocityHold::learnWind(double dt_s, const Eigen::Vector2d& velocity_local,
-                             const Eigen::Vector2d& lean_local) {
-  still_for_s_ =
-      velocity_local.norm() < params_.wind_learning_max_speed_mps ? still_for_s_ + dt_s : 0.0;
-  if (still_for_s_ < params_.wind_learning_still_s)
-    return;
-  wind_lean_local_ +=
-      (1.0 - std::exp(-dt_s / params_.wind_time_constant_s)) * (lean_local - wind_lean_local_);
 }
 
 }  // namespace control

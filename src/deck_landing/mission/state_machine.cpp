@@ -538,6 +538,7 @@ void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* ou
   if (!holding_velocity_) {
     holding_velocity_ = held_velocity_ = true;  // from the lean the last hold left
     last_hold_s_ = t;
+    velocity_hold_.startHold(Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps));
   }
   const double dt_s = std::clamp(t - last_hold_s_, 0.0, params_.flow_timeout_s);
   last_hold_s_ = t;
