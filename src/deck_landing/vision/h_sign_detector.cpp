@@ -76,17 +76,40 @@ double otsuLevel(const cv::Mat& gray, int stride) {
   return best_level;  // pixels above this level are background, as cv::THRESH_OTSU
 }
 
+// The least-squares line through `points`, as cv::fitLine with DIST_L2 gives it: through their
+// centroid, along the principal axis of their scatter. A region's 12 edges take 24 to 36 fits of
+// 10-60 points each, and cv::fitLine's set-up per call cost several times the sums.
+template <typename Point>
+void fitLineL2(const std::vector<Point>& points, cv::Vec4f* line) {
+  double sum_x = 0.0, sum_y = 0.0, sum_xx = 0.0, sum_yy = 0.0, sum_xy = 0.0;
+  for (const Point& p : points) {
+    const double x = p.x, y = p.y;
+    sum_x += x;
+    sum_y += y;
+    sum_xx += x * x;
+    sum_yy += y * y;
+    sum_xy += x * y;
+  }
+  const double n = static_cast<double>(std::max<size_t>(1, points.size()));
+  const double mean_x = sum_x / n, mean_y = sum_y / n;
+  const double var_x = sum_xx / n - mean_x * mean_x, var_y = sum_yy / n - mean_y * mean_y;
+  const double cov_xy = sum_xy / n - mean_x * mean_y;
+  const double angle = 0.5 * std::atan2(2.0 * cov_xy, var_x - var_y);
+  *line = cv::Vec4f(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)),
+                    static_cast<float>(mean_x), static_cast<float>(mean_y));
+}
+
 // A least-squares line through `points`, fitted again without the points more than 1 px off it
 // (a few passes of a robust M-estimator cost several times more for the same edge).
 void fitEdgeLine(std::vector<cv::Point2f>& points, cv::Vec4f* line) {
-  cv::fitLine(points, *line, cv::DIST_L2, 0, 0.01, 0.01);
+  fitLineL2(points, line);
   const cv::Point2f direction((*line)[0], (*line)[1]), base((*line)[2], (*line)[3]);
   const auto kept = std::remove_if(points.begin(), points.end(), [&](const cv::Point2f& p) {
     return std::abs(direction.cross(p - base)) > 1.0f;
   });
   if (kept != points.end() && kept - points.begin() >= 3) {
     points.erase(kept, points.end());
-    cv::fitLine(points, *line, cv::DIST_L2, 0, 0.01, 0.01);
+    fitLineL2(points, line);
   }
 }
 
@@ -634,9 +657,10 @@ double HSignDetector::regionLevel(const cv::Mat& gray, const cv::Rect& box,
   // level there may break it), or, for a local pass, halfway between the means of what it took
   // for H and for surround. In the region's polarity (the H dark) [gray].
   if (source == RegionSource::kBoxOtsu || source == RegionSource::kBoxOtsuNoLines) {
+    // (otsuLevel() is cv::THRESH_OTSU's level without its binary image, which the region's
+    // threshold below writes again, and in a third of its time on a region.)
     const cv::Rect inner = cv::Rect(scaled) & cv::Rect(0, 0, roi_gray_.cols, roi_gray_.rows);
-    return cv::threshold(roi_gray_(inner), roi_binary_, 0, 255,
-                         cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+    return otsuLevel(roi_gray_(inner), 1);
   }
   double level = 0.0;
   if (!globalLevel(pass, &level)) {
@@ -741,7 +765,7 @@ void HSignDetector::refineCorners(const std::vector<cv::Point>& outline,
       edge_points_.push_back(outline[(first + j) % n]);
     if (edge_points_.size() < 2)
       edge_points_.assign({outline[first], outline[(first + count) % n]});
-    cv::fitLine(edge_points_, lines_[k], cv::DIST_L2, 0, 0.01, 0.01);
+    fitLineL2(edge_points_, &lines_[k]);
     const cv::Point2f direction(lines_[k][0], lines_[k][1]), base(lines_[k][2], lines_[k][3]);
     const cv::Point2f normal(-direction.y, direction.x);
     edge_subpixel_.clear();
