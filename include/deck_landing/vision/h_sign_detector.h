@@ -259,6 +259,7 @@ class HSignDetector {
   std::vector<std::vector<cv::Point>> local_contours_;
   std::vector<cv::Vec4i> local_hierarchy_;
   std::vector<cv::Point> outline_;
+  double outline_area_px2_ = 0.0;  // its area, taken once for the four tests that read it [px^2]
   std::vector<cv::Point> turns_;  // the result contour's turning points (its rectangle)
   std::vector<int> vertex_index_;
   std::vector<cv::Vec4f> lines_;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -227,22 +229,25 @@ bool leastSquaresHomography(const std::vector<cv::Point2f>& from,
   for (const cv::Point2f& p : from)
     spread += cv::norm(cv::Point2d(p) - mean);
   const double scale = spread > 0.0 ? n / spread : 1.0;
-  cv::Mat a(2 * n, 8, CV_64F), b(2 * n, 1, CV_64F), x;
+  // The normal equations summed row by row and solved by Cholesky, as cv::solve's DECOMP_NORMAL
+  // does, without its matrices on the heap (three fits a candidate, a tenth of a tracked frame).
+  Eigen::Matrix<double, 8, 8> normal = Eigen::Matrix<double, 8, 8>::Zero();
+  Eigen::Matrix<double, 8, 1> right = Eigen::Matrix<double, 8, 1>::Zero();
   for (int i = 0; i < n; ++i) {
     const double px = (from[i].x - mean.x) * scale, py = (from[i].y - mean.y) * scale;
     const double u = to[i].x, v = to[i].y;
-    const double row_u[8] = {px, py, 1, 0, 0, 0, -u * px, -u * py};
-    const double row_v[8] = {0, 0, 0, px, py, 1, -v * px, -v * py};
-    std::copy(row_u, row_u + 8, a.ptr<double>(2 * i));
-    std::copy(row_v, row_v + 8, a.ptr<double>(2 * i + 1));
-    b.at<double>(2 * i) = u;
-    b.at<double>(2 * i + 1) = v;
+    Eigen::Matrix<double, 8, 1> row_u, row_v;
+    row_u << px, py, 1, 0, 0, 0, -u * px, -u * py;
+    row_v << 0, 0, 0, px, py, 1, -v * px, -v * py;
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(row_u);
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(row_v);
+    right += u * row_u + v * row_v;
   }
-  if (!cv::solve(a, b, x, cv::DECOMP_NORMAL | cv::DECOMP_CHOLESKY))
+  const Eigen::LLT<Eigen::Matrix<double, 8, 8>, Eigen::Lower> cholesky(normal);
+  if (cholesky.info() != Eigen::Success)
     return false;
-  const cv::Matx33d normalised(x.at<double>(0), x.at<double>(1), x.at<double>(2), x.at<double>(3),
-                               x.at<double>(4), x.at<double>(5), x.at<double>(6), x.at<double>(7),
-                               1.0);
+  const Eigen::Matrix<double, 8, 1> x = cholesky.solve(right);
+  const cv::Matx33d normalised(x(0), x(1), x(2), x(3), x(4), x(5), x(6), x(7), 1.0);
   const cv::Matx33d centring(scale, 0, -scale * mean.x, 0, scale, -scale * mean.y, 0, 0, 1);
   *h = cv::Mat(normalised * centring);
   return true;

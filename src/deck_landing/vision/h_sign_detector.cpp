@@ -476,7 +476,7 @@ bool HSignDetector::plausibleOutline(const cv::Size& size) const {
   // The size limits plausibleCandidate() puts on a pass's contour, on the region's outline. (Its
   // solidity and notches, searchPass()'s cheap first look, would cost a quarter of a tracked
   // frame; the shape test after them is what decides.)
-  const double area = cv::contourArea(outline_) / (roi_scale_ * roi_scale_);
+  const double area = outline_area_px2_ / (roi_scale_ * roi_scale_);
   return area >= params_.min_contour_area_px &&
          area <= params_.max_contour_area_fraction * size.width * size.height;
 }
@@ -743,6 +743,7 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const cv::Rect& box, cons
   if (hole_area > 0.15 * area)
     return false;
   outline_.swap(local_contours_[chosen]);
+  outline_area_px2_ = area;
   return true;
 }
 
@@ -886,7 +887,7 @@ bool HSignDetector::examineCorners(const HPass& pass, double level) {
   }
   // The polygon must cover the region: a ragged blob whose 12 strongest vertices happen to
   // alternate like an H's does not.
-  const double region_area = cv::contourArea(outline_);
+  const double region_area = outline_area_px2_;
   const double polygon_area = std::abs(cv::contourArea(ordered_));
   if (!(polygon_area > 0.8 * region_area && polygon_area < 1.25 * region_area)) {
     note(pass, "the 12 corners do not cover the region");
@@ -928,7 +929,7 @@ void HSignDetector::fillResult(const HPass& pass, HSignResult* result) {
   result->light_on_dark = pass.light;
   result->shape = shape_;
   result->match_score = matchScore(outline_);
-  result->contour_area_px2 = cv::contourArea(outline_) / (s * s);
+  result->contour_area_px2 = outline_area_px2_ / (s * s);
   result->contour.reserve(outline_.size());
   if (s == 1.0) {
     for (const cv::Point& p : outline_)
