@@ -185,6 +185,11 @@ class World {
   const WorldParams& worldParams() const { return world_params_; }
 
  private:
+  /// The constructor's steps, in this order (the drone's rest height is found by a ray against the
+  /// floor and the deck): a static floor plane, the kinematic deck box, the drone's dynamic box.
+  void addFloor();
+  void addDeck();
+  void addDrone(const DroneStart& start);
   void applyInnerLoops(double dt_s);
   /// The hover mode's roll and pitch set-points [rad] from the flow velocity estimate.
   void hoverSetpoint(double dt_s, AttitudeSetpoint* sp);

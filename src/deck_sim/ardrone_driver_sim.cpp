@@ -87,6 +87,22 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   front_frame_ = frame_id + "_frontcam";
   bottom_frame_ = frame_id + "_bottomcam";
 
+  advertiseInterface();
+  ROS_INFO(
+      "ardrone_driver_sim: cmd_vel 1.0 = %.3f rad, %.0f mm/s, %.2f rad/s; navdata at most %.0f "
+      "Hz; the %s camera streams; simulator in '%s'%s",
+      limits_.euler_angle_max_rad, vz_max_mm_s, limits_.control_yaw_radps, navdata_rate_hz_,
+      front_streaming_ ? "front" : "bottom", sim_nh_.getNamespace().c_str(),
+      hold ? "; held until the ground side connects" : "");
+  if (hold) {
+    hold_timer_ =
+        nh_.createWallTimer(ros::WallDuration(0.02), &ArdroneDriverSim::onHoldTimer, this);
+  } else {
+    connectSimulator();
+  }
+}
+
+void ArdroneDriverSim::advertiseInterface() {
   // The driver's interface, as ardrone_autonomy advertises it.
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("ardrone/imu", 2000);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ardrone/odometry", 2000);
@@ -106,18 +122,6 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   reset_sub_ = deck_landing::subscribeGuarded(nh_, guard_, "ardrone/reset", 10,
                                               &ArdroneDriverSim::onReset, this);
   togglecam_srv_ = nh_.advertiseService("ardrone/togglecam", &ArdroneDriverSim::onToggleCam, this);
-  ROS_INFO(
-      "ardrone_driver_sim: cmd_vel 1.0 = %.3f rad, %.0f mm/s, %.2f rad/s; navdata at most %.0f "
-      "Hz; the %s camera streams; simulator in '%s'%s",
-      limits_.euler_angle_max_rad, vz_max_mm_s, limits_.control_yaw_radps, navdata_rate_hz_,
-      front_streaming_ ? "front" : "bottom", sim_nh_.getNamespace().c_str(),
-      hold ? "; held until the ground side connects" : "");
-  if (hold) {
-    hold_timer_ =
-        nh_.createWallTimer(ros::WallDuration(0.02), &ArdroneDriverSim::onHoldTimer, this);
-  } else {
-    connectSimulator();
-  }
 }
 
 void ArdroneDriverSim::onHoldTimer(const ros::WallTimerEvent&) {

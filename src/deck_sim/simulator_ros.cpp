@@ -445,7 +445,6 @@ void SimulatorRos::publishActiveCamera() {
 void SimulatorRos::loop() {
   SensorOutputs out;
   const ros::WallTime wall_start = ros::WallTime::now();
-  double sim_start_s = 0.0;
   FlightMode last_mode = FlightMode::kEmergency;
   bool announced_done = false;
   FramelessPacing frameless;
@@ -455,108 +454,134 @@ void SimulatorRos::loop() {
       std::lock_guard<std::mutex> lock(sim_mutex_);
       now_s = sim_->timeS();
     }
-    if (duration_s_ > 0.0 && now_s >= duration_s_ - 1e-9) {
-      if (!announced_done)
-        ROS_INFO("simulator: reached ~duration_s = %.1f s of simulated time", duration_s_);
-      announced_done = true;
+    if (durationReached(now_s, &announced_done)) {
       ros::WallDuration(0.05).sleep();
       continue;
     }
-    if (lockstep_ && hold_until_connected_) {
-      // The IMU and the sonar too: an estimator that connects after the clock has started misses
-      // the first readings, and the run then depends on the order the nodelets were loaded in.
-      if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
-          bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
-          sonar_pub_.getNumSubscribers() == 0 ||
-          std::any_of(hold_publishers_.begin(), hold_publishers_.end(),
-                      [](const ros::Publisher* p) { return p->getNumSubscribers() == 0; })) {
-        ROS_INFO_THROTTLE(5.0,
-                          "simulator: holding the clock until cmd, both cameras, the IMU and the "
-                          "sonar connect");
-        ros::WallDuration(0.01).sleep();
-        continue;
-      }
-      hold_until_connected_ = false;
-      ROS_INFO("simulator: cmd, both cameras, the IMU and the sonar connected; the clock runs");
+    if (lockstep_ && hold_until_connected_ && holdForConnections()) {
+      ros::WallDuration(0.01).sleep();
+      continue;
     }
     if (lockstep_) {
-      // Wait for the answer to the last tick, unless nobody commands the drone.
-      std::unique_lock<std::mutex> lock(tick_mutex_);
-      // A controller that has just connected never saw the last tick: do not wait for it.
-      const bool commanded = cmd_sub_.getNumPublishers() > 0;
-      const bool just_connected = commanded && !was_commanded_;
-      was_commanded_ = commanded;
-      if (!answered_ && commanded && !just_connected) {
-        const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
-                                           [this] { return answered_ || stop_; });
-        if (!got) {
-          answered_ = true;  // give this tick up and step on to the next one
-          ++lockstep_timeouts_;
-          std_msgs::UInt64 count;
-          count.data = lockstep_timeouts_;
-          timeouts_pub_.publish(count);
-          ROS_WARN_THROTTLE(
-              5.0,
-              "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
-              "stepping on (%llu timeouts)",
-              last_tick_s_, lockstep_timeout_s_,
-              static_cast<unsigned long long>(lockstep_timeouts_));
-        }
-      }
-      lock.unlock();
+      awaitTickAnswer();
       paceWithoutFrames(now_s, &frameless);
     } else {
-      // Paced: simulated time runs at real_time_factor times the wall clock.
-      const double due_wall = (now_s - sim_start_s) / real_time_factor_;
-      const double ahead = due_wall - (ros::WallTime::now() - wall_start).toSec();
-      if (ahead > 0.0)
-        ros::WallDuration(ahead).sleep();
+      paceToWallClock(now_s, wall_start);
     }
     if (stop_)
       break;
 
-    out.clear();
-    FlightMode mode;
-    std::uint64_t rendered;
-    {
-      std::lock_guard<std::mutex> lock(sim_mutex_);
-      // Lazy cameras: an image nobody subscribes to, or off the video channel, is not rendered
-      // (camera_info goes on).
-      sim_->setCameraEnabled(Camera::kFront,
-                             stream_front_ && front_image_pub_.getNumSubscribers() > 0);
-      sim_->setCameraEnabled(Camera::kBottom,
-                             stream_bottom_ && bottom_image_pub_.getNumSubscribers() > 0);
-      sim_->advanceSteps(chunk_steps_, &out);
-      now_s = sim_->timeS();
-      mode = sim_->flightMode();
-      rendered = sim_->counters().frames_rendered;
-    }
-    // The sensor tick a controller answers is a published camera frame, stamped with its capture
-    // time: with latency the frame comes out later than it was taken, and a dropped frame is no
-    // tick at all (nobody would answer it).
-    double newest_frame_s = -1.0;
-    for (const CameraFrame& f : out.frames)
-      newest_frame_s = std::max(newest_frame_s, f.stamp_s);
-    if (newest_frame_s >= 0.0) {
-      frameless.last_frame_s = now_s;
-      std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
-      answered_ = false;
-    }
-    restartNodes(now_s);
-    publish(out, now_s);
-    if (rendered != frames_rendered_) {
-      frames_rendered_ = rendered;
-      std_msgs::UInt64 count;
-      count.data = rendered;
-      frames_rendered_pub_.publish(count);
-    }
-    if (mode != last_mode) {
-      std_msgs::String name;
-      name.data = flightModeName(mode);
-      mode_pub_.publish(name);
-      last_mode = mode;
-    }
+    const StepReport step = advance(&out);
+    openTick(out, step.now_s, &frameless);
+    restartNodes(step.now_s);
+    publish(out, step.now_s);
+    publishStatus(step, &last_mode);
+  }
+}
+
+bool SimulatorRos::durationReached(double now_s, bool* announced) const {
+  if (!(duration_s_ > 0.0 && now_s >= duration_s_ - 1e-9))
+    return false;
+  if (!*announced)
+    ROS_INFO("simulator: reached ~duration_s = %.1f s of simulated time", duration_s_);
+  *announced = true;
+  return true;
+}
+
+bool SimulatorRos::holdForConnections() {
+  // The IMU and the sonar too: an estimator that connects after the clock has started misses
+  // the first readings, and the run then depends on the order the nodelets were loaded in.
+  if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
+      bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
+      sonar_pub_.getNumSubscribers() == 0 ||
+      std::any_of(hold_publishers_.begin(), hold_publishers_.end(),
+                  [](const ros::Publisher* p) { return p->getNumSubscribers() == 0; })) {
+    ROS_INFO_THROTTLE(5.0,
+                      "simulator: holding the clock until cmd, both cameras, the IMU and the "
+                      "sonar connect");
+    return true;
+  }
+  hold_until_connected_ = false;
+  ROS_INFO("simulator: cmd, both cameras, the IMU and the sonar connected; the clock runs");
+  return false;
+}
+
+void SimulatorRos::awaitTickAnswer() {
+  // Wait for the answer to the last tick, unless nobody commands the drone.
+  std::unique_lock<std::mutex> lock(tick_mutex_);
+  // A controller that has just connected never saw the last tick: do not wait for it.
+  const bool commanded = cmd_sub_.getNumPublishers() > 0;
+  const bool just_connected = commanded && !was_commanded_;
+  was_commanded_ = commanded;
+  if (answered_ || !commanded || just_connected)
+    return;
+  const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
+                                     [this] { return answered_ || stop_; });
+  if (got)
+    return;
+  answered_ = true;  // give this tick up and step on to the next one
+  ++lockstep_timeouts_;
+  std_msgs::UInt64 count;
+  count.data = lockstep_timeouts_;
+  timeouts_pub_.publish(count);
+  ROS_WARN_THROTTLE(5.0,
+                    "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
+                    "stepping on (%llu timeouts)",
+                    last_tick_s_, lockstep_timeout_s_,
+                    static_cast<unsigned long long>(lockstep_timeouts_));
+}
+
+void SimulatorRos::paceToWallClock(double now_s, const ros::WallTime& wall_start) const {
+  // Paced: simulated time runs at real_time_factor times the wall clock (from 0 s simulated).
+  const double due_wall = now_s / real_time_factor_;
+  const double ahead = due_wall - (ros::WallTime::now() - wall_start).toSec();
+  if (ahead > 0.0)
+    ros::WallDuration(ahead).sleep();
+}
+
+SimulatorRos::StepReport SimulatorRos::advance(SensorOutputs* out) {
+  out->clear();
+  StepReport step;
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  // Lazy cameras: an image nobody subscribes to, or off the video channel, is not rendered
+  // (camera_info goes on).
+  sim_->setCameraEnabled(Camera::kFront, stream_front_ && front_image_pub_.getNumSubscribers() > 0);
+  sim_->setCameraEnabled(Camera::kBottom,
+                         stream_bottom_ && bottom_image_pub_.getNumSubscribers() > 0);
+  sim_->advanceSteps(chunk_steps_, out);
+  step.now_s = sim_->timeS();
+  step.mode = sim_->flightMode();
+  step.frames_rendered = sim_->counters().frames_rendered;
+  return step;
+}
+
+void SimulatorRos::openTick(const SensorOutputs& out, double now_s, FramelessPacing* frameless) {
+  // The sensor tick a controller answers is a published camera frame, stamped with its capture
+  // time: with latency the frame comes out later than it was taken, and a dropped frame is no
+  // tick at all (nobody would answer it).
+  double newest_frame_s = -1.0;
+  for (const CameraFrame& f : out.frames)
+    newest_frame_s = std::max(newest_frame_s, f.stamp_s);
+  if (newest_frame_s < 0.0)
+    return;
+  frameless->last_frame_s = now_s;
+  std::lock_guard<std::mutex> lock(tick_mutex_);
+  last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
+  answered_ = false;
+}
+
+void SimulatorRos::publishStatus(const StepReport& step, FlightMode* last_mode) {
+  if (step.frames_rendered != frames_rendered_) {
+    frames_rendered_ = step.frames_rendered;
+    std_msgs::UInt64 count;
+    count.data = step.frames_rendered;
+    frames_rendered_pub_.publish(count);
+  }
+  if (step.mode != *last_mode) {
+    std_msgs::String name;
+    name.data = flightModeName(step.mode);
+    mode_pub_.publish(name);
+    *last_mode = step.mode;
   }
 }
 
@@ -671,9 +696,20 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   rosgraph_msgs::Clock clock;
   clock.clock = stampAt(now_s);
   clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
+  publishTruth(out.truth);
+  publishImu(out.imu);
+  publishSonar(out.sonar);
+  publishFlow(out.flow);
+  // camera_info for every tick, rendered or idle; the image only for a rendered frame.
+  for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {
+    for (const CameraFrame& f : *frames)
+      publishCameraFrame(f);
+  }
+}
 
+void SimulatorRos::publishTruth(const std::vector<TruthSample>& samples) {
   std::vector<geometry_msgs::TransformStamped> transforms;
-  for (const TruthSample& truth : out.truth) {
+  for (const TruthSample& truth : samples) {
     nav_msgs::Odometry odom;
     odom.header.stamp = stampAt(truth.stamp_s);
     odom.header.frame_id = inertial_frame_;
@@ -694,67 +730,84 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     deck.pose = toPose(truth.deck.pose);
     deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
 
-    if (static_cast<int>(truth.contact) != last_contact_) {
-      // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
-      last_contact_ = static_cast<int>(truth.contact);
-      static const char* const kSurfaces[] = {"none", "floor", "deck"};
-      std_msgs::Header contact;
-      contact.stamp = odom.header.stamp;
-      contact.frame_id = kSurfaces[last_contact_];
-      contact_pub_.publish(contact);
-    }
-
-    geometry_msgs::TransformStamped t;
-    t.header = odom.header;
-    t.child_frame_id = body_truth_frame_;
-    t.transform = toTransform(truth.drone.pose);
-    transforms.push_back(t);
-    t.child_frame_id = deck_frame_;
-    t.transform = toTransform(truth.deck.pose);
-    transforms.push_back(t);
-    if (body_from_truth_) {
-      // Without an estimator: B is the truth, so the cameras hang off N in rviz.
-      t.header.frame_id = body_truth_frame_;
-      t.child_frame_id = body_frame_;
-      t.transform = toTransform(Eigen::Isometry3d::Identity());
-      transforms.push_back(t);
-    }
+    publishContact(truth.contact, odom.header.stamp);
+    appendTruthTransforms(truth, odom.header, &transforms);
   }
   if (!transforms.empty())
     tf_.sendTransform(transforms);
+}
 
-  const Scenario& scenario = sim_->scenario();
-  for (const ImuSample& s : out.imu) {
+void SimulatorRos::publishContact(Surface contact, const ros::Time& stamp) {
+  if (static_cast<int>(contact) == last_contact_)
+    return;
+  // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
+  last_contact_ = static_cast<int>(contact);
+  static const char* const kSurfaces[] = {"none", "floor", "deck"};
+  std_msgs::Header event;
+  event.stamp = stamp;
+  event.frame_id = kSurfaces[last_contact_];
+  contact_pub_.publish(event);
+}
+
+void SimulatorRos::appendTruthTransforms(const TruthSample& truth, const std_msgs::Header& header,
+                                         std::vector<geometry_msgs::TransformStamped>* out) const {
+  geometry_msgs::TransformStamped t;
+  t.header = header;
+  t.child_frame_id = body_truth_frame_;
+  t.transform = toTransform(truth.drone.pose);
+  out->push_back(t);
+  t.child_frame_id = deck_frame_;
+  t.transform = toTransform(truth.deck.pose);
+  out->push_back(t);
+  if (body_from_truth_) {
+    // Without an estimator: B is the truth, so the cameras hang off N in rviz.
+    t.header.frame_id = body_truth_frame_;
+    t.child_frame_id = body_frame_;
+    t.transform = toTransform(Eigen::Isometry3d::Identity());
+    out->push_back(t);
+  }
+}
+
+void SimulatorRos::publishImu(const std::vector<ImuSample>& samples) {
+  const ImuParams& params = sim_->scenario().imu;
+  const double rp = std::max(1e-6, std::pow(params.roll_pitch_noise_std_rad, 2));
+  const double g2 = std::max(1e-8, std::pow(params.gyro_noise_std_radps, 2));
+  const double a2 = std::max(1e-6, std::pow(params.accel_noise_std_mps2, 2));
+  for (const ImuSample& s : samples) {
     sensor_msgs::Imu imu;
     imu.header.stamp = stampAt(s.stamp_s);
     imu.header.frame_id = body_frame_;
     imu.orientation = toMsg(s.orientation_body_to_inertial);
-    const double rp = std::max(1e-6, std::pow(scenario.imu.roll_pitch_noise_std_rad, 2));
     imu.orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, std::pow(0.1, 2)};  // the yaw drifts
     imu.angular_velocity.x = s.angular_velocity_radps.x();
     imu.angular_velocity.y = s.angular_velocity_radps.y();
     imu.angular_velocity.z = s.angular_velocity_radps.z();
-    const double g2 = std::max(1e-8, std::pow(scenario.imu.gyro_noise_std_radps, 2));
     imu.angular_velocity_covariance = {g2, 0, 0, 0, g2, 0, 0, 0, g2};
     imu.linear_acceleration.x = s.linear_acceleration_mps2.x();
     imu.linear_acceleration.y = s.linear_acceleration_mps2.y();
     imu.linear_acceleration.z = s.linear_acceleration_mps2.z();
-    const double a2 = std::max(1e-6, std::pow(scenario.imu.accel_noise_std_mps2, 2));
     imu.linear_acceleration_covariance = {a2, 0, 0, 0, a2, 0, 0, 0, a2};
     imu_pub_.publish(boost::make_shared<sensor_msgs::Imu>(imu));
   }
-  for (const SonarSample& s : out.sonar) {
+}
+
+void SimulatorRos::publishSonar(const std::vector<SonarSample>& samples) {
+  const SonarParams& params = sim_->scenario().sonar;
+  for (const SonarSample& s : samples) {
     sensor_msgs::Range range;
     range.header.stamp = stampAt(s.stamp_s);
     range.header.frame_id = sonar_frame_;
     range.radiation_type = sensor_msgs::Range::ULTRASOUND;
-    range.field_of_view = scenario.sonar.field_of_view_rad;
-    range.min_range = scenario.sonar.min_range_m;
-    range.max_range = scenario.sonar.max_range_m;
+    range.field_of_view = params.field_of_view_rad;
+    range.min_range = params.min_range_m;
+    range.max_range = params.max_range_m;
     range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
     sonar_pub_.publish(boost::make_shared<sensor_msgs::Range>(range));
   }
-  for (const FlowSample& s : out.flow) {
+}
+
+void SimulatorRos::publishFlow(const std::vector<FlowSample>& samples) {
+  for (const FlowSample& s : samples) {
     // The firmware's flow velocity, as navdata's vx, vy: axes of the level body frame.
     geometry_msgs::TwistStamped flow;
     flow.header.stamp = stampAt(s.stamp_s);
@@ -763,32 +816,30 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     flow.twist.linear.y = s.velocity_mps.y();
     flow_pub_.publish(boost::make_shared<geometry_msgs::TwistStamped>(flow));
   }
-  // camera_info for every tick, rendered or idle; the image only for a rendered frame.
-  for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {
-    for (const CameraFrame& f : *frames) {
-      const bool front = f.camera == Camera::kFront;
-      std_msgs::Header header;
-      header.stamp = stampAt(f.stamp_s);
-      header.seq = static_cast<std::uint32_t>(f.sequence);
-      header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
-      // camera_info first: a node taking the camera model from it (the estimator) then has it
-      // before the detection of the same frame, whichever thread runs the detector.
-      ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
-      if (info_pub.getNumSubscribers() > 0) {
-        sensor_msgs::CameraInfoPtr info =
-            boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
-        info->header = header;
-        info_pub.publish(info);
-      }
-      if (!f.image.empty()) {
-        image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
-        if (pub.getNumSubscribers() > 0) {
-          sensor_msgs::ImagePtr image = imageMessage(f);
-          image->header = header;
-          pub.publish(image);
-        }
-      }
-    }
+}
+
+void SimulatorRos::publishCameraFrame(const CameraFrame& f) {
+  const bool front = f.camera == Camera::kFront;
+  std_msgs::Header header;
+  header.stamp = stampAt(f.stamp_s);
+  header.seq = static_cast<std::uint32_t>(f.sequence);
+  header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
+  // camera_info first: a node taking the camera model from it (the estimator) then has it
+  // before the detection of the same frame, whichever thread runs the detector.
+  ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
+  if (info_pub.getNumSubscribers() > 0) {
+    sensor_msgs::CameraInfoPtr info =
+        boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
+    info->header = header;
+    info_pub.publish(info);
+  }
+  if (f.image.empty())
+    return;
+  image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
+  if (pub.getNumSubscribers() > 0) {
+    sensor_msgs::ImagePtr image = imageMessage(f);
+    image->header = header;
+    pub.publish(image);
   }
 }
 

@@ -189,6 +189,17 @@ World::World(const WorldParams& world, const DroneParams& drone,
                                                         solver_.get(), collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, -world_params_.gravity_mps2));
 
+  addFloor();
+  addDeck();
+  addDrone(start);
+
+  yaw_target_rad_ = start.yaw_rad;
+  if (start.flying) {
+    mode_ = FlightMode::kFlying;  // hovering: the watchdog holds zero set-points
+  }
+}
+
+void World::addFloor() {
   // The floor: a static plane.
   floor_shape_ =
       std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), world_params_.floor_height_m);
@@ -197,7 +208,9 @@ World::World(const WorldParams& world, const DroneParams& drone,
       btRigidBody::btRigidBodyConstructionInfo(0.0, floor_motion_.get(), floor_shape_.get()));
   floor_body_->setFriction(world_params_.deck_friction);
   dynamics_->addRigidBody(floor_body_.get());
+}
 
+void World::addDeck() {
   // The deck: a kinematic box whose top face is the deck frame's z = 0 plane. The deck frame's x is
   // the pad's y and its y the pad's x (deck_motion.h).
   deck_shape_ = std::make_unique<btBoxShape>(btVector3(0.5 * world_params_.deck_size_m.y(),
@@ -213,7 +226,9 @@ World::World(const WorldParams& world, const DroneParams& drone,
   deck_body_->setActivationState(DISABLE_DEACTIVATION);
   deck_body_->setFriction(world_params_.deck_friction);
   dynamics_->addRigidBody(deck_body_.get());
+}
 
+void World::addDrone(const DroneStart& start) {
   // The drone: a box whose bottom face is lens_above_bottom_m below B's origin (z_B is down).
   const Eigen::Vector3d half = 0.5 * drone_params_.body_size_m;
   drone_box_ = std::make_unique<btBoxShape>(toBt(half));
@@ -247,11 +262,6 @@ World::World(const WorldParams& world, const DroneParams& drone,
   drone_body_ = std::make_unique<btRigidBody>(info);
   drone_body_->setActivationState(DISABLE_DEACTIVATION);
   dynamics_->addRigidBody(drone_body_.get(), kDroneGroup, kAllGroups);
-
-  yaw_target_rad_ = start.yaw_rad;
-  if (start.flying) {
-    mode_ = FlightMode::kFlying;  // hovering: the watchdog holds zero set-points
-  }
 }
 
 World::~World() {

@@ -64,6 +64,9 @@ class ArdroneDriverSim {
   ArdroneDriverSim& operator=(const ArdroneDriverSim&) = delete;
 
  private:
+  /// The driver's interface as ardrone_autonomy advertises it: navdata, images, camera_info, the
+  /// command topics and ardrone/togglecam.
+  void advertiseInterface();
   void connectSimulator();
   void onHoldTimer(const ros::WallTimerEvent& event);
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);

@@ -34,7 +34,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Empty.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -89,7 +91,6 @@ class SimulatorRos {
   void loadHoldTopics();
   void advertise(const Scenario& scenario);
   void subscribe();
-  void loop();
   /// Where the lockstep clock stands in a stretch without camera frames (paceWithoutFrames).
   struct FramelessPacing {
     double last_frame_s = 0.0;  ///< simulated time of the last published frame [s]
@@ -100,7 +101,45 @@ class SimulatorRos {
   /// Lockstep: past a few frame periods without a frame, hold simulated time to
   /// ~frameless_rate_factor x wall time.
   void paceWithoutFrames(double now_s, FramelessPacing* pacing) const;
+  /// The simulation thread: until stopped, wait (the hold, the tick's answer or the wall clock),
+  /// advance one chunk, publish what fell due.
+  void loop();
+  /// Past ~duration_s (logged once through `announced`): the loop idles.
+  bool durationReached(double now_s, bool* announced) const;
+  /// ~hold_until_connected: true while cmd, the cameras, the IMU, the sonar or a
+  /// ~hold_until_subscribed topic still lacks its peer; clears the hold once all have one.
+  bool holdForConnections();
+  /// Lockstep: waits (wall time, at most ~lockstep_timeout_s) for the `cmd` answering the last
+  /// tick; counts and publishes a timeout.
+  void awaitTickAnswer();
+  /// Paced: sleeps until simulated `now_s` is due at ~real_time_factor from `wall_start`.
+  void paceToWallClock(double now_s, const ros::WallTime& wall_start) const;
+  /// What one advance() left behind for the loop's bookkeeping.
+  struct StepReport {
+    double now_s = 0.0;  ///< simulated time after the chunk [s]
+    FlightMode mode = FlightMode::kEmergency;
+    std::uint64_t frames_rendered = 0;
+  };
+  /// One chunk of physics steps (the cameras enabled as their subscribers and the video channel
+  /// ask) into `out`.
+  StepReport advance(SensorOutputs* out);
+  /// A published camera frame in `out` opens a tick (stamped at its newest capture).
+  void openTick(const SensorOutputs& out, double now_s, FramelessPacing* frameless);
+  /// ~frames_rendered and ~flight_mode, when they changed.
+  void publishStatus(const StepReport& step, FlightMode* last_mode);
+  /// /clock, then every sample in `out` (truth and tf, IMU, sonar, flow, camera_info and images).
   void publish(const SensorOutputs& out, double now_s);
+  void publishTruth(const std::vector<TruthSample>& samples);
+  /// ~contact when what the drone touches changed.
+  void publishContact(Surface contact, const ros::Time& stamp);
+  /// N -> B_truth, N -> deck (and B_truth -> B with ~body_from_truth) for one truth sample.
+  void appendTruthTransforms(const TruthSample& truth, const std_msgs::Header& header,
+                             std::vector<geometry_msgs::TransformStamped>* out) const;
+  void publishImu(const std::vector<ImuSample>& samples);
+  void publishSonar(const std::vector<SonarSample>& samples);
+  void publishFlow(const std::vector<FlowSample>& samples);
+  /// camera_info (to its subscribers), then the image when the frame was rendered.
+  void publishCameraFrame(const CameraFrame& frame);
   /// A simulated time as published: faults.clock_jumps added.
   ros::Time stampAt(double time_s) const;
   /// faults.node_restarts: unloads and reloads the ground nodelets that fall due by `now_s`,
