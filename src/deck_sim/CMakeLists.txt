@@ -11,7 +11,8 @@ deck_landing_core_library(deck_sim_core
   simulation.cpp
   fault_injection.cpp
   wind.cpp
-  sea_state.cpp)
+  sea_state.cpp
+  lockstep.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 # calib3d: the real camera's lens distortion (cv::undistortPoints) and the tests' projections.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -33,7 +34,8 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_fault_injection.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_camera_errors.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sea_state.cpp
-  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp)
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp
+  ${PROJECT_SOURCE_DIR}/test/deck_sim/test_lockstep.cpp)
 if(TARGET test_deck_sim_core)
   target_link_libraries(test_deck_sim_core deck_sim_core)
   target_compile_definitions(test_deck_sim_core PRIVATE

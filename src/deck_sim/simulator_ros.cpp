@@ -137,6 +137,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh), it_(nh) {
   std::string scenario_path;
   const Scenario scenario = loadParams(&scenario_path);
+  handshake_ = std::make_unique<LockstepHandshake>(lockstep_timeout_s_);
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
       sim_->stepsPerCameraFrame(),
@@ -295,7 +296,8 @@ void SimulatorRos::subscribe() {
 
 SimulatorRos::~SimulatorRos() {
   stop_ = true;
-  tick_cv_.notify_all();
+  if (handshake_)
+    handshake_->stop();
   if (thread_.joinable())
     thread_.join();
 }
@@ -354,13 +356,9 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
         msg->roll, msg->pitch, msg->yaw_rate, msg->vertical_speed,
         static_cast<unsigned long long>(clamped_commands_));
   }
-  // Lockstep: a command (valid or not) stamped at or after the last tick answers it.
-  {
-    std::lock_guard<std::mutex> lock(tick_mutex_);
-    if (msg->header.stamp.isZero() || msg->header.stamp.toSec() >= last_tick_s_ - 1e-9)
-      answered_ = true;
-  }
-  tick_cv_.notify_all();
+  // Lockstep: a command (valid or not) stamped at or after the last tick (or unstamped, 0)
+  // answers it.
+  handshake_->answer(msg->header.stamp.toSec());
 }
 
 void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
@@ -508,27 +506,18 @@ bool SimulatorRos::holdForConnections() {
 
 void SimulatorRos::awaitTickAnswer() {
   // Wait for the answer to the last tick, unless nobody commands the drone.
-  std::unique_lock<std::mutex> lock(tick_mutex_);
-  // A controller that has just connected never saw the last tick: do not wait for it.
   const bool commanded = cmd_sub_.getNumPublishers() > 0;
-  const bool just_connected = commanded && !was_commanded_;
-  was_commanded_ = commanded;
-  if (answered_ || !commanded || just_connected)
+  if (handshake_->awaitAnswer(commanded) != LockstepHandshake::Wait::kTimedOut)
     return;
-  const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
-                                     [this] { return answered_ || stop_; });
-  if (got)
-    return;
-  answered_ = true;  // give this tick up and step on to the next one
-  ++lockstep_timeouts_;
+  const std::uint64_t timeouts = handshake_->timeouts();
   std_msgs::UInt64 count;
-  count.data = lockstep_timeouts_;
+  count.data = timeouts;
   timeouts_pub_.publish(count);
   ROS_WARN_THROTTLE(5.0,
                     "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
                     "stepping on (%llu timeouts)",
-                    last_tick_s_, lockstep_timeout_s_,
-                    static_cast<unsigned long long>(lockstep_timeouts_));
+                    handshake_->lastTickS(), lockstep_timeout_s_,
+                    static_cast<unsigned long long>(timeouts));
 }
 
 void SimulatorRos::paceToWallClock(double now_s, const ros::WallTime& wall_start) const {
@@ -565,9 +554,7 @@ void SimulatorRos::openTick(const SensorOutputs& out, double now_s, FramelessPac
   if (newest_frame_s < 0.0)
     return;
   frameless->last_frame_s = now_s;
-  std::lock_guard<std::mutex> lock(tick_mutex_);
-  last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
-  answered_ = false;
+  handshake_->openTick(stampAt(newest_frame_s).toSec());  // as stamped, clock jumps included
 }
 
 void SimulatorRos::publishStatus(const StepReport& step, FlightMode* last_mode) {

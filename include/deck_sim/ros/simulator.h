@@ -21,7 +21,6 @@
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -44,6 +43,7 @@
 #include "deck_landing/CameraChannel.h"
 #include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
+#include "deck_sim/lockstep.h"
 #include "deck_sim/simulation.h"
 
 namespace deck_sim {
@@ -109,8 +109,8 @@ class SimulatorRos {
   /// ~hold_until_connected: true while cmd, the cameras, the IMU, the sonar or a
   /// ~hold_until_subscribed topic still lacks its peer; clears the hold once all have one.
   bool holdForConnections();
-  /// Lockstep: waits (wall time, at most ~lockstep_timeout_s) for the `cmd` answering the last
-  /// tick; counts and publishes a timeout.
+  /// Lockstep: waits (handshake_: wall time, at most ~lockstep_timeout_s) for the `cmd` answering
+  /// the last tick; publishes and logs a timeout.
   void awaitTickAnswer();
   /// Paced: sleeps until simulated `now_s` is due at ~real_time_factor from `wall_start`.
   void paceToWallClock(double now_s, const ros::WallTime& wall_start) const;
@@ -182,10 +182,8 @@ class SimulatorRos {
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
   std::string front_optical_frame_, bottom_optical_frame_, sonar_frame_;
 
-  // Lockstep hand-shake.
-  std::mutex tick_mutex_;
-  std::condition_variable tick_cv_;
-  double last_tick_s_ = -1.0;
+  /// Lockstep: the tick a controller answers (made once ~lockstep_timeout_s is known).
+  std::unique_ptr<LockstepHandshake> handshake_;
   std::string manager_ = ros::this_node::getName();  // the nodelet manager this runs in
   struct RestartState {
     int stage = 0;  // 0 pending, 1 unloaded, 2 loaded again
@@ -197,9 +195,6 @@ class SimulatorRos {
   ros::Publisher contact_pub_;
   ros::Publisher land_requests_pub_;  // ~land_requests: the drone relative to the H at each land
   int last_contact_ = -1;  // the Surface last published on ~contact
-  bool answered_ = true;
-  bool was_commanded_ = false;  // cmd had a publisher at the last tick
-  std::uint64_t lockstep_timeouts_ = 0;
 
   // The video channel (guarded by sim_mutex_): which cameras may stream.
   bool stream_front_ = true, stream_bottom_ = true;
