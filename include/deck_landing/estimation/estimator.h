@@ -25,23 +25,18 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <string>
 
 #include <Eigen/Core>
 
 #include "deck_landing/estimation/filters.h"
+#include "deck_landing/estimation/imu_history.h"
+#include "deck_landing/estimation/measurement_models.h"
 #include "deck_landing/geometry/bottom_camera.h"
 #include "deck_landing/geometry/front_camera.h"
 
 namespace deck_landing {
 namespace estimation {
-
-/// Which approach-stage geometry turns the LED pixel into a ground point.
-enum class ApproachModel {
-  kExact,  ///< geometry::approachFromPixelExact: the tilted, rolled pinhole, with roll and pitch
-  kPaper,  ///< geometry::approachFromPixelPaper: Eq. 14 (heading linear in v) and Eqs. 15-18
-};
 
 struct EstimatorParams {
   geometry::FrontCameraModel front_camera;    ///< until a camera_info says otherwise
@@ -238,13 +233,6 @@ class Estimator {
   const PositionYawFilter& kf2() const { return kf2_; }
 
  private:
-  struct ImuRecord {
-    double stamp_s;
-    double roll_rad;
-    double pitch_rad;
-    double yaw_unwrapped_rad;
-  };
-
   /// Checks the clock and the stamp; counts and returns false when the sample must be dropped.
   bool admit(InputSource source, double stamp_s, double now_s);
   /// A detection's checks, in order: its fields finite, admit(), found (false, not counted: a
@@ -255,20 +243,20 @@ class Estimator {
   void observeClock(double now_s);
   /// Predicts every filter to `time_s` when it is later than the filters' time.
   void predictTo(double time_s);
-  /// Which IMU samples an interpolated record comes from, and their weights.
-  struct ImuSources {
-    int count = 0;
-    double stamps_s[2] = {0.0, 0.0};
-    double weights[2] = {0.0, 0.0};
-  };
-  /// The IMU's (unwrapped) yaw and its attitude at `stamp_s`, interpolated in the history; false
-  /// when the history does not cover it.
-  bool imuAt(double stamp_s, ImuRecord* record, ImuSources* sources = nullptr) const;
+  /// The IMU's newest unwrapped yaw (the one at the last predict when there is none) [rad].
   double latestImuYaw() const;
   /// Attitude and its covariance for an image stamped `stamp_s`; `sources` the IMU samples it
   /// comes from (none when it is KF1's estimate).
   void attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
-                  ImuSources* sources = nullptr) const;
+                  ImuHistory::Sources* sources = nullptr) const;
+  /// The attitude at an image stamped `stamp_s` (attitudeAt) and KF1's height above the deck
+  /// taken back by `lag_s`, with their uncertainties: what the observation models need.
+  DroneAtImage droneAtImage(double stamp_s, double lag_s,
+                            ImuHistory::Sources* sources = nullptr) const;
+  /// The IMU sample's acceleration for the filters: KF1's vertical input, KF2's horizontal one
+  /// (drone_accel_) and d(horizontal)/d(roll, pitch) into `accel_jacobian`; returns the upward
+  /// acceleration [m/s^2] (0 without a specific force).
+  double takeImuAcceleration(const ImuSample& sample, Eigen::Matrix2d* accel_jacobian);
   /// The H detection `s` as KF2's observation (Eqs. 25-27 with the yaw 0, and its covariance from
   /// the pixel, angle, attitude and height noise), measured `lag_s` before the filters' time;
   /// false when its rays miss the deck.
@@ -288,7 +276,7 @@ class Estimator {
   AttitudeAltitudeFilter kf1_;
   PositionYawFilter kf2_;
   RejectionCounters rejections_;
-  std::deque<ImuRecord> imu_history_;
+  ImuHistory imu_history_;
   bool have_now_ = false;
   double latest_now_s_ = 0.0;
   bool have_time_ = false;

@@ -2,6 +2,8 @@
 # nodelet, and their tests.
 deck_landing_core_library(deck_landing_estimation
   filters.cpp
+  imu_history.cpp
+  measurement_models.cpp
   estimator.cpp)
 target_link_libraries(deck_landing_estimation deck_landing_geometry)
 install(TARGETS deck_landing_estimation
@@ -18,6 +20,13 @@ deck_landing_core_gtest(test_estimation_filters
   ${PROJECT_SOURCE_DIR}/test/estimation/test_filters.cpp)
 if(TARGET test_estimation_filters)
   target_link_libraries(test_estimation_filters deck_landing_estimation)
+endif()
+
+deck_landing_core_gtest(test_estimation_models
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_imu_history.cpp
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_measurement_models.cpp)
+if(TARGET test_estimation_models)
+  target_link_libraries(test_estimation_models deck_landing_estimation)
 endif()
 
 deck_landing_core_gtest(test_estimator

@@ -19,9 +19,6 @@ bool insideImage(double u_px, double v_px, int width_px, int height_px) {
 
 constexpr double kGravity = 9.80665;         // [m/s^2]
 constexpr double kUnknownVariance = 1e4;     // reported for a component never estimated
-constexpr double kAxisProbeLengthPx = 20.0;  // second point along the H's axis [px]
-constexpr double kImuExtrapolationS = 0.05;  // an image this far past the last IMU sample
-                                             // still takes that sample's attitude [s]
 constexpr double kImuHistoryMarginS = 0.5;   // kept beyond the horizon [s]
 
 using params::fail;
@@ -255,7 +252,7 @@ bool Estimator::admit(InputSource source, double stamp_s, double now_s) {
 }
 
 double Estimator::latestImuYaw() const {
-  return imu_history_.empty() ? yaw_at_last_predict_ : imu_history_.back().yaw_unwrapped_rad;
+  return imu_history_.empty() ? yaw_at_last_predict_ : imu_history_.newest().yaw_unwrapped_rad;
 }
 
 void Estimator::predictTo(double time_s) {
@@ -278,45 +275,11 @@ void Estimator::predictTo(double time_s) {
   filter_time_s_ = time_s;
 }
 
-bool Estimator::imuAt(double stamp_s, ImuRecord* record, ImuSources* sources) const {
-  if (imu_history_.empty() || stamp_s < imu_history_.front().stamp_s)
-    return false;
-  if (stamp_s >= imu_history_.back().stamp_s) {
-    if (stamp_s - imu_history_.back().stamp_s > kImuExtrapolationS)
-      return false;
-    *record = imu_history_.back();
-    if (sources) {
-      sources->count = 1;
-      sources->stamps_s[0] = record->stamp_s;
-      sources->weights[0] = 1.0;
-    }
-    return true;
-  }
-  const auto after = std::upper_bound(imu_history_.begin(), imu_history_.end(), stamp_s,
-                                      [](double t, const ImuRecord& r) { return t < r.stamp_s; });
-  const ImuRecord& b = *after;
-  const ImuRecord& a = *(after - 1);
-  const double span = b.stamp_s - a.stamp_s;
-  const double w = span > 0.0 ? (stamp_s - a.stamp_s) / span : 0.0;
-  record->stamp_s = stamp_s;
-  record->roll_rad = a.roll_rad + w * geometry::wrapAngle(b.roll_rad - a.roll_rad);
-  record->pitch_rad = a.pitch_rad + w * (b.pitch_rad - a.pitch_rad);
-  record->yaw_unwrapped_rad = a.yaw_unwrapped_rad + w * (b.yaw_unwrapped_rad - a.yaw_unwrapped_rad);
-  if (sources) {
-    sources->count = 2;
-    sources->stamps_s[0] = a.stamp_s;
-    sources->stamps_s[1] = b.stamp_s;
-    sources->weights[0] = 1.0 - w;
-    sources->weights[1] = w;
-  }
-  return true;
-}
-
 void Estimator::attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::Matrix2d* covariance,
-                           ImuSources* sources) const {
-  ImuRecord record;
-  ImuSources used;
-  if (imuAt(stamp_s, &record, &used)) {
+                           ImuHistory::Sources* sources) const {
+  ImuHistory::Record record;
+  ImuHistory::Sources used;
+  if (imu_history_.at(stamp_s, &record, &used)) {
     // The IMU's own reading at the image's time: its noise, not the filter's lagged smoothing.
     // Interpolated between two samples of independent noise, its variance is sum(w_i^2) sigma^2.
     *roll = record.roll_rad;
@@ -331,10 +294,19 @@ void Estimator::attitudeAt(double stamp_s, double* roll, double* pitch, Eigen::M
     return;
   }
   if (sources)
-    *sources = ImuSources();
+    *sources = ImuHistory::Sources();
   *roll = kf1_.roll();
   *pitch = kf1_.pitch();
   *covariance = kf1_.attitudeCovariance();
+}
+
+DroneAtImage Estimator::droneAtImage(double stamp_s, double lag_s,
+                                     ImuHistory::Sources* sources) const {
+  DroneAtImage drone;
+  attitudeAt(stamp_s, &drone.roll_rad, &drone.pitch_rad, &drone.attitude_covariance, sources);
+  drone.height_m = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag_s;
+  drone.height_variance_m2 = kf1_.heightAboveDeckVariance();
+  return drone;
 }
 
 bool Estimator::overDeck(double time_s) const {
@@ -364,31 +336,38 @@ bool Estimator::addImu(const ImuSample& s, double now_s) {
   }
   if (!admit(InputSource::kImu, s.stamp_s, now_s))
     return false;
-  if (!imu_history_.empty() && s.stamp_s <= imu_history_.back().stamp_s) {
+  const bool first = imu_history_.empty();
+  if (!imu_history_.add(s.stamp_s, s.roll_rad, s.pitch_rad, s.yaw_rad)) {
     // Out of order (or repeated): the history must stay sorted.
     rejections_.add(InputSource::kImu, RejectReason::kTooOld);
     return false;
   }
-  ImuRecord record{s.stamp_s, s.roll_rad, s.pitch_rad, s.yaw_rad};
-  if (imu_history_.empty()) {
+  if (first) {
     if (!kf2_.hasYawPrior())
       kf2_.setYawPrior(s.yaw_rad + params_.imu_yaw_offset_rad);
     yaw_at_last_predict_ = s.yaw_rad;
-  } else {
-    const double previous = imu_history_.back().yaw_unwrapped_rad;
-    record.yaw_unwrapped_rad = previous + geometry::wrapAngle(s.yaw_rad - previous);
   }
-  imu_history_.push_back(record);
-  while (imu_history_.size() > 2 &&
-         imu_history_.front().stamp_s < s.stamp_s - params_.horizon_s - kImuHistoryMarginS) {
-    imu_history_.pop_front();
-  }
+  imu_history_.forgetBefore(s.stamp_s - params_.horizon_s - kImuHistoryMarginS);
   // Predict with the inputs held since the previous sample, then take this sample's.
   predictTo(s.stamp_s);
+  Eigen::Matrix2d accel_jacobian = Eigen::Matrix2d::Zero();  // d(drone_accel_)/d(roll, pitch)
+  const double up_accel = takeImuAcceleration(s, &accel_jacobian);
+  // The sample's roll/pitch error is shared by the acceleration above and any H seen at its time.
+  kf2_.beginImuSample(s.stamp_s, accel_jacobian,
+                      Eigen::Matrix2d::Identity() * params_.kf1.attitude_sigma_rad *
+                          params_.kf1.attitude_sigma_rad);
+  kf2_.forgetImuSamplesBefore(imu_history_.oldest().stamp_s);
+  kf1_.setImuInputs(s.body_rates_radps, s.has_rates, up_accel, s.has_specific_force);
+  kf1_.updateAttitude(s.roll_rad, s.pitch_rad);
+  last_imu_s_ = std::max(last_imu_s_, s.stamp_s);
+  checkFinite();
+  return true;
+}
+
+double Estimator::takeImuAcceleration(const ImuSample& s, Eigen::Matrix2d* accel_jacobian) {
   double up_accel = 0.0;
   has_drone_accel_ = s.has_specific_force;
   drone_accel_.setZero();
-  Eigen::Matrix2d accel_jacobian = Eigen::Matrix2d::Zero();  // d(drone_accel_)/d(roll, pitch)
   if (s.has_specific_force) {
     // The drone's kinematic acceleration a = C f_B + g (north-east-down) in its level frame (the
     // yaw left out: KF2 applies its own); up is -z.
@@ -403,25 +382,16 @@ bool Estimator::addImu(const ImuSample& s, double now_s) {
     up_accel = -accel_level.z();
     drone_accel_ = accel_level.head<2>();
     constexpr double kStep = 1e-4;  // [rad]
-    accel_jacobian.col(0) =
+    accel_jacobian->col(0) =
         (accelLevel(s.roll_rad + kStep, s.pitch_rad) - accelLevel(s.roll_rad - kStep, s.pitch_rad))
             .head<2>() /
         (2.0 * kStep);
-    accel_jacobian.col(1) =
+    accel_jacobian->col(1) =
         (accelLevel(s.roll_rad, s.pitch_rad + kStep) - accelLevel(s.roll_rad, s.pitch_rad - kStep))
             .head<2>() /
         (2.0 * kStep);
   }
-  // The sample's roll/pitch error is shared by the acceleration above and any H seen at its time.
-  kf2_.beginImuSample(s.stamp_s, accel_jacobian,
-                      Eigen::Matrix2d::Identity() * params_.kf1.attitude_sigma_rad *
-                          params_.kf1.attitude_sigma_rad);
-  kf2_.forgetImuSamplesBefore(imu_history_.front().stamp_s);
-  kf1_.setImuInputs(s.body_rates_radps, s.has_rates, up_accel, s.has_specific_force);
-  kf1_.updateAttitude(s.roll_rad, s.pitch_rad);
-  last_imu_s_ = std::max(last_imu_s_, s.stamp_s);
-  checkFinite();
-  return true;
+  return up_accel;
 }
 
 bool Estimator::addSonar(const SonarSample& s, double now_s) {
@@ -475,49 +445,16 @@ bool Estimator::addLedDetection(const LedDetectionSample& s, double now_s) {
     return false;
   predictTo(s.stamp_s);
   const double lag = std::max(0.0, filter_time_s_ - s.stamp_s);
-  double roll, pitch;
-  Eigen::Matrix2d attitude_cov;
-  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov);
-  const double altitude = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag;
-
   // (u, v, roll, pitch, altitude) -> the platform's ground point (forward, right) in the level
   // frame.
-  const geometry::FrontCameraModel& camera = params_.front_camera;
-  const ApproachModel model = params_.approach_model;
-  const auto ground_point = [&camera, model](const Eigen::Matrix<double, 5, 1>& in,
-                                             Eigen::Vector2d* out) {
-    geometry::ApproachGeometry g;
-    if (model == ApproachModel::kExact) {
-      if (!geometry::approachFromPixelExact(camera, in(0), in(1), in(2), in(3), in(4), &g))
-        return false;
-      // heading = -atan2(right, forward), distance = forward: right = forward tan(-heading).
-      if (std::fabs(g.distance_m) < 1e-9)
-        return false;
-      *out = Eigen::Vector2d(g.distance_m, g.distance_m * std::tan(-g.heading_rad));
-    } else {
-      if (!geometry::approachFromPixelPaper(camera, in(0), in(1), in(4), &g))
-        return false;
-      // Eq. 14's heading is the angle off the camera's axis line, ahead or behind.
-      *out = Eigen::Vector2d(g.distance_m, std::fabs(g.distance_m) * std::tan(-g.heading_rad));
-    }
-    return out->allFinite();
-  };
-  Eigen::Matrix<double, 5, 1> in, step;
-  in << s.u_px, s.v_px, roll, pitch, altitude;
-  step << 0.5, 0.5, 1e-4, 1e-4, 1e-4;
-  Eigen::Matrix<double, 5, 5> in_cov = Eigen::Matrix<double, 5, 5>::Zero();
-  in_cov(0, 0) = in_cov(1, 1) = params_.led_pixel_sigma_px * params_.led_pixel_sigma_px;
-  in_cov.block<2, 2>(2, 2) = attitude_cov;
-  in_cov(4, 4) = kf1_.heightAboveDeckVariance();
-  Eigen::Vector2d point;
-  Eigen::Matrix2d point_cov;
-  if (!propagateCovariance<5, 2>(ground_point, in, step, in_cov, &point, &point_cov)) {
+  LedObservation obs;
+  if (!ledObservation(params_.front_camera, params_.approach_model, s.u_px, s.v_px,
+                      params_.led_pixel_sigma_px, droneAtImage(s.stamp_s, lag), &obs)) {
     rejections_.add(InputSource::kLed, RejectReason::kGeometry);
     return false;
   }
-  ImuRecord then;
-  const double yaw_change = imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
-  const UpdateResult result = approach_.update(point, point_cov, lag, yaw_change);
+  const double yaw_change = imu_history_.yawChangeSince(s.stamp_s);
+  const UpdateResult result = approach_.update(obs.point_level_m, obs.covariance, lag, yaw_change);
   checkFinite();
   if (!result.accepted) {
     rejections_.add(InputSource::kLed, RejectReason::kGated);
@@ -548,77 +485,25 @@ PositionPrior Estimator::approachPrior() const {
   return prior;
 }
 
-namespace {
-// (u, v, gamma, roll, pitch, z_l) -> the H centre and the angle of its axis in the level frame:
-// Eqs. 25-27 with the yaw set to 0, for the centre and for a point along the H's axis, which
-// leaves the image along (sin gamma, cos gamma) in (u, v). False when a ray misses the deck.
-bool locateHInLevelFrame(const geometry::BottomCameraModel& camera,
-                         const Eigen::Matrix<double, 6, 1>& in, Eigen::Vector3d* out) {
-  geometry::EulerAngles level;
-  level.roll_rad = in(3);
-  level.pitch_rad = in(4);
-  geometry::PixelOnPlane centre, probe;
-  if (!geometry::locatePixel(camera, in(0), in(1), level, in(5), &centre))
-    return false;
-  if (!geometry::locatePixel(camera, in(0) + kAxisProbeLengthPx * std::sin(in(2)),
-                             in(1) + kAxisProbeLengthPx * std::cos(in(2)), level, in(5), &probe))
-    return false;
-  const Eigen::Vector3d axis = probe.in_local_m - centre.in_local_m;
-  *out =
-      Eigen::Vector3d(centre.in_local_m.x(), centre.in_local_m.y(), std::atan2(axis.y(), axis.x()));
-  return true;
-}
-}  // namespace
-
 bool Estimator::hObservation(const HDetectionSample& s, double lag_s, HObservation* obs) const {
-  double roll, pitch;
-  Eigen::Matrix2d attitude_cov;
-  ImuSources attitude_sources;
-  attitudeAt(s.stamp_s, &roll, &pitch, &attitude_cov, &attitude_sources);
-  const double height = kf1_.heightAboveDeck() - kf1_.heightAboveDeckRate() * lag_s;
-
-  const geometry::BottomCameraModel& camera = params_.bottom_camera;
-  Eigen::Matrix<double, 6, 1> in, step;
-  in << s.u_px, s.v_px, s.angle_rad, roll, pitch, height;
-  step << 0.5, 0.5, 1e-3, 1e-4, 1e-4, 1e-4;
-  Eigen::Vector3d reference;
-  if (!locateHInLevelFrame(camera, in, &reference))
-    return false;
-  // Keep the angle continuous around the reference so the differences do not see a wrap.
-  const auto located = [&](const Eigen::Matrix<double, 6, 1>& x, Eigen::Vector3d* out) {
-    if (!locateHInLevelFrame(camera, x, out))
-      return false;
-    (*out)(2) = reference(2) + geometry::wrapAngle((*out)(2) - reference(2));
-    return true;
-  };
-  Eigen::Matrix<double, 6, 6> in_cov = Eigen::Matrix<double, 6, 6>::Zero();
-  in_cov(0, 0) = in_cov(1, 1) = params_.h_pixel_sigma_px * params_.h_pixel_sigma_px;
-  in_cov(2, 2) = params_.h_angle_sigma_rad * params_.h_angle_sigma_rad;
-  in_cov.block<2, 2>(3, 3) = attitude_cov;
-  // KF1's height error enters as measurement noise of its variance. It is correlated from frame to
-  // frame, which KF2 neglects: its share scales with the H's offset over the height (x_l dz / z_l)
-  // and is small over the deck (measured in test_estimator's NEES study at 0.15 m off the H).
-  in_cov(5, 5) = kf1_.heightAboveDeckVariance();
-  Eigen::Vector3d level_obs;
-  Eigen::Matrix3d level_cov;
-  Eigen::Matrix<double, 3, 6> level_jacobian;
-  if (!propagateCovariance<6, 3>(located, in, step, in_cov, &level_obs, &level_cov,
-                                 &level_jacobian))
+  ImuHistory::Sources attitude_sources;
+  const DroneAtImage drone = droneAtImage(s.stamp_s, lag_s, &attitude_sources);
+  HLevelObservation level;
+  if (!hLevelObservation(params_.bottom_camera, s.u_px, s.v_px, s.angle_rad,
+                         params_.h_pixel_sigma_px, params_.h_angle_sigma_rad, drone, &level))
     return false;
   obs->attitude_sample_count = attitude_sources.count;
   for (int i = 0; i < attitude_sources.count; ++i) {
     obs->attitude_stamps_s[i] = attitude_sources.stamps_s[i];
     obs->attitude_weights[i] = attitude_sources.weights[i];
   }
-  obs->attitude_jacobian = level_jacobian.middleCols<2>(3);
-  obs->point_level_m = level_obs.head<2>();
-  obs->axis_angle_level_rad = level_obs(2);
-  obs->covariance = level_cov;
+  obs->attitude_jacobian = level.jacobian.middleCols<2>(3);
+  obs->point_level_m = level.value.head<2>();
+  obs->axis_angle_level_rad = level.value(2);
+  obs->covariance = level.covariance;
   obs->pad_set_angle_rad = params_.pad_set_angle_rad;
   obs->lag_s = lag_s;
-  ImuRecord then;
-  obs->yaw_change_since_rad =
-      imuAt(s.stamp_s, &then) ? latestImuYaw() - then.yaw_unwrapped_rad : 0.0;
+  obs->yaw_change_since_rad = imu_history_.yawChangeSince(s.stamp_s);
   return true;
 }
 
