@@ -30,6 +30,7 @@
 
 #include <ros/topic_manager.h>
 
+#include "deck_landing/ros/camera_info.h"
 #include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 
@@ -62,23 +63,6 @@ geometry_msgs::Pose toPose(const Eigen::Isometry3d& pose) {
   p.position.z = pose.translation().z();
   p.orientation = toMsg(Eigen::Quaterniond(pose.linear()));
   return p;
-}
-
-sensor_msgs::CameraInfo cameraInfo(const CameraView& view, const std::string& frame) {
-  sensor_msgs::CameraInfo info;
-  info.header.frame_id = frame;
-  info.width = view.width_px;
-  info.height = view.height_px;
-  info.distortion_model = "plumb_bob";
-  info.D.assign(5, 0.0);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      info.K[3 * r + c] = view.intrinsics(r, c);
-      info.P[4 * r + c] = view.intrinsics(r, c);
-    }
-  }
-  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  return info;
 }
 
 // Publisher queues of the topics a slow subscriber over TCP may read.
@@ -246,12 +230,10 @@ void SimulatorRos::advertise(const Scenario& scenario) {
   bottom_image_pub_ = it_.advertise("bottom_camera/image_raw", 2);
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
   bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("bottom_camera/camera_info", 2);
-  front_info_ =
-      cameraInfo(frontCameraView(scenario.front_camera_model, Eigen::Isometry3d::Identity()),
-                 front_optical_frame_);
-  bottom_info_ =
-      cameraInfo(bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity()),
-                 bottom_optical_frame_);
+  front_info_ = deck_landing::camera_info::toCameraInfo(scenario.front_camera_model,
+                                                       front_optical_frame_);
+  bottom_info_ = deck_landing::camera_info::toCameraInfo(scenario.bottom_camera_model,
+                                                        bottom_optical_frame_);
   frames_rendered_pub_ = private_nh_.advertise<std_msgs::UInt64>("frames_rendered", 1, true);
   // Deep queues: in lockstep the simulator outpaces a subscriber over TCP (a trial's Python
   // recorder, rosbag) by far, and a publisher drops what such a subscriber has not read yet (seen:

@@ -55,6 +55,14 @@ if(CATKIN_ENABLE_TESTING)
       DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   endif()
 
+  # camera_info <-> the camera models (no roscore: the messages are plain structs).
+  catkin_add_gtest(test_camera_info ${PROJECT_SOURCE_DIR}/test/estimation/test_camera_info.cpp)
+  if(TARGET test_camera_info)
+    target_include_directories(test_camera_info PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_camera_info SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(test_camera_info deck_landing_geometry GTest::gtest_main)
+  endif()
+
   add_rostest_gtest(test_estimator_node
     ${PROJECT_SOURCE_DIR}/test/estimation/estimator.test
     ${PROJECT_SOURCE_DIR}/test/estimation/test_estimator_node.cpp)

@@ -11,6 +11,7 @@
 #include <boost/make_shared.hpp>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/ros/camera_info.h"
 #include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 #include "deck_landing/ros/safe_time.h"
@@ -315,21 +316,14 @@ void EstimatorRos::publishIfTickComplete(const ros::Time& stamp) {
 }
 
 void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
-  const double fx = msg->K[0], fy = msg->K[4];
   std::lock_guard<std::mutex> lock(mutex_);
-  geometry::FrontCameraModel camera = estimator_->params().front_camera;
-  camera.width_px = static_cast<int>(msg->width);
-  camera.height_px = static_cast<int>(msg->height);
-  camera.fov_u_rad = 2.0 * std::atan(0.5 * msg->width / fx);
-  camera.fov_v_rad = 2.0 * std::atan(0.5 * msg->height / fy);
-  camera.u0_px = msg->K[2];
-  camera.v0_px = msg->K[5];
+  geometry::FrontCameraModel camera;
   std::string why;
-  if (!(fx > 0.0) || !(fy > 0.0) || !camera.isValid(&why)) {
+  if (!camera_info::toFrontCameraModel(*msg, estimator_->params().front_camera, &camera, &why)) {
     ROS_WARN_THROTTLE(30.0,
                       "estimator: front camera_info not usable (%s); keeping the configured "
                       "model",
-                      why.empty() ? "focal length not positive" : why.c_str());
+                      why.c_str());
     return;
   }
   const geometry::FrontCameraModel& current = estimator_->params().front_camera;
@@ -351,18 +345,13 @@ void EstimatorRos::onFrontInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
 void EstimatorRos::onBottomInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
   const double fx = msg->K[0], fy = msg->K[4];
   geometry::BottomCameraModel camera;
-  camera.width_px = static_cast<int>(msg->width);
-  camera.height_px = static_cast<int>(msg->height);
-  camera.k_over_f = 1.0 / fx;
-  camera.u0_px = msg->K[2];
-  camera.v0_px = msg->K[5];
   std::lock_guard<std::mutex> lock(mutex_);
   std::string why;
-  if (!(fx > 0.0) || !camera.isValid(&why)) {
+  if (!camera_info::toBottomCameraModel(*msg, &camera, &why)) {
     ROS_WARN_THROTTLE(30.0,
                       "estimator: bottom camera_info not usable (%s); keeping the configured "
                       "model",
-                      why.empty() ? "focal length not positive" : why.c_str());
+                      why.c_str());
     return;
   }
   if (std::fabs(fx - fy) > 0.01 * fx) {
