@@ -10,12 +10,14 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../common/field_yaml_checks.h"
 #include "deck_sim/scenario.h"
 #include "deck_sim/scenario_fields.h"
 
 using deck_sim::Scenario;
 using deck_sim::ScenarioError;
 namespace dp = deck_landing::params;
+namespace field_yaml = deck_landing::field_yaml;
 using Type = dp::Field::Type;
 
 namespace {
@@ -32,61 +34,19 @@ std::string errorOf(const std::string& yaml) {
   return "";
 }
 
-// The leaves of `node` by their nested name ("deck.ship.sea.sea_state"); a list is a leaf.
-void flatten(const YAML::Node& node, const std::string& prefix,
-             std::map<std::string, YAML::Node>* leaves) {
-  for (const auto& entry : node) {
-    const std::string name = prefix + entry.first.as<std::string>();
-    if (entry.second.IsMap())
-      flatten(entry.second, name + ".", leaves);
-    else
-      (*leaves)[name] = entry.second;
-  }
-}
-
-// Expects the file's `value` to be the field's value, exactly.
-void expectEqual(const dp::Field& field, const YAML::Node& value) {
-  switch (field.type) {
-    case Type::kReal:
-      EXPECT_EQ(value.as<double>(), *field.real) << field.name;
-      break;
-    case Type::kInteger:
-      EXPECT_EQ(value.as<int>(), *field.integer) << field.name;
-      break;
-    case Type::kUnsigned:
-      EXPECT_EQ(value.as<std::uint64_t>(), *field.unsigned_integer) << field.name;
-      break;
-    case Type::kBoolean:
-      EXPECT_EQ(value.as<bool>(), *field.boolean) << field.name;
-      break;
-    case Type::kText:
-      EXPECT_EQ(value.as<std::string>(), *field.text) << field.name;
-      break;
-    case Type::kChoice:
-      EXPECT_EQ(value.as<std::string>(), field.choice.get()) << field.name;
-      break;
-    case Type::kVector:
-      ASSERT_TRUE(value.IsSequence()) << field.name;
-      ASSERT_EQ(value.size(), static_cast<std::size_t>(field.size)) << field.name;
-      for (int i = 0; i < field.size; ++i)
-        EXPECT_EQ(value[i].as<double>(), field.vector[i]) << field.name << "[" << i << "]";
-      break;
-  }
-}
-
 // A list's items in the file equal the list's, field by field.
 void expectEqual(const deck_sim::ItemList& list, const YAML::Node& value) {
   ASSERT_TRUE(value.IsSequence()) << list.name;
   ASSERT_EQ(value.size(), list.size()) << list.name;
   for (std::size_t i = 0; i < list.size(); ++i) {
     std::map<std::string, YAML::Node> keys;
-    flatten(value[i], "", &keys);
+    field_yaml::flatten(value[i], "", &keys);
     for (const dp::Field& field : list.item(i)) {
       const auto key = keys.find(field.name);
       if (key == keys.end())
         ADD_FAILURE() << list.name << "[" << i << "] has no " << field.name;
       else
-        expectEqual(field, key->second);
+        field_yaml::expectEqual(field, key->second);
     }
     EXPECT_EQ(keys.size(), list.item(i).size()) << list.name << "[" << i << "]";
   }
@@ -113,8 +73,8 @@ Scenario withOneItemInEachList() {
 // Key for key: every entry of the field list is in config/scenarios/reference.yaml with the
 // default, and the file has no key the list lacks (but `include`, resolved before the list).
 TEST(Scenario, ReferenceFileHoldsExactlyTheFieldsWithTheirDefaults) {
-  std::map<std::string, YAML::Node> file;
-  flatten(YAML::LoadFile(kDir + "/reference.yaml"), "", &file);
+  const std::map<std::string, YAML::Node> file =
+      field_yaml::loadLeaves(kDir + "/reference.yaml");
   Scenario defaults;
   std::set<std::string> names;
   for (const deck_sim::ScenarioEntry& entry : deck_sim::scenarioFields(defaults)) {
@@ -125,7 +85,7 @@ TEST(Scenario, ReferenceFileHoldsExactlyTheFieldsWithTheirDefaults) {
     } else if (entry.list) {
       expectEqual(*entry.list, value->second);
     } else {
-      expectEqual(entry.field, value->second);
+      field_yaml::expectEqual(entry.field, value->second);
     }
   }
   for (const auto& entry : file) {

@@ -8,61 +8,29 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../common/field_yaml_checks.h"
 #include "deck_sim/ros/simulator.h"
 
 namespace dp = deck_landing::params;
+namespace field_yaml = deck_landing::field_yaml;
 using Type = dp::Field::Type;
 
 namespace {
 
 const std::string kConfig = DECK_LANDING_CONFIG_DIR;
 
-void expectEqual(const dp::Field& field, const YAML::Node& value) {
-  switch (field.type) {
-    case Type::kReal:
-      EXPECT_EQ(value.as<double>(), *field.real) << field.name;
-      break;
-    case Type::kInteger:
-      EXPECT_EQ(value.as<int>(), *field.integer) << field.name;
-      break;
-    case Type::kBoolean:
-      EXPECT_EQ(value.as<bool>(), *field.boolean) << field.name;
-      break;
-    case Type::kText:
-      EXPECT_EQ(value.as<std::string>(), *field.text) << field.name;
-      break;
-    case Type::kChoice:
-      EXPECT_EQ(value.as<std::string>(), field.choice.get()) << field.name;
-      break;
-    case Type::kUnsigned:
-    case Type::kVector:
-      ADD_FAILURE() << field.name << ": the simulator's parameters have no seeds or vectors";
-      break;
-  }
-}
-
 }  // namespace
 
 TEST(SimConfig, TheFileHoldsExactlyTheFieldsWithTheirDefaults) {
-  const YAML::Node file = YAML::LoadFile(kConfig + "/sim.yaml");
+  const std::map<std::string, YAML::Node> file = field_yaml::loadLeaves(kConfig + "/sim.yaml");
+  ASSERT_EQ(file.count("scenario"), 1u);
+  EXPECT_EQ(file.at("scenario").as<std::string>(), "");
+  ASSERT_EQ(file.count("hold_until_subscribed"), 1u);
+  EXPECT_TRUE(file.at("hold_until_subscribed").IsSequence());
+  EXPECT_EQ(file.at("hold_until_subscribed").size(), 0u);
   deck_sim::SimulatorRosParams defaults;
-  std::set<std::string> names = {"scenario", "hold_until_subscribed"};  // read beside the list
-  EXPECT_EQ(file["scenario"].as<std::string>(), "");
-  EXPECT_TRUE(file["hold_until_subscribed"].IsSequence());
-  EXPECT_EQ(file["hold_until_subscribed"].size(), 0u);
-  for (const dp::Field& field : deck_sim::fieldList(defaults)) {
-    EXPECT_TRUE(names.insert(field.name).second) << field.name << " listed twice";
-    EXPECT_TRUE(field.problem().empty()) << field.problem();
-    if (!file[field.name]) {
-      ADD_FAILURE() << "sim.yaml has no " << field.name;
-      continue;
-    }
-    expectEqual(field, file[field.name]);
-  }
-  for (const auto& entry : file) {
-    EXPECT_EQ(names.count(entry.first.as<std::string>()), 1u)
-        << "sim.yaml: " << entry.first.as<std::string>() << " is no parameter";
-  }
+  const std::set<std::string> names = field_yaml::expectHoldsExactly(
+      file, deck_sim::fieldList(defaults), {"scenario", "hold_until_subscribed"}, "sim.yaml");
   EXPECT_GT(names.size(), 15u);
 }
 

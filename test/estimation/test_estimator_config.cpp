@@ -9,76 +9,28 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "../common/field_yaml_checks.h"
 #include "deck_landing/estimation/estimator.h"
 #include "deck_landing/estimation/estimator_ros.h"
 
 namespace de = deck_landing::estimation;
 namespace dp = deck_landing::params;
+namespace field_yaml = deck_landing::field_yaml;
 using Type = dp::Field::Type;
 
 namespace {
 
 const std::string kConfig = DECK_LANDING_CONFIG_DIR;
 
-// The leaves of `node`, by their nested name ("kf1.sonar_sigma_m").
-void flatten(const YAML::Node& node, const std::string& prefix,
-             std::map<std::string, YAML::Node>* leaves) {
-  for (const auto& entry : node) {
-    const std::string name = prefix + entry.first.as<std::string>();
-    if (entry.second.IsMap())
-      flatten(entry.second, name + ".", leaves);
-    else
-      (*leaves)[name] = entry.second;
-  }
-}
-
-// Expects `value` (from the file) to equal the field's value.
-void expectEqual(const dp::Field& field, const YAML::Node& value) {
-  switch (field.type) {
-    case Type::kReal:
-      EXPECT_EQ(value.as<double>(), *field.real) << field.name;
-      break;
-    case Type::kInteger:
-      EXPECT_EQ(value.as<int>(), *field.integer) << field.name;
-      break;
-    case Type::kBoolean:
-      EXPECT_EQ(value.as<bool>(), *field.boolean) << field.name;
-      break;
-    case Type::kText:
-      EXPECT_EQ(value.as<std::string>(), *field.text) << field.name;
-      break;
-    case Type::kChoice:
-      EXPECT_EQ(value.as<std::string>(), field.choice.get()) << field.name;
-      break;
-    case Type::kUnsigned:
-    case Type::kVector:
-      ADD_FAILURE() << field.name << ": the estimator has no seeds or vectors";
-      break;
-  }
-}
-
 }  // namespace
 
 TEST(EstimatorConfig, TheFileHoldsExactlyTheFieldsWithTheirDefaults) {
-  std::map<std::string, YAML::Node> file;
-  flatten(YAML::LoadFile(kConfig + "/estimator.yaml"), "", &file);
   de::EstimatorParams core;
   deck_landing::EstimatorRosParams wrapper;
   dp::FieldList list = de::fieldList(core);
   dp::append(list, deck_landing::fieldList(wrapper));
-  std::set<std::string> names;
-  for (const dp::Field& field : list) {
-    EXPECT_TRUE(names.insert(field.name).second) << field.name << " listed twice";
-    const auto entry = file.find(field.name);
-    if (entry == file.end()) {
-      ADD_FAILURE() << "estimator.yaml has no " << field.name;
-      continue;
-    }
-    expectEqual(field, entry->second);
-  }
-  for (const auto& entry : file)
-    EXPECT_EQ(names.count(entry.first), 1u)
-        << "estimator.yaml: " << entry.first << " is no field of the list";
+  const std::set<std::string> names = field_yaml::expectHoldsExactly(
+      field_yaml::loadLeaves(kConfig + "/estimator.yaml"), list, {}, "estimator.yaml");
   EXPECT_GT(names.size(), 50u);  // the list was read, not an empty one
 }
 
