@@ -6,18 +6,18 @@
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
-#include <nodelet/NodeletLoad.h>
-#include <nodelet/NodeletUnload.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -230,10 +230,10 @@ void SimulatorRos::advertise(const Scenario& scenario) {
   bottom_image_pub_ = it_.advertise("bottom_camera/image_raw", 2);
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
   bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("bottom_camera/camera_info", 2);
-  front_info_ = deck_landing::camera_info::toCameraInfo(scenario.front_camera_model,
-                                                       front_optical_frame_);
-  bottom_info_ = deck_landing::camera_info::toCameraInfo(scenario.bottom_camera_model,
-                                                        bottom_optical_frame_);
+  front_info_ =
+      deck_landing::camera_info::toCameraInfo(scenario.front_camera_model, front_optical_frame_);
+  bottom_info_ =
+      deck_landing::camera_info::toCameraInfo(scenario.bottom_camera_model, bottom_optical_frame_);
   frames_rendered_pub_ = private_nh_.advertise<std_msgs::UInt64>("frames_rendered", 1, true);
   // Deep queues: in lockstep the simulator outpaces a subscriber over TCP (a trial's Python
   // recorder, rosbag) by far, and a publisher drops what such a subscriber has not read yet (seen:
@@ -606,8 +606,8 @@ void SimulatorRos::restartNodes(double now_s) {
       const std::map<std::string, std::size_t> before = subscriberCounts();
       nodelet::NodeletUnload unload;
       unload.request.name = nh_.resolveName(r.node);
-      const bool ok = ros::service::call(manager_ + "/unload_nodelet", unload) &&
-                      unload.response.success;
+      const bool ok =
+          ros::service::call(manager_ + "/unload_nodelet", unload) && unload.response.success;
       // The topics that went with it, and how many subscribers each had.
       const std::map<std::string, std::size_t> after = subscriberCounts();
       for (const auto& [topic, count] : before) {
@@ -622,8 +622,10 @@ void SimulatorRos::restartNodes(double now_s) {
       load.request.name = nh_.resolveName(r.node);
       // The type the container loaded it as (launch/ground.launch, container:=true).
       if (!ros::param::get(manager_ + "/nodelets/" + r.node, load.request.type)) {
-        ROS_ERROR("simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
-                  "container:=true)", i, manager_.c_str(), r.node.c_str());
+        ROS_ERROR(
+            "simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
+            "container:=true)",
+            i, manager_.c_str(), r.node.c_str());
         continue;
       }
       const bool ok = ros::service::call(manager_ + "/load_nodelet", load) && load.response.success;

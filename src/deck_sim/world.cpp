@@ -116,10 +116,10 @@ FieldList fieldList(DroneParams& p, const std::string& prefix) {
                "saturation of u1, u2"),
       dp::real(prefix + "max_yaw_rate_radps", p.max_yaw_rate_radps, "rad/s", Bounds::positive(),
                "saturation of u3"),
-      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s", Bounds::positive(),
-               "saturation of u4"),
-      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2", Bounds::positive(),
-               "vertical acceleration limit"),
+      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s",
+               Bounds::positive(), "saturation of u4"),
+      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2",
+               Bounds::positive(), "vertical acceleration limit"),
       dp::real(prefix + "max_thrust_to_weight", p.max_thrust_to_weight, "-",
                Bounds{1.0, INFINITY, true}, "thrust limit over weight, above 1"),
       dp::real(prefix + "horizontal_drag_n_s_per_m", p.horizontal_drag_n_s_per_m, "N s/m",
@@ -311,8 +311,8 @@ CommandResult World::setCommand(const AttitudeSetpoint& sp) {
   const CommandResult result = checkCommand(sp);
   // A NaN or inf: the safe answer to a broken controller is to hover now rather than keep its
   // last command.
-  command_ = result == CommandResult::kRejected ? AttitudeSetpoint()
-                                                : clampCommand(sp, drone_params_);
+  command_ =
+      result == CommandResult::kRejected ? AttitudeSetpoint() : clampCommand(sp, drone_params_);
   command_time_s_ = time_s_;
   return result;
 }
@@ -460,7 +460,8 @@ void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
   const double max_accel = g * std::tan(p.max_tilt_rad);
   hover_integral_m_ += v_est * dt_s;
   // Anti-windup: the integral alone never asks more than the tilt limit.
-  const double max_integral = max_accel * p.hover_velocity_time_constant_s * p.hover_integral_time_s;
+  const double max_integral =
+      max_accel * p.hover_velocity_time_constant_s * p.hover_integral_time_s;
   for (int i = 0; i < 2; ++i)
     hover_integral_m_[i] = std::clamp(hover_integral_m_[i], -max_integral, max_integral);
   const Eigen::Vector2d accel =

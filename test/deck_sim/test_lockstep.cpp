@@ -59,8 +59,8 @@ TEST(LockstepHandshake, ACommandAtOrAfterTheTickAnswersIt) {
   LockstepHandshake h(kNeverS);
   connectAndOpen(&h, 2.0);
   EXPECT_DOUBLE_EQ(h.lastTickS(), 2.0);
-  EXPECT_FALSE(h.answer(1.95));          // stamped for the tick before
-  EXPECT_TRUE(h.answer(2.0 - 1e-10));    // the stamp's rounding
+  EXPECT_FALSE(h.answer(1.95));                      // stamped for the tick before
+  EXPECT_TRUE(h.answer(2.0 - 1e-10));                // the stamp's rounding
   EXPECT_EQ(h.awaitAnswer(true), Wait::kNotNeeded);  // answered before the wait
   h.openTick(2.05);
   EXPECT_TRUE(h.answer(2.3));  // a later stamp answers too

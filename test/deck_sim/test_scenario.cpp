@@ -73,8 +73,7 @@ Scenario withOneItemInEachList() {
 // Key for key: every entry of the field list is in config/scenarios/reference.yaml with the
 // default, and the file has no key the list lacks (but `include`, resolved before the list).
 TEST(Scenario, ReferenceFileHoldsExactlyTheFieldsWithTheirDefaults) {
-  const std::map<std::string, YAML::Node> file =
-      field_yaml::loadLeaves(kDir + "/reference.yaml");
+  const std::map<std::string, YAML::Node> file = field_yaml::loadLeaves(kDir + "/reference.yaml");
   Scenario defaults;
   std::set<std::string> names;
   for (const deck_sim::ScenarioEntry& entry : deck_sim::scenarioFields(defaults)) {
@@ -90,8 +89,8 @@ TEST(Scenario, ReferenceFileHoldsExactlyTheFieldsWithTheirDefaults) {
   }
   for (const auto& entry : file) {
     if (entry.first != "include")
-      EXPECT_EQ(names.count(entry.first), 1u) << "reference.yaml: " << entry.first
-                                              << " is no key of the field list";
+      EXPECT_EQ(names.count(entry.first), 1u)
+          << "reference.yaml: " << entry.first << " is no key of the field list";
   }
   EXPECT_GT(names.size(), 130u);  // the list was walked, not an empty one
   // The reader agrees: the file read is the defaults.

@@ -20,6 +20,9 @@
 // horizon, or the innovation gate fails. A clock that goes backward (a simulator restart) resets
 // the filters. No estimate ever carries a NaN.
 //
+// The observation models (LED and H) are in measurement_models.h, the IMU's recent readings in
+// imu_history.h; the Estimator wires them to the filters, the gates and the counters.
+//
 // Time: seconds on the caller's clock (sim time under /clock), passed in. ROS-free: Eigen and std.
 #pragma once
 

@@ -7,7 +7,8 @@
 //                         geometry::approachFromPixelExact, or the paper's Eqs. 14-18.
 //   H (landing stage)     the H's centre (u, v) and angle gamma in the bottom camera, the attitude
 //                         and the height z_l -> the H centre (x, y) [m] and the angle of its axis
-//                         [rad]: Eqs. 25-27 with the yaw 0, for the centre and a probe along the axis.
+//                         [rad]: Eqs. 25-27 with the yaw 0, for the centre and a probe along the
+//                         axis.
 //
 // ROS-free: Eigen and std only.
 #pragma once
@@ -32,7 +33,7 @@ struct DroneAtImage {
   double roll_rad = 0.0;
   double pitch_rad = 0.0;
   Eigen::Matrix2d attitude_covariance = Eigen::Matrix2d::Zero();  ///< of (roll, pitch) [rad^2]
-  double height_m = 0.0;             ///< the camera above the deck's surface (z_l) [m]
+  double height_m = 0.0;            ///< the camera above the deck's surface (z_l) [m]
   double height_variance_m2 = 0.0;  ///< [m^2]
 };
 
@@ -44,7 +45,8 @@ struct LedObservation {
 
 /// The H seen by the bottom camera, in the level frame.
 struct HLevelObservation {
-  Eigen::Vector3d value = Eigen::Vector3d::Zero();  ///< (x [m], y [m], axis angle from x to y [rad])
+  Eigen::Vector3d value =
+      Eigen::Vector3d::Zero();  ///< (x [m], y [m], axis angle from x to y [rad])
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   /// d(value)/d(u, v, gamma, roll, pitch, height): the attitude's columns are 3 and 4.
   Eigen::Matrix<double, 3, 6> jacobian = Eigen::Matrix<double, 3, 6>::Zero();

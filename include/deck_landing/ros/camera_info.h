@@ -8,8 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Core>
 #include <sensor_msgs/CameraInfo.h>
+#include <Eigen/Core>
 
 #include "deck_landing/geometry/bottom_camera.h"
 #include "deck_landing/geometry/front_camera.h"

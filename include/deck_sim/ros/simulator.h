@@ -5,6 +5,7 @@
 // `cmd` answering it has arrived (header.stamp >= the frame's capture stamp, or a zero stamp), or
 // ~lockstep_timeout_s of wall time has passed, and does not wait when nobody publishes `cmd`;
 // between ticks it runs as fast as it can, so one answered tick buys one control period (50 ms).
+// The protocol itself is deck_sim::LockstepHandshake (deck_sim/lockstep.h, ROS-free, tested alone).
 // Paced mode runs at ~real_time_factor times the wall clock.
 //
 // Lazy cameras: a camera is rendered only while its image_raw (any image_transport transport) has
@@ -29,11 +30,11 @@
 #include <thread>
 #include <vector>
 
+#include <geometry_msgs/TransformStamped.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/Header.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -58,9 +59,9 @@ struct SimulatorRosParams {
   double lockstep_timeout_s = 1.0;
   double frameless_rate_factor = 10.0;
   bool hold_until_connected = false;
-  int opencv_threads = 1;                ///< cv::setNumThreads; <= 0: OpenCV's default
-  std::string camera_channel = "both";   ///< "both", "front" or "bottom"
-  double duration_s = 0.0;               ///< 0 runs forever [s]
+  int opencv_threads = 1;               ///< cv::setNumThreads; <= 0: OpenCV's default
+  std::string camera_channel = "both";  ///< "both", "front" or "bottom"
+  double duration_s = 0.0;              ///< 0 runs forever [s]
   std::string inertial_frame = "N";
   std::string body_truth_frame = "B_truth";
   std::string body_frame = "B";
@@ -186,7 +187,7 @@ class SimulatorRos {
   std::unique_ptr<LockstepHandshake> handshake_;
   std::string manager_ = ros::this_node::getName();  // the nodelet manager this runs in
   struct RestartState {
-    int stage = 0;  // 0 pending, 1 unloaded, 2 loaded again
+    int stage = 0;                                   // 0 pending, 1 unloaded, 2 loaded again
     std::map<std::string, std::size_t> subscribers;  // its topics' subscribers before the kill
   };
   std::vector<RestartState> restarts_;  // per faults.node_restarts
@@ -194,7 +195,7 @@ class SimulatorRos {
   // "none", "floor" or "deck"; latched.
   ros::Publisher contact_pub_;
   ros::Publisher land_requests_pub_;  // ~land_requests: the drone relative to the H at each land
-  int last_contact_ = -1;  // the Surface last published on ~contact
+  int last_contact_ = -1;             // the Surface last published on ~contact
 
   // The video channel (guarded by sim_mutex_): which cameras may stream.
   bool stream_front_ = true, stream_bottom_ = true;
@@ -210,8 +211,8 @@ class SimulatorRos {
   std::vector<sensor_msgs::ImagePtr> front_images_, bottom_images_;  // reused messages
   ros::Publisher frames_rendered_pub_;
   std::uint64_t frames_rendered_ = 0;
-  ros::Publisher imu_pub_, sonar_pub_, flow_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
-      timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, flow_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_,
+      mode_pub_, timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
   deck_landing::CallbackGuard guard_{"simulator"};
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_;
   tf2_ros::TransformBroadcaster tf_;

@@ -17,9 +17,9 @@ bool insideImage(double u_px, double v_px, int width_px, int height_px) {
          v_px >= -kDetectionMarginPx && v_px <= height_px + kDetectionMarginPx;
 }
 
-constexpr double kGravity = 9.80665;         // [m/s^2]
-constexpr double kUnknownVariance = 1e4;     // reported for a component never estimated
-constexpr double kImuHistoryMarginS = 0.5;   // kept beyond the horizon [s]
+constexpr double kGravity = 9.80665;        // [m/s^2]
+constexpr double kUnknownVariance = 1e4;    // reported for a component never estimated
+constexpr double kImuHistoryMarginS = 0.5;  // kept beyond the horizon [s]
 
 using params::fail;
 
