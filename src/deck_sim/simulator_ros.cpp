@@ -6,18 +6,18 @@
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
-#include <nodelet/NodeletLoad.h>
-#include <nodelet/NodeletUnload.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -30,6 +30,7 @@
 
 #include <ros/topic_manager.h>
 
+#include "deck_landing/ros/camera_info.h"
 #include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 
@@ -62,23 +63,6 @@ geometry_msgs::Pose toPose(const Eigen::Isometry3d& pose) {
   p.position.z = pose.translation().z();
   p.orientation = toMsg(Eigen::Quaterniond(pose.linear()));
   return p;
-}
-
-sensor_msgs::CameraInfo cameraInfo(const CameraView& view, const std::string& frame) {
-  sensor_msgs::CameraInfo info;
-  info.header.frame_id = frame;
-  info.width = view.width_px;
-  info.height = view.height_px;
-  info.distortion_model = "plumb_bob";
-  info.D.assign(5, 0.0);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      info.K[3 * r + c] = view.intrinsics(r, c);
-      info.P[4 * r + c] = view.intrinsics(r, c);
-    }
-  }
-  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  return info;
 }
 
 // Publisher queues of the topics a slow subscriber over TCP may read.
@@ -137,6 +121,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh), it_(nh) {
   std::string scenario_path;
   const Scenario scenario = loadParams(&scenario_path);
+  handshake_ = std::make_unique<LockstepHandshake>(lockstep_timeout_s_);
   sim_ = std::make_unique<Simulation>(scenario);
   const int dividers[] = {
       sim_->stepsPerCameraFrame(),
@@ -246,11 +231,9 @@ void SimulatorRos::advertise(const Scenario& scenario) {
   front_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("front_camera/camera_info", 2);
   bottom_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("bottom_camera/camera_info", 2);
   front_info_ =
-      cameraInfo(frontCameraView(scenario.front_camera_model, Eigen::Isometry3d::Identity()),
-                 front_optical_frame_);
+      deck_landing::camera_info::toCameraInfo(scenario.front_camera_model, front_optical_frame_);
   bottom_info_ =
-      cameraInfo(bottomCameraView(scenario.bottom_camera_model, Eigen::Isometry3d::Identity()),
-                 bottom_optical_frame_);
+      deck_landing::camera_info::toCameraInfo(scenario.bottom_camera_model, bottom_optical_frame_);
   frames_rendered_pub_ = private_nh_.advertise<std_msgs::UInt64>("frames_rendered", 1, true);
   // Deep queues: in lockstep the simulator outpaces a subscriber over TCP (a trial's Python
   // recorder, rosbag) by far, and a publisher drops what such a subscriber has not read yet (seen:
@@ -295,7 +278,8 @@ void SimulatorRos::subscribe() {
 
 SimulatorRos::~SimulatorRos() {
   stop_ = true;
-  tick_cv_.notify_all();
+  if (handshake_)
+    handshake_->stop();
   if (thread_.joinable())
     thread_.join();
 }
@@ -354,13 +338,9 @@ void SimulatorRos::onCommand(const deck_landing::AttitudeCommand::ConstPtr& msg)
         msg->roll, msg->pitch, msg->yaw_rate, msg->vertical_speed,
         static_cast<unsigned long long>(clamped_commands_));
   }
-  // Lockstep: a command (valid or not) stamped at or after the last tick answers it.
-  {
-    std::lock_guard<std::mutex> lock(tick_mutex_);
-    if (msg->header.stamp.isZero() || msg->header.stamp.toSec() >= last_tick_s_ - 1e-9)
-      answered_ = true;
-  }
-  tick_cv_.notify_all();
+  // Lockstep: a command (valid or not) stamped at or after the last tick (or unstamped, 0)
+  // answers it.
+  handshake_->answer(msg->header.stamp.toSec());
 }
 
 void SimulatorRos::onTakeoff(const std_msgs::Empty::ConstPtr&) {
@@ -445,7 +425,6 @@ void SimulatorRos::publishActiveCamera() {
 void SimulatorRos::loop() {
   SensorOutputs out;
   const ros::WallTime wall_start = ros::WallTime::now();
-  double sim_start_s = 0.0;
   FlightMode last_mode = FlightMode::kEmergency;
   bool announced_done = false;
   FramelessPacing frameless;
@@ -455,108 +434,123 @@ void SimulatorRos::loop() {
       std::lock_guard<std::mutex> lock(sim_mutex_);
       now_s = sim_->timeS();
     }
-    if (duration_s_ > 0.0 && now_s >= duration_s_ - 1e-9) {
-      if (!announced_done)
-        ROS_INFO("simulator: reached ~duration_s = %.1f s of simulated time", duration_s_);
-      announced_done = true;
+    if (durationReached(now_s, &announced_done)) {
       ros::WallDuration(0.05).sleep();
       continue;
     }
-    if (lockstep_ && hold_until_connected_) {
-      // The IMU and the sonar too: an estimator that connects after the clock has started misses
-      // the first readings, and the run then depends on the order the nodelets were loaded in.
-      if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
-          bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
-          sonar_pub_.getNumSubscribers() == 0 ||
-          std::any_of(hold_publishers_.begin(), hold_publishers_.end(),
-                      [](const ros::Publisher* p) { return p->getNumSubscribers() == 0; })) {
-        ROS_INFO_THROTTLE(5.0,
-                          "simulator: holding the clock until cmd, both cameras, the IMU and the "
-                          "sonar connect");
-        ros::WallDuration(0.01).sleep();
-        continue;
-      }
-      hold_until_connected_ = false;
-      ROS_INFO("simulator: cmd, both cameras, the IMU and the sonar connected; the clock runs");
+    if (lockstep_ && hold_until_connected_ && holdForConnections()) {
+      ros::WallDuration(0.01).sleep();
+      continue;
     }
     if (lockstep_) {
-      // Wait for the answer to the last tick, unless nobody commands the drone.
-      std::unique_lock<std::mutex> lock(tick_mutex_);
-      // A controller that has just connected never saw the last tick: do not wait for it.
-      const bool commanded = cmd_sub_.getNumPublishers() > 0;
-      const bool just_connected = commanded && !was_commanded_;
-      was_commanded_ = commanded;
-      if (!answered_ && commanded && !just_connected) {
-        const bool got = tick_cv_.wait_for(lock, std::chrono::duration<double>(lockstep_timeout_s_),
-                                           [this] { return answered_ || stop_; });
-        if (!got) {
-          answered_ = true;  // give this tick up and step on to the next one
-          ++lockstep_timeouts_;
-          std_msgs::UInt64 count;
-          count.data = lockstep_timeouts_;
-          timeouts_pub_.publish(count);
-          ROS_WARN_THROTTLE(
-              5.0,
-              "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
-              "stepping on (%llu timeouts)",
-              last_tick_s_, lockstep_timeout_s_,
-              static_cast<unsigned long long>(lockstep_timeouts_));
-        }
-      }
-      lock.unlock();
+      awaitTickAnswer();
       paceWithoutFrames(now_s, &frameless);
     } else {
-      // Paced: simulated time runs at real_time_factor times the wall clock.
-      const double due_wall = (now_s - sim_start_s) / real_time_factor_;
-      const double ahead = due_wall - (ros::WallTime::now() - wall_start).toSec();
-      if (ahead > 0.0)
-        ros::WallDuration(ahead).sleep();
+      paceToWallClock(now_s, wall_start);
     }
     if (stop_)
       break;
 
-    out.clear();
-    FlightMode mode;
-    std::uint64_t rendered;
-    {
-      std::lock_guard<std::mutex> lock(sim_mutex_);
-      // Lazy cameras: an image nobody subscribes to, or off the video channel, is not rendered
-      // (camera_info goes on).
-      sim_->setCameraEnabled(Camera::kFront,
-                             stream_front_ && front_image_pub_.getNumSubscribers() > 0);
-      sim_->setCameraEnabled(Camera::kBottom,
-                             stream_bottom_ && bottom_image_pub_.getNumSubscribers() > 0);
-      sim_->advanceSteps(chunk_steps_, &out);
-      now_s = sim_->timeS();
-      mode = sim_->flightMode();
-      rendered = sim_->counters().frames_rendered;
-    }
-    // The sensor tick a controller answers is a published camera frame, stamped with its capture
-    // time: with latency the frame comes out later than it was taken, and a dropped frame is no
-    // tick at all (nobody would answer it).
-    double newest_frame_s = -1.0;
-    for (const CameraFrame& f : out.frames)
-      newest_frame_s = std::max(newest_frame_s, f.stamp_s);
-    if (newest_frame_s >= 0.0) {
-      frameless.last_frame_s = now_s;
-      std::lock_guard<std::mutex> lock(tick_mutex_);
-      last_tick_s_ = stampAt(newest_frame_s).toSec();  // as stamped, clock jumps included
-      answered_ = false;
-    }
-    restartNodes(now_s);
-    publish(out, now_s);
-    if (rendered != frames_rendered_) {
-      frames_rendered_ = rendered;
-      std_msgs::UInt64 count;
-      count.data = rendered;
-      frames_rendered_pub_.publish(count);
-    }
-    if (mode != last_mode) {
-      std_msgs::String name;
-      name.data = flightModeName(mode);
-      mode_pub_.publish(name);
-      last_mode = mode;
-    }
+    const StepReport step = advance(&out);
+    openTick(out, step.now_s, &frameless);
+    restartNodes(step.now_s);
+    publish(out, step.now_s);
+    publishStatus(step, &last_mode);
+  }
+}
+
+bool SimulatorRos::durationReached(double now_s, bool* announced) const {
+  if (!(duration_s_ > 0.0 && now_s >= duration_s_ - 1e-9))
+    return false;
+  if (!*announced)
+    ROS_INFO("simulator: reached ~duration_s = %.1f s of simulated time", duration_s_);
+  *announced = true;
+  return true;
+}
+
+bool SimulatorRos::holdForConnections() {
+  // The IMU and the sonar too: an estimator that connects after the clock has started misses
+  // the first readings, and the run then depends on the order the nodelets were loaded in.
+  if (cmd_sub_.getNumPublishers() == 0 || front_image_pub_.getNumSubscribers() == 0 ||
+      bottom_image_pub_.getNumSubscribers() == 0 || imu_pub_.getNumSubscribers() == 0 ||
+      sonar_pub_.getNumSubscribers() == 0 ||
+      std::any_of(hold_publishers_.begin(), hold_publishers_.end(),
+                  [](const ros::Publisher* p) { return p->getNumSubscribers() == 0; })) {
+    ROS_INFO_THROTTLE(5.0,
+                      "simulator: holding the clock until cmd, both cameras, the IMU and the "
+                      "sonar connect");
+    return true;
+  }
+  hold_until_connected_ = false;
+  ROS_INFO("simulator: cmd, both cameras, the IMU and the sonar connected; the clock runs");
+  return false;
+}
+
+void SimulatorRos::awaitTickAnswer() {
+  // Wait for the answer to the last tick, unless nobody commands the drone.
+  const bool commanded = cmd_sub_.getNumPublishers() > 0;
+  if (handshake_->awaitAnswer(commanded) != LockstepHandshake::Wait::kTimedOut)
+    return;
+  const std::uint64_t timeouts = handshake_->timeouts();
+  std_msgs::UInt64 count;
+  count.data = timeouts;
+  timeouts_pub_.publish(count);
+  ROS_WARN_THROTTLE(5.0,
+                    "simulator: no command answered the tick at %.3f s within %.2f s (wall); "
+                    "stepping on (%llu timeouts)",
+                    handshake_->lastTickS(), lockstep_timeout_s_,
+                    static_cast<unsigned long long>(timeouts));
+}
+
+void SimulatorRos::paceToWallClock(double now_s, const ros::WallTime& wall_start) const {
+  // Paced: simulated time runs at real_time_factor times the wall clock (from 0 s simulated).
+  const double due_wall = now_s / real_time_factor_;
+  const double ahead = due_wall - (ros::WallTime::now() - wall_start).toSec();
+  if (ahead > 0.0)
+    ros::WallDuration(ahead).sleep();
+}
+
+SimulatorRos::StepReport SimulatorRos::advance(SensorOutputs* out) {
+  out->clear();
+  StepReport step;
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  // Lazy cameras: an image nobody subscribes to, or off the video channel, is not rendered
+  // (camera_info goes on).
+  sim_->setCameraEnabled(Camera::kFront, stream_front_ && front_image_pub_.getNumSubscribers() > 0);
+  sim_->setCameraEnabled(Camera::kBottom,
+                         stream_bottom_ && bottom_image_pub_.getNumSubscribers() > 0);
+  sim_->advanceSteps(chunk_steps_, out);
+  step.now_s = sim_->timeS();
+  step.mode = sim_->flightMode();
+  step.frames_rendered = sim_->counters().frames_rendered;
+  return step;
+}
+
+void SimulatorRos::openTick(const SensorOutputs& out, double now_s, FramelessPacing* frameless) {
+  // The sensor tick a controller answers is a published camera frame, stamped with its capture
+  // time: with latency the frame comes out later than it was taken, and a dropped frame is no
+  // tick at all (nobody would answer it).
+  double newest_frame_s = -1.0;
+  for (const CameraFrame& f : out.frames)
+    newest_frame_s = std::max(newest_frame_s, f.stamp_s);
+  if (newest_frame_s < 0.0)
+    return;
+  frameless->last_frame_s = now_s;
+  handshake_->openTick(stampAt(newest_frame_s).toSec());  // as stamped, clock jumps included
+}
+
+void SimulatorRos::publishStatus(const StepReport& step, FlightMode* last_mode) {
+  if (step.frames_rendered != frames_rendered_) {
+    frames_rendered_ = step.frames_rendered;
+    std_msgs::UInt64 count;
+    count.data = step.frames_rendered;
+    frames_rendered_pub_.publish(count);
+  }
+  if (step.mode != *last_mode) {
+    std_msgs::String name;
+    name.data = flightModeName(step.mode);
+    mode_pub_.publish(name);
+    *last_mode = step.mode;
   }
 }
 
@@ -612,8 +606,8 @@ void SimulatorRos::restartNodes(double now_s) {
       const std::map<std::string, std::size_t> before = subscriberCounts();
       nodelet::NodeletUnload unload;
       unload.request.name = nh_.resolveName(r.node);
-      const bool ok = ros::service::call(manager_ + "/unload_nodelet", unload) &&
-                      unload.response.success;
+      const bool ok =
+          ros::service::call(manager_ + "/unload_nodelet", unload) && unload.response.success;
       // The topics that went with it, and how many subscribers each had.
       const std::map<std::string, std::size_t> after = subscriberCounts();
       for (const auto& [topic, count] : before) {
@@ -628,8 +622,10 @@ void SimulatorRos::restartNodes(double now_s) {
       load.request.name = nh_.resolveName(r.node);
       // The type the container loaded it as (launch/ground.launch, container:=true).
       if (!ros::param::get(manager_ + "/nodelets/" + r.node, load.request.type)) {
-        ROS_ERROR("simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
-                  "container:=true)", i, manager_.c_str(), r.node.c_str());
+        ROS_ERROR(
+            "simulator: faults.node_restarts[%zu]: no %s/nodelets/%s (node restarts need "
+            "container:=true)",
+            i, manager_.c_str(), r.node.c_str());
         continue;
       }
       const bool ok = ros::service::call(manager_ + "/load_nodelet", load) && load.response.success;
@@ -671,9 +667,20 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
   rosgraph_msgs::Clock clock;
   clock.clock = stampAt(now_s);
   clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock));
+  publishTruth(out.truth);
+  publishImu(out.imu);
+  publishSonar(out.sonar);
+  publishFlow(out.flow);
+  // camera_info for every tick, rendered or idle; the image only for a rendered frame.
+  for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {
+    for (const CameraFrame& f : *frames)
+      publishCameraFrame(f);
+  }
+}
 
+void SimulatorRos::publishTruth(const std::vector<TruthSample>& samples) {
   std::vector<geometry_msgs::TransformStamped> transforms;
-  for (const TruthSample& truth : out.truth) {
+  for (const TruthSample& truth : samples) {
     nav_msgs::Odometry odom;
     odom.header.stamp = stampAt(truth.stamp_s);
     odom.header.frame_id = inertial_frame_;
@@ -694,67 +701,84 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     deck.pose = toPose(truth.deck.pose);
     deck_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(deck));
 
-    if (static_cast<int>(truth.contact) != last_contact_) {
-      // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
-      last_contact_ = static_cast<int>(truth.contact);
-      static const char* const kSurfaces[] = {"none", "floor", "deck"};
-      std_msgs::Header contact;
-      contact.stamp = odom.header.stamp;
-      contact.frame_id = kSurfaces[last_contact_];
-      contact_pub_.publish(contact);
-    }
-
-    geometry_msgs::TransformStamped t;
-    t.header = odom.header;
-    t.child_frame_id = body_truth_frame_;
-    t.transform = toTransform(truth.drone.pose);
-    transforms.push_back(t);
-    t.child_frame_id = deck_frame_;
-    t.transform = toTransform(truth.deck.pose);
-    transforms.push_back(t);
-    if (body_from_truth_) {
-      // Without an estimator: B is the truth, so the cameras hang off N in rviz.
-      t.header.frame_id = body_truth_frame_;
-      t.child_frame_id = body_frame_;
-      t.transform = toTransform(Eigen::Isometry3d::Identity());
-      transforms.push_back(t);
-    }
+    publishContact(truth.contact, odom.header.stamp);
+    appendTruthTransforms(truth, odom.header, &transforms);
   }
   if (!transforms.empty())
     tf_.sendTransform(transforms);
+}
 
-  const Scenario& scenario = sim_->scenario();
-  for (const ImuSample& s : out.imu) {
+void SimulatorRos::publishContact(Surface contact, const ros::Time& stamp) {
+  if (static_cast<int>(contact) == last_contact_)
+    return;
+  // What the drone touches from this truth sample on: a stamped event (frame_id: the surface).
+  last_contact_ = static_cast<int>(contact);
+  static const char* const kSurfaces[] = {"none", "floor", "deck"};
+  std_msgs::Header event;
+  event.stamp = stamp;
+  event.frame_id = kSurfaces[last_contact_];
+  contact_pub_.publish(event);
+}
+
+void SimulatorRos::appendTruthTransforms(const TruthSample& truth, const std_msgs::Header& header,
+                                         std::vector<geometry_msgs::TransformStamped>* out) const {
+  geometry_msgs::TransformStamped t;
+  t.header = header;
+  t.child_frame_id = body_truth_frame_;
+  t.transform = toTransform(truth.drone.pose);
+  out->push_back(t);
+  t.child_frame_id = deck_frame_;
+  t.transform = toTransform(truth.deck.pose);
+  out->push_back(t);
+  if (body_from_truth_) {
+    // Without an estimator: B is the truth, so the cameras hang off N in rviz.
+    t.header.frame_id = body_truth_frame_;
+    t.child_frame_id = body_frame_;
+    t.transform = toTransform(Eigen::Isometry3d::Identity());
+    out->push_back(t);
+  }
+}
+
+void SimulatorRos::publishImu(const std::vector<ImuSample>& samples) {
+  const ImuParams& params = sim_->scenario().imu;
+  const double rp = std::max(1e-6, std::pow(params.roll_pitch_noise_std_rad, 2));
+  const double g2 = std::max(1e-8, std::pow(params.gyro_noise_std_radps, 2));
+  const double a2 = std::max(1e-6, std::pow(params.accel_noise_std_mps2, 2));
+  for (const ImuSample& s : samples) {
     sensor_msgs::Imu imu;
     imu.header.stamp = stampAt(s.stamp_s);
     imu.header.frame_id = body_frame_;
     imu.orientation = toMsg(s.orientation_body_to_inertial);
-    const double rp = std::max(1e-6, std::pow(scenario.imu.roll_pitch_noise_std_rad, 2));
     imu.orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, std::pow(0.1, 2)};  // the yaw drifts
     imu.angular_velocity.x = s.angular_velocity_radps.x();
     imu.angular_velocity.y = s.angular_velocity_radps.y();
     imu.angular_velocity.z = s.angular_velocity_radps.z();
-    const double g2 = std::max(1e-8, std::pow(scenario.imu.gyro_noise_std_radps, 2));
     imu.angular_velocity_covariance = {g2, 0, 0, 0, g2, 0, 0, 0, g2};
     imu.linear_acceleration.x = s.linear_acceleration_mps2.x();
     imu.linear_acceleration.y = s.linear_acceleration_mps2.y();
     imu.linear_acceleration.z = s.linear_acceleration_mps2.z();
-    const double a2 = std::max(1e-6, std::pow(scenario.imu.accel_noise_std_mps2, 2));
     imu.linear_acceleration_covariance = {a2, 0, 0, 0, a2, 0, 0, 0, a2};
     imu_pub_.publish(boost::make_shared<sensor_msgs::Imu>(imu));
   }
-  for (const SonarSample& s : out.sonar) {
+}
+
+void SimulatorRos::publishSonar(const std::vector<SonarSample>& samples) {
+  const SonarParams& params = sim_->scenario().sonar;
+  for (const SonarSample& s : samples) {
     sensor_msgs::Range range;
     range.header.stamp = stampAt(s.stamp_s);
     range.header.frame_id = sonar_frame_;
     range.radiation_type = sensor_msgs::Range::ULTRASOUND;
-    range.field_of_view = scenario.sonar.field_of_view_rad;
-    range.min_range = scenario.sonar.min_range_m;
-    range.max_range = scenario.sonar.max_range_m;
+    range.field_of_view = params.field_of_view_rad;
+    range.min_range = params.min_range_m;
+    range.max_range = params.max_range_m;
     range.range = static_cast<float>(s.range_m);  // +-inf out of range (REP 117)
     sonar_pub_.publish(boost::make_shared<sensor_msgs::Range>(range));
   }
-  for (const FlowSample& s : out.flow) {
+}
+
+void SimulatorRos::publishFlow(const std::vector<FlowSample>& samples) {
+  for (const FlowSample& s : samples) {
     // The firmware's flow velocity, as navdata's vx, vy: axes of the level body frame.
     geometry_msgs::TwistStamped flow;
     flow.header.stamp = stampAt(s.stamp_s);
@@ -763,32 +787,30 @@ void SimulatorRos::publish(const SensorOutputs& out, double now_s) {
     flow.twist.linear.y = s.velocity_mps.y();
     flow_pub_.publish(boost::make_shared<geometry_msgs::TwistStamped>(flow));
   }
-  // camera_info for every tick, rendered or idle; the image only for a rendered frame.
-  for (const std::vector<CameraFrame>* frames : {&out.frames, &out.idle_frames}) {
-    for (const CameraFrame& f : *frames) {
-      const bool front = f.camera == Camera::kFront;
-      std_msgs::Header header;
-      header.stamp = stampAt(f.stamp_s);
-      header.seq = static_cast<std::uint32_t>(f.sequence);
-      header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
-      // camera_info first: a node taking the camera model from it (the estimator) then has it
-      // before the detection of the same frame, whichever thread runs the detector.
-      ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
-      if (info_pub.getNumSubscribers() > 0) {
-        sensor_msgs::CameraInfoPtr info =
-            boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
-        info->header = header;
-        info_pub.publish(info);
-      }
-      if (!f.image.empty()) {
-        image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
-        if (pub.getNumSubscribers() > 0) {
-          sensor_msgs::ImagePtr image = imageMessage(f);
-          image->header = header;
-          pub.publish(image);
-        }
-      }
-    }
+}
+
+void SimulatorRos::publishCameraFrame(const CameraFrame& f) {
+  const bool front = f.camera == Camera::kFront;
+  std_msgs::Header header;
+  header.stamp = stampAt(f.stamp_s);
+  header.seq = static_cast<std::uint32_t>(f.sequence);
+  header.frame_id = front ? front_optical_frame_ : bottom_optical_frame_;
+  // camera_info first: a node taking the camera model from it (the estimator) then has it
+  // before the detection of the same frame, whichever thread runs the detector.
+  ros::Publisher& info_pub = front ? front_info_pub_ : bottom_info_pub_;
+  if (info_pub.getNumSubscribers() > 0) {
+    sensor_msgs::CameraInfoPtr info =
+        boost::make_shared<sensor_msgs::CameraInfo>(front ? front_info_ : bottom_info_);
+    info->header = header;
+    info_pub.publish(info);
+  }
+  if (f.image.empty())
+    return;
+  image_transport::Publisher& pub = front ? front_image_pub_ : bottom_image_pub_;
+  if (pub.getNumSubscribers() > 0) {
+    sensor_msgs::ImagePtr image = imageMessage(f);
+    image->header = header;
+    pub.publish(image);
   }
 }
 

@@ -116,10 +116,10 @@ FieldList fieldList(DroneParams& p, const std::string& prefix) {
                "saturation of u1, u2"),
       dp::real(prefix + "max_yaw_rate_radps", p.max_yaw_rate_radps, "rad/s", Bounds::positive(),
                "saturation of u3"),
-      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s", Bounds::positive(),
-               "saturation of u4"),
-      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2", Bounds::positive(),
-               "vertical acceleration limit"),
+      dp::real(prefix + "max_vertical_speed_mps", p.max_vertical_speed_mps, "m/s",
+               Bounds::positive(), "saturation of u4"),
+      dp::real(prefix + "max_vertical_accel_mps2", p.max_vertical_accel_mps2, "m/s^2",
+               Bounds::positive(), "vertical acceleration limit"),
       dp::real(prefix + "max_thrust_to_weight", p.max_thrust_to_weight, "-",
                Bounds{1.0, INFINITY, true}, "thrust limit over weight, above 1"),
       dp::real(prefix + "horizontal_drag_n_s_per_m", p.horizontal_drag_n_s_per_m, "N s/m",
@@ -189,6 +189,17 @@ World::World(const WorldParams& world, const DroneParams& drone,
                                                         solver_.get(), collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, -world_params_.gravity_mps2));
 
+  addFloor();
+  addDeck();
+  addDrone(start);
+
+  yaw_target_rad_ = start.yaw_rad;
+  if (start.flying) {
+    mode_ = FlightMode::kFlying;  // hovering: the watchdog holds zero set-points
+  }
+}
+
+void World::addFloor() {
   // The floor: a static plane.
   floor_shape_ =
       std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), world_params_.floor_height_m);
@@ -197,7 +208,9 @@ World::World(const WorldParams& world, const DroneParams& drone,
       btRigidBody::btRigidBodyConstructionInfo(0.0, floor_motion_.get(), floor_shape_.get()));
   floor_body_->setFriction(world_params_.deck_friction);
   dynamics_->addRigidBody(floor_body_.get());
+}
 
+void World::addDeck() {
   // The deck: a kinematic box whose top face is the deck frame's z = 0 plane. The deck frame's x is
   // the pad's y and its y the pad's x (deck_motion.h).
   deck_shape_ = std::make_unique<btBoxShape>(btVector3(0.5 * world_params_.deck_size_m.y(),
@@ -213,7 +226,9 @@ World::World(const WorldParams& world, const DroneParams& drone,
   deck_body_->setActivationState(DISABLE_DEACTIVATION);
   deck_body_->setFriction(world_params_.deck_friction);
   dynamics_->addRigidBody(deck_body_.get());
+}
 
+void World::addDrone(const DroneStart& start) {
   // The drone: a box whose bottom face is lens_above_bottom_m below B's origin (z_B is down).
   const Eigen::Vector3d half = 0.5 * drone_params_.body_size_m;
   drone_box_ = std::make_unique<btBoxShape>(toBt(half));
@@ -247,11 +262,6 @@ World::World(const WorldParams& world, const DroneParams& drone,
   drone_body_ = std::make_unique<btRigidBody>(info);
   drone_body_->setActivationState(DISABLE_DEACTIVATION);
   dynamics_->addRigidBody(drone_body_.get(), kDroneGroup, kAllGroups);
-
-  yaw_target_rad_ = start.yaw_rad;
-  if (start.flying) {
-    mode_ = FlightMode::kFlying;  // hovering: the watchdog holds zero set-points
-  }
 }
 
 World::~World() {
@@ -301,8 +311,8 @@ CommandResult World::setCommand(const AttitudeSetpoint& sp) {
   const CommandResult result = checkCommand(sp);
   // A NaN or inf: the safe answer to a broken controller is to hover now rather than keep its
   // last command.
-  command_ = result == CommandResult::kRejected ? AttitudeSetpoint()
-                                                : clampCommand(sp, drone_params_);
+  command_ =
+      result == CommandResult::kRejected ? AttitudeSetpoint() : clampCommand(sp, drone_params_);
   command_time_s_ = time_s_;
   return result;
 }
@@ -450,7 +460,8 @@ void World::hoverSetpoint(double dt_s, AttitudeSetpoint* sp) {
   const double max_accel = g * std::tan(p.max_tilt_rad);
   hover_integral_m_ += v_est * dt_s;
   // Anti-windup: the integral alone never asks more than the tilt limit.
-  const double max_integral = max_accel * p.hover_velocity_time_constant_s * p.hover_integral_time_s;
+  const double max_integral =
+      max_accel * p.hover_velocity_time_constant_s * p.hover_integral_time_s;
   for (int i = 0; i < 2; ++i)
     hover_integral_m_[i] = std::clamp(hover_integral_m_[i], -max_integral, max_integral);
   const Eigen::Vector2d accel =

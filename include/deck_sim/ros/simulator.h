@@ -5,6 +5,7 @@
 // `cmd` answering it has arrived (header.stamp >= the frame's capture stamp, or a zero stamp), or
 // ~lockstep_timeout_s of wall time has passed, and does not wait when nobody publishes `cmd`;
 // between ticks it runs as fast as it can, so one answered tick buys one control period (50 ms).
+// The protocol itself is deck_sim::LockstepHandshake (deck_sim/lockstep.h, ROS-free, tested alone).
 // Paced mode runs at ~real_time_factor times the wall clock.
 //
 // Lazy cameras: a camera is rendered only while its image_raw (any image_transport transport) has
@@ -21,7 +22,6 @@
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,11 +30,13 @@
 #include <thread>
 #include <vector>
 
+#include <geometry_msgs/TransformStamped.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/Empty.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -42,6 +44,7 @@
 #include "deck_landing/CameraChannel.h"
 #include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
+#include "deck_sim/lockstep.h"
 #include "deck_sim/simulation.h"
 
 namespace deck_sim {
@@ -56,9 +59,9 @@ struct SimulatorRosParams {
   double lockstep_timeout_s = 1.0;
   double frameless_rate_factor = 10.0;
   bool hold_until_connected = false;
-  int opencv_threads = 1;                ///< cv::setNumThreads; <= 0: OpenCV's default
-  std::string camera_channel = "both";   ///< "both", "front" or "bottom"
-  double duration_s = 0.0;               ///< 0 runs forever [s]
+  int opencv_threads = 1;               ///< cv::setNumThreads; <= 0: OpenCV's default
+  std::string camera_channel = "both";  ///< "both", "front" or "bottom"
+  double duration_s = 0.0;              ///< 0 runs forever [s]
   std::string inertial_frame = "N";
   std::string body_truth_frame = "B_truth";
   std::string body_frame = "B";
@@ -89,7 +92,6 @@ class SimulatorRos {
   void loadHoldTopics();
   void advertise(const Scenario& scenario);
   void subscribe();
-  void loop();
   /// Where the lockstep clock stands in a stretch without camera frames (paceWithoutFrames).
   struct FramelessPacing {
     double last_frame_s = 0.0;  ///< simulated time of the last published frame [s]
@@ -100,7 +102,45 @@ class SimulatorRos {
   /// Lockstep: past a few frame periods without a frame, hold simulated time to
   /// ~frameless_rate_factor x wall time.
   void paceWithoutFrames(double now_s, FramelessPacing* pacing) const;
+  /// The simulation thread: until stopped, wait (the hold, the tick's answer or the wall clock),
+  /// advance one chunk, publish what fell due.
+  void loop();
+  /// Past ~duration_s (logged once through `announced`): the loop idles.
+  bool durationReached(double now_s, bool* announced) const;
+  /// ~hold_until_connected: true while cmd, the cameras, the IMU, the sonar or a
+  /// ~hold_until_subscribed topic still lacks its peer; clears the hold once all have one.
+  bool holdForConnections();
+  /// Lockstep: waits (handshake_: wall time, at most ~lockstep_timeout_s) for the `cmd` answering
+  /// the last tick; publishes and logs a timeout.
+  void awaitTickAnswer();
+  /// Paced: sleeps until simulated `now_s` is due at ~real_time_factor from `wall_start`.
+  void paceToWallClock(double now_s, const ros::WallTime& wall_start) const;
+  /// What one advance() left behind for the loop's bookkeeping.
+  struct StepReport {
+    double now_s = 0.0;  ///< simulated time after the chunk [s]
+    FlightMode mode = FlightMode::kEmergency;
+    std::uint64_t frames_rendered = 0;
+  };
+  /// One chunk of physics steps (the cameras enabled as their subscribers and the video channel
+  /// ask) into `out`.
+  StepReport advance(SensorOutputs* out);
+  /// A published camera frame in `out` opens a tick (stamped at its newest capture).
+  void openTick(const SensorOutputs& out, double now_s, FramelessPacing* frameless);
+  /// ~frames_rendered and ~flight_mode, when they changed.
+  void publishStatus(const StepReport& step, FlightMode* last_mode);
+  /// /clock, then every sample in `out` (truth and tf, IMU, sonar, flow, camera_info and images).
   void publish(const SensorOutputs& out, double now_s);
+  void publishTruth(const std::vector<TruthSample>& samples);
+  /// ~contact when what the drone touches changed.
+  void publishContact(Surface contact, const ros::Time& stamp);
+  /// N -> B_truth, N -> deck (and B_truth -> B with ~body_from_truth) for one truth sample.
+  void appendTruthTransforms(const TruthSample& truth, const std_msgs::Header& header,
+                             std::vector<geometry_msgs::TransformStamped>* out) const;
+  void publishImu(const std::vector<ImuSample>& samples);
+  void publishSonar(const std::vector<SonarSample>& samples);
+  void publishFlow(const std::vector<FlowSample>& samples);
+  /// camera_info (to its subscribers), then the image when the frame was rendered.
+  void publishCameraFrame(const CameraFrame& frame);
   /// A simulated time as published: faults.clock_jumps added.
   ros::Time stampAt(double time_s) const;
   /// faults.node_restarts: unloads and reloads the ground nodelets that fall due by `now_s`,
@@ -143,13 +183,11 @@ class SimulatorRos {
   std::string inertial_frame_, body_truth_frame_, body_frame_, deck_frame_;
   std::string front_optical_frame_, bottom_optical_frame_, sonar_frame_;
 
-  // Lockstep hand-shake.
-  std::mutex tick_mutex_;
-  std::condition_variable tick_cv_;
-  double last_tick_s_ = -1.0;
+  /// Lockstep: the tick a controller answers (made once ~lockstep_timeout_s is known).
+  std::unique_ptr<LockstepHandshake> handshake_;
   std::string manager_ = ros::this_node::getName();  // the nodelet manager this runs in
   struct RestartState {
-    int stage = 0;  // 0 pending, 1 unloaded, 2 loaded again
+    int stage = 0;                                   // 0 pending, 1 unloaded, 2 loaded again
     std::map<std::string, std::size_t> subscribers;  // its topics' subscribers before the kill
   };
   std::vector<RestartState> restarts_;  // per faults.node_restarts
@@ -157,10 +195,7 @@ class SimulatorRos {
   // "none", "floor" or "deck"; latched.
   ros::Publisher contact_pub_;
   ros::Publisher land_requests_pub_;  // ~land_requests: the drone relative to the H at each land
-  int last_contact_ = -1;  // the Surface last published on ~contact
-  bool answered_ = true;
-  bool was_commanded_ = false;  // cmd had a publisher at the last tick
-  std::uint64_t lockstep_timeouts_ = 0;
+  int last_contact_ = -1;             // the Surface last published on ~contact
 
   // The video channel (guarded by sim_mutex_): which cameras may stream.
   bool stream_front_ = true, stream_bottom_ = true;
@@ -176,8 +211,8 @@ class SimulatorRos {
   std::vector<sensor_msgs::ImagePtr> front_images_, bottom_images_;  // reused messages
   ros::Publisher frames_rendered_pub_;
   std::uint64_t frames_rendered_ = 0;
-  ros::Publisher imu_pub_, sonar_pub_, flow_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_, mode_pub_,
-      timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
+  ros::Publisher imu_pub_, sonar_pub_, flow_pub_, odom_pub_, deck_pub_, clock_pub_, rejected_pub_,
+      mode_pub_, timeouts_pub_, active_camera_pub_, rejected_channels_pub_;
   deck_landing::CallbackGuard guard_{"simulator"};
   ros::Subscriber cmd_sub_, takeoff_sub_, land_sub_, reset_sub_, channel_sub_;
   tf2_ros::TransformBroadcaster tf_;

@@ -2,6 +2,8 @@
 # nodelet, and their tests.
 deck_landing_core_library(deck_landing_estimation
   filters.cpp
+  imu_history.cpp
+  measurement_models.cpp
   estimator.cpp)
 target_link_libraries(deck_landing_estimation deck_landing_geometry)
 install(TARGETS deck_landing_estimation
@@ -18,6 +20,13 @@ deck_landing_core_gtest(test_estimation_filters
   ${PROJECT_SOURCE_DIR}/test/estimation/test_filters.cpp)
 if(TARGET test_estimation_filters)
   target_link_libraries(test_estimation_filters deck_landing_estimation)
+endif()
+
+deck_landing_core_gtest(test_estimation_models
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_imu_history.cpp
+  ${PROJECT_SOURCE_DIR}/test/estimation/test_measurement_models.cpp)
+if(TARGET test_estimation_models)
+  target_link_libraries(test_estimation_models deck_landing_estimation)
 endif()
 
 deck_landing_core_gtest(test_estimator
@@ -44,6 +53,14 @@ if(CATKIN_ENABLE_TESTING)
       yaml-cpp GTest::gtest_main)
     target_compile_definitions(test_estimator_config PRIVATE
       DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
+
+  # camera_info <-> the camera models (no roscore: the messages are plain structs).
+  catkin_add_gtest(test_camera_info ${PROJECT_SOURCE_DIR}/test/estimation/test_camera_info.cpp)
+  if(TARGET test_camera_info)
+    target_include_directories(test_camera_info PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_camera_info SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(test_camera_info deck_landing_geometry GTest::gtest_main)
   endif()
 
   add_rostest_gtest(test_estimator_node
