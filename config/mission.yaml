@@ -53,9 +53,11 @@ altitude_hold_integral_limit: 0.0  # [m/s]
 altitude_hold_derivative_filter_s: 0.1  # [s]
 # The mission's own commands in flight (climb, search, go-around, a landing in place) hold the drone
 # still over the ground from the firmware's flow velocity (topic flow_velocity; control/velocity_hold.h);
-# kp and ki both 0 turn the hold off (the commands fly level, as the paper's)
-velocity_hold_kp_rad_per_mps: 0.1  # lean per m/s of velocity [rad s/m]
-velocity_hold_ki_rad_per_m: 0.15   # lean per m of drift since the hold began [rad/m]
+# kp and ki both 0 turn the hold off (the commands fly level, as the paper's). Off by default: with it
+# on the paper's approach stalls in still air in 2 of 20 seeds; in a wind set 0.1 and 0.15
+# (launch argument velocity_hold:=true; docs/control-and-mission.md)
+velocity_hold_kp_rad_per_mps: 0.0  # lean per m/s of velocity [rad s/m]
+velocity_hold_ki_rad_per_m: 0.0    # lean per m of drift since the hold began [rad/m]
 velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
 velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
 velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: the wind's lean, on

@@ -18,7 +18,9 @@
                  deck_landing/ArdroneBridge and a simulated ardrone_autonomy driver, the
                  simulator's own topics under sim/ (docs/ardrone.md)
        video_latency  ardrone: the images' delay the bridge takes off their stamps [s] (the
-                 scenarios' envelope, config/envelopes/paper_lab.yaml: 0.1) -->
+                 scenarios' envelope, config/envelopes/paper_lab.yaml: 0.1)
+       velocity_hold  true: the mission's own commands hold the drone over the ground against a wind
+                 (ground.launch) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -38,6 +40,7 @@
   <arg name="ardrone_hold_subscribers" default="1"/>
   <arg name="ardrone_hold_until_advertised" default="[]"/>
   <arg name="ardrone_lost_toggles" default="0"/>
+  <arg name="velocity_hold" default="false"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
   <include file="$(find deck_landing)/launch/sim.launch">
@@ -71,6 +74,7 @@
     <arg name="container" value="$(arg container)"/>
     <arg name="interface" value="$(arg interface)"/>
     <arg name="video_latency" value="$(arg video_latency)"/>
+    <arg name="velocity_hold" value="$(arg velocity_hold)"/>
   </include>
 
   <!-- the pad and the drone drawn in the truth frames (rviz moves them with tf) -->

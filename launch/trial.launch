@@ -17,6 +17,8 @@
   <!-- > 0: the simulator's clock stops at this simulated time and the trial hangs (what
        scripts/run_trial's clock watchdog is tested on) [s] -->
   <arg name="duration" default="0.0"/>
+  <!-- true: the velocity hold against a wind (ground.launch) -->
+  <arg name="velocity_hold" default="false"/>
 
   <include file="$(find deck_landing)/launch/sim_landing.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -27,6 +29,7 @@
     <arg name="land" value="$(arg land)"/>
     <arg name="container" value="$(arg container)"/>
     <arg name="duration" value="$(arg duration)"/>
+    <arg name="velocity_hold" value="$(arg velocity_hold)"/>
     <!-- The recorder's truth, over TCP from a process of its own: an approach can be over before
          its subscription connects if the clock does not wait for it. -->
     <arg name="hold_until_subscribed" value="[ground_truth/drone, ground_truth/deck]"/>

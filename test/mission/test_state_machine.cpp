@@ -174,7 +174,9 @@ TEST(MissionStateMachine, TakeoffRepeatsTheCallThenClimbsToTheSearchAltitude) {
 }
 
 TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVelocity) {
-  const dm::MissionParams with_hold;  // on by default
+  dm::MissionParams with_hold;
+  with_hold.velocity_hold.kp_rad_per_mps = 0.1;
+  with_hold.velocity_hold.ki_rad_per_m = 0.15;
   Script s(with_hold);
   s.toSearch();
   EXPECT_EQ(s.last.command.pitch_rad, 0.0);  // no flow velocity: level, as the paper's
@@ -210,7 +212,7 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   s.runFor(with_hold.stale_timeout_s + 0.1);
   EXPECT_TRUE(s.last.estimate_stale);
   EXPECT_TRUE(deck_landing::control::isHoverCommand(s.last.command));
-  // Off (both gains 0): the search flies level whatever the flow says.
+  // Off (the default, both gains 0): the search flies level whatever the flow says.
   dm::MissionParams without_hold;
   without_hold.velocity_hold.kp_rad_per_mps = 0.0;
   without_hold.velocity_hold.ki_rad_per_m = 0.0;

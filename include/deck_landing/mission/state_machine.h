@@ -139,8 +139,9 @@ struct MissionParams {
   /// The mission's own commands in flight (climb, search, go-around, a landing in place) hold the
   /// drone still over the ground from the firmware's flow velocity (control/velocity_hold.h),
   /// rather than flying level with the wind; without a flow velocity, or with both gains 0, they
-  /// fly level, as the paper's do.
-  control::VelocityHoldParams velocity_hold;
+  /// fly level, as the paper's do. Off by default (both gains 0): with it on the paper's approach
+  /// stalls in still air in 2 of 20 seeds.
+  control::VelocityHoldParams velocity_hold{0.0, 0.0};
   double flow_timeout_s = 0.3;  ///< a flow velocity older than this does not count [s]
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
