@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
@@ -21,28 +22,22 @@ void boundNorm(Eigen::Vector2d* v, double max_norm) {
     *v *= max_norm / norm;
 }
 
-bool fail(std::string* why, const std::string& what) {
-  if (why)
-    *why = what;
-  return false;
-}
-
 }  // namespace
 
 bool VelocityHoldParams::isValid(std::string* why) const {
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (!non_negative(kp_rad_per_mps))
-    return fail(why, "kp_rad_per_mps must be >= 0");
+    return params::fail(why, "kp_rad_per_mps must be >= 0");
   if (!non_negative(ki_rad_per_m))
-    return fail(why, "ki_rad_per_m must be >= 0");
+    return params::fail(why, "ki_rad_per_m must be >= 0");
   if (!std::isfinite(max_tilt_rad) || max_tilt_rad <= 0.0 || max_tilt_rad >= M_PI_2)
-    return fail(why, "max_tilt_rad must lie in (0, pi/2)");
+    return params::fail(why, "max_tilt_rad must lie in (0, pi/2)");
   if (!std::isfinite(yaw_jump_rad) || yaw_jump_rad <= 0.0)
-    return fail(why, "yaw_jump_rad must be > 0");
+    return params::fail(why, "yaw_jump_rad must be > 0");
   if (!std::isfinite(wind_time_constant_s) || wind_time_constant_s <= 0.0)
-    return fail(why, "wind_time_constant_s must be > 0");
+    return params::fail(why, "wind_time_constant_s must be > 0");
   if (!std::isfinite(wind_learning_max_speed_mps) || wind_learning_max_speed_mps <= 0.0)
-    return fail(why, "wind_learning_max_speed_mps must be > 0");
+    return params::fail(why, "wind_learning_max_speed_mps must be > 0");
   return true;
 }
 
@@ -78,8 +73,8 @@ void VelocityHold::reset() {
 }
 
 void VelocityHold::startHold(const Eigen::Vector2d& velocity_level_mps) {
-  learning_wind_ =
-      velocity_level_mps.allFinite() && velocity_level_mps.norm() < params_.wind_learning_max_speed_mps;
+  learning_wind_ = velocity_level_mps.allFinite() &&
+                   velocity_level_mps.norm() < params_.wind_learning_max_speed_mps;
 }
 
 void VelocityHold::followHeading(double yaw_rad) {
