@@ -65,6 +65,31 @@ TEST(ApproachLaw, AlignmentHasHysteresisBelowFiveDegrees) {
   EXPECT_FALSE(law.update(input(4.5 * kDeg, 2.0)).aligned);
 }
 
+TEST(ApproachLaw, CloseToThePlatformTheOffsetAcrossTheTrackDecidesNotTheAngle) {
+  // 3 cm to the side 6 cm ahead is 26 degrees: the angle alone would stop the drone short of the
+  // platform for good (the approach stalled in seeds 6 and 17 of the approach experiment).
+  dc::ApproachParams params;
+  params.align_lateral_m = 0.05;
+  dc::ApproachLaw law(params);
+  const double close_heading_rad = std::atan2(0.03, 0.06);
+  const dc::ApproachOutput close = law.update(input(close_heading_rad, 0.06));
+  EXPECT_TRUE(close.aligned);
+  EXPECT_LE(close.command.pitch_rad, -params.min_forward_pitch_rad);
+  // The same angle 1 m away is 0.5 m across the track: turn first.
+  law.reset();
+  EXPECT_FALSE(law.update(input(close_heading_rad, 1.0)).aligned);
+  // Beside the drone (l = 0 at 90 degrees) or behind it, the offset is no measure: the angle
+  // decides.
+  law.reset();
+  EXPECT_FALSE(law.update(input(M_PI_2, 0.0)).aligned);
+  law.reset();
+  EXPECT_FALSE(law.update(input(close_heading_rad, -0.06)).aligned);
+  // 0 turns the offset test off.
+  params.align_lateral_m = 0.0;
+  dc::ApproachLaw angle_only(params);
+  EXPECT_FALSE(angle_only.update(input(close_heading_rad, 0.06)).aligned);
+}
+
 TEST(ApproachLaw, KeepsAMinimumForwardPitchAndReportsTheSwitch) {
   dc::ApproachParams params;
   params.min_forward_pitch_rad = 0.03;
@@ -191,6 +216,10 @@ TEST(ApproachLaw, ParametersAreValidatedByTheirNames) {
   p.align_hysteresis_rad = p.align_threshold_rad;
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("align_hysteresis_rad", 0), 0u) << why;
+  p = dc::ApproachParams();
+  p.align_lateral_m = std::nan("");
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("align_lateral_m", 0), 0u) << why;
   p = dc::ApproachParams();
   p.min_forward_pitch_rad = 1.0;  // above the distance PID's limit
   EXPECT_FALSE(p.isValid(&why));

@@ -8,7 +8,11 @@
 //   least min_forward_pitch_rad so that the drone does not stall short of the platform but passes
 //   over it (l < 0 is the goal, not l = 0); it never pitches backward. Otherwise the pitch is 0
 //   (hold) while the heading is corrected. To start pitching again |psi| must fall below
-//   align_threshold_rad - align_hysteresis_rad.
+//   align_threshold_rad - align_hysteresis_rad. Close to the platform the angle says little: the
+//   same few centimetres across the track are 26 degrees at 6 cm ahead, and a drone that stopped
+//   there to turn would never pass over (it hovered at l = 6 cm until the trial's end). So the
+//   drone also counts as aligned while the platform lies less than align_lateral_m across its
+//   track (|l tan psi|, the platform ahead).
 // - Altitude: a PID tracks an altitude set-point that starts at the altitude of the first step
 //   and ramps down at descent_rate_mps while the LED centroid's column u is beyond descend_u_px
 //   (the platform nears the image border that it leaves through as it passes below), never below
@@ -36,8 +40,11 @@ struct ApproachParams {
   double align_threshold_rad =
       0.0872664626;  ///< pitch forward only while |psi| below [rad] (5 deg)
   double align_hysteresis_rad = 0.0174532925;  ///< re-align below threshold - this [rad] (1 deg)
-  double min_forward_pitch_rad = 0.02;         ///< |pitch| at least this while aligned [rad], below
-                                               ///< distance_output_limit
+  /// Aligned too while the platform, ahead, is less than this across the track (|l tan psi|) [m],
+  /// >= 0 (0: the angle alone decides).
+  double align_lateral_m = 0.05;
+  double min_forward_pitch_rad = 0.02;  ///< |pitch| at least this while aligned [rad], below
+                                        ///< distance_output_limit
   double descend_u_px = 400.0;  ///< descend while the LED centroid's u is above this [px] (Fig. 24)
   double descent_rate_mps = 0.3;  ///< ramp rate of the altitude set-point while descending [m/s]
   double min_altitude_m = 1.0;    ///< the set-point never goes below this [m]
@@ -86,6 +93,9 @@ class ApproachLaw {
   void reset();
 
  private:
+  /// The platform, ahead, lies less than align_lateral_m across the track.
+  bool closeAcrossTrack(double heading_rad, double distance_m) const;
+
   ApproachParams params_;
   Pid heading_pid_;
   Pid distance_pid_;

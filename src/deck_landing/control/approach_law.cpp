@@ -15,6 +15,14 @@ bool finiteAtLeast(double value, double minimum) {
 }
 }  // namespace
 
+bool ApproachLaw::closeAcrossTrack(double heading_rad, double distance_m) const {
+  // Ahead (l >= 0) and within a right angle of the nose: l tan(psi) is then the offset across the
+  // track the drone flies along.
+  if (distance_m < 0.0 || std::fabs(heading_rad) >= M_PI_2)
+    return false;
+  return std::fabs(distance_m * std::tan(heading_rad)) < params_.align_lateral_m;
+}
+
 bool ApproachParams::isValid(std::string* why) const {
   if (!validGains({{"heading", heading}, {"distance", distance}, {"altitude", altitude}}, why))
     return false;
@@ -25,6 +33,8 @@ bool ApproachParams::isValid(std::string* why) const {
   if (!finiteAtLeast(align_hysteresis_rad, 0.0) || align_hysteresis_rad >= align_threshold_rad) {
     return params::fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
   }
+  if (!finiteAtLeast(align_lateral_m, 0.0))
+    return params::fail(why, "align_lateral_m must be a finite number >= 0");
   if (!finiteAtLeast(min_forward_pitch_rad, 0.0) || min_forward_pitch_rad > distance.output_limit) {
     return params::fail(why,
                         "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
@@ -46,6 +56,7 @@ void visitFields(ApproachParams& p, const FieldVisitor& visit) {
   visitFields(p.altitude, "altitude", visit);
   visit("align_threshold_rad", p.align_threshold_rad);
   visit("align_hysteresis_rad", p.align_hysteresis_rad);
+  visit("align_lateral_m", p.align_lateral_m);
   visit("min_forward_pitch_rad", p.min_forward_pitch_rad);
   visit("descend_u_px", p.descend_u_px);
   visit("descent_rate_mps", p.descent_rate_mps);
@@ -115,6 +126,7 @@ ApproachOutput ApproachLaw::update(const ApproachInput& in) {
   } else {
     aligned_ = abs_heading < params_.align_threshold_rad - params_.align_hysteresis_rad;
   }
+  aligned_ = aligned_ || closeAcrossTrack(in.heading_rad, in.distance_m);
   out.aligned = aligned_;
   if (aligned_) {
     // Error -l: a platform ahead gives a negative (nose-down, forward) pitch; never backward, and
