@@ -22,6 +22,16 @@ search_timeout_s: 0.0          # LEDs not found by then: aborted [s]; 0 searches
 search_climb_step_m: 0.5       # after each full turn's worth of searching (all searches of the mission together), search this much higher [m]
                                # (the front camera sees at most one altitude ahead); 0 stays
 max_search_altitude_m: 3.0     # ceiling of that widening search [m]
+# Once the search has turned a full turn in place, it flies an expanding spiral about where it is,
+# nose outward, still climbing a step per turn, and comes home (mission/area_search.h); home without
+# the LEDs: aborted (search_area_exhausted) with the safe end. It needs the velocity hold below (and the flow); without
+# it, or with the radius 0, the search turns in place.
+area_search_radius_m: 8.0              # the area: a disc of this radius [m]
+area_search_ring_spacing_m: 2.0        # the spiral widens this much per turn [m]
+area_search_speed_mps: 0.8             # along the spiral and home, over the ground [m/s]
+area_search_position_gain_per_s: 0.5   # velocity toward the pattern's point per m off it [1/s]
+area_search_heading_gain_per_s: 1.0    # yaw rate per rad off the outward heading [1/s]
+area_search_home_tolerance_m: 0.3      # home within this: the area is exhausted [m]
 leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [s]
 h_lost_timeout_s: 0.5          # hover/land: H unseen this long above the commit height: go-around [s]
 hover_tolerance_m: 0.1         # settled over the H within this horizontal offset [m]
@@ -53,11 +63,10 @@ altitude_hold_integral_limit: 0.0  # [m/s]
 altitude_hold_derivative_filter_s: 0.1  # [s]
 # The mission's own commands in flight (climb, search, go-around, a landing in place) hold the drone
 # still over the ground from the firmware's flow velocity (topic flow_velocity; control/velocity_hold.h);
-# kp and ki both 0 turn the hold off (the commands fly level, as the paper's). Off by default: with it
-# on the paper's approach stalls in still air in 2 of 20 seeds; in a wind set 0.1 and 0.15
-# (launch argument velocity_hold:=true; docs/control-and-mission.md)
-velocity_hold_kp_rad_per_mps: 0.0  # lean per m/s of velocity [rad s/m]
-velocity_hold_ki_rad_per_m: 0.0    # lean per m of drift since the hold began [rad/m]
+# kp and ki both 0 turn the hold off (the commands fly level, as the paper's; launch argument
+# velocity_hold:=false), and the area search with it (docs/control-and-mission.md)
+velocity_hold_kp_rad_per_mps: 0.1  # lean per m/s of velocity [rad s/m]
+velocity_hold_ki_rad_per_m: 0.15   # lean per m of drift since the hold began [rad/m]
 velocity_hold_max_tilt_rad: 0.2    # bound on the lean [rad]
 velocity_hold_yaw_jump_rad: 0.3    # a heading step above this is a re-fixed yaw, not a turn [rad]
 velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: the wind's lean, on

@@ -18,8 +18,9 @@
                     (docs/ardrone.md)
        video_latency  ardrone: how long the driver's images take to arrive [s]
        toggle_camera  ardrone: follow camera_channel with the driver's togglecam (false: a replay)
-       velocity_hold  true: the mission's own commands hold the drone over the ground from the flow
-                    velocity (gains 0.1 and 0.15; off in config/mission.yaml, docs/control-and-mission.md) -->
+       velocity_hold  false: the mission's own commands fly level, as the paper's, instead of holding
+                    the drone over the ground from the flow velocity (both gains 0), and the search
+                    turns in place instead of covering an area (docs/control-and-mission.md) -->
 <launch>
   <arg name="manager" default="deck_landing_ground_manager"/>
   <arg name="start_manager" default="true"/>
@@ -34,7 +35,7 @@
   <arg name="interface" default="native"/>
   <arg name="video_latency" default="0.0"/>
   <arg name="toggle_camera" default="true"/>
-  <arg name="velocity_hold" default="false"/>
+  <arg name="velocity_hold" default="true"/>
 
   <!-- On one thread the detectors, the estimator and the mission see each tick's messages in the
        order they were published, which keeps a lockstep run deterministic. -->
@@ -103,7 +104,7 @@
     <param name="auto_start" value="$(arg auto_start)"/>
     <param name="camera_switching" value="$(arg camera_switching)"/>
     <param unless="$(arg land)" name="hover_settle_s" type="double" value="1000000000.0"/>
-    <param if="$(arg velocity_hold)" name="velocity_hold_kp_rad_per_mps" type="double" value="0.1"/>
-    <param if="$(arg velocity_hold)" name="velocity_hold_ki_rad_per_m" type="double" value="0.15"/>
+    <param unless="$(arg velocity_hold)" name="velocity_hold_kp_rad_per_mps" type="double" value="0.0"/>
+    <param unless="$(arg velocity_hold)" name="velocity_hold_ki_rad_per_m" type="double" value="0.0"/>
   </group>
 </launch>

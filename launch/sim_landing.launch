@@ -19,8 +19,8 @@
                  simulator's own topics under sim/ (docs/ardrone.md)
        video_latency  ardrone: the images' delay the bridge takes off their stamps [s] (the
                  scenarios' envelope, config/envelopes/paper_lab.yaml: 0.1)
-       velocity_hold  true: the mission's own commands hold the drone over the ground against a wind
-                 (ground.launch) -->
+       velocity_hold  false: the mission's own commands fly level, as the paper's, and the search
+                 turns in place (ground.launch) -->
 <launch>
   <arg name="scenario" default="$(find deck_landing)/config/scenarios/demo.yaml"/>
   <arg name="seed" default="-1"/>
@@ -40,7 +40,7 @@
   <arg name="ardrone_hold_subscribers" default="1"/>
   <arg name="ardrone_hold_until_advertised" default="[]"/>
   <arg name="ardrone_lost_toggles" default="0"/>
-  <arg name="velocity_hold" default="false"/>
+  <arg name="velocity_hold" default="true"/>
   <arg name="mode" value="$(eval 'lockstep' if float(rate) == 0.0 else 'paced')"/>
 
   <include file="$(find deck_landing)/launch/sim.launch">

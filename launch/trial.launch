@@ -17,8 +17,8 @@
   <!-- > 0: the simulator's clock stops at this simulated time and the trial hangs (what
        scripts/run_trial's clock watchdog is tested on) [s] -->
   <arg name="duration" default="0.0"/>
-  <!-- true: the velocity hold against a wind (ground.launch) -->
-  <arg name="velocity_hold" default="false"/>
+  <!-- false: no velocity hold, the search turns in place (ground.launch) -->
+  <arg name="velocity_hold" default="true"/>
 
   <include file="$(find deck_landing)/launch/sim_landing.launch">
     <arg name="scenario" value="$(arg scenario)"/>

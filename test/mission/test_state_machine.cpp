@@ -1,12 +1,14 @@
 // The mission state machine, driven by scripted inputs at 20 Hz: every transition of the nominal
 // mission, each failure path (LEDs lost, H lost -> go-around, go-around limit with both safe
 // ends, stale estimate, takeoff and search timeouts), the requests and the parameters.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "deck_landing/mission/state_machine.h"
 
@@ -32,8 +34,8 @@ class Script {
   bool altitude_valid = true;  ///< false: the sonar has no reading (the estimate says so)
   bool approach_valid = false;
   bool position_valid = false;
-  double yaw_rad = 0.0;         ///< the estimated heading [rad]
-  bool flow_live = false;       ///< the firmware's flow velocity arrives, stamped now
+  double yaw_rad = 0.0;    ///< the estimated heading [rad]
+  bool flow_live = false;  ///< the firmware's flow velocity arrives, stamped now
   double flow_forward_mps = 0.0, flow_right_mps = 0.0;
   double offset_m = 0.0;
   bool leds_visible = false;
@@ -223,6 +225,69 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   off.runFor(1.0);
   EXPECT_EQ(off.last.command.roll_rad, 0.0);
   EXPECT_EQ(off.machine.windFeedforward().roll_rad, 0.0);
+}
+
+// A drone under the mission's own commands: the lean accelerates it (small angles, linear drag),
+// the yaw rate turns it; it reports its flow velocity to the script.
+struct LeaningDrone {
+  Eigen::Vector2d position_local_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity_local_mps = Eigen::Vector2d::Zero();
+  double yaw_rad = 0.4;
+
+  void fly(const deck_landing::control::AttitudeSetpoint& command, Script* s) {
+    const Eigen::Rotation2Dd body_to_local(yaw_rad);
+    const Eigen::Vector2d lean_local =
+        body_to_local * Eigen::Vector2d(-command.pitch_rad, command.roll_rad);
+    velocity_local_mps += (9.81 * lean_local - 0.5 * velocity_local_mps) * kDt;
+    position_local_m += velocity_local_mps * kDt;
+    yaw_rad = std::remainder(yaw_rad + command.yaw_rate_radps * kDt, 2.0 * M_PI);
+    const Eigen::Vector2d flow = body_to_local.inverse() * velocity_local_mps;
+    s->yaw_rad = yaw_rad;
+    s->flow_forward_mps = flow.x();
+    s->flow_right_mps = flow.y();
+  }
+};
+
+TEST(MissionStateMachine, TheSearchCoversItsAreaThenEndsExhaustedWhereItBegan) {
+  dm::MissionParams p;          // the velocity hold on, its default
+  p.search_climb_step_m = 0.0;  // the pattern at once
+  p.area_search.radius_m = 3.0;
+  Script s(p);
+  LeaningDrone drone;
+  s.yaw_rad = drone.yaw_rad;
+  s.flow_live = true;
+  s.toSearch();
+  double farthest_m = 0.0;
+  const bool ended = s.runUntil(
+      [&] {
+        drone.fly(s.last.command, &s);
+        farthest_m = std::max(farthest_m, drone.position_local_m.norm());
+        return s.last.phase != Phase::kSearch;
+      },
+      600.0);
+  ASSERT_TRUE(ended);
+  EXPECT_EQ(s.last.phase, Phase::kAborted);
+  EXPECT_EQ(s.last.reason, "search_area_exhausted");
+  EXPECT_GT(farthest_m, p.area_search.radius_m - 0.5);
+  EXPECT_LT(farthest_m, p.area_search.radius_m + 0.6);
+  EXPECT_LT(drone.position_local_m.norm(), p.area_search.home_tolerance_m + 0.3);
+  s.step();  // the safe end: the hover command, where it is
+  EXPECT_TRUE(deck_landing::control::isHoverCommand(s.last.command));
+}
+
+TEST(MissionStateMachine, WithoutTheHoldTheSearchTurnsInPlaceForever) {
+  dm::MissionParams p;
+  p.velocity_hold.kp_rad_per_mps = p.velocity_hold.ki_rad_per_m = 0.0;
+  p.search_climb_step_m = 0.0;
+  p.area_search.radius_m = 3.0;
+  Script s(p);
+  s.flow_live = true;
+  s.toSearch();
+  s.runFor(300.0, [&] {
+    ASSERT_EQ(s.last.phase, Phase::kSearch);
+    ASSERT_EQ(s.last.command.roll_rad, 0.0);
+    ASSERT_EQ(s.last.command.pitch_rad, 0.0);
+  });
 }
 
 TEST(MissionStateMachine, VelocityHoldParametersAreValidated) {

@@ -7,10 +7,10 @@
 // velocity over the surface below (vx, vy, level body axes): VelocityHold closes a PI loop on it,
 // the lean (roll, pitch) that brings the velocity and its integral (the drift since the hold began)
 // to zero. The integral is kept in L, so that it holds the lean against the wind while the drone
-// turns under it, and it is kept from one hold to the next: it is what the holds learnt of the wind,
-// and the next hold starts from it (the first from level: the estimated attitude is 1-2 deg off the
-// one flown, and starting from it would leave that error in the lean for the seconds it takes the
-// integral to find it out).
+// turns under it, and it is kept from one hold to the next: it is what the holds learnt of the
+// wind, and the next hold starts from it (the first from level: the estimated attitude is 1-2 deg
+// off the one flown, and starting from it would leave that error in the lean for the seconds it
+// takes the integral to find it out).
 //
 // Small-angle geometry (B: x forward, y right, z down; positive roll accelerates toward +y_B,
 // positive pitch toward -x_B, attitude_setpoint.h): a lean in B is (-pitch, roll), and a yaw psi
@@ -67,8 +67,11 @@ class VelocityHold {
 
   /// One flow velocity [m/s] (x along the heading, y to the right, level body frame) at heading
   /// yaw_rad [rad], dt_s [s] after the last: the roll and pitch to fly (yaw rate and vertical speed
-  /// zero). Non-finite input leaves the integral alone and returns the last lean.
-  AttitudeSetpoint update(double dt_s, const Eigen::Vector2d& velocity_level_mps, double yaw_rad);
+  /// zero) toward the velocity over the ground `target_local_mps` (L: north, east) [m/s], zero
+  /// for a hold. Only a hold learns the wind: a flight's lean holds against its own drag too.
+  /// Non-finite input leaves the integral alone and returns the last lean.
+  AttitudeSetpoint update(double dt_s, const Eigen::Vector2d& velocity_level_mps, double yaw_rad,
+                          const Eigen::Vector2d& target_local_mps = Eigen::Vector2d::Zero());
 
   /// The integral part of the lean, in L (north, east) [rad]: the lean that holds the drone
   /// against the wind, as far as the holds have found it.
@@ -76,7 +79,8 @@ class VelocityHold {
   /// The lean the holds have been flying, low-passed (wind_time_constant_s), in L [rad]: the lean
   /// that holds the drone against the wind. Only holds that began slowly learn it
   /// (wind_learning_max_speed_mps), and unlike the integral it carries no memory of where the hold
-  /// began: in still air, where the drone drifts a few centimetres and comes back, it is about zero.
+  /// began: in still air, where the drone drifts a few centimetres and comes back, it is about
+  /// zero.
   const Eigen::Vector2d& windLeanInLocal() const { return wind_lean_local_; }
   /// Forgets what was learnt (a new flight).
   void reset();

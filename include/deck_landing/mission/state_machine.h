@@ -49,6 +49,7 @@
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
 #include "deck_landing/control/velocity_hold.h"
+#include "deck_landing/mission/area_search.h"
 
 namespace deck_landing {
 namespace mission {
@@ -107,10 +108,17 @@ struct MissionParams {
   /// so a platform farther than the search altitude needs a higher search.
   double search_climb_step_m = 0.5;
   double max_search_altitude_m = 3.0;  ///< the widening search's ceiling [m], >= search_altitude_m
-  double leds_lost_timeout_s = 0.5;    ///< approach: LEDs unseen this long -> search [s]
-  double h_lost_timeout_s = 0.5;       ///< hover/land: H unseen this long -> go-around [s]
-  double hover_tolerance_m = 0.1;      ///< settled: horizontal offset to the H below this [m]
-  double hover_settle_s = 2.0;         ///< settled this long -> land [s]
+  /// Once the search has turned a full turn in place (all searches of the mission together), it
+  /// flies an expanding spiral over this area (area_search.h), with the velocity hold, still
+  /// climbing a step per turn to its ceiling, and comes back; home again without the LEDs ->
+  /// aborted ("search_area_exhausted"), with the safe end of `safe_end`. Without the
+  /// hold (both its gains 0) or a flow velocity, or with area_search.radius_m 0, the search turns
+  /// in place as long as it lasts.
+  AreaSearchParams area_search;
+  double leds_lost_timeout_s = 0.5;  ///< approach: LEDs unseen this long -> search [s]
+  double h_lost_timeout_s = 0.5;     ///< hover/land: H unseen this long -> go-around [s]
+  double hover_tolerance_m = 0.1;    ///< settled: horizontal offset to the H below this [m]
+  double hover_settle_s = 2.0;       ///< settled this long -> land [s]
   double land_drift_m = 0.3;  ///< land: offset beyond this above the commit height -> hover [m]
   double reacquire_timeout_s =
       3.0;                 ///< go-around: H unseen this long at hover altitude -> search [s]
@@ -127,21 +135,20 @@ struct MissionParams {
   /// no transition that needs it) [m]. The sonar reads 0.02-6 m.
   double min_plausible_altitude_m = -0.2;
   double max_plausible_altitude_m = 10.0;
-  double takeoff_repeat_s = 1.0;         ///< re-send takeoff this often until airborne [s]
-  double land_repeat_s = 1.0;            ///< re-send land this often until touchdown [s]
-  double touchdown_height_m = 0.08;      ///< after land: at or below this is touched down [m]
-  double touchdown_timeout_s = 5.0;      ///< after land: touched down by then at the latest [s]
+  double takeoff_repeat_s = 1.0;     ///< re-send takeoff this often until airborne [s]
+  double land_repeat_s = 1.0;        ///< re-send land this often until touchdown [s]
+  double touchdown_height_m = 0.08;  ///< after land: at or below this is touched down [m]
+  double touchdown_timeout_s = 5.0;  ///< after land: touched down by then at the latest [s]
   /// In flight (climb to go-around, before a commit), no valid altitude for this long (the sonar
   /// or the IMU lost, the estimate stale) -> aborted ("altitude_lost"), hovering: longer than the
   /// outages the mission rides out (a 5 s link cut) [s] (0: never).
   double altitude_lost_timeout_s = 10.0;
-  control::CommandLimits limits;         ///< every command sent is saturated to these
+  control::CommandLimits limits;  ///< every command sent is saturated to these
   /// The mission's own commands in flight (climb, search, go-around, a landing in place) hold the
   /// drone still over the ground from the firmware's flow velocity (control/velocity_hold.h),
   /// rather than flying level with the wind; without a flow velocity, or with both gains 0, they
-  /// fly level, as the paper's do. Off by default (both gains 0): with it on the paper's approach
-  /// stalls in still air in 2 of 20 seeds.
-  control::VelocityHoldParams velocity_hold{0.0, 0.0};
+  /// fly level, as the paper's do (both gains 0: the hold off).
+  control::VelocityHoldParams velocity_hold;
   double flow_timeout_s = 0.3;  ///< a flow velocity older than this does not count [s]
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
@@ -166,7 +173,7 @@ struct EstimateSample {
   bool attitude_valid = false;       ///< roll and pitch are estimated (yaw always propagates)
   double roll_rad = 0.0;             ///< B relative to L (Eq. 6) [rad]
   double pitch_rad = 0.0;
-  double yaw_rad = 0.0;              ///< heading of x_B from north, clockwise [rad]
+  double yaw_rad = 0.0;  ///< heading of x_B from north, clockwise [rad]
 };
 
 /// The firmware's optical-flow velocity over the surface below (navdata vx, vy).
@@ -220,9 +227,10 @@ class MissionStateMachine {
   explicit MissionStateMachine(const MissionParams& params = MissionParams());
 
   const MissionParams& params() const { return params_; }
-  /// The lean the velocity holds flew against the wind (VelocityHold::windLeanInLocal), as roll and pitch at the latest
-  /// estimate's heading (zero before any hold): the approach and landing controllers' commands fly
-  /// on top of it, so that the wind does not carry the drone off while they track the platform.
+  /// The lean the velocity holds flew against the wind (VelocityHold::windLeanInLocal), as roll and
+  /// pitch at the latest estimate's heading (zero before any hold): the approach and landing
+  /// controllers' commands fly on top of it, so that the wind does not carry the drone off while
+  /// they track the platform.
   control::AttitudeSetpoint windFeedforward() const;
 
   /// Starts a mission from idle; false (and `why`) in any other phase.
@@ -283,6 +291,11 @@ class MissionStateMachine {
   /// The search altitude `time_in_search_s` into the current search: one climb step higher for
   /// each full turn's worth of searching in this mission, all searches together.
   double searchAltitude(double time_in_search_s) const;
+  /// The search's command: the turn in place, or the area's pattern once it is due.
+  void searchCommand(const MissionInput& in, bool estimate_fresh, MissionOutput* out);
+  /// The area's pattern can be flown: the hold on, the flow and the heading fresh.
+  bool canFlyPattern(const MissionInput& in, bool estimate_fresh) const;
+  bool velocityHoldOn() const;
 
   MissionParams params_;
   /// Seconds spent searching in this mission before the current search, over all searches [s].
@@ -292,6 +305,11 @@ class MissionStateMachine {
   /// well from this altitude.
   double searched_s_ = 0.0;
   control::VelocityHold velocity_hold_;
+  FlowOdometry odometry_;  // the drone's position over the ground, for the area's pattern
+  AreaSearch area_search_;
+  /// The velocity over the ground the hold flies toward (the area's pattern) [m/s].
+  Eigen::Vector2d hold_target_local_mps_ = Eigen::Vector2d::Zero();
+  bool area_exhausted_ = false;  // the pattern came home without the LEDs
   bool holding_velocity_ = false;
   bool held_velocity_ = false;  // a hold has run: its integral is the wind's lean
   double last_yaw_rad_ = 0.0;   // the latest fresh estimate's heading [rad]

@@ -14,7 +14,9 @@ namespace control {
 namespace {
 
 // Takes a horizontal vector from B to L at heading yaw (clockwise from north, about z down).
-Eigen::Matrix2d bodyToLocal(double yaw_rad) { return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix(); }
+Eigen::Matrix2d bodyToLocal(double yaw_rad) {
+  return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix();
+}
 
 void boundNorm(Eigen::Vector2d* v, double max_norm) {
   const double norm = v->norm();
@@ -92,18 +94,20 @@ void VelocityHold::followHeading(double yaw_rad) {
 }
 
 AttitudeSetpoint VelocityHold::update(double dt_s, const Eigen::Vector2d& velocity_level_mps,
-                                      double yaw_rad) {
+                                      double yaw_rad, const Eigen::Vector2d& target_local_mps) {
   if (!std::isfinite(dt_s) || dt_s < 0.0 || !velocity_level_mps.allFinite() ||
-      !std::isfinite(yaw_rad))
+      !std::isfinite(yaw_rad) || !target_local_mps.allFinite())
     return last_;
   followHeading(yaw_rad);
-  const Eigen::Vector2d velocity_local = bodyToLocal(yaw_rad) * velocity_level_mps;
-  // Leaning against the velocity brakes it: the lean points where the drone must accelerate.
-  integral_lean_local_ -= params_.ki_rad_per_m * velocity_local * dt_s;
+  const Eigen::Vector2d velocity_error_local =
+      bodyToLocal(yaw_rad) * velocity_level_mps - target_local_mps;
+  // Leaning against the velocity's error brakes it: the lean points where the drone must
+  // accelerate.
+  integral_lean_local_ -= params_.ki_rad_per_m * velocity_error_local * dt_s;
   boundNorm(&integral_lean_local_, params_.max_tilt_rad);  // anti-windup
-  Eigen::Vector2d lean_local = integral_lean_local_ - params_.kp_rad_per_mps * velocity_local;
+  Eigen::Vector2d lean_local = integral_lean_local_ - params_.kp_rad_per_mps * velocity_error_local;
   boundNorm(&lean_local, params_.max_tilt_rad);
-  if (learning_wind_) {
+  if (learning_wind_ && target_local_mps.isZero(0.0)) {
     wind_lean_local_ +=
         (1.0 - std::exp(-dt_s / params_.wind_time_constant_s)) * (lean_local - wind_lean_local_);
   }

@@ -133,6 +133,8 @@ bool MissionParams::isValid(std::string* why) const {
     return fail(why, "altitude_hold_" + field);
   if (!velocity_hold.isValid(&field))
     return fail(why, "velocity_hold_" + field);
+  if (!area_search.isValid(&field))
+    return fail(why, "area_search_" + field);
   if (!std::isfinite(flow_timeout_s) || flow_timeout_s <= 0.0)
     return fail(why, "flow_timeout_s must be a finite number > 0");
 
@@ -172,11 +174,14 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
   control::visitFields(p.altitude_hold, "altitude_hold", visit);
   control::visitFields(p.velocity_hold, "velocity_hold", visit);
+  visitFields(p.area_search, "area_search", visit);
   visit("flow_timeout_s", p.flow_timeout_s);
 }
 
 MissionStateMachine::MissionStateMachine(const MissionParams& params)
-    : params_(params), velocity_hold_(params.velocity_hold) {
+    : params_(params),
+      velocity_hold_(params.velocity_hold),
+      area_search_(params.area_search, params.search_yaw_rate_radps) {
   std::string why;
   if (!params.isValid(&why))
     throw std::invalid_argument("mission: " + why);
@@ -211,6 +216,9 @@ void MissionStateMachine::enter(Phase phase, const std::string& reason, double t
     case Phase::kAborted:
       break;  // hover (or land) where it is, looking where it looked
   }
+  area_search_.stop();
+  area_exhausted_ = false;
+  hold_target_local_mps_.setZero();
   phase_ = phase;
   reason_ = reason;
   phase_entry_s_ = time_s;
@@ -232,6 +240,7 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
   go_arounds_ = 0;
   searched_s_ = 0.0;
   velocity_hold_.reset();  // a new flight: what the last one learnt of the wind is gone
+  odometry_.reset();
   held_velocity_ = holding_velocity_ = false;
   enter(Phase::kTakeoff, "start_requested", time_s);
   return true;
@@ -342,6 +351,9 @@ void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh
     case Phase::kSearch:
       if (fresh(in.leds, t) && estimate_fresh && in.estimate.approach_valid) {
         enter(Phase::kApproach, "leds_found", t);
+      } else if (area_exhausted_) {
+        enter(Phase::kAborted, "search_area_exhausted", t);
+        safe_end_active_ = true;
       } else if (params_.search_timeout_s > 0.0 && now.time_in_phase_s > params_.search_timeout_s) {
         enter(Phase::kAborted, "search_timeout", t);
       }
@@ -450,6 +462,42 @@ double MissionStateMachine::searchAltitude(double time_in_search_s) const {
                   params_.search_altitude_m + turns * params_.search_climb_step_m);
 }
 
+bool MissionStateMachine::velocityHoldOn() const {
+  return params_.velocity_hold.kp_rad_per_mps > 0.0 || params_.velocity_hold.ki_rad_per_m > 0.0;
+}
+
+bool MissionStateMachine::canFlyPattern(const MissionInput& in, bool estimate_fresh) const {
+  return velocityHoldOn() && params_.area_search.radius_m > 0.0 && estimate_fresh &&
+         in.estimate.attitude_valid && odometry_.valid() &&
+         recent(in.flow.stamp_s, in.time_s, params_.flow_timeout_s);
+}
+
+void MissionStateMachine::searchCommand(const MissionInput& in, bool estimate_fresh,
+                                        MissionOutput* out) {
+  const double t = in.time_s;
+  const double time_in_search_s = t - phase_entry_s_;
+  const double altitude_m = searchAltitude(time_in_search_s);
+  out->command.yaw_rate_radps = params_.search_yaw_rate_radps;
+  out->command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
+  out->altitude_target_m = altitude_m;
+  hold_target_local_mps_.setZero();
+  // The pattern once the paper's turn in place has not found the LEDs; every search after that
+  // flies it from where it starts (its own first turn is in place too). The search climbs on,
+  // a step per turn, while it flies it.
+  const double turn_s = 2.0 * M_PI / std::fabs(params_.search_yaw_rate_radps);
+  const bool due = searched_s_ + time_in_search_s >= turn_s;
+  if (!due || !canFlyPattern(in, estimate_fresh))
+    return;  // turn in place; a pattern under way waits where it is
+  if (!area_search_.active())
+    area_search_.begin(odometry_.positionInLocal(), in.estimate.yaw_rad);
+  const double dt_s = std::isnan(last_step_s_) ? 0.0 : std::max(0.0, t - last_step_s_);
+  const AreaSearchCommand pattern =
+      area_search_.update(dt_s, odometry_.positionInLocal(), in.estimate.yaw_rad);
+  out->command.yaw_rate_radps = pattern.yaw_rate_radps;
+  hold_target_local_mps_ = pattern.velocity_local_mps;
+  area_exhausted_ = pattern.exhausted;
+}
+
 void MissionStateMachine::sendLandIfDue(double time_s, MissionOutput* out) {
   if (time_s - last_land_sent_s_ >= params_.land_repeat_s) {
     out->send_land = true;
@@ -475,13 +523,9 @@ void MissionStateMachine::commandForPhase(const MissionInput& in, bool estimate_
       out->command.vertical_speed_mps = altitudeHold(params_.search_altitude_m, in, estimate_fresh);
       out->altitude_target_m = params_.search_altitude_m;
       break;
-    case Phase::kSearch: {
-      const double altitude_m = searchAltitude(t - phase_entry_s_);
-      out->command.yaw_rate_radps = params_.search_yaw_rate_radps;
-      out->command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
-      out->altitude_target_m = altitude_m;
+    case Phase::kSearch:
+      searchCommand(in, estimate_fresh, out);
       break;
-    }
     case Phase::kApproach:
       out->source = CommandSource::kApproach;
       break;
@@ -525,13 +569,11 @@ void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* ou
     velocity_hold_.followHeading(last_yaw_rad_);
   }
   // The hover command is the firmware's own hold; the takeoff is the firmware's too.
-  const bool own_command_in_flight = out->source == CommandSource::kMission && !out->estimate_stale &&
-                                     inFlight() && phase_ != Phase::kTakeoff &&
-                                     !control::isHoverCommand(out->command);
-  const bool hold_on = params_.velocity_hold.kp_rad_per_mps > 0.0 ||
-                       params_.velocity_hold.ki_rad_per_m > 0.0;
-  if (!hold_on || !own_command_in_flight || !recent(in.flow.stamp_s, t, params_.flow_timeout_s) ||
-      !in.estimate.attitude_valid) {
+  const bool own_command_in_flight =
+      out->source == CommandSource::kMission && !out->estimate_stale && inFlight() &&
+      phase_ != Phase::kTakeoff && !control::isHoverCommand(out->command);
+  if (!velocityHoldOn() || !own_command_in_flight ||
+      !recent(in.flow.stamp_s, t, params_.flow_timeout_s) || !in.estimate.attitude_valid) {
     holding_velocity_ = false;
     return;
   }
@@ -542,8 +584,9 @@ void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* ou
   }
   const double dt_s = std::clamp(t - last_hold_s_, 0.0, params_.flow_timeout_s);
   last_hold_s_ = t;
-  const control::AttitudeSetpoint lean = velocity_hold_.update(
-      dt_s, Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps), in.estimate.yaw_rad);
+  const control::AttitudeSetpoint lean =
+      velocity_hold_.update(dt_s, Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps),
+                            in.estimate.yaw_rad, hold_target_local_mps_);
   out->command.roll_rad = lean.roll_rad;
   out->command.pitch_rad = lean.pitch_rad;
 }
@@ -555,6 +598,11 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
   if (fresh(in.h, t))
     last_h_seen_s_ = std::max(last_h_seen_s_, in.h.stamp_s);
   const bool estimate_fresh = recent(in.estimate.stamp_s, t, params_.stale_timeout_s);
+  if (estimate_fresh && in.estimate.attitude_valid &&
+      recent(in.flow.stamp_s, t, params_.flow_timeout_s)) {
+    odometry_.update(in.flow.stamp_s, Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps),
+                     in.estimate.yaw_rad, params_.flow_timeout_s);
+  }
 
   transition(in, estimate_fresh);
 
