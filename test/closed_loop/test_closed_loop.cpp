@@ -6,6 +6,8 @@
 //                    ~hover_s of simulated time the estimation errors of x_l, y_l, z_l, roll,
 //                    pitch and yaw are printed beside the paper's Table 1 or 2 (~table) and each
 //                    standard deviation and maximum must be at least as good as the paper's.
+//          "abort" - the mission ends aborted (never landed), and a simulated second later the
+//                    drone still flies, its height in N at least ~min_safe_altitude_m (a safe end).
 //   ~deadline_wall_s: wall-clock limit of the wait.
 //   ~expect_transitions (optional, list of strings): transitions the mission must have gone
 //                    through, in this order (others may come between): "phase" or "phase:reason",
@@ -218,7 +220,20 @@ TEST_F(ClosedLoop, Mission) {
     EXPECT_TRUE(containsInOrder(transitions_, expected, &why))
         << why << "; the mission went " << describe(transitions_);
   };
-  if (mode_ == "land") {
+  if (mode_ == "abort") {
+    const double min_safe_altitude_m = pnh.param("min_safe_altitude_m", 1.0);
+    ASSERT_TRUE(waitFor([&] {
+      return phase_ == deck_landing::MissionStatus::PHASE_LANDED ||
+             phase_ == deck_landing::MissionStatus::PHASE_ABORTED;
+    })) << "the mission neither landed nor aborted in time";
+    ASSERT_EQ(phase_, deck_landing::MissionStatus::PHASE_ABORTED) << "the mission landed";
+    const ros::Time aborted = ros::Time::now();
+    ASSERT_TRUE(waitFor([&] { return (ros::Time::now() - aborted).toSec() > 1.0; }));
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::printf("closed loop: aborted, at %.2f m in N a second later\n", truth_.drone_n.z());
+    EXPECT_GE(truth_.drone_n.z(), min_safe_altitude_m) << "no safe end";
+    checkTransitions();
+  } else if (mode_ == "land") {
     const double max_error_m = pnh.param("max_landing_error_m", 0.10);
     ASSERT_TRUE(waitFor([&] {
       return phase_ == deck_landing::MissionStatus::PHASE_LANDED ||
