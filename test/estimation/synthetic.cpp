@@ -62,8 +62,9 @@ bool Sensors::h(const Truth& truth, de::HDetectionSample* out) {
   const Eigen::Vector3d h_centre(0.0, 0.0, -truth.heave_m);
   const Eigen::Vector3d axis(std::cos(pad_set_angle_rad_), std::sin(pad_set_angle_rad_), 0.0);
   Eigen::Vector2d uv, uv_probe;
-  if (!bottom.project(c.transpose() * (h_centre - truth.drone_m), &uv) ||
-      !bottom.project(c.transpose() * (h_centre + 0.05 * axis - truth.drone_m), &uv_probe) ||
+  const Eigen::Matrix3d local_to_camera = bottom_mount.transpose() * c.transpose();
+  if (!bottom.project(local_to_camera * (h_centre - truth.drone_m), &uv) ||
+      !bottom.project(local_to_camera * (h_centre + 0.05 * axis - truth.drone_m), &uv_probe) ||
       (require_in_image && !bottom.contains(uv))) {
     return false;
   }

@@ -68,6 +68,8 @@ class Sensors {
 
   deck_landing::geometry::BottomCameraModel bottom;
   deck_landing::geometry::FrontCameraModel front;
+  /// The bottom camera's mounting: its axes in B (identity: as the estimator assumes, Eq. 7).
+  Eigen::Matrix3d bottom_mount = Eigen::Matrix3d::Identity();
 
  private:
   Noise noise_;

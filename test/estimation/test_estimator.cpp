@@ -255,9 +255,10 @@ struct NeesStatistic {
 };
 
 struct NeesStudy {
-  NeesStatistic kf2;       ///< (x_l, y_l, yaw), 3 dof
-  NeesStatistic height;    ///< KF1's z_l, 1 dof
-  NeesStatistic attitude;  ///< KF1's (roll, pitch), 2 dof
+  NeesStatistic kf2;              ///< (x_l, y_l, yaw), 3 dof
+  NeesStatistic height;           ///< KF1's z_l, 1 dof
+  NeesStatistic attitude;         ///< KF1's (roll, pitch), 2 dof
+  double horizontal_rms_m = 0.0;  ///< of the (x_l, y_l) error over runs and steps [m]
 };
 
 constexpr double kNeesHoverOffsetM = 0.15;  // hover point from the H centre; within the 0.3 m deck
@@ -274,7 +275,10 @@ de::EstimatorParams neesParams() {
   return params;
 }
 
-NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
+/// `miscalibrate` changes each run's sensors (their camera) after they are made: the world's
+/// camera then differs from the one the filter is told of.
+NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed,
+                    const std::function<void(synthetic::Sensors*)>& miscalibrate = {}) {
   constexpr int kRuns = 50;
   constexpr double kDuration = 24.0, kStart = 4.0;
   constexpr double kAccelSigma = 0.05;  // white acceleration of the drone [m/s^2/sqrt(Hz)]
@@ -290,6 +294,8 @@ NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
   const int samples = static_cast<int>((kDuration - kStart) / 0.02) + 2;
   std::vector<double> nees_kf2(samples, 0.0), nees_z(samples, 0.0), nees_att(samples, 0.0);
   std::vector<int> counts(samples, 0);
+  double horizontal_sq_sum = 0.0;
+  long horizontal_count = 0;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -298,6 +304,8 @@ NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
     noise.accel_bias_up_mps2 = nominal.kf1.accel_bias_sigma_mps2 * gauss(rng);
     synthetic::Sensors sensors(seed * 1000 + run_index, noise);
     sensors.require_in_image = false;  // the geometry holds outside the image too
+    if (miscalibrate)
+      miscalibrate(&sensors);
     de::Estimator estimator(params);
     const double bearing = 2.0 * M_PI * unit(rng);
     const Eigen::Vector2d hover_point =
@@ -356,6 +364,8 @@ NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
       exy << err(0), err(1), err(5);
       nees_kf2[index] += exy.dot(positionYawCovariance(e).ldlt().solve(exy));
       nees_z[index] += err(2) * err(2) / e.covariance(2, 2);
+      horizontal_sq_sum += err(0) * err(0) + err(1) * err(1);
+      ++horizontal_count;
       const Eigen::Vector2d e_att = err.segment<2>(3);
       nees_att[index] += e_att.dot(e.covariance.block<2, 2>(3, 3).ldlt().solve(e_att));
       ++counts[index];
@@ -386,6 +396,8 @@ NeesStudy neesStudy(const de::EstimatorParams& params, unsigned seed) {
   study.kf2 = statistic(nees_kf2, 3);
   study.height = statistic(nees_z, 1);
   study.attitude = statistic(nees_att, 2);
+  study.horizontal_rms_m =
+      horizontal_count > 0 ? std::sqrt(horizontal_sq_sum / horizontal_count) : 0.0;
   return study;
 }
 
@@ -397,6 +409,7 @@ void printNees(const char* label, const NeesStudy& study) {
   line("kf2 (x_l, y_l, yaw)", study.kf2);
   line("kf1 z_l", study.height);
   line("kf1 (roll, pitch)", study.attitude);
+  std::printf("%s horizontal error rms %.1f mm\n", label, 1000.0 * study.horizontal_rms_m);
 }
 
 TEST(Estimator, NeesWithinChiSquareBoundsAtEveryStepOnModelTrajectories) {
@@ -451,6 +464,45 @@ TEST(Estimator, NeesCheckFailsForOverOrUnderConfidentFilters) {
     EXPECT_FALSE(study.height.consistent()) << c.name << " kf1_height passed the consistency check";
     EXPECT_FALSE(study.attitude.consistent())
         << c.name << " kf1_attitude passed the consistency check";
+  }
+}
+
+// Calibration tolerance (issue #15): the world's bottom camera 5% off in focal length, or turned
+// 2 degrees on its mount, while the filter is told the nominal camera. The filter neither models
+// nor estimates these errors: KF2 is then not consistent (measured: mean NEES 10.5 at 5% focal,
+// 217 at 2 degrees, against [2.36, 3.72]; docs/estimator.md), because each is a bias, not noise.
+// What must hold: KF1 does not use the camera and stays consistent, and KF2's horizontal error
+// is the miscalibration's own geometric effect, not amplified by the filter: 5% of the 0.15 m
+// offset, or 2 degrees at the 1.2 m height (which shrinks to under 1 cm at the commit height).
+TEST(Estimator, AMiscalibratedBottomCameraBiasesKf2ByItsGeometryOnly) {
+  struct Case {
+    const char* name;
+    double geometric_bias_m;
+    std::function<void(synthetic::Sensors*)> miscalibrate;
+  };
+  const double k_over_f = deck_landing::geometry::BottomCameraModel().k_over_f;
+  const double tilt_bias_m = 1.2 * std::tan(2.0 * kDeg);
+  const std::vector<Case> cases = {
+      {"focal +5%:", 0.05 * kNeesHoverOffsetM,
+       [=](synthetic::Sensors* s) { s->bottom.k_over_f = k_over_f / 1.05; }},
+      {"focal -5%:", 0.05 * kNeesHoverOffsetM,
+       [=](synthetic::Sensors* s) { s->bottom.k_over_f = k_over_f / 0.95; }},
+      {"mount 2 deg about x_B:", tilt_bias_m,
+       [](synthetic::Sensors* s) {
+         s->bottom_mount = Eigen::AngleAxisd(2.0 * kDeg, Eigen::Vector3d::UnitX()).matrix();
+       }},
+      {"mount 2 deg about y_B:", tilt_bias_m, [](synthetic::Sensors* s) {
+         s->bottom_mount = Eigen::AngleAxisd(2.0 * kDeg, Eigen::Vector3d::UnitY()).matrix();
+       }}};
+  const double matched_rms_m = neesStudy(neesParams(), 42).horizontal_rms_m;
+  for (const Case& c : cases) {
+    const NeesStudy study = neesStudy(neesParams(), 42, c.miscalibrate);
+    printNees(c.name, study);
+    EXPECT_TRUE(study.height.consistent()) << c.name;
+    EXPECT_TRUE(study.attitude.consistent()) << c.name;
+    EXPECT_LT(study.horizontal_rms_m, 1.15 * std::hypot(c.geometric_bias_m, matched_rms_m))
+        << c.name << " the filter amplifies the miscalibration";
+    EXPECT_GT(study.horizontal_rms_m, matched_rms_m) << c.name << " no miscalibration applied";
   }
 }
 
