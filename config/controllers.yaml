@@ -27,7 +27,7 @@ approach:  # deck_landing/PidApproachController (paper Sec. 4.4.2)
   altitude_derivative_filter_s: 0.1  # [s]
   align_threshold_rad: 0.0872664626  # pitch forward only while |psi| < this [rad] (5 degrees)
   align_hysteresis_rad: 0.0174532925 # start again below threshold - this [rad] (1 degree)
-  align_lateral_m: 0.05            # aligned too while the platform ahead is < this across the track [m]
+  align_lateral_m: 0.15            # aligned too while the platform ahead is < this across the track [m]
   min_forward_pitch_rad: 0.02      # at least this forward pitch while aligned, to pass over [rad]
   descend_u_px: 400.0              # descend while the LED centroid's column u > this [px] (Fig. 24)
   descent_rate_mps: 0.3            # ramp of the altitude set-point while descending [m/s]

@@ -12,7 +12,9 @@
 //   same few centimetres across the track are 26 degrees at 6 cm ahead, and a drone that stopped
 //   there to turn would never pass over (it hovered at l = 6 cm until the trial's end). So the
 //   drone also counts as aligned while the platform lies less than align_lateral_m across its
-//   track (|l tan psi|, the platform ahead).
+//   track (|l tan psi|, the platform ahead). 15 cm, a quarter of the plate: behind a deck under
+//   way the drone follows closely, where the LEDs' heading is noisy and 5 cm across the track
+//   held it turning (and falling behind) most of the time.
 // - Altitude: a PID tracks an altitude set-point that starts at the altitude of the first step
 //   and ramps down at descent_rate_mps while the LED centroid's column u is beyond descend_u_px
 //   (the platform nears the image border that it leaves through as it passes below), never below
@@ -41,8 +43,8 @@ struct ApproachParams {
       0.0872664626;  ///< pitch forward only while |psi| below [rad] (5 deg)
   double align_hysteresis_rad = 0.0174532925;  ///< re-align below threshold - this [rad] (1 deg)
   /// Aligned too while the platform, ahead, is less than this across the track (|l tan psi|) [m],
-  /// >= 0 (0: the angle alone decides).
-  double align_lateral_m = 0.05;
+  /// >= 0 (0: the angle alone decides). The plate is 0.6 m wide.
+  double align_lateral_m = 0.15;
   double min_forward_pitch_rad = 0.02;  ///< |pitch| at least this while aligned [rad], below
                                         ///< distance_output_limit
   double descend_u_px = 400.0;  ///< descend while the LED centroid's u is above this [px] (Fig. 24)
