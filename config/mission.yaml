@@ -74,3 +74,11 @@ velocity_hold_wind_time_constant_s: 0.7  # low-pass of the lean the holds fly: t
 velocity_hold_wind_learning_max_speed_mps: 0.3  # a hold that begins faster [m/s] learns nothing
                                                 # of the wind (it brakes a flight)
 flow_timeout_s: 0.3                # a flow velocity older than this does not count [s]
+# The deck's velocity over the ground, learnt in the approach from the flow and the LEDs' relative
+# velocity (mission/deck_velocity.h): the approach and landing controllers fly on top of the lean
+# that keeps pace with it; deck_velocity_feedforward_drag_per_s 0 turns that off.
+deck_velocity_feedforward_drag_per_s: 0.58  # drag per unit mass [1/s] (tum_ardrone's AR.Drone)
+deck_velocity_time_constant_s: 2.0          # low-pass after the first samples' mean [s]
+deck_velocity_learn_beyond_m: 1.0           # learns while the platform is farther ahead [m]
+deck_velocity_min_learning_s: 1.0           # counts once learnt this long [s]
+deck_velocity_max_speed_mps: 5.0            # a faster sample is a glitch [m/s]

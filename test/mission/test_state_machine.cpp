@@ -34,7 +34,10 @@ class Script {
   bool altitude_valid = true;  ///< false: the sonar has no reading (the estimate says so)
   bool approach_valid = false;
   bool position_valid = false;
-  double yaw_rad = 0.0;    ///< the estimated heading [rad]
+  bool approach_stage = false;                               ///< the estimate's stage is the LEDs'
+  double approach_distance_m = 0.0;                          ///< l [m]
+  double relative_north_mps = 0.0, relative_east_mps = 0.0;  ///< (vx_l, vy_l) [m/s]
+  double yaw_rad = 0.0;                                      ///< the estimated heading [rad]
   bool flow_live = false;  ///< the firmware's flow velocity arrives, stamped now
   double flow_forward_mps = 0.0, flow_right_mps = 0.0;
   double offset_m = 0.0;
@@ -57,6 +60,10 @@ class Script {
       input_.estimate.horizontal_offset_m = offset_m;
       input_.estimate.attitude_valid = true;
       input_.estimate.yaw_rad = yaw_rad;
+      input_.estimate.approach_stage = approach_stage;
+      input_.estimate.approach_distance_m = approach_distance_m;
+      input_.estimate.relative_velocity_north_mps = relative_north_mps;
+      input_.estimate.relative_velocity_east_mps = relative_east_mps;
     }
     input_.time_s = t;
     if (flow_live)
@@ -225,6 +232,37 @@ TEST(MissionStateMachine, TheMissionsOwnCommandsHoldTheDroneStillOnTheFlowVeloci
   off.runFor(1.0);
   EXPECT_EQ(off.last.command.roll_rad, 0.0);
   EXPECT_EQ(off.machine.windFeedforward().roll_rad, 0.0);
+}
+
+TEST(MissionStateMachine, TheApproachLearnsTheDecksVelocityAndTheControllersFlyAlongWithIt) {
+  dm::MissionParams p;
+  Script s(p);
+  s.flow_live = true;
+  s.toApproach();
+  EXPECT_EQ(s.machine.deckFeedforward().pitch_rad, 0.0);  // nothing learnt yet
+  // Facing east, flying at 0.3 m/s; the platform 2.5 m ahead pulls away at 0.5 m/s: the deck
+  // steams east at 0.8 m/s.
+  s.yaw_rad = M_PI_2;
+  s.approach_stage = true;
+  s.approach_distance_m = 2.5;
+  s.flow_forward_mps = 0.3;
+  s.relative_east_mps = 0.5;
+  s.runFor(p.deck_velocity.min_learning_s + 0.2);
+  EXPECT_NEAR(s.machine.deckVelocity().velocityInLocal().y(), 0.8, 1e-6);
+  const double lean = std::atan(p.deck_velocity.feedforward_drag_per_s * 0.8 / 9.81);
+  EXPECT_NEAR(s.machine.deckFeedforward().pitch_rad, -lean, 1e-3);  // nose down: forward
+  EXPECT_NEAR(s.machine.deckFeedforward().roll_rad, 0.0, 1e-3);
+  // Near the platform the drone may fly over the deck, whose flow is relative to it: kept.
+  s.approach_distance_m = 0.5;
+  s.flow_forward_mps = 0.0;
+  s.relative_east_mps = 0.0;
+  s.runFor(2.0);
+  EXPECT_NEAR(s.machine.deckVelocity().velocityInLocal().y(), 0.8, 1e-6);
+  // Searching, the mission's own command flies: no feedforward.
+  s.leds_visible = s.approach_valid = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 1.0));
+  EXPECT_EQ(s.machine.deckFeedforward().pitch_rad, 0.0);
+  EXPECT_EQ(s.machine.deckFeedforward().roll_rad, 0.0);
 }
 
 // A drone under the mission's own commands: the lean accelerates it (small angles, linear drag),

@@ -50,6 +50,7 @@
 #include "deck_landing/control/pid.h"
 #include "deck_landing/control/velocity_hold.h"
 #include "deck_landing/mission/area_search.h"
+#include "deck_landing/mission/deck_velocity.h"
 
 namespace deck_landing {
 namespace mission {
@@ -150,6 +151,9 @@ struct MissionParams {
   /// fly level, as the paper's do (both gains 0: the hold off).
   control::VelocityHoldParams velocity_hold;
   double flow_timeout_s = 0.3;  ///< a flow velocity older than this does not count [s]
+  /// The deck's velocity over the ground, learnt in the approach (deck_velocity.h): the approach
+  /// and landing controllers' commands fly on top of the lean that keeps pace with it.
+  DeckVelocityParams deck_velocity;
   control::PidGains altitude_hold{1.0, 0.0, 0.1, 0.7, 0.0, 0.1};  ///< the mission's own altitude
                                                                   ///< hold: error [m] -> [m/s]
 
@@ -171,7 +175,14 @@ struct EstimateSample {
   bool position_valid = false;       ///< x_l, y_l are estimated
   double horizontal_offset_m = 0.0;  ///< hypot(x_l, y_l): the H's horizontal distance [m]
   bool attitude_valid = false;       ///< roll and pitch are estimated (yaw always propagates)
-  double roll_rad = 0.0;             ///< B relative to L (Eq. 6) [rad]
+  /// The approach stage (the LEDs in view, not yet the H): the platform's relative velocity
+  /// below is the LEDs', and approach_distance_m its distance ahead.
+  bool approach_stage = false;
+  double approach_distance_m = 0.0;  ///< l [m]
+  /// d/dt of the H's position relative to the drone, in L (vx_l, vy_l) [m/s].
+  double relative_velocity_north_mps = 0.0;
+  double relative_velocity_east_mps = 0.0;
+  double roll_rad = 0.0;  ///< B relative to L (Eq. 6) [rad]
   double pitch_rad = 0.0;
   double yaw_rad = 0.0;  ///< heading of x_B from north, clockwise [rad]
 };
@@ -232,6 +243,12 @@ class MissionStateMachine {
   /// controllers' commands fly on top of it, so that the wind does not carry the drone off while
   /// they track the platform.
   control::AttitudeSetpoint windFeedforward() const;
+  /// The lean that keeps pace with the deck (DeckVelocityEstimate::feedforwardLeanInLocal) as roll
+  /// and pitch at the latest estimate's heading, in the phases the controllers fly (approach,
+  /// hover, land before the commit); zero otherwise and before the deck's velocity is known.
+  control::AttitudeSetpoint deckFeedforward() const;
+  /// The deck's velocity as learnt so far.
+  const DeckVelocityEstimate& deckVelocity() const { return deck_velocity_; }
 
   /// Starts a mission from idle; false (and `why`) in any other phase.
   bool requestStart(double time_s, std::string* why = nullptr);
@@ -296,6 +313,8 @@ class MissionStateMachine {
   /// The area's pattern can be flown: the hold on, the flow and the heading fresh.
   bool canFlyPattern(const MissionInput& in, bool estimate_fresh) const;
   bool velocityHoldOn() const;
+  /// Learns the deck's velocity from a new estimate of the approach stage and the latest flow.
+  void learnDeckVelocity(const MissionInput& in, bool estimate_fresh);
 
   MissionParams params_;
   /// Seconds spent searching in this mission before the current search, over all searches [s].
@@ -307,6 +326,8 @@ class MissionStateMachine {
   control::VelocityHold velocity_hold_;
   FlowOdometry odometry_;  // the drone's position over the ground, for the area's pattern
   AreaSearch area_search_;
+  DeckVelocityEstimate deck_velocity_;
+  double deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();  // last learnt from
   /// The velocity over the ground the hold flies toward (the area's pattern) [m/s].
   Eigen::Vector2d hold_target_local_mps_ = Eigen::Vector2d::Zero();
   bool area_exhausted_ = false;  // the pattern came home without the LEDs

@@ -296,6 +296,10 @@ mission::MissionInput Mission::makeInput(const ros::Time& now) const {
     in.estimate.position_valid = estimate_.position_valid;
     in.estimate.horizontal_offset_m = std::hypot(estimate_.x_l, estimate_.y_l);
     in.estimate.attitude_valid = estimate_.attitude_valid;
+    in.estimate.approach_stage = estimate_.stage == StateEstimate::STAGE_APPROACH;
+    in.estimate.approach_distance_m = estimate_.approach_distance;
+    in.estimate.relative_velocity_north_mps = estimate_.vx_l;
+    in.estimate.relative_velocity_east_mps = estimate_.vy_l;
     in.estimate.roll_rad = estimate_.roll;
     in.estimate.pitch_rad = estimate_.pitch;
     in.estimate.yaw_rad = estimate_.yaw;
@@ -354,11 +358,13 @@ AttitudeCommand Mission::controllerCommand(const mission::MissionOutput& out, co
   target.led_u_px = led_u_px_;
   AttitudeCommand cmd = controller.update(cmd_stamp, dt, estimate_, target);
   // The platform's limits bound whatever the plugin asks for.
-  // On top of the lean the last velocity hold settled on against the wind (state_machine.h).
+  // On top of the lean the last velocity hold settled on against the wind and of the lean that
+  // keeps pace with the deck (state_machine.h).
   control::AttitudeSetpoint asked = fromMessage(cmd);
   const control::AttitudeSetpoint wind = machine_.windFeedforward();
-  asked.roll_rad += wind.roll_rad;
-  asked.pitch_rad += wind.pitch_rad;
+  const control::AttitudeSetpoint deck = machine_.deckFeedforward();
+  asked.roll_rad += wind.roll_rad + deck.roll_rad;
+  asked.pitch_rad += wind.pitch_rad + deck.pitch_rad;
   const control::AttitudeSetpoint bounded = control::saturate(asked, machine_.params().limits);
   if (bounded.roll_rad != asked.roll_rad || bounded.pitch_rad != asked.pitch_rad ||
       bounded.yaw_rate_radps != asked.yaw_rate_radps ||

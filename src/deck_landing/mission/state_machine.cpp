@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 #include "deck_landing/params/validation.h"
 
 namespace deck_landing {
@@ -135,6 +137,8 @@ bool MissionParams::isValid(std::string* why) const {
     return fail(why, "velocity_hold_" + field);
   if (!area_search.isValid(&field))
     return fail(why, "area_search_" + field);
+  if (!deck_velocity.isValid(&field))
+    return fail(why, "deck_velocity_" + field);
   if (!std::isfinite(flow_timeout_s) || flow_timeout_s <= 0.0)
     return fail(why, "flow_timeout_s must be a finite number > 0");
 
@@ -176,12 +180,14 @@ void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
   control::visitFields(p.velocity_hold, "velocity_hold", visit);
   visitFields(p.area_search, "area_search", visit);
   visit("flow_timeout_s", p.flow_timeout_s);
+  visitFields(p.deck_velocity, "deck_velocity", visit);
 }
 
 MissionStateMachine::MissionStateMachine(const MissionParams& params)
     : params_(params),
       velocity_hold_(params.velocity_hold),
-      area_search_(params.area_search, params.search_yaw_rate_radps) {
+      area_search_(params.area_search, params.search_yaw_rate_radps),
+      deck_velocity_(params.deck_velocity) {
   std::string why;
   if (!params.isValid(&why))
     throw std::invalid_argument("mission: " + why);
@@ -241,6 +247,8 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
   searched_s_ = 0.0;
   velocity_hold_.reset();  // a new flight: what the last one learnt of the wind is gone
   odometry_.reset();
+  deck_velocity_.reset();  // a new flight: the deck may have changed its speed
+  deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();
   held_velocity_ = holding_velocity_ = false;
   enter(Phase::kTakeoff, "start_requested", time_s);
   return true;
@@ -562,6 +570,36 @@ control::AttitudeSetpoint MissionStateMachine::windFeedforward() const {
   return control::leanInLocalToSetpoint(velocity_hold_.windLeanInLocal(), last_yaw_rad_);
 }
 
+control::AttitudeSetpoint MissionStateMachine::deckFeedforward() const {
+  const bool controllers_fly = phase_ == Phase::kApproach || phase_ == Phase::kHover ||
+                               (phase_ == Phase::kLand && !committed_);
+  if (!controllers_fly)
+    return control::AttitudeSetpoint();
+  return control::leanInLocalToSetpoint(deck_velocity_.feedforwardLeanInLocal(), last_yaw_rad_);
+}
+
+void MissionStateMachine::learnDeckVelocity(const MissionInput& in, bool estimate_fresh) {
+  const EstimateSample& e = in.estimate;
+  // One sample per estimate, of the approach stage only (the flow is then over the ground), with
+  // a flow of its time.
+  if (!estimate_fresh || !e.approach_stage || !e.attitude_valid ||
+      !(e.stamp_s > deck_velocity_stamp_s_) ||
+      !recent(in.flow.stamp_s, in.time_s, params_.flow_timeout_s)) {
+    return;
+  }
+  DeckVelocitySample sample;
+  sample.dt_s = std::isfinite(deck_velocity_stamp_s_)
+                    ? std::min(e.stamp_s - deck_velocity_stamp_s_, params_.flow_timeout_s)
+                    : 0.0;
+  sample.drone_velocity_local_mps =
+      Eigen::Rotation2Dd(e.yaw_rad) * Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps);
+  sample.relative_velocity_local_mps =
+      Eigen::Vector2d(e.relative_velocity_north_mps, e.relative_velocity_east_mps);
+  sample.platform_distance_m = e.approach_distance_m;
+  if (deck_velocity_.learn(sample))
+    deck_velocity_stamp_s_ = e.stamp_s;
+}
+
 void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* out) {
   const double t = in.time_s;
   if (recent(in.estimate.stamp_s, t, params_.stale_timeout_s) && in.estimate.attitude_valid) {
@@ -603,6 +641,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
     odometry_.update(in.flow.stamp_s, Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps),
                      in.estimate.yaw_rad, params_.flow_timeout_s);
   }
+  learnDeckVelocity(in, estimate_fresh);
 
   transition(in, estimate_fresh);
 
