@@ -10,7 +10,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests test_closed_loop_node)
   foreach(trial approach_landing_moving landing_stationary hover_stationary hover_moving
       split_landing approach_leds_hidden landing_h_hidden landing_breeze approach_far
-      search_area_exhausted)
+      search_area_exhausted deck_underway)
     add_rostest(${CMAKE_CURRENT_SOURCE_DIR}/${trial}.test DEPENDENCIES test_closed_loop_node)
   endforeach()
 endif()

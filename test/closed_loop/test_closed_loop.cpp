@@ -6,6 +6,8 @@
 //                    ~hover_s of simulated time the estimation errors of x_l, y_l, z_l, roll,
 //                    pitch and yaw are printed beside the paper's Table 1 or 2 (~table) and each
 //                    standard deviation and maximum must be at least as good as the paper's.
+//          "reach" - the mission goes through ~expect_transitions (in order) before the deadline:
+//                    for a capability judged by where the mission gets to, not how it ends.
 //          "abort" - the mission ends aborted (never landed), and a simulated second later the
 //                    drone still flies, its height in N at least ~min_safe_altitude_m (a safe end).
 //   ~deadline_wall_s: wall-clock limit of the wait.
@@ -220,7 +222,14 @@ TEST_F(ClosedLoop, Mission) {
     EXPECT_TRUE(containsInOrder(transitions_, expected, &why))
         << why << "; the mission went " << describe(transitions_);
   };
-  if (mode_ == "abort") {
+  if (mode_ == "reach") {
+    ASSERT_FALSE(expected.empty()) << "mode reach needs ~expect_transitions";
+    std::string why;
+    const bool reached = waitFor([&] { return containsInOrder(transitions_, expected, &why); });
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::printf("closed loop: the mission went %s\n", describe(transitions_).c_str());
+    EXPECT_TRUE(reached) << why << "; the mission went " << describe(transitions_);
+  } else if (mode_ == "abort") {
     const double min_safe_altitude_m = pnh.param("min_safe_altitude_m", 1.0);
     ASSERT_TRUE(waitFor([&] {
       return phase_ == deck_landing::MissionStatus::PHASE_LANDED ||
