@@ -70,7 +70,7 @@ void readField(const dp::Field& field, const YAML::Node& n, const std::string& k
       *field.real = finiteNumber(n, key);
       break;
     case FieldType::kInteger:
-      *field.integer = scalar<int>(n, key, "an integer");
+      field.setInteger(scalar<int>(n, key, "an integer"));
       break;
     case FieldType::kUnsigned:
       // yaml-cpp would wrap "-1" around to a huge unsigned number: the text must not be negative.
@@ -333,7 +333,7 @@ void emitField(YAML::Emitter* out, const dp::Field& field, const std::string& ke
       *out << *field.real;
       break;
     case FieldType::kInteger:
-      *out << *field.integer;
+      *out << field.integerValue();
       break;
     case FieldType::kUnsigned:
       *out << *field.unsigned_integer;

@@ -44,7 +44,7 @@ inline void expectEqual(const params::Field& field, const YAML::Node& value) {
       EXPECT_EQ(value.as<double>(), *field.real) << field.name;
       break;
     case Type::kInteger:
-      EXPECT_EQ(value.as<int>(), *field.integer) << field.name;
+      EXPECT_EQ(value.as<int>(), field.integerValue()) << field.name;
       break;
     case Type::kUnsigned:
       EXPECT_EQ(value.as<std::uint64_t>(), *field.unsigned_integer) << field.name;

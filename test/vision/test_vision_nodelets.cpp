@@ -3,7 +3,8 @@
 // empty, odd sizes, 4K, short data) give a detection that is not found and a counted warning;
 // the H detector takes the frame size from camera_info and follows a change; dynamic_reconfigure
 // retunes a threshold live; an unreadable reference image fails the load, and so does a
-// misspelt parameter, naming it.
+// misspelt parameter, naming it: any key of config/h_sign_detector.yaml or config/led_detector.yaml
+// misspelt stops the wrapper's start-up (in this process) naming it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -25,6 +26,8 @@
 
 #include "deck_landing/HSignDetection.h"
 #include "deck_landing/LedDetection.h"
+#include "deck_landing/vision/h_sign_detector_ros.h"
+#include "deck_landing/vision/led_detector_ros.h"
 #include "pad_renderer.h"
 #include "scenes.h"
 
@@ -400,9 +403,87 @@ TEST(VisionNodeletLoad, MisspeltParameterFailsTheLoadNamingIt) {
                       [] {
                         return logged(rosgraph_msgs::Log::FATAL,
                                       "h_sign_detector: parameter ~threshhold_mode is not a "
-                                      "parameter of this detector");
+                                      "parameter of the h_sign_detector (misspelt?)");
                       },
                       5.0));
+}
+
+// The parameters of `shipped_ns` (a detector's of vision_nodelets.test: its config file, and its
+// reference image and reject_frozen_frames from the launch file) into `ns`, then each key in turn
+// misspelt (its last letter doubled, the right key removed), as in an edited file: the wrapper's
+// start-up fails naming the misspelt key; the parameters as shipped start it. Returns the keys
+// checked.
+template <typename Wrapper>
+int expectEachMisspeltKeyStopsStartUp(const std::string& shipped_ns, const std::string& ns,
+                                      const std::string& name) {
+  ros::NodeHandle nh("/misspelt_in_process");  // its topics apart from the other tests'
+  XmlRpc::XmlRpcValue shipped;
+  EXPECT_TRUE(ros::param::get(shipped_ns, shipped));
+  EXPECT_EQ(shipped.getType(), XmlRpc::XmlRpcValue::TypeStruct);
+  if (shipped.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    return 0;
+  int checked = 0;
+  for (const auto& entry : shipped) {
+    const std::string& key = entry.first;
+    const std::string misspelt = key + key.back();
+    ros::param::set(ns, shipped);
+    ros::param::del(ns + "/" + key);
+    ros::param::set(ns + "/" + misspelt, entry.second);
+    try {
+      Wrapper wrapper(nh, ros::NodeHandle(ns));
+      ADD_FAILURE() << "no exception for " << misspelt;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what())
+                    .find(name + ": parameter ~" + misspelt + " is not a parameter of the " + name),
+                std::string::npos)
+          << error.what();
+    }
+    ros::param::del(ns);
+    ++checked;
+  }
+  ros::param::set(ns, shipped);
+  EXPECT_NO_THROW(Wrapper(nh, ros::NodeHandle(ns)));
+  ros::param::del(ns);
+  return checked;
+}
+
+TEST(VisionWrapperStartUp, EachMisspeltKeyOfTheConfigFilesStopsStartUpNamingIt) {
+  namespace dv = deck_landing::vision;
+  // 25 keys in the file, and the launch file's reference_image.
+  EXPECT_EQ(expectEachMisspeltKeyStopsStartUp<dv::HSignDetectorRos>(
+                "/h_sign_detector", "/misspelt_h_in_process", "h_sign_detector"),
+            26);
+  EXPECT_EQ(expectEachMisspeltKeyStopsStartUp<dv::LedDetectorRos>(
+                "/led_detector", "/misspelt_led_in_process", "led_detector"),
+            18);
+}
+
+// A value of another type or out of its bounds stops start-up too, naming the parameter.
+TEST(VisionWrapperStartUp, ABadValueStopsStartUpNamingIt) {
+  namespace dv = deck_landing::vision;
+  ros::NodeHandle nh("/bad_value_in_process");
+  const std::string ns = "/bad_led_in_process";
+  struct Case {
+    std::string key;
+    XmlRpc::XmlRpcValue value;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"red_min", XmlRpc::XmlRpcValue(150.5), "led_detector: parameter ~red_min must be an integer"},
+      {"max_blobs", XmlRpc::XmlRpcValue(3),
+       "led_detector: parameter ~max_blobs must be within [4, 12]"},
+      {"max_range_m", XmlRpc::XmlRpcValue(0.2),
+       "led_detector: parameter ~max_range_m must be above min_range_m"}};
+  for (Case c : cases) {
+    ros::param::set(ns + "/" + c.key, c.value);
+    try {
+      dv::LedDetectorRos wrapper(nh, ros::NodeHandle(ns));
+      ADD_FAILURE() << "no exception for " << c.key;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_EQ(std::string(error.what()), c.message);
+    }
+    ros::param::del(ns);
+  }
 }
 
 int main(int argc, char** argv) {

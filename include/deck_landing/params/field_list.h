@@ -6,8 +6,8 @@
 // Names nest with '.' ("kf1.sonar_sigma_m"): the ROS parameter is the name with '/' for '.'
 // (~kf1/sonar_sigma_m), the YAML key the nested map kf1: {sonar_sigma_m: ...}.
 //
-// ParamVisitor is the typed visitor the detectors' visitFields() take (vision/param_visitor.h
-// names it too); visitFields(list, visitor) walks a list with it, so a list serves every visitor.
+// ParamVisitor is a typed visitor; visitFields(list, visitor) walks a list with it, so a list
+// serves every visitor (the ROS loading of ros/field_loading_ros.h is one).
 //
 // ROS-free: std only.
 #pragma once
@@ -18,14 +18,15 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace deck_landing {
 namespace params {
 
-/// Receives each field once, by its type. An enumeration is visited as its int (the detectors) or,
-/// in a field list, by its name as text.
+/// Receives each field once, by its type. An enumeration is visited as its int (enumeration())
+/// or by its name as text (choice()).
 struct ParamVisitor {
   std::function<void(const std::string& name, int& value)> integer;
   std::function<void(const std::string& name, double& value)> real;
@@ -93,7 +94,10 @@ struct Field {
   std::string name;  ///< nested with '.', e.g. "kf1.sonar_sigma_m"
   Type type = Type::kReal;
   double* real = nullptr;
-  int* integer = nullptr;
+  int* integer = nullptr;  ///< kInteger, unless an enumeration's (then the two below)
+  /// kInteger of an enumeration (enumeration()): its value as an int, and set from one.
+  std::function<int()> get_integer;
+  std::function<void(int)> set_integer;
   bool* boolean = nullptr;
   std::string* text = nullptr;  ///< kText: must not be empty
   std::uint64_t* unsigned_integer = nullptr;  ///< kUnsigned: any value (a seed)
@@ -104,13 +108,23 @@ struct Field {
   const char* doc = "";   ///< what it is, in a few words
   Bounds bounds;          ///< numbers: what isValid() accepts (more checks may follow the list's)
 
+  /// kInteger: the value, an enumeration's as its int.
+  int integerValue() const { return integer ? *integer : get_integer(); }
+  /// kInteger: sets the value, an enumeration's from its int.
+  void setInteger(int value) const {
+    if (integer)
+      *integer = value;
+    else
+      set_integer(value);
+  }
+
   /// "<name> must be <what>" when the value is not acceptable; empty when it is.
   std::string problem() const {
     switch (type) {
       case Type::kReal:
         return bounds.contains(*real) ? "" : name + " must be " + bounds.text();
       case Type::kInteger:
-        return bounds.contains(*integer) ? "" : name + " must be " + bounds.text();
+        return bounds.contains(integerValue()) ? "" : name + " must be " + bounds.text();
       case Type::kText:
         return text->empty() ? name + " must not be empty" : "";
       case Type::kChoice:
@@ -171,6 +185,23 @@ inline Field boolean(const std::string& name, bool& value, const char* doc) {
   f.name = name;
   f.type = Field::Type::kBoolean;
   f.boolean = &value;
+  f.doc = doc;
+  return f;
+}
+
+/// An enumeration `value` of type T (int underneath) that files and dynamic_reconfigure give as
+/// its number: an integer field within `bounds` (the numbers of its values; unit "-").
+template <typename T>
+Field enumeration(const std::string& name, T& value, Bounds bounds, const char* doc) {
+  static_assert(std::is_enum<T>::value, "enumeration() is for an enum; integer() for an int");
+  Field f;
+  f.name = name;
+  f.type = Field::Type::kInteger;
+  T* target = &value;
+  f.get_integer = [target] { return static_cast<int>(*target); };
+  f.set_integer = [target](int number) { *target = static_cast<T>(number); };
+  f.unit = "-";
+  f.bounds = bounds;
   f.doc = doc;
   return f;
 }
@@ -271,9 +302,12 @@ inline void visitFields(const FieldList& list, const ParamVisitor& visit) {
       case Field::Type::kReal:
         visit.real(field.name, *field.real);
         break;
-      case Field::Type::kInteger:
-        visit.integer(field.name, *field.integer);
+      case Field::Type::kInteger: {
+        int value = field.integerValue();
+        visit.integer(field.name, value);
+        field.setInteger(value);
         break;
+      }
       case Field::Type::kBoolean:
         visit.boolean(field.name, *field.boolean);
         break;

@@ -44,7 +44,7 @@ inline void failOnProblem(const std::string& who, const std::string& problem) {
 
 /// A visitor that reads each field it is given from `nh` when its parameter is present (a number,
 /// an integer, true or false, a string: anything else fails), and adds the parameter to `known`.
-/// Any visitFields() takes it: a field list's or a detector's.
+/// params::visitFields() walks a list with it.
 inline params::ParamVisitor rosReader(const ros::NodeHandle& nh, const std::string& who,
                                       std::set<std::string>* known) {
   using XmlRpc::XmlRpcValue;

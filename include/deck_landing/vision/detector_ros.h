@@ -5,9 +5,11 @@
 // encodings, empty or odd images, frames OpenCV rejects) counted on ~bad_images with a throttled
 // warning and answered by a not-found detection, a frozen camera (~reject_frozen_frames, default
 // true: a frame with the previous frame's pixels under a new stamp, vision/frozen_frame.h) counted
-// on ~frozen_frames and answered likewise, the lazy debug image, and dynamic_reconfigure of
-// the detector's parameters. A wrapper derives from it, loads its parameters, builds its detector
-// and calls start(); the per-detector parts are the hooks below.
+// on ~frozen_frames and answered likewise, the lazy debug image, and the detector's parameters:
+// loaded strictly through the detector's one field list (fieldList(Params&), as the estimator's:
+// ros/field_loading_ros.h) and retuned by dynamic_reconfigure through the same list. A wrapper
+// derives from it, loads its parameters, builds its detector and calls start(); the per-detector
+// parts are the hooks below.
 //
 // A class template (one instantiation per detector) rather than a plain base class: a throttled
 // ROS warning keeps its state per call site, and each detector must keep its own, as before (a
@@ -15,11 +17,14 @@
 // nodelet manager).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <utility>
 
 #include <cv_bridge/cv_bridge.h>
@@ -28,11 +33,14 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <std_msgs/UInt64.h>
+#include <boost/any.hpp>
 #include <boost/bind/bind.hpp>
 #include <boost/make_shared.hpp>
 #include <boost/thread/recursive_mutex.hpp>
 
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/vision/frozen_frame.h"
 #include "deck_landing/vision/ros_image.h"
 
@@ -40,8 +48,9 @@ namespace deck_landing {
 namespace vision {
 
 /// `Detector`: a core detector with Params and Result types, params(), setParams(), detect() and
-/// a static drawResult(); `Config`: its dynamic_reconfigure config; `Detection`: the message
-/// published for every frame (with `header` and `found`).
+/// a static drawResult(), and a fieldList(Params&) beside it; `Config`: its dynamic_reconfigure
+/// config, whose parameters are fields of that list by name; `Detection`: the message published
+/// for every frame (with `header` and `found`).
 template <typename Detector, typename Config, typename Detection>
 class DetectorRos {
  public:
@@ -59,6 +68,23 @@ class DetectorRos {
   /// `name` starts every log line and error message, e.g. "h_sign_detector".
   DetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string name)
       : nh_(nh), private_nh_(private_nh), name_(std::move(name)), transport_(nh) {}
+
+  /// The detector's parameters from the private namespace through fieldList(Params&)
+  /// (field_loading::loadFields): a missing key keeps the core's default; a value of another type,
+  /// out of its bounds or failing Params::isValid(), and any key that is neither a field nor one of
+  /// the wrapper's (image_width, image_height, reject_frozen_frames and `own_keys`), throws
+  /// std::invalid_argument "<name>: parameter ~<key> ..." naming it.
+  Params loadParams(const std::set<std::string>& own_keys = {}) const {
+    Params params;
+    const params::FieldList list = fieldList(params);
+    std::set<std::string> wrapper_keys = {"image_width", "image_height", "reject_frozen_frames"};
+    wrapper_keys.insert(own_keys.begin(), own_keys.end());
+    field_loading::loadFields(private_nh_, name_, {&list}, wrapper_keys);
+    std::string why;
+    if (!params.isValid(&why))  // the checks that relate fields
+      field_loading::failOnProblem(name_, why);
+    return params;
+  }
 
   /// Reads ~image_width and ~image_height [px] (0 accepts any size). Throws
   /// std::invalid_argument when one is negative.
@@ -111,8 +137,6 @@ class DetectorRos {
     *height_px = info_height_px_ > 0 ? info_height_px_ : height_px_;
   }
 
-  /// Hook: the detector's parameters from a reconfigure request (checked by the caller).
-  virtual Params paramsFromConfig(const Config& config) const = 0;
   /// Hook: fills `detection` (header set, found false) from the result of a good frame.
   virtual void fillDetection(const Result& result, Detection* detection) const = 0;
   /// Hook: fills `detection` (header set, found false) for a frame rejected as bad input, from
@@ -120,6 +144,38 @@ class DetectorRos {
   virtual void fillRejected(const Params& /*params*/, Detection* /*detection*/) const {}
 
  private:
+  // The parameters in effect with the fields of `config` (the cfg's parameters, by name) from it;
+  // the others (tracking, set at start-up only) as they are. Throws std::logic_error for a cfg
+  // parameter that is no field, or of another type: the first call, from start(), fails the load.
+  Params paramsFromConfig(const Config& config) {
+    Params params;
+    {
+      std::lock_guard<std::mutex> lock(detector_mutex_);
+      params = detector_->params();
+    }
+    const params::FieldList list = fieldList(params);
+    for (const auto& description : Config::__getParamDescriptions__()) {
+      const auto field = std::find_if(list.begin(), list.end(), [&](const params::Field& f) {
+        return f.name == description->name;
+      });
+      if (field == list.end())
+        throw std::logic_error(name_ + ": the reconfigure parameter " + description->name +
+                               " is no field of the detector");
+      boost::any value;
+      description->getValue(config, value);
+      if (field->type == params::Field::Type::kReal && value.type() == typeid(double))
+        *field->real = boost::any_cast<double>(value);
+      else if (field->type == params::Field::Type::kInteger && value.type() == typeid(int))
+        field->setInteger(boost::any_cast<int>(value));
+      else if (field->type == params::Field::Type::kBoolean && value.type() == typeid(bool))
+        *field->boolean = boost::any_cast<bool>(value);
+      else
+        throw std::logic_error(name_ + ": the reconfigure parameter " + description->name +
+                               " is not of its field's type");
+    }
+    return params;
+  }
+
   void onReconfigure(Config& config, std::uint32_t /*level*/) {
     const Params params = paramsFromConfig(config);
     std::string why;

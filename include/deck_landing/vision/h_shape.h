@@ -24,6 +24,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "deck_landing/params/field_list.h"
+
 namespace deck_landing {
 namespace vision {
 
@@ -48,9 +50,14 @@ struct HShapeLimits {
   double max_residual = 0.1;
   double corner_noise_px = 1.0;  ///< [px]
 
-  /// True when the limits are finite and ordered; otherwise false and `why` names the field.
+  /// True when every field is within its bounds (fieldList()) and the least of each pair is
+  /// below its most; otherwise false and `why` names the field, by its parameter's name.
   bool isValid(std::string* why = nullptr) const;
 };
+
+/// The fields of `limits` by their parameters' names (config/h_sign_detector.yaml: max_residual
+/// is max_shape_residual there), with their units and bounds; part of the H detector's list.
+params::FieldList fieldList(HShapeLimits& limits);
 
 /// What the 12 corners of a candidate say, measured in the H's plane.
 struct HShape {

@@ -41,9 +41,9 @@
 #include <opencv2/core.hpp>
 
 #include "deck_landing/pad/landing_pad.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/vision/h_shape.h"
 #include "deck_landing/vision/track.h"
-#include "deck_landing/vision/param_visitor.h"
 
 namespace deck_landing {
 namespace vision {
@@ -77,12 +77,15 @@ struct HSignDetectorParams {
   /// a pass that now sees the H better, is not missed for longer [frames].
   int track_full_search_every_frames = 10;
 
-  /// True when every field is in range; otherwise false and `why` names the field.
+  /// True when every field is within its bounds (fieldList()), the two kernel sides are odd and
+  /// the shape's limits are ordered; otherwise false and `why` names the field, by its parameter.
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Visits every field of `params` by its parameter's name (config/h_sign_detector.yaml).
-void visitFields(HSignDetectorParams& params, const ParamVisitor& visit);
+/// The one list of the fields of `params`, by their parameters' names (config/h_sign_detector.yaml
+/// and cfg/HSignDetector.cfg), with units and bounds: the nodelet loads and reconfigures through
+/// it, isValid() applies its bounds, test_vision_config checks the YAML file against it.
+params::FieldList fieldList(HSignDetectorParams& params);
 
 /// What one frame gave. Angles follow msg/HSignDetection.msg.
 struct HSignResult {

@@ -22,10 +22,7 @@ class HSignDetectorRos : public DetectorRos<HSignDetector, HSignDetectorConfig, 
   HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
-  HSignDetectorParams paramsFromConfig(const HSignDetectorConfig& config) const override;
   void fillDetection(const HSignResult& result, HSignDetection* detection) const override;
-
-  HSignDetectorParams tracking_;  // the tracking fields as loaded (not reconfigurable)
 };
 
 }  // namespace vision

@@ -23,7 +23,7 @@
 
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
-#include "deck_landing/vision/param_visitor.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/vision/track.h"
 
 namespace deck_landing {
@@ -54,12 +54,15 @@ struct LedDetectorParams {
   int track_min_age_frames = 2;  ///< the region search once matched this many frames in a row
   int track_full_search_every_frames = 10;  ///< a whole-frame search at least this often [frames]
 
-  /// True when every field is in range; otherwise false and `why` names the field.
+  /// True when every field is within its bounds (fieldList()) and each most is not below its
+  /// least; otherwise false and `why` names the field, by its parameter.
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Visits every field of `params` by its parameter's name (config/led_detector.yaml).
-void visitFields(LedDetectorParams& params, const ParamVisitor& visit);
+/// The one list of the fields of `params`, by their parameters' names (config/led_detector.yaml
+/// and cfg/LedDetector.cfg), with units and bounds: the nodelet loads and reconfigures through it,
+/// isValid() applies its bounds, test_vision_config checks the YAML file against it.
+params::FieldList fieldList(LedDetectorParams& params);
 
 struct LedBlobResult {
   double u_px = 0.0;      ///< blob centre, column [px]

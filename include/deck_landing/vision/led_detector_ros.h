@@ -20,12 +20,9 @@ class LedDetectorRos : public DetectorRos<LedDetector, LedDetectorConfig, LedDet
   LedDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
  private:
-  LedDetectorParams paramsFromConfig(const LedDetectorConfig& config) const override;
   void fillDetection(const LedResult& result, LedDetection* detection) const override;
   /// A rejected frame still says which mode the detector is in.
   void fillRejected(const LedDetectorParams& params, LedDetection* detection) const override;
-
-  LedDetectorParams tracking_;  // the tracking fields as loaded (not reconfigurable)
 };
 
 }  // namespace vision

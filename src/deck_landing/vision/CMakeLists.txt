@@ -90,7 +90,9 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_vision_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_vision_nodelets ${PROJECT_NAME}_generate_messages_cpp
       deck_landing_vision_nodelets)
-    target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_render)
+    # deck_landing_vision_nodelets: the start-up tests build the wrappers in the test's process.
+    target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_render
+      deck_landing_vision_nodelets)
   endif()
 endif()
 

@@ -34,38 +34,42 @@ cv::Point2d mapPoint(const cv::Matx33d& h, const cv::Point2d& p) {
 }
 }  // namespace
 
+params::FieldList fieldList(HShapeLimits& s) {
+  using params::Bounds;
+  return {
+      params::real("min_bar_fraction", s.min_bar_fraction, "-", Bounds::nonNegative(),
+                   "each bar's width over the H's width, least; below max_bar_fraction"),
+      params::real("max_bar_fraction", s.max_bar_fraction, "-", Bounds::fromBelow(0.0, 0.5),
+                   "each bar's width over the H's width, most"),
+      params::real("min_crossbar_fraction", s.min_crossbar_fraction, "-", Bounds::nonNegative(),
+                   "the crossbar's height over the H's height, least; below max_crossbar_fraction"),
+      params::real("max_crossbar_fraction", s.max_crossbar_fraction, "-",
+                   Bounds::fromBelow(0.0, 1.0), "the crossbar's height over the H's height, most"),
+      params::real("max_crossbar_offset", s.max_crossbar_offset, "-", Bounds::fromBelow(0.0, 0.5),
+                   "crossbar centre from the H's middle over its height"),
+      params::real("max_bar_ratio", s.max_bar_ratio, "-", Bounds::atLeast(1.0),
+                   "wider bar over narrower"),
+      params::real("min_aspect", s.min_aspect, "-", Bounds::positive(),
+                   "bar length over the H's width in the image, least; below max_aspect"),
+      params::real("max_aspect", s.max_aspect, "-", Bounds::nonNegative(),
+                   "bar length over the H's width in the image, most"),
+      params::real("max_shape_residual", s.max_residual, "-", Bounds::aboveUpTo(0.0, 1.0),
+                   "largest corner distance from the H model over the H's side, in its plane"),
+      params::real("corner_noise_px", s.corner_noise_px, "px", Bounds::nonNegative(),
+                   "corner noise allowed on top of max_shape_residual"),
+  };
+}
+
 bool HShapeLimits::isValid(std::string* why) const {
-  const std::pair<const char*, double> all[] = {
-      {"min_bar_fraction", min_bar_fraction},
-      {"max_bar_fraction", max_bar_fraction},
-      {"min_crossbar_fraction", min_crossbar_fraction},
-      {"max_crossbar_fraction", max_crossbar_fraction},
-      {"max_crossbar_offset", max_crossbar_offset},
-      {"max_bar_ratio", max_bar_ratio},
-      {"min_aspect", min_aspect},
-      {"max_aspect", max_aspect},
-      {"max_residual", max_residual},
-      {"corner_noise_px", corner_noise_px}};
-  for (const auto& [name, value] : all) {
-    if (!std::isfinite(value) || value < 0.0) {
-      if (why)
-        *why = std::string(name) + " must be finite and not negative";
-      return false;
-    }
-  }
-  if (!(min_bar_fraction < max_bar_fraction && max_bar_fraction < 0.5))
-    return fail(why, "min_bar_fraction must be below max_bar_fraction, and that below 0.5");
-  if (!(min_crossbar_fraction < max_crossbar_fraction && max_crossbar_fraction < 1.0))
-    return fail(why,
-                "min_crossbar_fraction must be below max_crossbar_fraction, and that below 1");
-  if (!(max_crossbar_offset < 0.5))
-    return fail(why, "max_crossbar_offset must be below 0.5");
-  if (!(max_bar_ratio >= 1.0))
-    return fail(why, "max_bar_ratio must be at least 1");
-  if (!(min_aspect > 0.0 && min_aspect < max_aspect))
-    return fail(why, "min_aspect must be positive and below max_aspect");
-  if (!(max_residual > 0.0 && max_residual <= 1.0))
-    return fail(why, "max_residual must be in (0, 1]");
+  HShapeLimits limits = *this;
+  if (!params::checkFields(fieldList(limits), why))
+    return false;
+  if (!(min_bar_fraction < max_bar_fraction))
+    return fail(why, "min_bar_fraction must be below max_bar_fraction");
+  if (!(min_crossbar_fraction < max_crossbar_fraction))
+    return fail(why, "min_crossbar_fraction must be below max_crossbar_fraction");
+  if (!(min_aspect < max_aspect))
+    return fail(why, "min_aspect must be below max_aspect");
   return true;
 }
 

@@ -132,57 +132,50 @@ void turningPoints(const std::vector<cv::Point>& chain, std::vector<cv::Point>* 
 }
 }  // namespace
 
-bool HSignDetectorParams::isValid(std::string* why) const {
-  if (threshold_mode != ThresholdMode::kFixed && threshold_mode != ThresholdMode::kOtsu &&
-      threshold_mode != ThresholdMode::kAdaptive)
-    return fail(why, "threshold_mode must be fixed (0), otsu (1) or adaptive (2)");
-  if (fixed_threshold < 1 || fixed_threshold > 255)
-    return fail(why, "fixed_threshold must be in [1, 255]");
-  if (adaptive_block_px < 3 || adaptive_block_px % 2 == 0)
-    return fail(why, "adaptive_block_px must be odd and at least 3");
-  if (!std::isfinite(adaptive_offset))
-    return fail(why, "adaptive_offset must be finite");
-  if (morph_kernel_px < 1 || morph_kernel_px > 31 || morph_kernel_px % 2 == 0)
-    return fail(why, "morph_kernel_px must be odd and in [1, 31]");
-  if (!std::isfinite(min_contour_area_px) || min_contour_area_px < 0.0)
-    return fail(why, "min_contour_area_px must be finite and not negative");
-  if (!(max_contour_area_fraction > 0.0 && max_contour_area_fraction <= 1.0))
-    return fail(why, "max_contour_area_fraction must be in (0, 1]");
-  if (border_margin_px < 0)
-    return fail(why, "border_margin_px must not be negative");
-  if (track_min_age_frames < 1)
-    return fail(why, "track_min_age_frames must be at least 1");
-  if (track_full_search_every_frames < 1)
-    return fail(why, "track_full_search_every_frames must be at least 1");
-  return shape.isValid(why);
+params::FieldList fieldList(HSignDetectorParams& p) {
+  using params::Bounds;
+  params::FieldList list = {
+      params::enumeration("threshold_mode", p.threshold_mode, Bounds::within(0, 2),
+                          "the first pass's binarisation: 0 fixed (the paper's), 1 otsu, 2 adaptive"),
+      params::integer("fixed_threshold", p.fixed_threshold, "gray", Bounds::within(1, 255),
+                      "fixed mode: gray levels below this are H"),
+      params::integer("adaptive_block_px", p.adaptive_block_px, "px", Bounds::atLeast(3),
+                      "adaptive mode: neighbourhood side, odd"),
+      params::real("adaptive_offset", p.adaptive_offset, "gray", Bounds::finite(),
+                   "adaptive mode: a pixel is H when darker than the local mean minus this"),
+      params::integer("morph_kernel_px", p.morph_kernel_px, "px", Bounds::within(1, 31),
+                      "side of the first pass's opening, odd; 1 disables it"),
+      params::boolean("search_all_passes", p.search_all_passes,
+                      "the other passes (light H, local thresholds, line removal) when the first "
+                      "finds no H"),
+      params::real("min_contour_area_px", p.min_contour_area_px, "px^2", Bounds::nonNegative(),
+                   "smaller contours cannot be the H"),
+      params::real("max_contour_area_fraction", p.max_contour_area_fraction, "-",
+                   Bounds::aboveUpTo(0.0, 1.0), "nor larger ones than this fraction of the frame"),
+      params::integer("border_margin_px", p.border_margin_px, "px", Bounds::nonNegative(),
+                      "a candidate closer than this to the border is cut"),
+  };
+  params::append(list, fieldList(p.shape));
+  return params::append(
+      list,
+      {
+          params::boolean("track", p.track, "look around the last frames' H first"),
+          params::integer("track_min_age_frames", p.track_min_age_frames, "frames",
+                          Bounds::atLeast(1), "the region search once found this often in a row"),
+          params::integer("track_full_search_every_frames", p.track_full_search_every_frames,
+                          "frames", Bounds::atLeast(1), "a whole-frame search at least this often"),
+      });
 }
 
-void visitFields(HSignDetectorParams& p, const ParamVisitor& visit) {
-  int mode = static_cast<int>(p.threshold_mode);
-  visit.integer("threshold_mode", mode);
-  p.threshold_mode = static_cast<ThresholdMode>(mode);
-  visit.integer("fixed_threshold", p.fixed_threshold);
-  visit.integer("adaptive_block_px", p.adaptive_block_px);
-  visit.real("adaptive_offset", p.adaptive_offset);
-  visit.integer("morph_kernel_px", p.morph_kernel_px);
-  visit.boolean("search_all_passes", p.search_all_passes);
-  visit.real("min_contour_area_px", p.min_contour_area_px);
-  visit.real("max_contour_area_fraction", p.max_contour_area_fraction);
-  visit.integer("border_margin_px", p.border_margin_px);
-  HShapeLimits& s = p.shape;
-  visit.real("min_bar_fraction", s.min_bar_fraction);
-  visit.real("max_bar_fraction", s.max_bar_fraction);
-  visit.real("min_crossbar_fraction", s.min_crossbar_fraction);
-  visit.real("max_crossbar_fraction", s.max_crossbar_fraction);
-  visit.real("max_crossbar_offset", s.max_crossbar_offset);
-  visit.real("max_bar_ratio", s.max_bar_ratio);
-  visit.real("min_aspect", s.min_aspect);
-  visit.real("max_aspect", s.max_aspect);
-  visit.real("max_shape_residual", s.max_residual);
-  visit.real("corner_noise_px", s.corner_noise_px);
-  visit.boolean("track", p.track);
-  visit.integer("track_min_age_frames", p.track_min_age_frames);
-  visit.integer("track_full_search_every_frames", p.track_full_search_every_frames);
+bool HSignDetectorParams::isValid(std::string* why) const {
+  HSignDetectorParams p = *this;
+  if (!params::checkFields(fieldList(p), why))
+    return false;
+  if (adaptive_block_px % 2 == 0)
+    return fail(why, "adaptive_block_px must be odd");
+  if (morph_kernel_px % 2 == 0)
+    return fail(why, "morph_kernel_px must be odd");
+  return shape.isValid(why);  // the relations between its fields
 }
 
 HSignDetector::HSignDetector(const std::string& reference_path, const HSignDetectorParams& params,

@@ -61,56 +61,51 @@ void writeRedMask(const cv::Mat& bgr, int red_min, int green_max, int blue_max, 
 }
 }  // namespace
 
-bool LedDetectorParams::isValid(std::string* why) const {
-  if (mode != LedMode::kPaper && mode != LedMode::kPattern)
-    return fail(why, "mode must be paper (0) or pattern (1)");
-  if (red_min < 0 || red_min > 254)
-    return fail(why, "red_min must be in [0, 254]");
-  if (green_max < 1 || green_max > 255)
-    return fail(why, "green_max must be in [1, 255]");
-  if (blue_max < 1 || blue_max > 255)
-    return fail(why, "blue_max must be in [1, 255]");
-  if (!std::isfinite(min_blob_area_px) || min_blob_area_px < 0.0)
-    return fail(why, "min_blob_area_px must be finite and not negative");
-  if (!std::isfinite(max_blob_area_px) || max_blob_area_px < min_blob_area_px)
-    return fail(why, "max_blob_area_px must be finite and not below min_blob_area_px");
-  if (max_blobs < 4 || max_blobs > 12)
-    return fail(why, "max_blobs must be in [4, 12]");
-  if (!(max_reprojection_error_px > 0.0) || !std::isfinite(max_reprojection_error_px))
-    return fail(why, "max_reprojection_error_px must be finite and positive");
-  if (!(max_blob_area_ratio >= 1.0) || !std::isfinite(max_blob_area_ratio))
-    return fail(why, "max_blob_area_ratio must be finite and at least 1");
-  if (!(max_blob_size_fraction > 0.0 && max_blob_size_fraction <= 1.0))
-    return fail(why, "max_blob_size_fraction must be in (0, 1]");
-  if (!(min_range_m > 0.0) || !std::isfinite(min_range_m))
-    return fail(why, "min_range_m must be finite and positive");
-  if (!(max_range_m > min_range_m) || !std::isfinite(max_range_m))
-    return fail(why, "max_range_m must be finite and above min_range_m");
-  if (track_min_age_frames < 1)
-    return fail(why, "track_min_age_frames must be at least 1");
-  if (track_full_search_every_frames < 1)
-    return fail(why, "track_full_search_every_frames must be at least 1");
-  return true;
+params::FieldList fieldList(LedDetectorParams& p) {
+  using params::Bounds;
+  return {
+      params::enumeration("mode", p.mode, Bounds::within(0, 1), "0 paper, 1 pattern"),
+      params::integer("red_min", p.red_min, "-", Bounds::within(0, 254),
+                      "a red pixel has R above this [0-255]"),
+      params::integer("green_max", p.green_max, "-", Bounds::within(1, 255),
+                      "and G below this [0-255]"),
+      params::integer("blue_max", p.blue_max, "-", Bounds::within(1, 255),
+                      "and B below this [0-255]"),
+      params::real("min_blob_area_px", p.min_blob_area_px, "px^2", Bounds::nonNegative(),
+                   "smaller red components are noise"),
+      params::real("max_blob_area_px", p.max_blob_area_px, "px^2", Bounds::nonNegative(),
+                   "larger red components are not an LED; not below min_blob_area_px"),
+      params::integer("max_blobs", p.max_blobs, "-", Bounds::within(4, 12),
+                      "pattern mode: the largest blobs grouped (C(n, 4) groups)"),
+      params::real("max_reprojection_error_px", p.max_reprojection_error_px, "px",
+                   Bounds::positive(),
+                   "pattern mode: largest residual of the four blobs against the best pose"),
+      params::real("max_blob_area_ratio", p.max_blob_area_ratio, "-", Bounds::atLeast(1.0),
+                   "pattern mode: largest over smallest blob of a group"),
+      params::real("max_blob_size_fraction", p.max_blob_size_fraction, "-",
+                   Bounds::aboveUpTo(0.0, 1.0),
+                   "pattern mode: blob diameter over the group's shortest side"),
+      params::real("min_range_m", p.min_range_m, "m", Bounds::positive(),
+                   "pattern mode: nearest plausible pad distance"),
+      params::real("max_range_m", p.max_range_m, "m", Bounds::positive(),
+                   "pattern mode: farthest plausible pad distance; above min_range_m"),
+      params::boolean("track", p.track, "pattern mode: look around the last frames' LEDs first"),
+      params::integer("track_min_age_frames", p.track_min_age_frames, "frames", Bounds::atLeast(1),
+                      "the region search once matched this often in a row"),
+      params::integer("track_full_search_every_frames", p.track_full_search_every_frames, "frames",
+                      Bounds::atLeast(1), "a whole-frame search at least this often"),
+  };
 }
 
-void visitFields(LedDetectorParams& p, const ParamVisitor& visit) {
-  int mode = static_cast<int>(p.mode);
-  visit.integer("mode", mode);
-  p.mode = static_cast<LedMode>(mode);
-  visit.integer("red_min", p.red_min);
-  visit.integer("green_max", p.green_max);
-  visit.integer("blue_max", p.blue_max);
-  visit.real("min_blob_area_px", p.min_blob_area_px);
-  visit.real("max_blob_area_px", p.max_blob_area_px);
-  visit.integer("max_blobs", p.max_blobs);
-  visit.real("max_reprojection_error_px", p.max_reprojection_error_px);
-  visit.real("max_blob_area_ratio", p.max_blob_area_ratio);
-  visit.real("max_blob_size_fraction", p.max_blob_size_fraction);
-  visit.real("min_range_m", p.min_range_m);
-  visit.real("max_range_m", p.max_range_m);
-  visit.boolean("track", p.track);
-  visit.integer("track_min_age_frames", p.track_min_age_frames);
-  visit.integer("track_full_search_every_frames", p.track_full_search_every_frames);
+bool LedDetectorParams::isValid(std::string* why) const {
+  LedDetectorParams p = *this;
+  if (!params::checkFields(fieldList(p), why))
+    return false;
+  if (!(max_blob_area_px >= min_blob_area_px))
+    return fail(why, "max_blob_area_px must not be below min_blob_area_px");
+  if (!(max_range_m > min_range_m))
+    return fail(why, "max_range_m must be above min_range_m");
+  return true;
 }
 
 LedDetector::LedDetector(const LedDetectorParams& params, const geometry::FrontCameraModel& camera,

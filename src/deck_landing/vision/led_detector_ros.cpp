@@ -5,8 +5,6 @@
 #include <string>
 #include <utility>
 
-#include "deck_landing/vision/param_loading_ros.h"
-
 namespace deck_landing {
 namespace vision {
 
@@ -18,36 +16,13 @@ std::uint8_t modeField(LedMode mode) {
 
 LedDetectorRos::LedDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "led_detector") {
-  const LedDetectorParams params = loadDetectorParams<LedDetectorParams>(
-      private_nh, "led_detector", {"image_width", "image_height", "reject_frozen_frames"});
-  tracking_ = params;
+  const LedDetectorParams params = loadParams();
   loadImageSize();
   auto detector = std::make_unique<LedDetector>(params);
   ROS_INFO("led_detector: %s mode, red R > %d, G < %d, B < %d, tracking %s, %dx%d frames",
            params.mode == LedMode::kPaper ? "paper" : "pattern", params.red_min, params.green_max,
            params.blue_max, params.track ? "on" : "off", widthPx(), heightPx());
   start(std::move(detector), "front_camera/image_raw", "led_detection");
-}
-
-LedDetectorParams LedDetectorRos::paramsFromConfig(const LedDetectorConfig& c) const {
-  LedDetectorParams p;
-  p.mode = static_cast<LedMode>(c.mode);
-  p.red_min = c.red_min;
-  p.green_max = c.green_max;
-  p.blue_max = c.blue_max;
-  p.min_blob_area_px = c.min_blob_area_px;
-  p.max_blob_area_px = c.max_blob_area_px;
-  p.max_blobs = c.max_blobs;
-  p.max_reprojection_error_px = c.max_reprojection_error_px;
-  p.max_blob_area_ratio = c.max_blob_area_ratio;
-  p.max_blob_size_fraction = c.max_blob_size_fraction;
-  p.min_range_m = c.min_range_m;
-  p.max_range_m = c.max_range_m;
-  // Tracking is set at start-up only (not in cfg/LedDetector.cfg): kept as loaded.
-  p.track = tracking_.track;
-  p.track_min_age_frames = tracking_.track_min_age_frames;
-  p.track_full_search_every_frames = tracking_.track_full_search_every_frames;
-  return p;
 }
 
 void LedDetectorRos::fillDetection(const LedResult& result, LedDetection* detection) const {
