@@ -1,10 +1,13 @@
 // Shared by the tests that a shipped YAML file holds exactly a field list's fields, each with the
-// struct's default (config/sim.yaml, config/estimator.yaml, config/scenarios/reference.yaml):
-// the file's leaves by their nested names, one field against its YAML value, and the whole check.
+// struct's default (config/sim.yaml, config/estimator.yaml, config/scenarios/reference.yaml, the
+// detectors', config/controllers.yaml, config/mission.yaml): the file's leaves by their nested
+// names, one field against its YAML value, and the whole check; and, for the control laws and the
+// mission, whose visitFields() give (name, double&) pairs, those pairs as a list.
 // Header-only, for gtest targets that link yaml-cpp.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -36,12 +39,25 @@ inline std::map<std::string, YAML::Node> loadLeaves(const std::string& path) {
   return leaves;
 }
 
-/// Expects the file's `value` to be the field's value, exactly (a vector element by element).
-inline void expectEqual(const params::Field& field, const YAML::Node& value) {
+/// A visitor of (name, double&) pairs (control::FieldVisitor: the laws' and the mission's
+/// visitFields()) that appends each to `list` as a real field, any finite value.
+inline std::function<void(const std::string&, double&)> collectReals(params::FieldList* list) {
+  return [list](const std::string& name, double& value) {
+    list->push_back(params::real(name, value, "-", params::Bounds::finite(), "a visited number"));
+  };
+}
+
+/// Expects the file's `value` to be the field's value, exactly (a vector element by element), or
+/// a real within `tolerance` of it when that is above 0 (a file that writes pi / 36 in 10 digits).
+inline void expectEqual(const params::Field& field, const YAML::Node& value,
+                        double tolerance = 0.0) {
   using Type = params::Field::Type;
   switch (field.type) {
     case Type::kReal:
-      EXPECT_EQ(value.as<double>(), *field.real) << field.name;
+      if (tolerance > 0.0)
+        EXPECT_NEAR(value.as<double>(), *field.real, tolerance) << field.name;
+      else
+        EXPECT_EQ(value.as<double>(), *field.real) << field.name;
       break;
     case Type::kInteger:
       EXPECT_EQ(value.as<int>(), field.integerValue()) << field.name;
@@ -68,12 +84,14 @@ inline void expectEqual(const params::Field& field, const YAML::Node& value) {
 }
 
 /// Expects `leaves` (a file's, named `file_name` in the messages) to hold every field of `list`
-/// once, with the field's value, and no other key but those in `beside` (read outside the list).
-/// Returns the names checked, `beside` included, for a test to see that the list was not empty.
+/// once, with the field's value (expectEqual(), reals within `tolerance` when above 0), and no
+/// other key but those in `beside` (read outside the list). Returns the names checked, `beside`
+/// included, for a test to see that the list was not empty.
 inline std::set<std::string> expectHoldsExactly(const std::map<std::string, YAML::Node>& leaves,
                                                 const params::FieldList& list,
                                                 const std::set<std::string>& beside,
-                                                const std::string& file_name) {
+                                                const std::string& file_name,
+                                                double tolerance = 0.0) {
   std::set<std::string> names = beside;
   for (const params::Field& field : list) {
     EXPECT_TRUE(names.insert(field.name).second) << field.name << " listed twice";
@@ -83,7 +101,7 @@ inline std::set<std::string> expectHoldsExactly(const std::map<std::string, YAML
       ADD_FAILURE() << file_name << " has no " << field.name;
       continue;
     }
-    expectEqual(field, entry->second);
+    expectEqual(field, entry->second, tolerance);
   }
   for (const auto& entry : leaves) {
     EXPECT_EQ(names.count(entry.first), 1u)

@@ -408,6 +408,47 @@ TEST(VisionNodeletLoad, MisspeltParameterFailsTheLoadNamingIt) {
                       5.0));
 }
 
+// Every parameter of the detector's cfg (cfg/HSignDetector.cfg, cfg/LedDetector.cfg) is a field
+// of its list by name, of the field's type and with its default: a reconfigure request is applied
+// through the list (DetectorRos), and the cfg's defaults are the core's. Returns the count.
+template <typename Config, typename Params>
+int expectCfgIsInTheList() {
+  namespace dp = deck_landing::params;
+  const Config cfg_defaults = Config::__getDefault__();
+  Params defaults;
+  const dp::FieldList list = fieldList(defaults);
+  int checked = 0;
+  for (const auto& description : Config::__getParamDescriptions__()) {
+    const auto field = std::find_if(list.begin(), list.end(), [&](const dp::Field& f) {
+      return f.name == description->name;
+    });
+    if (field == list.end()) {
+      ADD_FAILURE() << description->name << " is no field of the list";
+      continue;
+    }
+    boost::any value;
+    description->getValue(cfg_defaults, value);
+    if (field->type == dp::Field::Type::kReal)
+      EXPECT_EQ(boost::any_cast<double>(value), *field->real) << field->name;
+    else if (field->type == dp::Field::Type::kInteger)
+      EXPECT_EQ(boost::any_cast<int>(value), field->integerValue()) << field->name;
+    else if (field->type == dp::Field::Type::kBoolean)
+      EXPECT_EQ(boost::any_cast<bool>(value), *field->boolean) << field->name;
+    else
+      ADD_FAILURE() << field->name << " is of no type a cfg has";
+    ++checked;
+  }
+  return checked;
+}
+
+TEST(VisionWrapperStartUp, TheCfgsParametersAreFieldsWithTheirDefaults) {
+  namespace dv = deck_landing::vision;
+  // All but the three tracking fields, set at start-up only.
+  EXPECT_EQ((expectCfgIsInTheList<deck_landing::HSignDetectorConfig, dv::HSignDetectorParams>()),
+            19);
+  EXPECT_EQ((expectCfgIsInTheList<deck_landing::LedDetectorConfig, dv::LedDetectorParams>()), 12);
+}
+
 // The parameters of `shipped_ns` (a detector's of vision_nodelets.test: its config file, and its
 // reference image and reject_frozen_frames from the launch file) into `ns`, then each key in turn
 // misspelt (its last letter doubled, the right key removed), as in an edited file: the wrapper's
