@@ -3,18 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
 using dp::FieldList;
+using dp::fail;
 
 namespace {
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
 
 // Half-width of the central difference that turns poses into velocities [s]: small against the
 // fastest deck period (about 1 s) and large against the rounding of the poses.

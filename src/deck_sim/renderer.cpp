@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "deck_landing/params/validation.h"
 #include "deck_sim/deck_motion.h"
 
 namespace deck_sim {
@@ -17,14 +18,9 @@ namespace deck_sim {
 namespace dp = deck_landing::params;
 using dp::Bounds;
 using dp::FieldList;
+using dp::fail;
 
 namespace {
-
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
 
 // Points closer to the lens than this are clipped away (a quad crossing the near plane) [m].
 constexpr double kNearPlaneM = 0.02;

@@ -3,21 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
 using dp::FieldList;
+using dp::fail;
 
 namespace {
 
 constexpr double kGravityMps2 = 9.81;
-
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
 
 // The hull's average of the wave (heave) and of its slope (pitch) over x = k L cos(mu) / 2.
 double heaveAveraging(double x) {

@@ -4,18 +4,16 @@
 #include <limits>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
 using dp::FieldList;
+using dp::fail;
 
 namespace {
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
 
 double gaussian(std::mt19937_64* rng, double std_dev) {
   if (std_dev <= 0.0)

@@ -6,24 +6,18 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
 using dp::FieldList;
+using dp::fail;
 
 namespace dg = deck_landing::geometry;
 
 namespace {
-
-bool fail(std::string* why, const std::string& text) {
-  if (why)
-    *why = text;
-  return false;
-}
-bool positive(double v) {
-  return std::isfinite(v) && v > 0.0;
-}
 
 btVector3 toBt(const Eigen::Vector3d& v) {
   return btVector3(v.x(), v.y(), v.z());
@@ -157,11 +151,11 @@ bool DroneParams::isValid(std::string* why) const {
 bool WorldParams::isValid(std::string* why) const {
   if (!std::isfinite(floor_height_m) || floor_height_m > 0.0)
     return fail(why, "floor_height_m must be finite and not above the deck (<= 0)");
-  if (!positive(gravity_mps2))
+  if (!dp::positiveFinite(gravity_mps2))
     return fail(why, "gravity_mps2 must be positive");
-  if (!positive(deck_size_m.x()) || !positive(deck_size_m.y()))
+  if (!dp::positiveFinite(deck_size_m.x()) || !dp::positiveFinite(deck_size_m.y()))
     return fail(why, "deck_size_m must be two positive sizes");
-  if (!positive(deck_thickness_m))
+  if (!dp::positiveFinite(deck_thickness_m))
     return fail(why, "deck_thickness_m must be positive");
   if (!std::isfinite(deck_friction) || deck_friction < 0.0)
     return fail(why, "deck_friction must not be negative");

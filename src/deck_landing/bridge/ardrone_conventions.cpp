@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/params/validation.h"
 
 namespace deck_landing {
@@ -13,8 +14,9 @@ namespace {
 
 using params::fail;
 
+// Finite and in [low, high] (false for NaN): the field lists' bounds.
 bool within(double value, double low, double high) {
-  return value >= low && value <= high;  // false for NaN
+  return params::Bounds::within(low, high).contains(value);
 }
 
 // Takes B (x forward, y right, z down) vectors to REP-103 body axes (x forward, y left, z up);
