@@ -167,29 +167,21 @@ Figures1080p bench1080p(const std::vector<cv::Mat>& frames, dv::HSignDetector* h
   return {median(h_ms), median(apriltag_ms),
           static_cast<double>(found_count) / static_cast<double>(frames.size())};
 }
-}  // namespace
 
-int main() {
-  cv::setNumThreads(1);
-  apriltag_family_t* family = tag36h11_create();
-  apriltag_detector_t* apriltag = apriltag_detector_create();  // default settings
-  apriltag_detector_add_family(apriltag, family);
-  const cv::Mat tag = tagBitmap(family, 0);
+// Bottom-camera frames with the H and the tag both in view.
+std::vector<cv::Mat> bottomFrames(const cv::Mat& tag, vt::PadRenderer* renderer,
+                                  std::mt19937_64* rng) {
   const cv::Matx33d tag_to_pad = tagToPad(tag.cols);
-
-  // Bottom-camera frames: H and tag both in view.
-  vt::PadRenderer renderer;
-  std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<cv::Mat> bottom;
   while (static_cast<int>(bottom.size()) < kFrames) {
-    vt::Scene scene = vt::randomBottomScene(rng, static_cast<int>(bottom.size()));
-    scene.pad_centre_in_local_m.z() = 0.7 + 0.8 * unit(rng);
+    vt::Scene scene = vt::randomBottomScene(*rng, static_cast<int>(bottom.size()));
+    scene.pad_centre_in_local_m.z() = 0.7 + 0.8 * unit(*rng);
     scene.extras = [&](cv::Mat* image, const cv::Matx33d& pad_to_image) {
       cv::warpPerspective(tag, *image, pad_to_image * tag_to_pad, image->size(), cv::INTER_LINEAR,
                           cv::BORDER_TRANSPARENT);
     };
-    const vt::GroundTruth truth = renderer.project(scene);
+    const vt::GroundTruth truth = renderer->project(scene);
     bool tag_in_view = truth.valid;
     for (double sx : {-0.5, 0.5})
       for (double sy : {-0.5, 0.5}) {
@@ -200,30 +192,43 @@ int main() {
     if (!truth.h_in_view || !tag_in_view)
       continue;
     cv::Mat image;
-    renderer.render(scene, &image);
+    renderer->render(scene, &image);
     bottom.push_back(image);
   }
-  // Front-camera frames 1-5 m from the pad.
+  return bottom;
+}
+
+// Front-camera frames 1-5 m from the pad, the LEDs in view.
+std::vector<cv::Mat> frontFrames(vt::PadRenderer* renderer, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<cv::Mat> front;
   while (static_cast<int>(front.size()) < kFrames) {
     vt::Scene scene =
-        vt::randomFrontScene(rng, static_cast<int>(front.size()), 1.0 + 4.0 * unit(rng));
-    if (!renderer.project(scene).leds_in_view)
+        vt::randomFrontScene(*rng, static_cast<int>(front.size()), 1.0 + 4.0 * unit(*rng));
+    if (!renderer->project(scene).leds_in_view)
       continue;
     cv::Mat image;
-    renderer.render(scene, &image);
+    renderer->render(scene, &image);
     front.push_back(image);
   }
+  return front;
+}
 
-  dv::HSignDetector h_detector(std::string(DECK_LANDING_DATA_DIR) + "/h_reference.png");
+// The 640x360 frames: the per-frame times of each detector (medians over kRepeats passes) and
+// what each found in the first pass.
+struct Figures640 {
+  double h_ms = 0.0, apriltag_ms = 0.0, aruco_ms = 0.0, led_ms = 0.0, gray_ms = 0.0;
+  int h_found = 0, apriltag_found = 0, aruco_found = 0, led_found = 0;
+};
+Figures640 bench640(const std::vector<cv::Mat>& bottom, const std::vector<cv::Mat>& front,
+                    dv::HSignDetector* h_detector, apriltag_detector_t* apriltag) {
   dv::LedDetector led_detector;
   const cv::Ptr<cv::aruco::Dictionary> dictionary =
       cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
   const cv::Ptr<cv::aruco::DetectorParameters> aruco_params =
       cv::aruco::DetectorParameters::create();
-
   std::vector<double> h_ms, apriltag_ms, aruco_ms, led_ms, gray_ms;
-  int h_found = 0, apriltag_found = 0, aruco_found = 0, led_found = 0;
+  Figures640 f;
   dv::HSignResult h_result;
   dv::LedResult led_result;
   cv::Mat gray;
@@ -233,8 +238,8 @@ int main() {
     for (const cv::Mat& frame : bottom) {
       bool found = false;
       // Unrelated frames: the full-frame search (tracking is measured on a flight below).
-      h_ms.push_back(timeMs([&] { found = h_detector.detectFullFrame(frame, &h_result); }));
-      h_found += found && repeat == 0;
+      h_ms.push_back(timeMs([&] { found = h_detector->detectFullFrame(frame, &h_result); }));
+      f.h_found += found && repeat == 0;
       int tags = 0;
       apriltag_ms.push_back(timeMs([&] {
         cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
@@ -243,29 +248,32 @@ int main() {
         tags = zarray_size(detections);
         apriltag_detections_destroy(detections);
       }));
-      apriltag_found += tags > 0 && repeat == 0;
+      f.apriltag_found += tags > 0 && repeat == 0;
       aruco_ms.push_back(timeMs([&] {
         cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
         cv::aruco::detectMarkers(gray, dictionary, aruco_corners, aruco_ids, aruco_params);
       }));
-      aruco_found += !aruco_ids.empty() && repeat == 0;
+      f.aruco_found += !aruco_ids.empty() && repeat == 0;
       gray_ms.push_back(timeMs([&] { cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY); }));
     }
     for (const cv::Mat& frame : front) {
       bool found = false;
       // Unrelated frames: the whole-frame search (tracking is measured on an approach below).
       led_ms.push_back(timeMs([&] { found = led_detector.detectFullFrame(frame, &led_result); }));
-      led_found += found && led_result.pattern_matched && repeat == 0;
+      f.led_found += found && led_result.pattern_matched && repeat == 0;
     }
   }
-  const Figures1080p large = bench1080p(bottom, &h_detector, apriltag);
-  const FlightFigures flight = benchFlight(std::string(DECK_LANDING_DATA_DIR) + "/h_reference.png");
-  const FlightFigures led_flight = benchLedFlight();
-  apriltag_detector_destroy(apriltag);
-  tag36h11_destroy(family);
+  f.h_ms = median(h_ms);
+  f.apriltag_ms = median(apriltag_ms);
+  f.aruco_ms = median(aruco_ms);
+  f.led_ms = median(led_ms);
+  f.gray_ms = median(gray_ms);
+  return f;
+}
 
-  const double h = median(h_ms), at = median(apriltag_ms), ar = median(aruco_ms);
-  const double led = median(led_ms), g = median(gray_ms);
+void printFigures(const Figures640& f, const Figures1080p& large, const FlightFigures& flight,
+                  const FlightFigures& led_flight) {
+  const double h = f.h_ms, at = f.apriltag_ms, ar = f.aruco_ms, led = f.led_ms, g = f.gray_ms;
   const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
   const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
   printFigure("h_detect_ms", h, "ms", at_name, at, "<= 0.5");
@@ -289,11 +297,38 @@ int main() {
               led_flight.full_mean_ms, "-");
   printFigure("bench_led_tracked_fraction", led_flight.tracked_fraction, "fraction", "-", 0.0,
               "-");
-  printFigure("bench_h_found_fraction", static_cast<double>(h_found) / kFrames, "fraction",
-              "apriltag found fraction", static_cast<double>(apriltag_found) / kFrames, "-");
-  printFigure("bench_aruco_found_fraction", static_cast<double>(aruco_found) / kFrames, "fraction",
-              "apriltag found fraction", static_cast<double>(apriltag_found) / kFrames, "-");
-  printFigure("bench_led_matched_fraction", static_cast<double>(led_found) / kFrames, "fraction",
+  printFigure("bench_h_found_fraction", static_cast<double>(f.h_found) / kFrames, "fraction",
+              "apriltag found fraction", static_cast<double>(f.apriltag_found) / kFrames, "-");
+  printFigure("bench_aruco_found_fraction", static_cast<double>(f.aruco_found) / kFrames,
+              "fraction", "apriltag found fraction",
+              static_cast<double>(f.apriltag_found) / kFrames, "-");
+  printFigure("bench_led_matched_fraction", static_cast<double>(f.led_found) / kFrames, "fraction",
               "-", 0.0, "-");
+}
+}  // namespace
+
+int main() {
+  cv::setNumThreads(1);
+  apriltag_family_t* family = tag36h11_create();
+  apriltag_detector_t* apriltag = apriltag_detector_create();  // default settings
+  apriltag_detector_add_family(apriltag, family);
+  const cv::Mat tag = tagBitmap(family, 0);
+
+  // One renderer and one random stream for both sets, the bottom frames first.
+  vt::PadRenderer renderer;
+  std::mt19937_64 rng(2024);
+  const std::vector<cv::Mat> bottom = bottomFrames(tag, &renderer, &rng);
+  const std::vector<cv::Mat> front = frontFrames(&renderer, &rng);
+
+  const std::string reference = std::string(DECK_LANDING_DATA_DIR) + "/h_reference.png";
+  dv::HSignDetector h_detector(reference);
+  const Figures640 small = bench640(bottom, front, &h_detector, apriltag);
+  const Figures1080p large = bench1080p(bottom, &h_detector, apriltag);
+  const FlightFigures flight = benchFlight(reference);
+  const FlightFigures led_flight = benchLedFlight();
+  apriltag_detector_destroy(apriltag);
+  tag36h11_destroy(family);
+
+  printFigures(small, large, flight, led_flight);
   return 0;
 }
