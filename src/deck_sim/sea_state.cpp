@@ -9,8 +9,8 @@ namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
-using dp::FieldList;
 using dp::fail;
+using dp::FieldList;
 
 namespace {
 

@@ -12,8 +12,8 @@ namespace deck_sim {
 
 namespace dp = deck_landing::params;
 using dp::Bounds;
-using dp::FieldList;
 using dp::fail;
+using dp::FieldList;
 
 namespace dg = deck_landing::geometry;
 

@@ -63,9 +63,8 @@ TEST(ControllersConfig, TheCheckNoticesAMisspeltOrMissingKey) {
   const dp::FieldList list = fields(&defaults);
   auto misspelt = shipped;
   misspelt["heading_kpp"] = shipped.at("heading_kp");
-  EXPECT_NONFATAL_FAILURE(
-      field_yaml::expectHoldsExactly(misspelt, list, {}, "edited", kTolerance),
-      "edited: heading_kpp is no field of the list");
+  EXPECT_NONFATAL_FAILURE(field_yaml::expectHoldsExactly(misspelt, list, {}, "edited", kTolerance),
+                          "edited: heading_kpp is no field of the list");
   auto missing = shipped;
   missing.erase("heading_kp");
   EXPECT_NONFATAL_FAILURE(field_yaml::expectHoldsExactly(missing, list, {}, "edited", kTolerance),

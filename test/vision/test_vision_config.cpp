@@ -71,7 +71,8 @@ TEST(VisionConfig, HSignDetectorFileHoldsExactlyTheFieldsWithTheirDefaults) {
   const std::set<std::string> names = field_yaml::expectHoldsExactly(
       leaves, dv::fieldList(defaults), kWrapperKeys, "h_sign_detector.yaml");
   EXPECT_EQ(names.size(), 25u);  // the list was read, not an empty one
-  EXPECT_EQ(leaves.at("image_width").as<int>(), 0);  // any size: camera_info gives it
+  // Any size: camera_info gives it.
+  EXPECT_EQ(leaves.at("image_width").as<int>(), 0);
   EXPECT_EQ(leaves.at("image_height").as<int>(), 0);
   EXPECT_TRUE(leaves.at("reject_frozen_frames").as<bool>());  // the wrapper's default
 }

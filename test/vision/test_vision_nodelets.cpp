@@ -419,9 +419,8 @@ int expectCfgIsInTheList() {
   const dp::FieldList list = fieldList(defaults);
   int checked = 0;
   for (const auto& description : Config::__getParamDescriptions__()) {
-    const auto field = std::find_if(list.begin(), list.end(), [&](const dp::Field& f) {
-      return f.name == description->name;
-    });
+    const auto field = std::find_if(
+        list.begin(), list.end(), [&](const dp::Field& f) { return f.name == description->name; });
     if (field == list.end()) {
       ADD_FAILURE() << description->name << " is no field of the list";
       continue;
@@ -510,7 +509,8 @@ TEST(VisionWrapperStartUp, ABadValueStopsStartUpNamingIt) {
     std::string message;
   };
   const std::vector<Case> cases = {
-      {"red_min", XmlRpc::XmlRpcValue(150.5), "led_detector: parameter ~red_min must be an integer"},
+      {"red_min", XmlRpc::XmlRpcValue(150.5),
+       "led_detector: parameter ~red_min must be an integer"},
       {"max_blobs", XmlRpc::XmlRpcValue(3),
        "led_detector: parameter ~max_blobs must be within [4, 12]"},
       {"max_range_m", XmlRpc::XmlRpcValue(0.2),

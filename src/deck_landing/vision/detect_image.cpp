@@ -44,8 +44,8 @@ struct Options {
 // Reads the command line into `options`: -1 to go on, else the exit status (0 after --help, 2 for
 // a usage error, the usage printed).
 int parseArguments(int argc, char** argv, Options* options) {
-  options->reference = dv::tools::defaultReference(DECK_LANDING_SOURCE_DATA_DIR,
-                                                   DECK_LANDING_INSTALL_DATA_DIR);
+  options->reference =
+      dv::tools::defaultReference(DECK_LANDING_SOURCE_DATA_DIR, DECK_LANDING_INSTALL_DATA_DIR);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "--detector" || arg == "--reference" || arg == "--mode") && i + 1 < argc) {

@@ -135,8 +135,9 @@ void turningPoints(const std::vector<cv::Point>& chain, std::vector<cv::Point>* 
 params::FieldList fieldList(HSignDetectorParams& p) {
   using params::Bounds;
   params::FieldList list = {
-      params::enumeration("threshold_mode", p.threshold_mode, Bounds::within(0, 2),
-                          "the first pass's binarisation: 0 fixed (the paper's), 1 otsu, 2 adaptive"),
+      params::enumeration(
+          "threshold_mode", p.threshold_mode, Bounds::within(0, 2),
+          "the first pass's binarisation: 0 fixed (the paper's), 1 otsu, 2 adaptive"),
       params::integer("fixed_threshold", p.fixed_threshold, "gray", Bounds::within(1, 255),
                       "fixed mode: gray levels below this are H"),
       params::integer("adaptive_block_px", p.adaptive_block_px, "px", Bounds::atLeast(3),
