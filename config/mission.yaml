@@ -80,5 +80,6 @@ flow_timeout_s: 0.3                # a flow velocity older than this does not co
 deck_velocity_feedforward_drag_per_s: 0.58  # drag per unit mass [1/s] (tum_ardrone's AR.Drone)
 deck_velocity_time_constant_s: 2.0          # low-pass after the first samples' mean [s]
 deck_velocity_learn_beyond_m: 1.0           # learns while the platform is farther ahead [m]
+deck_velocity_settle_s: 0.5                 # a younger LED track is not learnt from [s]
 deck_velocity_min_learning_s: 1.0           # counts once learnt this long [s]
 deck_velocity_max_speed_mps: 5.0            # a faster sample is a glitch [m/s]

@@ -1,6 +1,7 @@
 // The deck's velocity (deck_velocity.h): learnt from the flow and the relative velocity while the
 // platform is far enough ahead, through noise; the feedforward lean that keeps pace with it.
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,7 @@ dm::DeckVelocitySample sampleOf(const Eigen::Vector2d& deck_mps, const Eigen::Ve
   s.drone_velocity_local_mps = drone_mps + Eigen::Vector2d(noise(*rng), noise(*rng));
   s.relative_velocity_local_mps = deck_mps - drone_mps + Eigen::Vector2d(noise(*rng), noise(*rng));
   s.platform_distance_m = distance_m;
+  s.track_age_s = 10.0;
   return s;
 }
 
@@ -74,6 +76,19 @@ TEST(DeckVelocity, KeepsWhatItLearntOnceThePlatformIsNear) {
     EXPECT_FALSE(estimate.learn(over_deck));
   EXPECT_NEAR(estimate.velocityInLocal().y(), 1.2, 1e-9);
   EXPECT_TRUE(estimate.valid());
+}
+
+TEST(DeckVelocity, WaitsForANewTrackToSettle) {
+  dm::DeckVelocityEstimate estimate;
+  std::mt19937 rng(4);
+  dm::DeckVelocitySample young =
+      sampleOf(Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d::Zero(), 3.0, 0.0, &rng);
+  young.track_age_s = 0.2;
+  young.relative_velocity_local_mps.setZero();  // a new track's velocity starts at zero
+  EXPECT_FALSE(estimate.learn(young));
+  young.track_age_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(estimate.learn(young));
+  EXPECT_EQ(estimate.velocityInLocal(), Eigen::Vector2d::Zero());
 }
 
 TEST(DeckVelocity, IgnoresNonFiniteAndImplausibleSamples) {

@@ -247,7 +247,7 @@ TEST(MissionStateMachine, TheApproachLearnsTheDecksVelocityAndTheControllersFlyA
   s.approach_distance_m = 2.5;
   s.flow_forward_mps = 0.3;
   s.relative_east_mps = 0.5;
-  s.runFor(p.deck_velocity.min_learning_s + 0.2);
+  s.runFor(p.deck_velocity.settle_s + p.deck_velocity.min_learning_s + 0.2);
   EXPECT_NEAR(s.machine.deckVelocity().velocityInLocal().y(), 0.8, 1e-6);
   const double lean = std::atan(p.deck_velocity.feedforward_drag_per_s * 0.8 / 9.81);
   EXPECT_NEAR(s.machine.deckFeedforward().pitch_rad, -lean, 1e-3);  // nose down: forward

@@ -43,6 +43,9 @@ struct DeckVelocityParams {
   /// Learns only while the platform is farther ahead than this [m], >= 0: nearer, the drone may
   /// be over the deck, whose flow is relative to it.
   double learn_beyond_m = 1.0;
+  /// Samples from an LED track younger than this are not learnt from [s], >= 0: a new track's
+  /// relative velocity starts at zero and takes this long to find the platform's.
+  double settle_s = 0.5;
   /// The estimate counts (feedforward) once it has learnt this long [s], >= 0.
   double min_learning_s = 1.0;
   /// A sample faster than this is not a deck's (a glitch of the flow or of the estimate) [m/s], >
@@ -65,6 +68,7 @@ struct DeckVelocitySample {
   Eigen::Vector2d drone_velocity_local_mps = Eigen::Vector2d::Zero();     ///< flow, in L [m/s]
   Eigen::Vector2d relative_velocity_local_mps = Eigen::Vector2d::Zero();  ///< (vx_l, vy_l) [m/s]
   double platform_distance_m = 0.0;  ///< l: the platform's distance ahead [m]
+  double track_age_s = 0.0;          ///< since the LEDs' track began [s]
 };
 
 class DeckVelocityEstimate {
@@ -73,7 +77,8 @@ class DeckVelocityEstimate {
   explicit DeckVelocityEstimate(const DeckVelocityParams& params = DeckVelocityParams());
 
   /// Learns from one sample; false (and nothing learnt) when it is not one to learn from: the
-  /// platform within learn_beyond_m, non-finite or faster than max_speed_mps.
+  /// platform within learn_beyond_m, a track younger than settle_s, non-finite or faster than
+  /// max_speed_mps.
   bool learn(const DeckVelocitySample& sample);
   /// The deck's velocity over the ground in L [m/s] (zero before any sample).
   const Eigen::Vector2d& velocityInLocal() const { return velocity_local_mps_; }

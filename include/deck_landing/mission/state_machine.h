@@ -327,7 +327,8 @@ class MissionStateMachine {
   FlowOdometry odometry_;  // the drone's position over the ground, for the area's pattern
   AreaSearch area_search_;
   DeckVelocityEstimate deck_velocity_;
-  double deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();  // last learnt from
+  double deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();   // last learnt from
+  double approach_track_since_s_ = std::numeric_limits<double>::quiet_NaN();  // the LEDs' track
   /// The velocity over the ground the hold flies toward (the area's pattern) [m/s].
   Eigen::Vector2d hold_target_local_mps_ = Eigen::Vector2d::Zero();
   bool area_exhausted_ = false;  // the pattern came home without the LEDs

@@ -17,6 +17,8 @@ bool DeckVelocityParams::isValid(std::string* why) const {
     return params::fail(why, "time_constant_s must be a finite number > 0");
   if (!finite_at_least(learn_beyond_m, 0.0))
     return params::fail(why, "learn_beyond_m must be a finite number >= 0");
+  if (!finite_at_least(settle_s, 0.0))
+    return params::fail(why, "settle_s must be a finite number >= 0");
   if (!finite_at_least(min_learning_s, 0.0))
     return params::fail(why, "min_learning_s must be a finite number >= 0");
   if (!finite_at_least(max_speed_mps, 0.0) || max_speed_mps == 0.0)
@@ -29,6 +31,7 @@ void visitFields(DeckVelocityParams& p, const std::string& prefix,
   visit(prefix + "_feedforward_drag_per_s", p.feedforward_drag_per_s);
   visit(prefix + "_time_constant_s", p.time_constant_s);
   visit(prefix + "_learn_beyond_m", p.learn_beyond_m);
+  visit(prefix + "_settle_s", p.settle_s);
   visit(prefix + "_min_learning_s", p.min_learning_s);
   visit(prefix + "_max_speed_mps", p.max_speed_mps);
 }
@@ -42,7 +45,8 @@ DeckVelocityEstimate::DeckVelocityEstimate(const DeckVelocityParams& params) : p
 bool DeckVelocityEstimate::learn(const DeckVelocitySample& s) {
   const Eigen::Vector2d deck = s.drone_velocity_local_mps + s.relative_velocity_local_mps;
   if (!deck.allFinite() || !std::isfinite(s.platform_distance_m) ||
-      s.platform_distance_m <= params_.learn_beyond_m || deck.norm() > params_.max_speed_mps) {
+      s.platform_distance_m <= params_.learn_beyond_m || !(s.track_age_s >= params_.settle_s) ||
+      deck.norm() > params_.max_speed_mps) {
     return false;
   }
   const double dt_s = (std::isfinite(s.dt_s) && s.dt_s > 0.0) ? s.dt_s : 0.0;

@@ -249,6 +249,7 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
   odometry_.reset();
   deck_velocity_.reset();  // a new flight: the deck may have changed its speed
   deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();
+  approach_track_since_s_ = std::numeric_limits<double>::quiet_NaN();
   held_velocity_ = holding_velocity_ = false;
   enter(Phase::kTakeoff, "start_requested", time_s);
   return true;
@@ -580,6 +581,10 @@ control::AttitudeSetpoint MissionStateMachine::deckFeedforward() const {
 
 void MissionStateMachine::learnDeckVelocity(const MissionInput& in, bool estimate_fresh) {
   const EstimateSample& e = in.estimate;
+  if (estimate_fresh && !e.approach_stage)
+    approach_track_since_s_ = std::numeric_limits<double>::quiet_NaN();  // the track has ended
+  else if (estimate_fresh && std::isnan(approach_track_since_s_))
+    approach_track_since_s_ = e.stamp_s;
   // One sample per estimate, of the approach stage only (the flow is then over the ground), with
   // a flow of its time.
   if (!estimate_fresh || !e.approach_stage || !e.attitude_valid ||
@@ -596,6 +601,7 @@ void MissionStateMachine::learnDeckVelocity(const MissionInput& in, bool estimat
   sample.relative_velocity_local_mps =
       Eigen::Vector2d(e.relative_velocity_north_mps, e.relative_velocity_east_mps);
   sample.platform_distance_m = e.approach_distance_m;
+  sample.track_age_s = e.stamp_s - approach_track_since_s_;
   if (deck_velocity_.learn(sample))
     deck_velocity_stamp_s_ = e.stamp_s;
 }
