@@ -97,7 +97,7 @@ TEST(MessageChecks, AHoveringEstimateIsPlausible) {
 TEST(MessageChecks, EachImpossibleValueIsNamed) {
   // What a fuzzer once got out of the estimator, each finite.
   const std::vector<std::pair<std::string, std::function<void(StateEstimate&)>>> cases = {
-      {"x_l", [](StateEstimate& e) { e.x_l = 1.8e308; }},
+      {"x_l", [](StateEstimate& e) { e.x_l = std::numeric_limits<double>::max(); }},
       {"y_l", [](StateEstimate& e) { e.y_l = -60.0 * 1e3; }},
       {"z_l", [](StateEstimate& e) { e.z_l = -6.9e94; }},
       {"z_l", [](StateEstimate& e) { e.z_l = -78.0; }},
@@ -126,7 +126,7 @@ TEST(MessageChecks, EachImpossibleValueIsNamed) {
 
 TEST(SafeTime, StampsFarApartGiveSecondsNotAnException) {
   const ros::Time early(1.0), late(4294967295u, 0u);  // the ends of what ros::Time holds
-  EXPECT_THROW(late - early, std::runtime_error);   // what ended the nodelet manager
+  EXPECT_THROW(late - early, std::runtime_error);     // what ended the nodelet manager
   EXPECT_DOUBLE_EQ(deck_landing::ros_time::secondsBetween(late, early), 4294967294.0);
   EXPECT_DOUBLE_EQ(deck_landing::ros_time::secondsBetween(early, late), -4294967294.0);
 }
