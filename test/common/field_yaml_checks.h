@@ -39,7 +39,7 @@ inline std::map<std::string, YAML::Node> loadLeaves(const std::string& path) {
   return leaves;
 }
 
-/// A visitor of (name, double&) pairs (control::FieldVisitor: the laws' and the mission's
+/// A visitor of (name, double&) pairs (params::RealFieldVisitor: the laws' and the mission's
 /// visitFields()) that appends each to `list` as a real field, any finite value.
 inline std::function<void(const std::string&, double&)> collectReals(params::FieldList* list) {
   return [list](const std::string& name, double& value) {

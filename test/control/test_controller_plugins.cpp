@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <dynamic_reconfigure/Reconfigure.h>
@@ -15,6 +16,7 @@
 #include "deck_landing/control/approach_law.h"
 #include "deck_landing/control/flight_controller.h"
 #include "deck_landing/control/landing_law.h"
+#include "deck_landing/ros/reconfigure_fields.h"
 
 using deck_landing::AttitudeCommand;
 using deck_landing::ControlTarget;
@@ -87,7 +89,60 @@ void expectSameDefaults(Params defaults) {
   EXPECT_EQ(visited, cfg.size());
 }
 
+// Every field of `Params` set to a value of its own, through the config and back.
+template <typename Config, typename Params>
+void expectRoundTrip() {
+  Params original;
+  double offset = 0.0;
+  deck_landing::control::visitFields(original, [&](const std::string&, double& value) {
+    offset += 0.001;
+    value += offset;
+  });
+  const Config config = deck_landing::reconfigure_fields::configFromParams<Config>(original);
+  Params back = deck_landing::reconfigure_fields::paramsFromConfig<Params>(config);
+  std::map<std::string, double> sent;
+  deck_landing::control::visitFields(
+      original, [&](const std::string& name, double& value) { sent[name] = value; });
+  std::size_t compared = 0;
+  deck_landing::control::visitFields(back, [&](const std::string& name, double& value) {
+    ++compared;
+    EXPECT_DOUBLE_EQ(value, sent[name]) << name;
+  });
+  EXPECT_EQ(compared, sent.size());
+}
+
+// A parameter set with a field the config has no entry for.
+struct ParamsWithAFieldTheCfgLacks {
+  double heading_kp = 1.0;
+  double not_in_the_cfg = 2.0;
+};
+void visitFields(ParamsWithAFieldTheCfgLacks& p,
+                 const deck_landing::params::RealFieldVisitor& visit) {
+  visit("heading_kp", p.heading_kp);
+  visit("not_in_the_cfg", p.not_in_the_cfg);
+}
+
 }  // namespace
+
+TEST(ControllerPlugins, ConfigConversionsCarryEveryFieldBothWays) {
+  expectRoundTrip<deck_landing::PidApproachControllerConfig,
+                  deck_landing::control::ApproachParams>();
+  expectRoundTrip<deck_landing::PidLandingControllerConfig, deck_landing::control::LandingParams>();
+}
+
+TEST(ControllerPlugins, AFieldTheCfgLacksIsAnErrorNamingIt) {
+  using deck_landing::PidApproachControllerConfig;
+  namespace rf = deck_landing::reconfigure_fields;
+  try {
+    rf::configFromParams<PidApproachControllerConfig>(ParamsWithAFieldTheCfgLacks());
+    FAIL() << "no error";
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("not_in_the_cfg"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(rf::paramsFromConfig<ParamsWithAFieldTheCfgLacks>(
+                   PidApproachControllerConfig::__getDefault__()),
+               std::logic_error);
+}
 
 TEST(ControllerPlugins, ReconfigureDefaultsAreTheLawsDefaults) {
   expectSameDefaults<deck_landing::PidApproachControllerConfig>(

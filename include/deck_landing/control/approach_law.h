@@ -31,6 +31,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace control {
@@ -57,7 +58,7 @@ struct ApproachParams {
 };
 
 /// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, approach).
-void visitFields(ApproachParams& params, const FieldVisitor& visit);
+void visitFields(ApproachParams& params, const params::RealFieldVisitor& visit);
 
 struct ApproachInput {
   double dt_s = 0.0;            ///< since the last step [s] (<= 0: first step, no I or D)

@@ -25,6 +25,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace control {
@@ -43,7 +44,7 @@ struct LandingParams {
 };
 
 /// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, landing).
-void visitFields(LandingParams& params, const FieldVisitor& visit);
+void visitFields(LandingParams& params, const params::RealFieldVisitor& visit);
 
 struct LandingInput {
   double time_s = 0.0;            ///< time of this step [s] (the planner's clock)

@@ -3,8 +3,8 @@
 // field the core's visitFields() names), are validated before the dynamic_reconfigure server
 // starts (it would clamp a bad value silently) and are retuned live, a bad set being rejected and
 // the values in effect published back. The law is shared with the reconfigure callback under one
-// lock. A plugin derives from it and supplies the conversions to and from its config, the
-// start-up log line and computeCommand().
+// lock. The config's entries are named as the fields, so visitFields() maps them both ways
+// (ros/reconfigure_fields.h); a plugin derives from it and supplies only computeCommand().
 #pragma once
 
 #include <cstdint>
@@ -18,6 +18,7 @@
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/flight_controller.h"
 #include "deck_landing/control/param_loading.h"
+#include "deck_landing/ros/reconfigure_fields.h"
 
 namespace deck_landing {
 
@@ -36,13 +37,6 @@ class LawController : public FlightController {
 
  protected:
   LawController() = default;
-
-  /// Hook: the law's parameters from a reconfigure request (checked by the caller).
-  virtual Params fromConfig(const Config& config) const = 0;
-  /// Hook: the config showing `params` (fields the law has not keep the config's defaults).
-  virtual Config toConfig(const Params& params) const = 0;
-  /// Hook: logs the parameters in effect at start-up (one ROS_INFO line).
-  virtual void logParams(const Params& params) = 0;
 
   /// One step of the law, under the lock the reconfigure callback takes too.
   template <typename Input>
@@ -69,10 +63,10 @@ class LawController : public FlightController {
         p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
     control_params::validate(nh, p);  // before the server, which would clamp silently
     law_.setParams(p);
-    logParams(p);
+    ROS_INFO("%s: %s", nh.getNamespace().c_str(), reconfigure_fields::describe(p).c_str());
 
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<Config>>(mutex_, nh);
-    reconfigure_->updateConfig(toConfig(p));
+    reconfigure_->updateConfig(reconfigure_fields::configFromParams<Config>(p));
     reconfigure_->setCallback(
         [this](Config& config, std::uint32_t level) { onReconfigure(config, level); });
   }
@@ -85,12 +79,13 @@ class LawController : public FlightController {
  private:
   void onReconfigure(Config& config, std::uint32_t /*level*/) {
     boost::recursive_mutex::scoped_lock lock(mutex_);
-    const Params p = fromConfig(config);
+    const Params p = reconfigure_fields::paramsFromConfig<Params>(config);
     std::string why;
     if (!p.isValid(&why)) {
       ROS_ERROR("%s: rejected a reconfiguration: %s", nodeHandle().getNamespace().c_str(),
                 why.c_str());
-      config = toConfig(law_.params());  // the server publishes what is in effect
+      // The server publishes what is in effect.
+      config = reconfigure_fields::configFromParams<Config>(law_.params());
       return;
     }
     law_.setParams(p);

@@ -41,20 +41,3 @@ void validate(const ros::NodeHandle& nh, const Params& params) {
 
 }  // namespace control_params
 }  // namespace deck_landing
-
-// A dynamic_reconfigure config's fields are named as the parameters: <prefix>_kp, ... These two
-// macros turn six of them into PidGains and back.
-#define DECK_LANDING_GAINS_FROM_CONFIG(config, prefix)                                        \
-  control::PidGains {                                                                         \
-    config.prefix##_kp, config.prefix##_ki, config.prefix##_kd, config.prefix##_output_limit, \
-        config.prefix##_integral_limit, config.prefix##_derivative_filter_s                   \
-  }
-#define DECK_LANDING_GAINS_TO_CONFIG(gains, config, prefix)          \
-  do {                                                               \
-    config.prefix##_kp = gains.kp;                                   \
-    config.prefix##_ki = gains.ki;                                   \
-    config.prefix##_kd = gains.kd;                                   \
-    config.prefix##_output_limit = gains.output_limit;               \
-    config.prefix##_integral_limit = gains.integral_limit;           \
-    config.prefix##_derivative_filter_s = gains.derivative_filter_s; \
-  } while (false)

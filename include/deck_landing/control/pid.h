@@ -27,10 +27,11 @@
 // ROS-free: std only.
 #pragma once
 
-#include <functional>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace control {
@@ -87,12 +88,9 @@ class Pid {
   bool saturated_ = false;
 };
 
-/// Called with each numeric parameter's name (as the ROS parameter is named) and its field.
-using FieldVisitor = std::function<void(const std::string& name, double& value)>;
-
 /// Visits the six fields of `gains` as "<prefix>_kp", "_ki", "_kd", "_output_limit",
 /// "_integral_limit", "_derivative_filter_s".
-void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor& visit);
+void visitFields(PidGains& gains, const std::string& prefix, const params::RealFieldVisitor& visit);
 
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);

@@ -19,11 +19,6 @@ class PidApproachController
   AttitudeCommand computeCommand(const ros::Time& time, const ros::Duration& dt,
                                  const StateEstimate& estimate,
                                  const ControlTarget& target) override;
-
- private:
-  control::ApproachParams fromConfig(const PidApproachControllerConfig& config) const override;
-  PidApproachControllerConfig toConfig(const control::ApproachParams& params) const override;
-  void logParams(const control::ApproachParams& params) override;
 };
 
 }  // namespace deck_landing

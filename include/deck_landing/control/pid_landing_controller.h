@@ -18,11 +18,6 @@ class PidLandingController : public LawController<control::LandingLaw, PidLandin
   AttitudeCommand computeCommand(const ros::Time& time, const ros::Duration& dt,
                                  const StateEstimate& estimate,
                                  const ControlTarget& target) override;
-
- private:
-  control::LandingParams fromConfig(const PidLandingControllerConfig& config) const override;
-  PidLandingControllerConfig toConfig(const control::LandingParams& params) const override;
-  void logParams(const control::LandingParams& params) override;
 };
 
 }  // namespace deck_landing

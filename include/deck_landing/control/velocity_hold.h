@@ -25,6 +25,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace control {
@@ -48,7 +49,8 @@ struct VelocityHoldParams {
 };
 
 /// The parameters' one field list, each name after `prefix` and an underscore.
-void visitFields(VelocityHoldParams& params, const std::string& prefix, const FieldVisitor& visit);
+void visitFields(VelocityHoldParams& params, const std::string& prefix,
+                 const params::RealFieldVisitor& visit);
 
 /// A lean in L (north, east) [rad] as the roll and pitch that fly it at heading yaw_rad [rad].
 AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad);

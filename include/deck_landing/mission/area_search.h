@@ -25,6 +25,7 @@
 #include <string>
 
 #include "deck_landing/control/pid.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace mission {
@@ -49,7 +50,7 @@ struct AreaSearchParams {
 
 /// The fields by their ROS parameter names: `prefix`_radius_m, ... (config/mission.yaml).
 void visitFields(AreaSearchParams& params, const std::string& prefix,
-                 const control::FieldVisitor& visit);
+                 const params::RealFieldVisitor& visit);
 
 /// The drone's position over the ground from the flow velocity, in L (north, east) [m], from
 /// wherever it was at the first sample.

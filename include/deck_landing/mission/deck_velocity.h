@@ -30,6 +30,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace mission {
@@ -60,7 +61,7 @@ struct DeckVelocityParams {
 /// The fields by their ROS parameter names: `prefix`_feedforward_drag_per_s, ...
 /// (config/mission.yaml).
 void visitFields(DeckVelocityParams& params, const std::string& prefix,
-                 const control::FieldVisitor& visit);
+                 const params::RealFieldVisitor& visit);
 
 /// One sample of what the estimate learns from: all in L (north, east).
 struct DeckVelocitySample {

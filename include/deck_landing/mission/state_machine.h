@@ -51,6 +51,7 @@
 #include "deck_landing/control/velocity_hold.h"
 #include "deck_landing/mission/area_search.h"
 #include "deck_landing/mission/deck_velocity.h"
+#include "deck_landing/params/real_fields.h"
 
 namespace deck_landing {
 namespace mission {
@@ -164,7 +165,7 @@ struct MissionParams {
 
 /// Visits every floating-point field of `params` by its ROS parameter name (config/mission.yaml);
 /// max_go_arounds and safe_end are not numbers of this kind and are left out.
-void visitFields(MissionParams& params, const control::FieldVisitor& visit);
+void visitFields(MissionParams& params, const params::RealFieldVisitor& visit);
 
 /// What the mission needs of the latest state estimate.
 struct EstimateSample {

@@ -50,7 +50,7 @@ bool ApproachParams::isValid(std::string* why) const {
   return true;
 }
 
-void visitFields(ApproachParams& p, const FieldVisitor& visit) {
+void visitFields(ApproachParams& p, const params::RealFieldVisitor& visit) {
   visitFields(p.heading, "heading", visit);
   visitFields(p.distance, "distance", visit);
   visitFields(p.altitude, "altitude", visit);

@@ -21,7 +21,7 @@ bool LandingParams::isValid(std::string* why) const {
   return true;
 }
 
-void visitFields(LandingParams& p, const FieldVisitor& visit) {
+void visitFields(LandingParams& p, const params::RealFieldVisitor& visit) {
   visitFields(p.x, "x", visit);
   visitFields(p.y, "y", visit);
   visitFields(p.yaw, "yaw", visit);

@@ -29,7 +29,8 @@ bool PidGains::isValid(std::string* why) const {
   return true;
 }
 
-void visitFields(PidGains& gains, const std::string& prefix, const FieldVisitor& visit) {
+void visitFields(PidGains& gains, const std::string& prefix,
+                 const params::RealFieldVisitor& visit) {
   visit(prefix + "_kp", gains.kp);
   visit(prefix + "_ki", gains.ki);
   visit(prefix + "_kd", gains.kd);

@@ -43,7 +43,8 @@ bool VelocityHoldParams::isValid(std::string* why) const {
   return true;
 }
 
-void visitFields(VelocityHoldParams& p, const std::string& prefix, const FieldVisitor& visit) {
+void visitFields(VelocityHoldParams& p, const std::string& prefix,
+                 const params::RealFieldVisitor& visit) {
   visit(prefix + "_kp_rad_per_mps", p.kp_rad_per_mps);
   visit(prefix + "_ki_rad_per_m", p.ki_rad_per_m);
   visit(prefix + "_max_tilt_rad", p.max_tilt_rad);

@@ -43,7 +43,7 @@ bool AreaSearchParams::isValid(std::string* why) const {
 }
 
 void visitFields(AreaSearchParams& p, const std::string& prefix,
-                 const control::FieldVisitor& visit) {
+                 const params::RealFieldVisitor& visit) {
   visit(prefix + "_radius_m", p.radius_m);
   visit(prefix + "_ring_spacing_m", p.ring_spacing_m);
   visit(prefix + "_speed_mps", p.speed_mps);

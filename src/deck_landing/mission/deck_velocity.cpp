@@ -27,7 +27,7 @@ bool DeckVelocityParams::isValid(std::string* why) const {
 }
 
 void visitFields(DeckVelocityParams& p, const std::string& prefix,
-                 const control::FieldVisitor& visit) {
+                 const params::RealFieldVisitor& visit) {
   visit(prefix + "_feedforward_drag_per_s", p.feedforward_drag_per_s);
   visit(prefix + "_time_constant_s", p.time_constant_s);
   visit(prefix + "_learn_beyond_m", p.learn_beyond_m);

@@ -145,7 +145,7 @@ bool MissionParams::isValid(std::string* why) const {
   return true;
 }
 
-void visitFields(MissionParams& p, const control::FieldVisitor& visit) {
+void visitFields(MissionParams& p, const params::RealFieldVisitor& visit) {
   visit("search_altitude_m", p.search_altitude_m);
   visit("hover_altitude_m", p.hover_altitude_m);
   visit("commit_height_m", p.commit_height_m);
