@@ -106,6 +106,7 @@ if(CATKIN_ENABLE_TESTING)
   # Hostile input at every input of the running mission (scripts/fuzz_inputs; `make fuzz` runs more).
   add_rostest(${PROJECT_SOURCE_DIR}/test/fuzz/fuzz.test)
   add_rostest(${PROJECT_SOURCE_DIR}/test/docs/doc_commands.test)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/docs/results_pages.test)
 endif()
 
 # The list of core gtests, for scripts/run_tests.
@@ -150,7 +151,7 @@ catkin_install_python(PROGRAMS scripts/trial_recorder scripts/plot_trial.py scri
   scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES scripts/deck_landing_metrics.py scripts/campaign_engine.py scripts/campaign_sweep.py
-  scripts/trial_plots.py
+  scripts/trial_plots.py scripts/results_pages.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

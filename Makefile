@@ -25,13 +25,15 @@ test: build
 	@scripts/run_tests
 
 bench: build
-	@scripts/bench
+	@scripts/bench --publish
 
 demo: build
 	@scripts/demo
 
+# Writes results/campaign/ and, unless QUICK=1, publishes docs/results/campaign.md and the
+# README's results block.
 campaign: build
-	@scripts/campaign
+	@scripts/campaign $(if $(filter 1,$(QUICK)),,--publish)
 
 # The operating envelope (docs/campaign.md): each key of ENVELOPE_SWEEP alone from
 # config/scenarios/envelope.yaml, TRIALS seeded landings per value (default 80: 73 all landed are
