@@ -26,7 +26,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES deck_landing_geometry deck_landing_pad deck_sim_core deck_landing_control deck_landing_estimation
+  LIBRARIES deck_landing_geometry_core deck_landing_pad_core deck_sim_core deck_landing_control_core deck_landing_estimation_core
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
     image_transport cv_bridge dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)

@@ -3,7 +3,7 @@
      Another package adds its own controllers by exporting its own file with
      <export><deck_landing plugin="${prefix}/my_controllers.xml"/></export>. -->
 <class_libraries>
-  <library path="lib/libdeck_landing_controller_plugins">
+  <library path="lib/libdeck_landing_control_ros">
     <class name="deck_landing/PidApproachController" type="deck_landing::PidApproachController"
            base_class_type="deck_landing::FlightController">
       <description>Approach stage (paper Sec. 4.4.2): PID on the heading to the LEDs through the

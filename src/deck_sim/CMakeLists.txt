@@ -16,7 +16,7 @@ deck_landing_core_library(deck_sim_core
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 # calib3d: the real camera's lens distortion (cv::undistortPoints) and the tests' projections.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-target_link_libraries(deck_sim_core deck_landing_geometry deck_landing_pad ${BULLET_LIBRARIES}
+target_link_libraries(deck_sim_core deck_landing_geometry_core deck_landing_pad_core ${BULLET_LIBRARIES}
   ${OpenCV_LIBS} yaml-cpp)
 install(TARGETS deck_sim_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -48,9 +48,9 @@ deck_landing_warnings(render_samples)
 install(TARGETS render_samples RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # The ROS wrapper and the deck_landing/Simulator nodelet; simulator_node loads it standalone.
-deck_landing_ros_library(deck_sim_simulator simulator_ros.cpp simulator_nodelet.cpp)
-target_include_directories(deck_sim_simulator SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(deck_sim_simulator deck_sim_core)
+deck_landing_ros_library(deck_sim_ros simulator_ros.cpp simulator_nodelet.cpp)
+target_include_directories(deck_sim_ros SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_ros deck_sim_core)
 
 add_executable(simulator_node simulator_node.cpp)
 target_include_directories(simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -65,8 +65,8 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET test_simulator_node)
     target_include_directories(test_simulator_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(test_simulator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-    add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_simulator)
-    target_link_libraries(test_simulator_node deck_sim_simulator ${catkin_LIBRARIES})
+    add_dependencies(test_simulator_node ${PROJECT_NAME}_generate_messages_cpp deck_sim_ros)
+    target_link_libraries(test_simulator_node deck_sim_ros ${catkin_LIBRARIES})
   endif()
   # The wrapper's field list against config/sim.yaml (no roscore: the list is plain data).
   catkin_add_gtest(test_sim_config ${PROJECT_SOURCE_DIR}/test/deck_sim/test_sim_config.cpp)
@@ -74,7 +74,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_sim_config PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(test_sim_config SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_sim_config ${PROJECT_NAME}_generate_messages_cpp)
-    target_link_libraries(test_sim_config deck_sim_simulator yaml-cpp GTest::gtest_main)
+    target_link_libraries(test_sim_config deck_sim_ros yaml-cpp GTest::gtest_main)
     target_compile_definitions(test_sim_config PRIVATE
       DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   endif()

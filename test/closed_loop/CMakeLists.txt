@@ -4,7 +4,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_closed_loop_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
   target_include_directories(test_closed_loop_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
     ${EIGEN3_INCLUDE_DIRS})
-  target_link_libraries(test_closed_loop_node ${catkin_LIBRARIES} deck_landing_geometry
+  target_link_libraries(test_closed_loop_node ${catkin_LIBRARIES} deck_landing_geometry_core
     GTest::gtest)
   add_dependencies(test_closed_loop_node ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_closed_loop_node)

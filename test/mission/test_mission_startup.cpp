@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include "deck_landing/mission/mission.h"
+#include "deck_landing/mission/mission_ros.h"
 
 namespace {
 
@@ -14,7 +14,7 @@ namespace {
 // starts.
 std::string startupError(const std::string& ns) {
   try {
-    deck_landing::Mission mission(ros::NodeHandle(ns), ros::NodeHandle("~" + ns));
+    deck_landing::MissionRos mission(ros::NodeHandle(ns), ros::NodeHandle("~" + ns));
   } catch (const std::invalid_argument& error) {
     return error.what();
   }
@@ -24,7 +24,7 @@ std::string startupError(const std::string& ns) {
 }  // namespace
 
 TEST(MissionStartup, GoodParametersLoadBothControllers) {
-  deck_landing::Mission mission(ros::NodeHandle("good"), ros::NodeHandle("~good"));
+  deck_landing::MissionRos mission(ros::NodeHandle("good"), ros::NodeHandle("~good"));
   EXPECT_EQ(mission.phase(), deck_landing::mission::Phase::kIdle);
   // Both controllers were initialised under ~good/approach and ~good/landing: their reconfigure
   // services exist.

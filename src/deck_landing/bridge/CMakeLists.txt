@@ -4,7 +4,7 @@
 deck_landing_core_library(deck_landing_bridge_core
   ardrone_conventions.cpp
   link_monitor.cpp)
-target_link_libraries(deck_landing_bridge_core deck_landing_geometry)
+target_link_libraries(deck_landing_bridge_core deck_landing_geometry_core)
 install(TARGETS deck_landing_bridge_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -18,21 +18,21 @@ endif()
 
 # The deck_landing/ArdroneBridge and deck_landing/BagReplay nodelets.
 find_package(rosbag REQUIRED)
-deck_landing_ros_library(deck_landing_bridge
+deck_landing_ros_library(deck_landing_bridge_ros
   ardrone_bridge_ros.cpp
   ardrone_bridge_nodelet.cpp
   bag_replay.cpp
   bag_record.cpp)
-target_include_directories(deck_landing_bridge SYSTEM PUBLIC ${rosbag_INCLUDE_DIRS})
-target_link_libraries(deck_landing_bridge deck_landing_bridge_core ${rosbag_LIBRARIES})
+target_include_directories(deck_landing_bridge_ros SYSTEM PUBLIC ${rosbag_INCLUDE_DIRS})
+target_link_libraries(deck_landing_bridge_ros deck_landing_bridge_core ${rosbag_LIBRARIES})
 
 # The simulated driver (deck_landing/ArdroneDriverSim) belongs to the simulator's side; it is
 # built here, beside the conventions it shares with the bridge.
-deck_landing_ros_library(deck_sim_ardrone_driver
+deck_landing_ros_library(deck_sim_ardrone_driver_ros
   ${PROJECT_SOURCE_DIR}/src/deck_sim/ardrone_driver_sim.cpp
   ${PROJECT_SOURCE_DIR}/src/deck_sim/ardrone_driver_sim_nodelet.cpp)
-target_include_directories(deck_sim_ardrone_driver SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(deck_sim_ardrone_driver deck_landing_bridge_core ${OpenCV_LIBS})
+target_include_directories(deck_sim_ardrone_driver_ros SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(deck_sim_ardrone_driver_ros deck_landing_bridge_core ${OpenCV_LIBS})
 
 catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/replay_recorder
   ${PROJECT_SOURCE_DIR}/scripts/replay_plots.py
@@ -41,9 +41,9 @@ catkin_install_python(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/replay_recorder
 if(CATKIN_ENABLE_TESTING)
   # Through the bridge on the simulated driver: a landing, and a recorded flight replayed.
   add_rostest(${PROJECT_SOURCE_DIR}/test/bridge/landing_ardrone.test
-    DEPENDENCIES test_closed_loop_node deck_landing_bridge deck_sim_ardrone_driver)
+    DEPENDENCIES test_closed_loop_node deck_landing_bridge_ros deck_sim_ardrone_driver_ros)
   add_rostest(${PROJECT_SOURCE_DIR}/test/bridge/replay.test
-    DEPENDENCIES deck_landing_bridge deck_sim_ardrone_driver)
+    DEPENDENCIES deck_landing_bridge_ros deck_sim_ardrone_driver_ros)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -54,6 +54,6 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_bridge_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(test_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_bridge_node ${PROJECT_NAME}_generate_messages_cpp)
-    target_link_libraries(test_bridge_node deck_landing_bridge ${catkin_LIBRARIES})
+    target_link_libraries(test_bridge_node deck_landing_bridge_ros ${catkin_LIBRARIES})
   endif()
 endif()

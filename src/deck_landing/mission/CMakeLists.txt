@@ -3,15 +3,15 @@ deck_landing_core_library(deck_landing_mission_core
   area_search.cpp
   deck_velocity.cpp
   state_machine.cpp)
-target_link_libraries(deck_landing_mission_core deck_landing_control)
+target_link_libraries(deck_landing_mission_core deck_landing_control_core)
 install(TARGETS deck_landing_mission_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-deck_landing_ros_library(deck_landing_mission
-  mission.cpp
+deck_landing_ros_library(deck_landing_mission_ros
+  mission_ros.cpp
   mission_nodelet.cpp)
-target_link_libraries(deck_landing_mission deck_landing_mission_core)
+target_link_libraries(deck_landing_mission_ros deck_landing_mission_core)
 
 deck_landing_core_gtest(test_mission_core
   ${PROJECT_SOURCE_DIR}/test/mission/test_state_machine.cpp
@@ -38,11 +38,11 @@ if(CATKIN_ENABLE_TESTING)
       target_include_directories(${test_target} PRIVATE ${PROJECT_SOURCE_DIR}/include)
       target_include_directories(${test_target} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
       add_dependencies(${test_target} ${PROJECT_NAME}_generate_messages_cpp
-        deck_landing_mission deck_landing_controller_plugins)
+        deck_landing_mission_ros deck_landing_control_ros)
       target_link_libraries(${test_target} ${catkin_LIBRARIES})
     endif()
   endforeach()
   if(TARGET test_mission_startup_node)
-    target_link_libraries(test_mission_startup_node deck_landing_mission)
+    target_link_libraries(test_mission_startup_node deck_landing_mission_ros)
   endif()
 endif()

@@ -1,11 +1,11 @@
-// Nodelet shell around deck_landing::Mission.
+// Nodelet shell around deck_landing::MissionRos.
 #include <memory>
 #include <stdexcept>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "deck_landing/mission/mission.h"
+#include "deck_landing/mission/mission_ros.h"
 
 namespace deck_landing {
 
@@ -13,13 +13,13 @@ class MissionNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      impl_ = std::make_unique<Mission>(getNodeHandle(), getPrivateNodeHandle());
+      impl_ = std::make_unique<MissionRos>(getNodeHandle(), getPrivateNodeHandle());
     } catch (const std::exception& error) {
       NODELET_FATAL("%s", error.what());
       throw;
     }
   }
-  std::unique_ptr<Mission> impl_;
+  std::unique_ptr<MissionRos> impl_;
 };
 
 }  // namespace deck_landing

@@ -1,8 +1,8 @@
 # The FrameBroadcaster: estimated tf N -> L -> B.
-deck_landing_ros_library(deck_landing_frame_broadcaster
-  frame_broadcaster.cpp
+deck_landing_ros_library(deck_landing_tf_ros
+  frame_broadcaster_ros.cpp
   frame_broadcaster_nodelet.cpp)
-target_link_libraries(deck_landing_frame_broadcaster deck_landing_geometry)
+target_link_libraries(deck_landing_tf_ros deck_landing_geometry_core)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_message_checks ${PROJECT_SOURCE_DIR}/test/tf/test_message_checks.cpp)
@@ -20,7 +20,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_frame_broadcaster_node PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(test_frame_broadcaster_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_frame_broadcaster_node ${PROJECT_NAME}_generate_messages_cpp
-      deck_landing_frame_broadcaster)
-    target_link_libraries(test_frame_broadcaster_node ${catkin_LIBRARIES} deck_landing_geometry)
+      deck_landing_tf_ros)
+    target_link_libraries(test_frame_broadcaster_node ${catkin_LIBRARIES} deck_landing_geometry_core)
   endif()
 endif()

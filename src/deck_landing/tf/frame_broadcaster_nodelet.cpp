@@ -1,11 +1,11 @@
-// Nodelet shell around deck_landing::FrameBroadcaster.
+// Nodelet shell around deck_landing::FrameBroadcasterRos.
 #include <memory>
 #include <stdexcept>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "deck_landing/frame_broadcaster.h"
+#include "deck_landing/tf/frame_broadcaster_ros.h"
 
 namespace deck_landing {
 
@@ -13,13 +13,13 @@ class FrameBroadcasterNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      impl_ = std::make_unique<FrameBroadcaster>(getNodeHandle(), getPrivateNodeHandle());
+      impl_ = std::make_unique<FrameBroadcasterRos>(getNodeHandle(), getPrivateNodeHandle());
     } catch (const std::exception& error) {
       NODELET_FATAL("%s", error.what());
       throw;
     }
   }
-  std::unique_ptr<FrameBroadcaster> impl_;
+  std::unique_ptr<FrameBroadcasterRos> impl_;
 };
 
 }  // namespace deck_landing

@@ -14,14 +14,14 @@
 
 namespace deck_landing {
 
-class FrameBroadcaster {
+class FrameBroadcasterRos {
  public:
   /// Reads parameters from `private_nh` (see config/frame_broadcaster.yaml) and subscribes to
   /// `state_estimate` in `nh`. Throws std::invalid_argument naming a bad parameter.
-  FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  FrameBroadcasterRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
-  FrameBroadcaster(const FrameBroadcaster&) = delete;
-  FrameBroadcaster& operator=(const FrameBroadcaster&) = delete;
+  FrameBroadcasterRos(const FrameBroadcasterRos&) = delete;
+  FrameBroadcasterRos& operator=(const FrameBroadcasterRos&) = delete;
 
   /// Estimates rejected so far: a field NaN or inf, or physically implausible.
   std::uint64_t rejectedCount() const { return rejected_count_; }

@@ -1,4 +1,4 @@
-#include "deck_landing/mission/mission.h"
+#include "deck_landing/mission/mission_ros.h"
 
 #include <cmath>
 #include <sstream>
@@ -70,7 +70,7 @@ mission::MissionParams loadMissionParams(const ros::NodeHandle& nh) {
   return p;
 }
 
-Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
+MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       private_nh_(private_nh),
       loader_("deck_landing", "deck_landing::FlightController"),
@@ -108,19 +108,19 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   // Every callback runs inside guard_: an exception is counted and reported, never the end of
   // the nodelet manager.
   start_srv_ =
-      private_nh_.advertiseService("start", &Mission::guardedService<&Mission::onStart>, this);
+      private_nh_.advertiseService("start", &MissionRos::guardedService<&MissionRos::onStart>, this);
   abort_srv_ =
-      private_nh_.advertiseService("abort", &Mission::guardedService<&Mission::onAbort>, this);
+      private_nh_.advertiseService("abort", &MissionRos::guardedService<&MissionRos::onAbort>, this);
   reset_srv_ =
-      private_nh_.advertiseService("reset", &Mission::guardedService<&Mission::onReset>, this);
+      private_nh_.advertiseService("reset", &MissionRos::guardedService<&MissionRos::onReset>, this);
   const auto countException = [this] { publishExceptionCount(); };
-  estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &Mission::onEstimate, this,
+  estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &MissionRos::onEstimate, this,
                                    ros::TransportHints(), countException);
-  leds_sub_ = subscribeGuarded(nh_, guard_, "led_detection", 10, &Mission::onLeds, this,
+  leds_sub_ = subscribeGuarded(nh_, guard_, "led_detection", 10, &MissionRos::onLeds, this,
                                ros::TransportHints(), countException);
-  h_sub_ = subscribeGuarded(nh_, guard_, "h_detection", 10, &Mission::onH, this,
+  h_sub_ = subscribeGuarded(nh_, guard_, "h_detection", 10, &MissionRos::onH, this,
                             ros::TransportHints(), countException);
-  flow_sub_ = subscribeGuarded(nh_, guard_, "flow_velocity", 10, &Mission::onFlow, this,
+  flow_sub_ = subscribeGuarded(nh_, guard_, "flow_velocity", 10, &MissionRos::onFlow, this,
                                ros::TransportHints(), countException);
   watchdog_timer_ = nh_.createTimer(
       ros::Duration(1.0 / watchdog_rate_hz),
@@ -134,7 +134,7 @@ Mission::Mission(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publishStatus(last_step_time_);
 }
 
-pluginlib::UniquePtr<FlightController> Mission::loadController(const std::string& type_param,
+pluginlib::UniquePtr<FlightController> MissionRos::loadController(const std::string& type_param,
                                                                const std::string& default_type,
                                                                const std::string& name,
                                                                std::string* type) {
@@ -152,30 +152,30 @@ pluginlib::UniquePtr<FlightController> Mission::loadController(const std::string
 }
 
 template <typename Callback>
-void Mission::guarded(const char* where, Callback&& callback) {
+void MissionRos::guarded(const char* where, Callback&& callback) {
   if (!guard_.run(where, callback))
     publishExceptionCount();
 }
 
-template <bool (Mission::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
-bool Mission::guardedService(std_srvs::Trigger::Request& request,
+template <bool (MissionRos::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
+bool MissionRos::guardedService(std_srvs::Trigger::Request& request,
                              std_srvs::Trigger::Response& response) {
   bool handled = false;
   guarded("service", [&] { handled = (this->*Handler)(request, response); });
   return handled;
 }
 
-void Mission::publishExceptionCount() {
+void MissionRos::publishExceptionCount() {
   std_msgs::UInt64 count;
   count.data = guard_.count();
   exceptions_pub_.publish(count);
 }
 
-bool Mission::estimateStale(const ros::Time& now) const {
+bool MissionRos::estimateStale(const ros::Time& now) const {
   return !has_estimate_ || secondsBetween(now, estimate_stamp_) > machine_.params().stale_timeout_s;
 }
 
-void Mission::rejectEstimate(const char* why, const ros::Time& now) {
+void MissionRos::rejectEstimate(const char* why, const ros::Time& now) {
   ++rejected_count_;
   std_msgs::UInt64 count;
   count.data = rejected_count_;
@@ -186,7 +186,7 @@ void Mission::rejectEstimate(const char* why, const ros::Time& now) {
   publishHover(now);
 }
 
-void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
+void MissionRos::onEstimate(const StateEstimate::ConstPtr& estimate) {
   const ros::Time now = ros::Time::now();
   const ros::Time stamp = stampOr(estimate->header.stamp, now);
   std::string why;
@@ -218,7 +218,7 @@ void Mission::onEstimate(const StateEstimate::ConstPtr& estimate) {
   step(step_time, true, stamp);
 }
 
-bool Mission::detectionStampUsable(const ros::Time& stamp, const ros::Time& now) {
+bool MissionRos::detectionStampUsable(const ros::Time& stamp, const ros::Time& now) {
   if (ros_time::checkStamp(stamp, now, max_clock_lead_s_, INFINITY) !=
       ros_time::StampCheck::kFromFuture)
     return true;
@@ -228,7 +228,7 @@ bool Mission::detectionStampUsable(const ros::Time& stamp, const ros::Time& now)
   return false;
 }
 
-void Mission::onLeds(const LedDetection::ConstPtr& detection) {
+void MissionRos::onLeds(const LedDetection::ConstPtr& detection) {
   const ros::Time now = ros::Time::now();
   if (!detectionStampUsable(detection->header.stamp, now))
     return;
@@ -238,7 +238,7 @@ void Mission::onLeds(const LedDetection::ConstPtr& detection) {
     led_u_px_ = detection->u;
 }
 
-void Mission::onH(const HSignDetection::ConstPtr& detection) {
+void MissionRos::onH(const HSignDetection::ConstPtr& detection) {
   const ros::Time now = ros::Time::now();
   if (!detectionStampUsable(detection->header.stamp, now))
     return;
@@ -246,7 +246,7 @@ void Mission::onH(const HSignDetection::ConstPtr& detection) {
   h_.found = detection->found && std::isfinite(detection->u) && std::isfinite(detection->v);
 }
 
-void Mission::onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow) {
+void MissionRos::onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow) {
   const ros::Time now = ros::Time::now();
   // Faster than any AR.Drone flies: a wrong message, not a velocity [m/s].
   constexpr double kMaxPlausibleSpeedMps = 20.0;
@@ -271,7 +271,7 @@ void Mission::onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow) {
   flow_.right_mps = right;
 }
 
-void Mission::onWatchdog(const ros::TimerEvent&) {
+void MissionRos::onWatchdog(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   const mission::Phase phase = machine_.phase();
   if (phase == mission::Phase::kIdle || phase == mission::Phase::kLanded)
@@ -281,11 +281,11 @@ void Mission::onWatchdog(const ros::TimerEvent&) {
     step(now, false, now);
 }
 
-void Mission::onStatusTimer(const ros::TimerEvent&) {
+void MissionRos::onStatusTimer(const ros::TimerEvent&) {
   publishStatus(ros::Time::now());
 }
 
-mission::MissionInput Mission::makeInput(const ros::Time& now) const {
+mission::MissionInput MissionRos::makeInput(const ros::Time& now) const {
   mission::MissionInput in;
   in.time_s = now.toSec();
   if (has_estimate_) {
@@ -336,7 +336,7 @@ control::AttitudeSetpoint fromMessage(const AttitudeCommand& cmd) {
 
 // The approach or landing plugin's command for this step, within the platform's limits; its
 // `finished` flag and altitude setpoint are kept for the next step and the setpoint topic.
-AttitudeCommand Mission::controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
+AttitudeCommand MissionRos::controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
                                            const ros::Time& cmd_stamp,
                                            double* altitude_setpoint_m) {
   FlightController& controller =
@@ -383,7 +383,7 @@ AttitudeCommand Mission::controllerCommand(const mission::MissionOutput& out, co
   return cmd;
 }
 
-void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp) {
+void MissionRos::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp) {
   const mission::MissionOutput out = machine_.step(makeInput(now));
   last_step_time_ = now;
   if (out.send_takeoff)
@@ -427,14 +427,14 @@ void Mission::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_
     publishStatus(now);
 }
 
-void Mission::publishHover(const ros::Time& stamp) {
+void MissionRos::publishHover(const ros::Time& stamp) {
   AttitudeCommand cmd;  // zero attitude and vertical speed: the inner loops hold
   cmd.header.stamp = stamp;
   cmd.header.frame_id = "B";
   cmd_pub_.publish(boost::make_shared<AttitudeCommand>(cmd));
 }
 
-void Mission::publishCamera(const ros::Time& stamp) {
+void MissionRos::publishCamera(const ros::Time& stamp) {
   if (!camera_switching_ || (camera_published_ && machine_.camera() == published_camera_))
     return;
   CameraChannel channel;
@@ -446,7 +446,7 @@ void Mission::publishCamera(const ros::Time& stamp) {
   ROS_INFO("mission: looking through the %s camera", mission::cameraName(published_camera_));
 }
 
-void Mission::publishStatus(const ros::Time& now) {
+void MissionRos::publishStatus(const ros::Time& now) {
   MissionStatus status;
   status.header.stamp = now;
   status.phase = static_cast<std::uint8_t>(machine_.phase());
@@ -490,7 +490,7 @@ void Mission::publishStatus(const ros::Time& now) {
   }
 }
 
-bool Mission::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+bool MissionRos::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
   const ros::Time now = ros::Time::now();
   std::string why;
   response.success = machine_.requestStart(now.toSec(), &why);
@@ -499,7 +499,7 @@ bool Mission::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& 
   return true;
 }
 
-bool Mission::onAbort(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+bool MissionRos::onAbort(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
   const ros::Time now = ros::Time::now();
   std::string why;
   response.success = machine_.requestAbort(now.toSec(), &why);
@@ -508,7 +508,7 @@ bool Mission::onAbort(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& 
   return true;
 }
 
-bool Mission::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
+bool MissionRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
   const ros::Time now = ros::Time::now();
   machine_.requestReset(now.toSec());
   approach_->reset();

@@ -1,4 +1,4 @@
-#include "deck_landing/frame_broadcaster.h"
+#include "deck_landing/tf/frame_broadcaster_ros.h"
 
 #include <stdexcept>
 #include <string>
@@ -32,7 +32,7 @@ std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::
 }
 }  // namespace
 
-FrameBroadcaster::FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_nh) {
+FrameBroadcasterRos::FrameBroadcasterRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
   inertial_frame_ = frameParam(private_nh, "inertial_frame", "N");
   local_frame_ = frameParam(private_nh, "local_frame", "L");
   body_frame_ = frameParam(private_nh, "body_frame", "B");
@@ -49,10 +49,10 @@ FrameBroadcaster::FrameBroadcaster(ros::NodeHandle nh, ros::NodeHandle private_n
 
   rejected_pub_ = private_nh.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
   estimate_sub_ =
-      subscribeGuarded(nh, guard_, "state_estimate", 10, &FrameBroadcaster::onEstimate, this);
+      subscribeGuarded(nh, guard_, "state_estimate", 10, &FrameBroadcasterRos::onEstimate, this);
 }
 
-void FrameBroadcaster::onEstimate(const StateEstimate::ConstPtr& estimate) {
+void FrameBroadcasterRos::onEstimate(const StateEstimate::ConstPtr& estimate) {
   std::string why = "a NaN or inf field";
   if (!ros_checks::allFinite(*estimate) ||
       !ros_checks::plausible(*estimate, ros_checks::EstimateBounds(), &why)) {

@@ -38,14 +38,14 @@ namespace deck_landing {
 /// std::invalid_argument naming a bad parameter.
 mission::MissionParams loadMissionParams(const ros::NodeHandle& private_nh);
 
-class Mission {
+class MissionRos {
  public:
   /// Reads the parameters, loads and initialises both controllers, subscribes and advertises.
   /// Throws std::invalid_argument naming a bad parameter or an unknown controller name.
-  Mission(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
 
-  Mission(const Mission&) = delete;
-  Mission& operator=(const Mission&) = delete;
+  MissionRos(const MissionRos&) = delete;
+  MissionRos& operator=(const MissionRos&) = delete;
 
   /// Estimates rejected so far: a field NaN or inf, implausible, or stamped from the future.
   std::uint64_t rejectedCount() const { return rejected_count_; }
@@ -84,7 +84,7 @@ class Mission {
   /// Runs `callback` inside guard_; publishes ~callback_exceptions when it threw.
   template <typename Callback>
   void guarded(const char* where, Callback&& callback);
-  template <bool (Mission::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
+  template <bool (MissionRos::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
   bool guardedService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   void publishExceptionCount();
 
