@@ -277,5 +277,28 @@ class HangingTrial(unittest.TestCase):
         self.assertIn("Failures of the machinery", open(os.path.join(out, "report.md")).read())
 
 
+class RefusedScenario(unittest.TestCase):
+    def test_a_launch_that_ends_before_the_mission_flies_is_the_machinerys_failure(self):
+        """A scenario the simulator refuses: the launch ends while the mission is still idle. That
+        is a launch failure, retried and counted apart, named by the simulator's own message; not
+        a mission that failed."""
+        out = tempfile.mkdtemp(prefix="refused_test_")
+        scenario = os.path.join(out, "refused.yaml")
+        with open(scenario, "w") as f:
+            f.write("include: [%s]\nno_such_key: 1\n" % os.path.join(SCENARIOS,
+                                                                       "landing_stationary.yaml"))
+        result = run_campaign("--scenario", scenario, "--trials", "1", "--jobs", "1",
+                              "--out", out)
+        self.assertEqual(result.returncode, 0, result.stderr[-3000:])
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)["refused"]
+        self.assertEqual((s["trials"], s["failures"]), (0, []))
+        self.assertEqual(len(s["infrastructure_failures"]), 1)
+        failure = s["infrastructure_failures"][0]
+        self.assertEqual((failure["status"], failure["attempts"]), ("launch_failed", 2))
+        self.assertIn("before the mission left idle", failure["reason"])
+        self.assertIn("no_such_key", failure["reason"])
+
+
 if __name__ == "__main__":
     rostest.rosrun("deck_landing", "campaign_envelope", "__main__")  # every class above
