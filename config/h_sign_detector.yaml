@@ -24,6 +24,7 @@ corner_noise_px: 1.0              # plus this over the H's size in the image (a 
 track: true                       # look for the H around the last frames' first, whole frame if not there
 track_min_age_frames: 2           # ... once found in this many frames in a row [frames]
 track_full_search_every_frames: 10  # ... and the whole frame at least every this many frames [frames]
+all_passes_every_frames_after_miss: 4  # after a frame without the H, every pass only this often [frames]
 image_width: 0                    # until bottom_camera/camera_info gives the size, frames of another
 image_height: 0                   # size are bad input [px]; 0: any size. Then camera_info's size.
 reject_frozen_frames: true        # a frame with the previous frame's pixels under a new stamp (a

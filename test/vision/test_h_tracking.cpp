@@ -1,7 +1,8 @@
 // Track, then search (HSignDetectorParams::track): on a recorded flight (scenes.h bottomFlight(),
 // drawn by pad_renderer from a seed), the tracking detector must give the detections a full-frame
 // search gives, frame by frame; a lost track must fall back to the full frame in the same frame;
-// a young track, a due full search, a new frame size and resetTrack() search the full frame.
+// a young track, a due full search, a new frame size and resetTrack() search the full frame; after
+// a frame without the H every pass runs only every few frames.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -75,9 +76,10 @@ TEST(HSignTracking, GivesTheFullSearchDetectionsOnARecordedFlight) {
     EXPECT_LE(angle, kSameAngleDeg) << "frame " << i;
     EXPECT_EQ(tracked.light_on_dark, searched.light_on_dark) << "frame " << i;
   }
-  std::printf("tracking: %d of %d frames tracked, lost in frames%s, H in view in %d; largest "
-              "difference to the full search %.4f px, %.4f deg\n",
-              tracked_frames, kFrames, lost.c_str(), in_view, worst_centre_px, worst_angle_deg);
+  std::printf(
+      "tracking: %d of %d frames tracked, lost in frames%s, H in view in %d; largest "
+      "difference to the full search %.4f px, %.4f deg\n",
+      tracked_frames, kFrames, lost.c_str(), in_view, worst_centre_px, worst_angle_deg);
   // Not a vacuous comparison: the H is in view nearly throughout, and most frames are tracked
   // (a full search every track_full_search_every_frames, after the jump and at the start).
   EXPECT_GE(in_view, kFrames * 9 / 10);
@@ -151,5 +153,43 @@ TEST(HSignTracking, OffSearchesEveryFrameWhole) {
   for (int i = 0; i < 6; ++i) {
     detector.detect(frames[i], &result);
     EXPECT_EQ(detector.lastSearch(), dv::HSignDetector::Search::kFullFrame);
+  }
+}
+
+// After a frame without the H, every pass runs only every all_passes_every_frames_after_miss
+// frames: the first pass alone on the others. A plainly seen H is found in its first frame back;
+// one only a later pass sees (a light H on a dark plate), within that many frames.
+TEST(HSignTracking, AfterAMissEveryPassRunsOnlyEveryFewFrames) {
+  std::vector<vt::GroundTruth> truths;
+  const std::vector<cv::Mat> frames = renderFlight(-1, &truths);
+  dv::HSignDetector detector(kReference);
+  const cv::Size size = frames[0].size();
+  const int every = detector.params().all_passes_every_frames_after_miss;
+  const int all_passes = static_cast<int>(detector.passes(size).size());
+  const int first_pass = static_cast<int>(detector.passes(size, false).size());
+  ASSERT_EQ(every, 4);
+  ASSERT_LT(first_pass, all_passes);
+  const cv::Mat empty(size, CV_8UC3, cv::Scalar(90, 90, 90));
+  dv::HSignResult result;
+  for (int i = 0; i < 2 * every + 1; ++i) {
+    EXPECT_FALSE(detector.detect(empty, &result));
+    EXPECT_EQ(detector.lastPassCount(), i % every == 0 ? all_passes : first_pass) << "frame " << i;
+  }
+  EXPECT_TRUE(detector.detect(frames[0], &result));  // the first pass sees a plain H at once
+
+  cv::Mat light;
+  cv::bitwise_not(frames[1], light);
+  dv::HSignDetector probe(kReference);
+  ASSERT_TRUE(probe.detectFullFrame(light, &result));
+  ASSERT_GT(probe.lastPassCount(), first_pass);  // a later pass found it
+  for (const int every_frames : {4, 1}) {
+    dv::HSignDetectorParams params;
+    params.all_passes_every_frames_after_miss = every_frames;
+    dv::HSignDetector lost(kReference, params);
+    EXPECT_FALSE(lost.detect(empty, &result));
+    int frames_to_find = 0;
+    while (frames_to_find < 10 && !lost.detect(light, &result))
+      ++frames_to_find;
+    EXPECT_EQ(frames_to_find + 1, every_frames) << "every " << every_frames;
   }
 }

@@ -70,7 +70,7 @@ TEST(VisionConfig, HSignDetectorFileHoldsExactlyTheFieldsWithTheirDefaults) {
   dv::HSignDetectorParams defaults;
   const std::set<std::string> names = field_yaml::expectHoldsExactly(
       leaves, dv::fieldList(defaults), kWrapperKeys, "h_sign_detector.yaml");
-  EXPECT_EQ(names.size(), 25u);  // the list was read, not an empty one
+  EXPECT_EQ(names.size(), 26u);  // the list was read, not an empty one
   // Any size: camera_info gives it.
   EXPECT_EQ(leaves.at("image_width").as<int>(), 0);
   EXPECT_EQ(leaves.at("image_height").as<int>(), 0);
@@ -109,7 +109,7 @@ TEST(VisionConfig, EveryFieldHasAUnitOrIsNoNumber) {
 }
 
 TEST(VisionConfig, EachBoundIsCheckedAndNamesItsField) {
-  EXPECT_EQ(expectEachBoundChecked<dv::HSignDetectorParams>(), 20);  // all but the two booleans
+  EXPECT_EQ(expectEachBoundChecked<dv::HSignDetectorParams>(), 21);  // all but the two booleans
   EXPECT_EQ(expectEachBoundChecked<dv::LedDetectorParams>(), 14);    // all but track
 }
 

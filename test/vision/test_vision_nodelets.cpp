@@ -303,28 +303,28 @@ TEST_F(VisionNodelets, SizeFollowsCameraInfo) {
   deck_landing::HSignDetection h;
   bottom_info_pub_.publish(cameraInfo(1280, 720));
   // Until the new model is in, the 1280x720 frame is bad: publish it until found.
-  ASSERT_TRUE(waitFor(
-      [&] {},
-      [&] {
-        return roundTrip(bottom_pub_, toMsg(large, 400 + static_cast<std::uint32_t>(g_seq_++)),
-                         &h_, &h) &&
-               h.found;
-      },
-      10.0));
+  ASSERT_TRUE(waitFor([&] {},
+                      [&] {
+                        return roundTrip(bottom_pub_,
+                                         toMsg(large, 400 + static_cast<std::uint32_t>(g_seq_++)),
+                                         &h_, &h) &&
+                               h.found;
+                      },
+                      10.0));
   // Pixel centres: (x + 0.5) * 2 - 0.5.
   EXPECT_NEAR(h.u, 2.0 * truth.h_centre_px.x() + 0.5, 1.5);
   EXPECT_NEAR(h.v, 2.0 * truth.h_centre_px.y() + 0.5, 1.5);
   EXPECT_TRUE(logged(rosgraph_msgs::Log::INFO, "camera model 1280x720"));
   // Back to 640x360: a 1280x720 frame is now counted as bad, a 640x360 one found.
   bottom_info_pub_.publish(cameraInfo(640, 360));
-  ASSERT_TRUE(waitFor(
-      [&] {},
-      [&] {
-        return roundTrip(bottom_pub_, toMsg(small, 500 + static_cast<std::uint32_t>(g_seq_++)),
-                         &h_, &h) &&
-               h.found;
-      },
-      10.0));
+  ASSERT_TRUE(waitFor([&] {},
+                      [&] {
+                        return roundTrip(bottom_pub_,
+                                         toMsg(small, 500 + static_cast<std::uint32_t>(g_seq_++)),
+                                         &h_, &h) &&
+                               h.found;
+                      },
+                      10.0));
   const std::uint64_t bad_before = h_.bad_images;
   ASSERT_TRUE(roundTrip(bottom_pub_, toMsg(large, 600), &h_, &h));
   EXPECT_FALSE(h.found);
@@ -489,10 +489,10 @@ int expectEachMisspeltKeyStopsStartUp(const std::string& shipped_ns, const std::
 
 TEST(VisionWrapperStartUp, EachMisspeltKeyOfTheConfigFilesStopsStartUpNamingIt) {
   namespace dv = deck_landing::vision;
-  // 25 keys in the file, and the launch file's reference_image.
+  // 26 keys in the file, and the launch file's reference_image.
   EXPECT_EQ(expectEachMisspeltKeyStopsStartUp<dv::HSignDetectorRos>(
                 "/h_sign_detector", "/misspelt_h_in_process", "h_sign_detector"),
-            26);
+            27);
   EXPECT_EQ(expectEachMisspeltKeyStopsStartUp<dv::LedDetectorRos>(
                 "/led_detector", "/misspelt_led_in_process", "led_detector"),
             18);

@@ -76,6 +76,11 @@ struct HSignDetectorParams {
   /// A full-frame search at least every this many frames while tracking: another, better H, or
   /// a pass that now sees the H better, is not missed for longer [frames].
   int track_full_search_every_frames = 10;
+  /// After a frame without the H, detect() runs the passes beyond the first (search_all_passes)
+  /// only on every this many frames, the first pass alone on the others: a frame without the H
+  /// runs every pass, about twenty times a found H's cost, and a camera low over the deck or on
+  /// it streams such frames. 1: every pass on every frame [frames].
+  int all_passes_every_frames_after_miss = 4;
 
   /// True when every field is within its bounds (fieldList()), the two kernel sides are odd and
   /// the shape's limits are ordered; otherwise false and `why` names the field, by its parameter.
@@ -172,16 +177,16 @@ class HSignDetector {
   using Search = SearchKind;
   Search lastSearch() const { return last_search_; }
 
-  /// The passes detect() runs on a frame of `size`, in order.
-  std::vector<HPass> passes(const cv::Size& size) const;
+  /// The passes a full search runs on a frame of `size`, in order: the first pass (at half and
+  /// at full resolution) and, with `all` (and search_all_passes), the others.
+  std::vector<HPass> passes(const cv::Size& size, bool all = true) const;
 
   /// Examines one candidate region (an outer contour of a pass's binary image of `gray`): true
   /// and `result` filled when it is an H. Public for the tests of the steps.
   bool examineCandidate(const cv::Mat& gray, const std::vector<cv::Point>& contour,
                         const HPass& pass, HSignResult* result);
   /// The same for a candidate's bounding box [px of `gray`].
-  bool examineBox(const cv::Mat& gray, const cv::Rect& box, const HPass& pass,
-                  HSignResult* result);
+  bool examineBox(const cv::Mat& gray, const cv::Rect& box, const HPass& pass, HSignResult* result);
 
   /// The reference H contour [px of the reference image].
   const std::vector<cv::Point>& referenceContour() const { return reference_contour_; }
@@ -200,10 +205,10 @@ class HSignDetector {
   struct Track {
     TrackState state;
     std::vector<cv::Point2f> corners_px;  // the last H's 12 corners [px]
-    HPass pass;                  // the pass and region source that found it
+    HPass pass;                           // the pass and region source that found it
     RegionSource source = RegionSource::kBoxOtsu;
   };
-  bool fullSearch(const cv::Mat& image, HSignResult* result);
+  bool fullSearch(const cv::Mat& image, HSignResult* result, bool all_passes = true);
   bool trackedSearch(const cv::Mat& image, HSignResult* result);
   void updateTrack(const cv::Size& size, bool full, const HSignResult& result);
   cv::Rect regionAround(const cv::Rect& box, const cv::Size& size) const;
@@ -233,12 +238,13 @@ class HSignDetector {
   std::vector<cv::Point> reference_contour_;
   double reference_hu_[7] = {0, 0, 0, 0, 0, 0, 0};  // its Hu moments (match_score)
   const cv::Mat& channelImage(const cv::Mat& image, HPass::Channel channel);
-  double otsu_level_ = 0.0;    // Otsu's level of the current pass's image [gray]
+  double otsu_level_ = 0.0;                      // Otsu's level of the current pass's image [gray]
   double channel_otsu_[3] = {-1.0, -1.0, -1.0};  // of each channel image, < 0 before computed
-  cv::Mat min_rgb_, max_rgb_;  // the colour passes' images
+  cv::Mat min_rgb_, max_rgb_;                    // the colour passes' images
   std::vector<cv::Mat> planes_;
   int last_pass_count_ = 0;
   Track track_;
+  int frames_missed_ = 0;  // detect() calls in a row that found no H
   bool tracking_ = false;  // a tracked search is under way (its region is tighter)
   Search last_search_ = Search::kFullFrame;
   // What found the candidate being examined, and the best one of the frame.
@@ -253,7 +259,7 @@ class HSignDetector {
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<cv::Vec4i> hierarchy_;
   std::vector<cv::Point> hull_;
-  std::vector<std::pair<double, int>> ranked_;  // (notch depth, contour index) of a pass
+  std::vector<std::pair<double, int>> ranked_;      // (notch depth, contour index) of a pass
   std::vector<std::pair<int, cv::Rect>> examined_;  // (image and polarity, box) already examined
   // The candidate being examined, in its region's (magnified) pixels.
   cv::Rect roi_;
@@ -263,7 +269,7 @@ class HSignDetector {
   std::vector<cv::Vec4i> local_hierarchy_;
   std::vector<cv::Point> outline_;
   double outline_area_px2_ = 0.0;  // its area, taken once for the four tests that read it [px^2]
-  std::vector<cv::Point> turns_;  // the result contour's turning points (its rectangle)
+  std::vector<cv::Point> turns_;   // the result contour's turning points (its rectangle)
   std::vector<int> vertex_index_;
   std::vector<cv::Vec4f> lines_;
   std::vector<cv::Point> edge_points_;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -112,6 +113,38 @@ FlightFigures benchFlight(const std::string& reference) {
   const double n = static_cast<double>(kRepeats) * kFlightFrames;
   return {median(track_ms), median(full_ms), sum_ms / n, full_sum_ms / n,
           static_cast<double>(tracked) / kFlightFrames};
+}
+
+// Frames without the H, as a camera low over the deck streams them: each bottom frame's top-left
+// third blown up to the frame's size (the plate, the ground, part of the H or an LED, no whole H).
+// The mean time of a frame searched by detect() in a stream of them (every pass only every
+// all_passes_every_frames_after_miss frames) against every pass on each (detectFullFrame).
+struct MissFigures {
+  double stream_ms = 0.0, full_ms = 0.0;
+};
+MissFigures benchMisses(const std::vector<cv::Mat>& bottom, const std::string& reference) {
+  std::vector<cv::Mat> frames;
+  for (const cv::Mat& frame : bottom) {
+    frames.emplace_back();
+    cv::resize(frame(cv::Rect(0, 0, frame.cols / 3, frame.rows / 3)), frames.back(), frame.size(),
+               0, 0, cv::INTER_LINEAR);
+  }
+  dv::HSignDetector stream(reference), full(reference);
+  dv::HSignResult result;
+  std::vector<double> stream_ms, full_ms;
+  for (int repeat = 0; repeat < kRepeats; ++repeat) {
+    for (const cv::Mat& frame : frames) {
+      const double full_frame_ms = timeMs([&] { full.detectFullFrame(frame, &result); });
+      if (result.found)
+        continue;  // a whole H after all: not a miss
+      full_ms.push_back(full_frame_ms);
+      stream_ms.push_back(timeMs([&] { stream.detect(frame, &result); }));
+    }
+  }
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / std::max<size_t>(1, v.size());
+  };
+  return {mean(stream_ms), mean(full_ms)};
 }
 
 // The same for the LEDs on the front camera's recorded approach (scenes.h frontFlight()).
@@ -272,7 +305,7 @@ Figures640 bench640(const std::vector<cv::Mat>& bottom, const std::vector<cv::Ma
 }
 
 void printFigures(const Figures640& f, const Figures1080p& large, const FlightFigures& flight,
-                  const FlightFigures& led_flight) {
+                  const FlightFigures& led_flight, const MissFigures& misses) {
   const double h = f.h_ms, at = f.apriltag_ms, ar = f.aruco_ms, led = f.led_ms, g = f.gray_ms;
   const std::string at_name = "apriltag tag36h11 (libapriltag, default settings), same frames";
   const std::string ar_name = "OpenCV ArUco DICT_APRILTAG_36h11, same frames";
@@ -282,6 +315,9 @@ void printFigures(const Figures640& f, const Figures1080p& large, const FlightFi
   printFigure("h_flight_mean_ms", flight.mean_ms, "ms", full_name + ", mean", flight.full_mean_ms,
               "-");
   printFigure("bench_h_tracked_fraction", flight.tracked_fraction, "fraction", "-", 0.0, "-");
+  printFigure("h_miss_ms", misses.stream_ms, "ms",
+              "every pass on each frame without the H (detectFullFrame), same frames, mean",
+              misses.full_ms, "-");
   printFigure("h_detect_ms_1080p", large.h_ms, "ms", at_name + ", 1920x1080", large.apriltag_ms,
               "<= 5");
   printFigure("bench_h_1080p_found_fraction", large.h_found_fraction, "fraction", "-", 0.0, "-");
@@ -290,13 +326,13 @@ void printFigures(const Figures640& f, const Figures1080p& large, const FlightFi
   printFigure("apriltag_detect_ms", at, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
   printFigure("aruco_detect_ms", ar, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "-");
   printFigure("led_detect_ms", led, "ms", "cv::cvtColor BGR2GRAY 640x360", g, "<= 0.25");
-  const std::string led_full_name = "whole-frame LED search (detectFullFrame), same approach frames";
+  const std::string led_full_name =
+      "whole-frame LED search (detectFullFrame), same approach frames";
   printFigure("led_track_ms", led_flight.track_ms, "ms", led_full_name, led_flight.full_ms,
               "<= 0.25");
   printFigure("led_flight_mean_ms", led_flight.mean_ms, "ms", led_full_name + ", mean",
               led_flight.full_mean_ms, "-");
-  printFigure("bench_led_tracked_fraction", led_flight.tracked_fraction, "fraction", "-", 0.0,
-              "-");
+  printFigure("bench_led_tracked_fraction", led_flight.tracked_fraction, "fraction", "-", 0.0, "-");
   printFigure("bench_h_found_fraction", static_cast<double>(f.h_found) / kFrames, "fraction",
               "apriltag found fraction", static_cast<double>(f.apriltag_found) / kFrames, "-");
   printFigure("bench_aruco_found_fraction", static_cast<double>(f.aruco_found) / kFrames,
@@ -326,9 +362,10 @@ int main() {
   const Figures1080p large = bench1080p(bottom, &h_detector, apriltag);
   const FlightFigures flight = benchFlight(reference);
   const FlightFigures led_flight = benchLedFlight();
+  const MissFigures misses = benchMisses(bottom, reference);
   apriltag_detector_destroy(apriltag);
   tag36h11_destroy(family);
 
-  printFigures(small, large, flight, led_flight);
+  printFigures(small, large, flight, led_flight, misses);
   return 0;
 }

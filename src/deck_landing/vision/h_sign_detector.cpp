@@ -11,7 +11,6 @@
 
 #include "deck_landing/params/validation.h"
 
-
 namespace deck_landing {
 namespace vision {
 
@@ -51,8 +50,8 @@ double otsuLevel(const cv::Mat& gray, int stride) {
   }
   double histogram[256];
   for (int level = 0; level < 256; ++level)
-    histogram[level] = static_cast<double>(counts[0][level]) + counts[1][level] +
-                       counts[2][level] + counts[3][level];
+    histogram[level] = static_cast<double>(counts[0][level]) + counts[1][level] + counts[2][level] +
+                       counts[3][level];
   double total = 0.0, sum = 0.0;
   for (int level = 0; level < 256; ++level) {
     total += histogram[level];
@@ -165,6 +164,9 @@ params::FieldList fieldList(HSignDetectorParams& p) {
                           Bounds::atLeast(1), "the region search once found this often in a row"),
           params::integer("track_full_search_every_frames", p.track_full_search_every_frames,
                           "frames", Bounds::atLeast(1), "a whole-frame search at least this often"),
+          params::integer("all_passes_every_frames_after_miss",
+                          p.all_passes_every_frames_after_miss, "frames", Bounds::atLeast(1),
+                          "after a frame without the H, every pass only this often (1: always)"),
       });
 }
 
@@ -210,6 +212,7 @@ void HSignDetector::setParams(const HSignDetectorParams& params) {
     throw std::invalid_argument("HSignDetector: pad: " + why);
   params_ = params;
   track_ = Track();  // found with other parameters: search the next frame whole
+  frames_missed_ = 0;
 }
 
 void HSignDetector::setReference(const cv::Mat& reference) {
@@ -256,7 +259,7 @@ double HSignDetector::matchScore(const std::vector<cv::Point>& outline) const {
   return score;
 }
 
-std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
+std::vector<HPass> HSignDetector::passes(const cv::Size& size, bool all) const {
   using Level = HPass::Level;
   std::vector<HPass> list;
   // The configured pass first at half resolution: all but a small H are found there for a
@@ -272,7 +275,7 @@ std::vector<HPass> HSignDetector::passes(const cv::Size& size) const {
     list.push_back(half);
   }
   list.push_back({Level::kConfigured, false, params_.morph_kernel_px});
-  if (!params_.search_all_passes)
+  if (!params_.search_all_passes || !all)
     return list;
   // Thin lines (seams, ropes, markings) are a few pixels wide whatever the frame's size, the H's
   // strokes wider: a kernel of about 1/60 of the short side (7 px at 360 rows) separates them
@@ -370,10 +373,14 @@ bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
   const bool may_track =
       track_.state.mayTrack(params_.track, params_.track_min_age_frames,
                             params_.track_full_search_every_frames, image.size());
+  // Frames in a row without the H (a camera over the water, low over the deck, on it): the
+  // first pass finds a plainly seen H, the others are tried every few frames.
+  const bool all_passes = frames_missed_ % params_.all_passes_every_frames_after_miss == 0;
   last_search_ = searchWithTrack(
       may_track, [&] { return trackedSearch(image, result); }, [&] { track_ = Track(); },
-      [&] { fullSearch(image, result); },
+      [&] { fullSearch(image, result, all_passes); },
       [&](bool full) { updateTrack(image.size(), full, *result); });
+  frames_missed_ = result->found ? 0 : frames_missed_ + 1;
   return result->found;
 }
 
@@ -385,7 +392,10 @@ bool HSignDetector::detectFullFrame(const cv::Mat& image, HSignResult* result) {
   return result->found;
 }
 
-void HSignDetector::resetTrack() { track_ = Track(); }
+void HSignDetector::resetTrack() {
+  track_ = Track();
+  frames_missed_ = 0;
+}
 
 void HSignDetector::updateTrack(const cv::Size& size, bool full, const HSignResult& result) {
   if (!result.found || result.corners.size() != static_cast<size_t>(kHCorners)) {
@@ -410,10 +420,10 @@ bool HSignDetector::trackedSearch(const cv::Mat& image, HSignResult* result) {
   cv::Rect2f moved = cv::boundingRect(track_.corners_px);
   moved.x += motion.x;
   moved.y += motion.y;
-  const cv::Rect box(cv::Point(static_cast<int>(std::floor(moved.x)),
-                               static_cast<int>(std::floor(moved.y))),
-                     cv::Point(static_cast<int>(std::ceil(moved.x + moved.width)),
-                               static_cast<int>(std::ceil(moved.y + moved.height))));
+  const cv::Rect box(
+      cv::Point(static_cast<int>(std::floor(moved.x)), static_cast<int>(std::floor(moved.y))),
+      cv::Point(static_cast<int>(std::ceil(moved.x + moved.width)),
+                static_cast<int>(std::ceil(moved.y + moved.height))));
   const int margin = params_.border_margin_px;
   if (box.x <= margin || box.y <= margin || box.x + box.width >= image.cols - margin ||
       box.y + box.height >= image.rows - margin || std::min(box.width, box.height) < 4)
@@ -439,8 +449,7 @@ cv::Rect HSignDetector::regionAround(const cv::Rect& box, const cv::Size& size) 
   // motion's error: an eighth (and the pixel work of a tracked frame is mostly this region's).
   const int divisor = tracking_ ? 8 : 4;
   const int pad_px = std::max(3, std::max(box.width, box.height) / divisor);
-  return cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px,
-                  box.height + 2 * pad_px) &
+  return cv::Rect(box.x - pad_px, box.y - pad_px, box.width + 2 * pad_px, box.height + 2 * pad_px) &
          cv::Rect(0, 0, size.width, size.height);
 }
 
@@ -475,14 +484,14 @@ bool HSignDetector::plausibleOutline(const cv::Size& size) const {
          area <= params_.max_contour_area_fraction * size.width * size.height;
 }
 
-bool HSignDetector::fullSearch(const cv::Mat& image, HSignResult* result) {
+bool HSignDetector::fullSearch(const cv::Mat& image, HSignResult* result, bool all_passes) {
   clearResult(result);
   for (double& level : channel_otsu_)
     level = -1.0;
   examined_.clear();
   last_pass_count_ = 0;
   double best_score = 1e18;
-  for (const HPass& pass : passes(image.size())) {
+  for (const HPass& pass : passes(image.size(), all_passes)) {
     if (pass.channel != HPass::Channel::kGray && image.channels() != 3)
       continue;  // a gray frame has no colour
     ++last_pass_count_;
@@ -596,8 +605,8 @@ bool HSignDetector::searchPass(const cv::Mat& gray, const HPass& pass, HSignResu
                     (1 << 24) * static_cast<int>(pass.half_resolution);
     bool seen = false;
     for (const auto& [other_key, other] : examined_)
-      seen = seen || (other_key == key &&
-                      (box & other).area() > 0.8 * std::max(box.area(), other.area()));
+      seen = seen ||
+             (other_key == key && (box & other).area() > 0.8 * std::max(box.area(), other.area()));
     if (seen)
       continue;
     examined_.push_back({key, box});
@@ -698,8 +707,8 @@ bool HSignDetector::extractRegion(const cv::Mat& gray, const cv::Rect& box, cons
     // the lines of the H's colour that join it to its surround. An H's strokes are at least 15%
     // of its width; a disc fits them at any angle, where a square would not.
     cv::threshold(roi_gray_, roi_binary_, *level, 255, cv::THRESH_BINARY_INV);
-    const int side = std::max(3, static_cast<int>(std::lround(
-                                     0.1 * std::min(scaled.width, scaled.height))) | 1);
+    const int side =
+        std::max(3, static_cast<int>(std::lround(0.1 * std::min(scaled.width, scaled.height))) | 1);
     const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(side, side));
     cv::morphologyEx(roi_binary_, roi_binary_, cv::MORPH_CLOSE, disc);
     cv::morphologyEx(roi_binary_, roi_binary_, cv::MORPH_OPEN, disc);
@@ -809,9 +818,8 @@ bool HSignDetector::examineBox(const cv::Mat& gray, const cv::Rect& box, const H
   current_box_ = box;
   double global = 0.0;
   const bool local = !globalLevel(pass, &global);
-  for (const RegionSource source :
-       {RegionSource::kBoxOtsu, RegionSource::kPassLevel, RegionSource::kPassMask,
-        RegionSource::kBoxOtsuNoLines}) {
+  for (const RegionSource source : {RegionSource::kBoxOtsu, RegionSource::kPassLevel,
+                                    RegionSource::kPassMask, RegionSource::kBoxOtsuNoLines}) {
     if (source == RegionSource::kPassMask && !local)
       continue;  // a global pass's mask is its level
     if (!extractRegion(gray, current_box_, pass, source, &level)) {
@@ -898,10 +906,10 @@ void HSignDetector::note(const HPass& pass, const std::string& what) const {
   char text[192];
   std::snprintf(text, sizeof(text), "%s %s %s open %d close %d%s%s: candidate %d,%d %dx%d: ",
                 kChannels[static_cast<int>(pass.channel)], kLevels[static_cast<int>(pass.level)],
-                pass.light ? "light" : "dark",
-                pass.open_px, pass.close_px, pass.close_first ? " (close first)" : "",
-                pass.half_resolution ? " (half resolution)" : "",
-                current_box_.x, current_box_.y, current_box_.width, current_box_.height);
+                pass.light ? "light" : "dark", pass.open_px, pass.close_px,
+                pass.close_first ? " (close first)" : "",
+                pass.half_resolution ? " (half resolution)" : "", current_box_.x, current_box_.y,
+                current_box_.width, current_box_.height);
   trace_(text + what);
 }
 
