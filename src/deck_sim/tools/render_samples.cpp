@@ -174,7 +174,17 @@ void renderSeaStateSample(Studio* s, SeaScene* sea) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string dir = argc > 1 ? argv[1] : "results/sim";
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (first == "-h" || first == "--help") {
+    std::printf(
+        "usage: render_samples [output_directory]   (default results/sim, made if missing)\n");
+    return 0;
+  }
+  if (argc > 2 || (!first.empty() && first[0] == '-')) {
+    std::fprintf(stderr, "usage: render_samples [output_directory]\n");
+    return 2;
+  }
+  const std::string dir = first.empty() ? "results/sim" : first;
   std::error_code made;
   std::filesystem::create_directories(dir, made);
   if (made) {
