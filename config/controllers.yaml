@@ -35,13 +35,13 @@ approach:  # deck_landing/PidApproachController (paper Sec. 4.4.2)
 
 landing:  # deck_landing/PidLandingController (paper Sec. 5.3)
   x_kp: 0.12                       # x_b [m] -> pitch [rad] per m
-  x_ki: 0.01                       # [rad per m s]
+  x_ki: 0.05                       # [rad per m s]
   x_kd: 0.15                       # [rad per m/s]
   x_output_limit: 0.2              # |pitch| [rad]
   x_integral_limit: 0.03           # [rad]
   x_derivative_filter_s: 0.1       # [s]
   y_kp: 0.12                       # y_b [m] -> roll [rad] per m
-  y_ki: 0.01                       # [rad per m s]
+  y_ki: 0.05                       # [rad per m s]
   y_kd: 0.15                       # [rad per m/s]
   y_output_limit: 0.2              # |roll| [rad]
   y_integral_limit: 0.03           # [rad]

@@ -31,8 +31,8 @@ namespace deck_landing {
 namespace control {
 
 struct LandingParams {
-  PidGains x{0.12, 0.01, 0.15, 0.2, 0.03, 0.1};     ///< error -x_b [m] -> pitch [rad]
-  PidGains y{0.12, 0.01, 0.15, 0.2, 0.03, 0.1};     ///< error -y_b [m] -> -roll [rad]
+  PidGains x{0.12, 0.05, 0.15, 0.2, 0.03, 0.1};     ///< error -x_b [m] -> pitch [rad]
+  PidGains y{0.12, 0.05, 0.15, 0.2, 0.03, 0.1};     ///< error -y_b [m] -> -roll [rad]
   PidGains yaw{1.0, 0.0, 0.05, 0.8, 0.0, 0.1};      ///< error -gamma [rad] -> yaw rate [rad/s]
   PidGains altitude{1.0, 0.1, 0.1, 0.7, 0.2, 0.1};  ///< error z_d - z_l [m] -> vertical speed [m/s]
   double descent_rate_mps = 0.15;                   ///< q of the planner z_d = c - q t [m/s], > 0
