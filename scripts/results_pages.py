@@ -25,19 +25,19 @@ def commit_of(repo):
     return commit + ("+changes" if git("status", "--porcelain", "--untracked-files=no") else "")
 
 
-def header_lines(command, repo, what):
+def header_lines(command, commit, what):
     """The lines every results page starts with: the mark the docs test looks for, the command
-    that wrote it, the date (UTC) and the commit."""
+    that wrote it, the date (UTC) and the commit (commit_of(), taken before anything is
+    written)."""
     today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
     return ["%s %s; rerun it rather than edit this page -->" % (GENERATED_MARK, command), "",
-            "_Written by `%s` on %s from commit %s: %s._" % (command, today, commit_of(repo),
-                                                             what), ""]
+            "_Written by `%s` on %s from commit %s: %s._" % (command, today, commit, what), ""]
 
 
-def write_page(path, command, repo, what, body_lines):
+def write_page(path, command, commit, what, body_lines):
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w") as f:
-        f.write("\n".join(header_lines(command, repo, what) + body_lines).rstrip("\n") + "\n")
+        f.write("\n".join(header_lines(command, commit, what) + body_lines).rstrip("\n") + "\n")
 
 
 def _num(x, digits=2):

@@ -72,7 +72,8 @@ class CampaignTable(unittest.TestCase):
 class Pages(unittest.TestCase):
     def test_a_written_page_says_who_wrote_it(self):
         path = os.path.join(tempfile.mkdtemp(prefix="results_pages_"), "sub", "page.md")
-        results_pages.write_page(path, "make bench", PKG_DIR, "one run", ["# Title", "", "body"])
+        results_pages.write_page(path, "make bench", results_pages.commit_of(PKG_DIR), "one run",
+                                 ["# Title", "", "body"])
         with open(path) as f:
             lines = f.read().splitlines()
         self.assertTrue(lines[0].startswith(results_pages.GENERATED_MARK + " make bench"))
