@@ -258,9 +258,11 @@ class DaskScheduler(unittest.TestCase):
 
 class HangingTrial(unittest.TestCase):
     def test_the_watchdog_ends_retries_and_counts_it_as_infrastructure(self):
+        # The watchdog counts from the launch: 8 s leave a loaded machine time to start the
+        # clock (at 3 s a CI run's trial was stopped at 0.0 s, before its clock had run).
         out = tempfile.mkdtemp(prefix="hang_test_")
         result = run_campaign("--scenario", os.path.join(SCENARIOS, "landing_stationary.yaml"),
-                              "--trials", "1", "--jobs", "1", "--stall-s", "3",
+                              "--trials", "1", "--jobs", "1", "--stall-s", "8",
                               "--trial-args", "duration:=1", "--out", out)
         self.assertEqual(result.returncode, 0, result.stderr[-3000:])
         s = json.load(open(os.path.join(out, "summary.json")))["landing_stationary"]
