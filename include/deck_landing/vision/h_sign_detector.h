@@ -244,7 +244,7 @@ class HSignDetector {
   std::vector<cv::Mat> planes_;
   int last_pass_count_ = 0;
   Track track_;
-  int frames_missed_ = 0;  // detect() calls in a row that found no H
+  int frames_missed_ = 0;  // detect() calls in a row that found no H, modulo the every-pass period
   bool tracking_ = false;  // a tracked search is under way (its region is tighter)
   Search last_search_ = Search::kFullFrame;
   // What found the candidate being examined, and the best one of the frame.

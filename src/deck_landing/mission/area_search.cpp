@@ -26,18 +26,17 @@ Eigen::Vector2d boundedNorm(const Eigen::Vector2d& v, double max_norm) {
 }  // namespace
 
 bool AreaSearchParams::isValid(std::string* why) const {
-  auto finite_at_least = [](double v, double minimum) { return std::isfinite(v) && v >= minimum; };
-  if (!finite_at_least(radius_m, 0.0))
+  if (!params::nonNegativeFinite(radius_m))
     return params::fail(why, "radius_m must be a finite number >= 0");
-  if (!finite_at_least(ring_spacing_m, 0.0) || ring_spacing_m == 0.0)
+  if (!params::positiveFinite(ring_spacing_m))
     return params::fail(why, "ring_spacing_m must be a finite number > 0");
-  if (!finite_at_least(speed_mps, 0.0) || speed_mps == 0.0)
+  if (!params::positiveFinite(speed_mps))
     return params::fail(why, "speed_mps must be a finite number > 0");
-  if (!finite_at_least(position_gain_per_s, 0.0))
+  if (!params::nonNegativeFinite(position_gain_per_s))
     return params::fail(why, "position_gain_per_s must be a finite number >= 0");
-  if (!finite_at_least(heading_gain_per_s, 0.0))
+  if (!params::nonNegativeFinite(heading_gain_per_s))
     return params::fail(why, "heading_gain_per_s must be a finite number >= 0");
-  if (!finite_at_least(home_tolerance_m, 0.0) || home_tolerance_m == 0.0)
+  if (!params::positiveFinite(home_tolerance_m))
     return params::fail(why, "home_tolerance_m must be a finite number > 0");
   return true;
 }

@@ -10,18 +10,17 @@ namespace deck_landing {
 namespace mission {
 
 bool DeckVelocityParams::isValid(std::string* why) const {
-  auto finite_at_least = [](double v, double minimum) { return std::isfinite(v) && v >= minimum; };
-  if (!finite_at_least(feedforward_drag_per_s, 0.0))
+  if (!params::nonNegativeFinite(feedforward_drag_per_s))
     return params::fail(why, "feedforward_drag_per_s must be a finite number >= 0");
-  if (!finite_at_least(time_constant_s, 0.0) || time_constant_s == 0.0)
+  if (!params::positiveFinite(time_constant_s))
     return params::fail(why, "time_constant_s must be a finite number > 0");
-  if (!finite_at_least(learn_beyond_m, 0.0))
+  if (!params::nonNegativeFinite(learn_beyond_m))
     return params::fail(why, "learn_beyond_m must be a finite number >= 0");
-  if (!finite_at_least(settle_s, 0.0))
+  if (!params::nonNegativeFinite(settle_s))
     return params::fail(why, "settle_s must be a finite number >= 0");
-  if (!finite_at_least(min_learning_s, 0.0))
+  if (!params::nonNegativeFinite(min_learning_s))
     return params::fail(why, "min_learning_s must be a finite number >= 0");
-  if (!finite_at_least(max_speed_mps, 0.0) || max_speed_mps == 0.0)
+  if (!params::positiveFinite(max_speed_mps))
     return params::fail(why, "max_speed_mps must be a finite number > 0");
   return true;
 }

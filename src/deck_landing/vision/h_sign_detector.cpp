@@ -380,7 +380,8 @@ bool HSignDetector::detect(const cv::Mat& image, HSignResult* result) {
       may_track, [&] { return trackedSearch(image, result); }, [&] { track_ = Track(); },
       [&] { fullSearch(image, result, all_passes); },
       [&](bool full) { updateTrack(image.size(), full, *result); });
-  frames_missed_ = result->found ? 0 : frames_missed_ + 1;
+  frames_missed_ =
+      result->found ? 0 : (frames_missed_ + 1) % params_.all_passes_every_frames_after_miss;
   return result->found;
 }
 
