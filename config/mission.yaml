@@ -48,6 +48,11 @@ min_plausible_altitude_m: -0.2 # an estimated height z_l outside [min, max] is n
 max_plausible_altitude_m: 10.0 # commits a landing or counts as touchdown [m] (the sonar reads 0.02-6 m)
 takeoff_repeat_s: 1.0          # re-send takeoff this often until airborne [s]
 land_repeat_s: 1.0             # re-send land this often until touchdown [s]
+land_call_height_m: 0.12       # after the commit the landing controller flies on down to here, then calls
+                               # land [m]; commit_height_m calls land at the commit (the paper)
+land_call_timeout_s: 2.0       # committed: land is called by then at the latest [s]
+land_call_min_lean_rad: 0.01   # ...and the controllers fly on down only while the deck and wind feedforward
+                               # keep at least this lean; with less, land is called at the commit [rad]
 touchdown_height_m: 0.08       # after land: at or below this is touched down [m]
 touchdown_timeout_s: 5.0       # after land: landed by then at the latest [s]
 altitude_lost_timeout_s: 10.0  # in flight, no valid altitude this long (sonar or IMU lost) ->

@@ -265,6 +265,39 @@ TEST(MissionStateMachine, TheApproachLearnsTheDecksVelocityAndTheControllersFlyA
   EXPECT_EQ(s.machine.deckFeedforward().roll_rad, 0.0);
 }
 
+// The firmware's land drops the lean that keeps pace with the deck: the controllers keep it below
+// the commit height, down to the land call.
+TEST(MissionStateMachine, TheDeckFeedforwardFliesOnBelowTheCommitHeightUntilLandIsCalled) {
+  dm::MissionParams p;
+  Script s(p);
+  s.flow_live = true;
+  s.toApproach();
+  s.approach_stage = true;
+  s.approach_distance_m = 2.5;
+  s.flow_forward_mps = 0.5;  // facing north, keeping pace with a deck steaming north
+  s.runFor(p.deck_velocity.settle_s + p.deck_velocity.min_learning_s + 0.2);
+  const double lean = s.machine.deckFeedforward().pitch_rad;
+  ASSERT_LT(lean, -1e-3);
+  s.approach_stage = s.approach_valid = s.leds_visible = false;
+  s.altitude_m = 1.0;
+  s.approach_finished = true;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kHover, 1.0));
+  s.approach_finished = false;
+  s.h_visible = s.position_valid = true;
+  s.offset_m = 0.05;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kLand, 3.0));
+  s.altitude_m = 0.2;
+  s.h_visible = false;
+  s.step();
+  ASSERT_EQ(s.last.reason, "land_committed");
+  EXPECT_EQ(s.last.source, dm::CommandSource::kLanding);
+  EXPECT_DOUBLE_EQ(s.machine.deckFeedforward().pitch_rad, lean);
+  s.altitude_m = 0.1;
+  s.step();
+  ASSERT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.machine.deckFeedforward().pitch_rad, 0.0);
+}
+
 // A drone under the mission's own commands: the lean accelerates it (small angles, linear drag),
 // the yaw rate turns it; it reports its flow velocity to the script.
 struct LeaningDrone {
@@ -543,6 +576,91 @@ TEST(MissionStateMachine, LandCommitsAtTheCommitHeightAndLands) {
   EXPECT_EQ(s.last.go_arounds, 0u);
   s.runFor(2.0);
   EXPECT_EQ(s.lands_sent, 2);
+}
+
+// With a lean to keep (a deck under way, the wind; here any lean at all), the landing controller
+// flies on down below the commit height on the estimate, and calls land at land_call_height_m.
+dm::MissionParams flyingDownToTheLandCall() {
+  dm::MissionParams p;
+  p.land_call_min_lean_rad = 0.0;
+  return p;
+}
+
+TEST(MissionStateMachine, CommittedWithALeanToKeepTheControllerFliesDownToTheLandCall) {
+  Script s(flyingDownToTheLandCall());
+  s.toLand();
+  s.altitude_m = 0.25;
+  s.h_visible = false;
+  s.step();
+  EXPECT_EQ(s.last.reason, "land_committed");
+  s.runFor(0.5, [&] {
+    EXPECT_FALSE(s.last.send_land);
+    EXPECT_EQ(s.last.source, dm::CommandSource::kLanding);
+    EXPECT_TRUE(s.last.descend);
+    EXPECT_EQ(s.last.phase, Phase::kLand);
+  });
+  EXPECT_EQ(s.last.go_arounds, 0u);  // the H is gone, below the commit height: no go-around
+  s.altitude_m = 0.11;
+  s.step();
+  EXPECT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kMission);
+  s.altitude_m = 0.05;
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kLanded);
+  EXPECT_EQ(s.last.reason, "touchdown");
+  EXPECT_EQ(s.lands_sent, 1);
+}
+
+// Touched down is only ever after land is called: an altitude at touchdown height before it calls
+// land first.
+TEST(MissionStateMachine, NoTouchdownBeforeLandIsCalled) {
+  Script s(flyingDownToTheLandCall());
+  s.toLand();
+  s.altitude_m = 0.2;
+  s.step();
+  ASSERT_EQ(s.lands_sent, 0);
+  s.altitude_m = 0.05;  // the deck heaved up to meet the drone
+  s.step();
+  EXPECT_TRUE(s.last.send_land);
+  EXPECT_EQ(s.last.phase, Phase::kLand);
+  s.step();
+  EXPECT_EQ(s.last.phase, Phase::kLanded);
+}
+
+// ...but only on an estimate that can steer: one that goes stale or loses its position, or a
+// descent that does not get down in time, calls land at once.
+TEST(MissionStateMachine, CommittedLandingCallsLandAtOnceOnAnEstimateThatCannotSteer) {
+  Script stale(flyingDownToTheLandCall());
+  stale.toLand();
+  stale.altitude_m = 0.2;
+  stale.step();
+  ASSERT_EQ(stale.last.reason, "land_committed");
+  ASSERT_EQ(stale.lands_sent, 0);
+  stale.estimate_live = false;
+  ASSERT_TRUE(
+      stale.runUntil([&] { return stale.lands_sent == 1; }, params().stale_timeout_s + 2 * kDt));
+  EXPECT_TRUE(stale.last.estimate_stale);
+  stale.estimate_live = true;  // fresh again: the land stays called
+  stale.runFor(0.5, [&] { EXPECT_EQ(stale.last.source, dm::CommandSource::kMission); });
+
+  Script lost(flyingDownToTheLandCall());
+  lost.toLand();
+  lost.altitude_m = 0.2;
+  lost.step();
+  ASSERT_EQ(lost.lands_sent, 0);
+  lost.position_valid = false;
+  lost.step();
+  EXPECT_TRUE(lost.last.send_land);
+
+  Script stuck(flyingDownToTheLandCall());
+  stuck.toLand();
+  stuck.altitude_m = 0.2;  // and the descent never gets to the land call
+  stuck.step();
+  stuck.runFor(params().land_call_timeout_s - 0.1, [&] { EXPECT_EQ(stuck.lands_sent, 0); });
+  stuck.runFor(0.2);
+  EXPECT_EQ(stuck.lands_sent, 1);
+  ASSERT_TRUE(stuck.runUntilPhase(Phase::kLanded, params().touchdown_timeout_s + 0.1));
+  EXPECT_EQ(stuck.last.reason, "touchdown_timeout");
 }
 
 TEST(MissionStateMachine, DriftingOffTheHWhileLandingHoversAgain) {
@@ -991,6 +1109,18 @@ TEST(MissionStateMachine, ParametersAreValidatedByTheirNames) {
   p.future_tolerance_s = -0.1;
   EXPECT_FALSE(p.isValid(&why));
   EXPECT_EQ(why.rfind("future_tolerance_s", 0), 0u) << why;
+  p = params();
+  p.land_call_height_m = p.commit_height_m + 0.01;  // land called before the commit
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("land_call_height_m", 0), 0u) << why;
+  p = params();
+  p.touchdown_height_m = p.land_call_height_m;  // touched down before land is called
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("touchdown_height_m", 0), 0u) << why;
+  p = params();
+  p.land_call_min_lean_rad = -0.1;
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why.rfind("land_call_min_lean_rad", 0), 0u) << why;
   p = params();
   p.min_plausible_altitude_m = 0.5;  // would call the ground under a landed drone no altitude
   EXPECT_FALSE(p.isValid(&why));

@@ -16,10 +16,16 @@
 // - land: drifted more than land_drift_m off the H above the commit height -> hover again to
 //   re-settle ("drifted"), not counted as a go-around.
 // - land: at or below the commit height the H is expected to leave the image: its loss, the
-//   landing controller's request, or the height itself commits ("land_committed"): the
-//   platform's land function is called (repeated every land_repeat_s) until touchdown.
-//   The mission never calls land above the commit height unless the H is in view (the landing
-//   controller may ask earlier while it sees the H), and never on a stale estimate.
+//   landing controller's request, or the height itself commits ("land_committed"). While the
+//   deck and wind feedforward keep a lean of at least land_call_min_lean_rad, the landing
+//   controller flies on down on the estimate, that lean included, to land_call_height_m; there (or
+//   at once on a stale or implausible estimate, or when the estimate has no position) the
+//   platform's land function is called (repeated every land_repeat_s) until touchdown. The
+//   firmware's land drops the lean that keeps pace with a deck under way or holds against the wind,
+//   so the less of the descent it flies, the less the drone falls behind
+//   (docs/control-and-mission.md). The mission never calls land above the commit height unless the
+//   H is in view (the landing controller may ask earlier while it sees the H), and never on a stale
+//   estimate.
 // - the estimate older than stale_timeout_s (0.2 s) in flight -> the hover command (zero attitude,
 //   zero vertical speed) whatever the phase; transitions that need the altitude wait. An estimate
 //   or detection stamped more than future_tolerance_s ahead of the step is not fresh either, and
@@ -137,8 +143,18 @@ struct MissionParams {
   /// no transition that needs it) [m]. The sonar reads 0.02-6 m.
   double min_plausible_altitude_m = -0.2;
   double max_plausible_altitude_m = 10.0;
-  double takeoff_repeat_s = 1.0;     ///< re-send takeoff this often until airborne [s]
-  double land_repeat_s = 1.0;        ///< re-send land this often until touchdown [s]
+  double takeoff_repeat_s = 1.0;  ///< re-send takeoff this often until airborne [s]
+  double land_repeat_s = 1.0;     ///< re-send land this often until touchdown [s]
+  /// After the commit the landing controller flies down to this height, then land is called [m];
+  /// at commit_height_m, land is called at the commit (the paper). In (touchdown_height_m,
+  /// commit_height_m].
+  double land_call_height_m = 0.12;
+  double land_call_timeout_s = 2.0;  ///< committed: land is called by then at the latest [s]
+  /// ...and the controllers fly on down only while the feedforward lean they keep (deck under way,
+  /// wind) is at least this [rad]; with less, land is called at the commit: the firmware's land,
+  /// which holds the flow at zero, then loses nothing and drifts less than a descent on the
+  /// estimate without the H.
+  double land_call_min_lean_rad = 0.01;
   double touchdown_height_m = 0.08;  ///< after land: at or below this is touched down [m]
   double touchdown_timeout_s = 5.0;  ///< after land: touched down by then at the latest [s]
   /// In flight (climb to go-around, before a commit), no valid altitude for this long (the sonar
@@ -246,8 +262,10 @@ class MissionStateMachine {
   control::AttitudeSetpoint windFeedforward() const;
   /// The lean that keeps pace with the deck (DeckVelocityEstimate::feedforwardLeanInLocal) as roll
   /// and pitch at the latest estimate's heading, in the phases the controllers fly (approach,
-  /// hover, land before the commit); zero otherwise and before the deck's velocity is known.
+  /// hover, land until land is called); zero otherwise and before the deck's velocity is known.
   control::AttitudeSetpoint deckFeedforward() const;
+  /// The lean the deck and wind feedforward keep together, in the level frame [rad].
+  double feedforwardLeanRad() const;
   /// The deck's velocity as learnt so far.
   const DeckVelocityEstimate& deckVelocity() const { return deck_velocity_; }
 
@@ -289,6 +307,8 @@ class MissionStateMachine {
   void transitionFromGoAround(const Situation& now);
   void commandForPhase(const MissionInput& in, bool estimate_fresh, MissionOutput* out);
   void sendLandIfDue(double time_s, MissionOutput* out);
+  /// Committed, land not yet called, and the estimate good enough to fly on down on.
+  bool fliesDownToLandCall(const MissionInput& in, bool estimate_fresh) const;
   bool fresh(const DetectionSample& sample, double time_s) const;
   /// `stamp_s` at most `timeout_s` old at `time_s` and not from the future (see
   /// future_tolerance_s); false for non-finite values.
@@ -358,6 +378,8 @@ class MissionStateMachine {
   double last_land_sent_s_ = -std::numeric_limits<double>::infinity();
   bool committed_ = false;
   double committed_s_ = 0.0;
+  bool land_called_ = false;  // land sent since the commit (or in the safe end)
+  double land_called_s_ = 0.0;
 };
 
 }  // namespace mission

@@ -81,6 +81,8 @@ bool MissionParams::isValid(std::string* why) const {
                   {"future_tolerance_s", future_tolerance_s},
                   {"takeoff_repeat_s", takeoff_repeat_s},
                   {"land_repeat_s", land_repeat_s},
+                  {"land_call_height_m", land_call_height_m},
+                  {"land_call_timeout_s", land_call_timeout_s},
                   {"touchdown_height_m", touchdown_height_m},
                   {"touchdown_timeout_s", touchdown_timeout_s},
                   {"max_tilt_rad", limits.max_tilt_rad},
@@ -97,6 +99,7 @@ bool MissionParams::isValid(std::string* why) const {
   } non_negative[] = {{"search_timeout_s", search_timeout_s},
                       {"hover_settle_s", hover_settle_s},
                       {"altitude_lost_timeout_s", altitude_lost_timeout_s},
+                      {"land_call_min_lean_rad", land_call_min_lean_rad},
                       {"search_climb_step_m", search_climb_step_m}};
   for (const auto& field : non_negative) {
     if (!std::isfinite(field.value) || field.value < 0.0) {
@@ -121,8 +124,11 @@ bool MissionParams::isValid(std::string* why) const {
   if (land_drift_m <= hover_tolerance_m) {
     return fail(why, "land_drift_m must be above hover_tolerance_m");
   }
-  if (touchdown_height_m >= commit_height_m) {
-    return fail(why, "touchdown_height_m must be below commit_height_m");
+  if (land_call_height_m > commit_height_m) {
+    return fail(why, "land_call_height_m must be at or below commit_height_m");
+  }
+  if (touchdown_height_m >= land_call_height_m) {
+    return fail(why, "touchdown_height_m must be below land_call_height_m");
   }
   if (!std::isfinite(max_search_altitude_m) || max_search_altitude_m < search_altitude_m) {
     return fail(why, "max_search_altitude_m must be a finite number >= search_altitude_m");
@@ -170,6 +176,9 @@ void visitFields(MissionParams& p, const params::RealFieldVisitor& visit) {
   visit("max_plausible_altitude_m", p.max_plausible_altitude_m);
   visit("takeoff_repeat_s", p.takeoff_repeat_s);
   visit("land_repeat_s", p.land_repeat_s);
+  visit("land_call_height_m", p.land_call_height_m);
+  visit("land_call_timeout_s", p.land_call_timeout_s);
+  visit("land_call_min_lean_rad", p.land_call_min_lean_rad);
   visit("touchdown_height_m", p.touchdown_height_m);
   visit("touchdown_timeout_s", p.touchdown_timeout_s);
   visit("altitude_lost_timeout_s", p.altitude_lost_timeout_s);
@@ -233,6 +242,7 @@ void MissionStateMachine::enter(Phase phase, const std::string& reason, double t
   settled_since_s_ = kUnset;
   at_altitude_since_s_ = kUnset;
   committed_ = false;
+  land_called_ = false;
   safe_end_active_ = false;
   last_takeoff_sent_s_ = kNever;
   last_land_sent_s_ = kNever;
@@ -421,9 +431,11 @@ void MissionStateMachine::transitionFromHover(const MissionInput& in, const Situ
 void MissionStateMachine::transitionFromLand(const MissionInput& in, const Situation& now) {
   const double t = now.time_s;
   if (committed_) {
+    if (!land_called_)
+      return;  // flying down to the land call (commandForPhase)
     if (now.altitude_ok && now.altitude_m <= params_.touchdown_height_m) {
       enter(Phase::kLanded, "touchdown", t);
-    } else if (t - committed_s_ >= params_.touchdown_timeout_s) {
+    } else if (t - land_called_s_ >= params_.touchdown_timeout_s) {
       enter(Phase::kLanded, "touchdown_timeout", t);
     }
     return;
@@ -508,10 +520,22 @@ void MissionStateMachine::searchCommand(const MissionInput& in, bool estimate_fr
 }
 
 void MissionStateMachine::sendLandIfDue(double time_s, MissionOutput* out) {
+  if (!land_called_) {
+    land_called_ = true;
+    land_called_s_ = time_s;
+  }
   if (time_s - last_land_sent_s_ >= params_.land_repeat_s) {
     out->send_land = true;
     last_land_sent_s_ = time_s;
   }
+}
+
+bool MissionStateMachine::fliesDownToLandCall(const MissionInput& in, bool estimate_fresh) const {
+  // Never on an estimate that could not steer, and never for longer than a landing may take.
+  return committed_ && !land_called_ && estimate_fresh && altitudePlausible(in.estimate) &&
+         in.estimate.position_valid && in.estimate.altitude_m > params_.land_call_height_m &&
+         in.time_s - committed_s_ < params_.land_call_timeout_s &&
+         feedforwardLeanRad() >= params_.land_call_min_lean_rad;
 }
 
 // The phase's own command: a source (approach or landing controller) or the mission's setpoint.
@@ -542,7 +566,7 @@ void MissionStateMachine::commandForPhase(const MissionInput& in, bool estimate_
       out->source = CommandSource::kLanding;
       break;
     case Phase::kLand:
-      if (committed_) {
+      if (committed_ && !fliesDownToLandCall(in, estimate_fresh)) {
         sendLandIfDue(t, out);
       } else {
         out->source = CommandSource::kLanding;
@@ -571,9 +595,16 @@ control::AttitudeSetpoint MissionStateMachine::windFeedforward() const {
   return control::leanInLocalToSetpoint(velocity_hold_.windLeanInLocal(), last_yaw_rad_);
 }
 
+double MissionStateMachine::feedforwardLeanRad() const {
+  Eigen::Vector2d lean = deck_velocity_.feedforwardLeanInLocal();
+  if (held_velocity_)
+    lean += velocity_hold_.windLeanInLocal();
+  return lean.norm();
+}
+
 control::AttitudeSetpoint MissionStateMachine::deckFeedforward() const {
   const bool controllers_fly = phase_ == Phase::kApproach || phase_ == Phase::kHover ||
-                               (phase_ == Phase::kLand && !committed_);
+                               (phase_ == Phase::kLand && !land_called_);
   if (!controllers_fly)
     return control::AttitudeSetpoint();
   return control::leanInLocalToSetpoint(deck_velocity_.feedforwardLeanInLocal(), last_yaw_rad_);
