@@ -1,4 +1,4 @@
-# The base of `make envelope` (docs/campaign.md, "The operating envelope"): landings from a hover
+# The base of `make envelope` (docs/campaign.md, "Sweeps and the operating envelope"): landings from a hover
 # 1 m above the H onto a calm ship deck (no heave, roll or pitch), by the AR.Drone as it really is
 # (config/envelopes/ardrone_real.yaml: its firmware's optical-flow hover, which holds it still when
 # it is commanded to hover, its command link, lenses and biases), not the paper's idealised one.

@@ -469,8 +469,8 @@ TEST(Estimator, NeesCheckFailsForOverOrUnderConfidentFilters) {
 
 // Calibration tolerance (issue #15): the world's bottom camera 5% off in focal length, or turned
 // 2 degrees on its mount, while the filter is told the nominal camera. The filter neither models
-// nor estimates these errors: KF2 is then not consistent (measured: mean NEES 10.5 at 5% focal,
-// 217 at 2 degrees, against [2.36, 3.72]; docs/estimator.md), because each is a bias, not noise.
+// nor estimates these errors: KF2 is then not consistent (its mean NEES far above the 95% band;
+// docs/estimator.md), because each is a bias, not noise.
 // What must hold: KF1 does not use the camera and stays consistent, and KF2's horizontal error
 // is the miscalibration's own geometric effect, not amplified by the filter: 5% of the 0.15 m
 // offset, or 2 degrees at the 1.2 m height (which shrinks to under 1 cm at the commit height).
