@@ -60,6 +60,18 @@ TEST(MissionStartup, BadMissionParametersAreNamed) {
   EXPECT_NE(message.find("max_go_arounds"), std::string::npos) << message;
 }
 
+// A misspelt key would otherwise be ignored and its default flown without a word.
+TEST(MissionStartup, AMisspeltKeyIsNamed) {
+  std::string message = startupError("misspelt_mission");
+  EXPECT_NE(message.find("misspelt_mission/comit_height_m"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown"), std::string::npos) << message;
+  message = startupError("misspelt_gain");
+  EXPECT_NE(message.find("misspelt_gain/landing/x_kpp"), std::string::npos) << message;
+  message = startupError("bad_auto_start");
+  EXPECT_NE(message.find("auto_start"), std::string::npos) << message;
+  EXPECT_NE(message.find("true or false"), std::string::npos) << message;
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_mission_startup");

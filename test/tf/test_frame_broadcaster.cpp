@@ -2,6 +2,7 @@
 // estimates with NaN or inf, counting them and warning.
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/tf/frame_broadcaster_ros.h"
 
 namespace dg = deck_landing::geometry;
 
@@ -49,6 +51,29 @@ deck_landing::StateEstimate validEstimate() {
 }
 
 }  // namespace
+
+// Built in this process: its start-up checks. A misspelt key would otherwise be ignored.
+std::string startupError(const std::string& ns) {
+  try {
+    deck_landing::FrameBroadcasterRos broadcaster(ros::NodeHandle(ns), ros::NodeHandle("~" + ns));
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(FrameBroadcaster, AMisspeltOrBadParameterStopsStartUpNamingIt) {
+  ros::param::set("~misspelt/body_fame", "B");
+  std::string message = startupError("misspelt");
+  EXPECT_NE(message.find("misspelt/body_fame"), std::string::npos) << message;
+  ros::param::set("~not_a_point/h_centre_in_inertial", "origin");
+  message = startupError("not_a_point");
+  EXPECT_NE(message.find("h_centre_in_inertial"), std::string::npos) << message;
+  ros::param::set("~not_a_name/local_frame", 3);
+  message = startupError("not_a_name");
+  EXPECT_NE(message.find("local_frame"), std::string::npos) << message;
+  EXPECT_EQ(startupError("defaults"), "");
+}
 
 TEST(FrameBroadcaster, BroadcastsInertialLocalAndBody) {
   ros::NodeHandle nh;

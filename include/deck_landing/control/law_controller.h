@@ -19,6 +19,7 @@
 #include "deck_landing/control/flight_controller.h"
 #include "deck_landing/control/param_loading.h"
 #include "deck_landing/ros/reconfigure_fields.h"
+#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
@@ -59,8 +60,7 @@ class LawController : public FlightController {
     ros::NodeHandle& nh = nodeHandle();
     Params p;
     // visitFields(Params&, ...) is the law's, in control::, found through its argument.
-    visitFields(
-        p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
+    strict_params::rejectUnknown(nh, control_params::loadFields(nh, &p), "config/controllers.yaml");
     control_params::validate(nh, p);  // before the server, which would clamp silently
     law_.setParams(p);
     ROS_INFO("%s: %s", nh.getNamespace().c_str(), reconfigure_fields::describe(p).c_str());

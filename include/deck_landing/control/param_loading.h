@@ -3,6 +3,7 @@
 // (debug).
 #pragma once
 
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,18 @@ inline void load(const ros::NodeHandle& nh, const std::string& key, double* valu
     }
   }
   ROS_DEBUG("%s = %g", nh.resolveName(key).c_str(), *value);
+}
+
+/// Every field visitFields(Params&, ...) names, from `nh` as load() reads one; returns their keys
+/// (for strict_params::rejectUnknown).
+template <typename Params>
+std::set<std::string> loadFields(const ros::NodeHandle& nh, Params* params) {
+  std::set<std::string> keys;
+  visitFields(*params, [&](const std::string& key, double& value) {
+    keys.insert(key);
+    load(nh, key, &value);
+  });
+  return keys;
 }
 
 /// Throws std::invalid_argument "parameter <ns>/<why>" when `params` is not valid; the core's

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,8 +16,9 @@ namespace deck_landing {
 namespace strict_params {
 
 /// Throws std::invalid_argument naming the first parameter under `nh`'s namespace that is not
-/// one of `known` or an entry of one (a map); `where` says where they are listed.
-inline void rejectUnknown(const ros::NodeHandle& nh, std::initializer_list<const char*> known,
+/// one of `known` or an entry of one (a map, or a namespace another part reads and checks, e.g.
+/// the mission's "landing" for its controller); `where` says where they are listed.
+inline void rejectUnknown(const ros::NodeHandle& nh, const std::set<std::string>& known,
                           const std::string& where) {
   std::vector<std::string> names;
   ros::param::getParamNames(names);
@@ -26,10 +28,14 @@ inline void rejectUnknown(const ros::NodeHandle& nh, std::initializer_list<const
       continue;
     const std::string key = name.substr(prefix.size());
     // A map's entries are listed as NAME/ENTRY: the map's name is the parameter.
-    const std::string head = key.substr(0, key.find('/'));
-    if (std::none_of(known.begin(), known.end(), [&head](const char* k) { return head == k; }))
+    if (known.count(key.substr(0, key.find('/'))) == 0)
       throw std::invalid_argument("parameter " + name + " is unknown (" + where + " lists them)");
   }
+}
+
+inline void rejectUnknown(const ros::NodeHandle& nh, std::initializer_list<const char*> known,
+                          const std::string& where) {
+  rejectUnknown(nh, std::set<std::string>(known.begin(), known.end()), where);
 }
 
 /// `*value` from `nh`/`key` when present; it must be true or false.

@@ -14,6 +14,7 @@
 #include "deck_landing/control/param_loading.h"
 #include "deck_landing/ros/message_checks.h"
 #include "deck_landing/ros/safe_time.h"
+#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
@@ -46,18 +47,17 @@ ros::Time stampOr(const ros::Time& stamp, const ros::Time& fallback) {
 
 mission::MissionParams loadMissionParams(const ros::NodeHandle& nh) {
   mission::MissionParams p;
-  mission::visitFields(
-      p, [&](const std::string& key, double& value) { control_params::load(nh, key, &value); });
+  std::set<std::string> known = control_params::loadFields(nh, &p);
+  // The wrapper's own keys (MissionRos's constructor reads them), and the controllers' namespaces,
+  // which each controller checks itself.
+  known.insert({"max_go_arounds", "safe_end", "approach_controller", "landing_controller",
+                "auto_start", "camera_switching", "status_rate_hz", "watchdog_rate_hz",
+                "max_clock_lead_s", "approach", "landing"});
+  strict_params::rejectUnknown(nh, known, "config/mission.yaml");
 
-  XmlRpc::XmlRpcValue raw;
-  if (nh.getParam("max_go_arounds", raw)) {
-    if (raw.getType() != XmlRpc::XmlRpcValue::TypeInt) {
-      throw std::invalid_argument("parameter " + nh.resolveName("max_go_arounds") +
-                                  " must be an integer");
-    }
-    p.max_go_arounds = static_cast<int>(raw);
-  }
-  const std::string safe_end = nh.param<std::string>("safe_end", "hover");
+  strict_params::loadInt(nh, "max_go_arounds", 0, 1000, &p.max_go_arounds);
+  std::string safe_end = "hover";
+  strict_params::loadName(nh, "safe_end", &safe_end);
   if (safe_end == "hover") {
     p.safe_end = mission::SafeEnd::kHover;
   } else if (safe_end == "land") {
@@ -78,8 +78,8 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       guard_("mission") {
   approach_ = loadController("approach_controller", kDefaultApproach, "approach", &approach_type_);
   landing_ = loadController("landing_controller", kDefaultLanding, "landing", &landing_type_);
-  auto_start_ = private_nh_.param("auto_start", false);
-  camera_switching_ = private_nh_.param("camera_switching", true);
+  strict_params::loadBool(private_nh_, "auto_start", &auto_start_);
+  strict_params::loadBool(private_nh_, "camera_switching", &camera_switching_);
   const double status_rate_hz = positiveParam(private_nh_, "status_rate_hz", 10.0);
   const double watchdog_rate_hz = positiveParam(private_nh_, "watchdog_rate_hz", 20.0);
   max_clock_lead_s_ = positiveParam(private_nh_, "max_clock_lead_s", max_clock_lead_s_);
@@ -107,12 +107,12 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   setpoint_pub_ = private_nh_.advertise<geometry_msgs::PointStamped>("altitude_setpoint", 2000);
   // Every callback runs inside guard_: an exception is counted and reported, never the end of
   // the nodelet manager.
-  start_srv_ =
-      private_nh_.advertiseService("start", &MissionRos::guardedService<&MissionRos::onStart>, this);
-  abort_srv_ =
-      private_nh_.advertiseService("abort", &MissionRos::guardedService<&MissionRos::onAbort>, this);
-  reset_srv_ =
-      private_nh_.advertiseService("reset", &MissionRos::guardedService<&MissionRos::onReset>, this);
+  start_srv_ = private_nh_.advertiseService(
+      "start", &MissionRos::guardedService<&MissionRos::onStart>, this);
+  abort_srv_ = private_nh_.advertiseService(
+      "abort", &MissionRos::guardedService<&MissionRos::onAbort>, this);
+  reset_srv_ = private_nh_.advertiseService(
+      "reset", &MissionRos::guardedService<&MissionRos::onReset>, this);
   const auto countException = [this] { publishExceptionCount(); };
   estimate_sub_ = subscribeGuarded(nh_, guard_, "state_estimate", 10, &MissionRos::onEstimate, this,
                                    ros::TransportHints(), countException);
@@ -135,10 +135,11 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
 }
 
 pluginlib::UniquePtr<FlightController> MissionRos::loadController(const std::string& type_param,
-                                                               const std::string& default_type,
-                                                               const std::string& name,
-                                                               std::string* type) {
-  *type = private_nh_.param(type_param, default_type);
+                                                                  const std::string& default_type,
+                                                                  const std::string& name,
+                                                                  std::string* type) {
+  *type = default_type;
+  strict_params::loadName(private_nh_, type_param, type);
   pluginlib::UniquePtr<FlightController> controller;
   try {
     controller = loader_.createUniqueInstance(*type);
@@ -159,7 +160,7 @@ void MissionRos::guarded(const char* where, Callback&& callback) {
 
 template <bool (MissionRos::*Handler)(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)>
 bool MissionRos::guardedService(std_srvs::Trigger::Request& request,
-                             std_srvs::Trigger::Response& response) {
+                                std_srvs::Trigger::Response& response) {
   bool handled = false;
   guarded("service", [&] { handled = (this->*Handler)(request, response); });
   return handled;
@@ -336,9 +337,9 @@ control::AttitudeSetpoint fromMessage(const AttitudeCommand& cmd) {
 
 // The approach or landing plugin's command for this step, within the platform's limits; its
 // `finished` flag and altitude setpoint are kept for the next step and the setpoint topic.
-AttitudeCommand MissionRos::controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
-                                           const ros::Time& cmd_stamp,
-                                           double* altitude_setpoint_m) {
+AttitudeCommand MissionRos::controllerCommand(const mission::MissionOutput& out,
+                                              const ros::Time& now, const ros::Time& cmd_stamp,
+                                              double* altitude_setpoint_m) {
   FlightController& controller =
       out.source == mission::CommandSource::kApproach ? *approach_ : *landing_;
   ros::Duration dt(0.0);

@@ -21,6 +21,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_frame_broadcaster_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_frame_broadcaster_node ${PROJECT_NAME}_generate_messages_cpp
       deck_landing_tf_ros)
-    target_link_libraries(test_frame_broadcaster_node ${catkin_LIBRARIES} deck_landing_geometry_core)
+    target_link_libraries(test_frame_broadcaster_node ${catkin_LIBRARIES} deck_landing_geometry_core
+      deck_landing_tf_ros)
   endif()
 endif()
