@@ -13,6 +13,9 @@ import unittest
 
 import rostest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts"))
+import deck_landing_metrics  # noqa: E402
+
 PKG_DIR = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 CAMPAIGN = os.path.join(PKG_DIR, "scripts", "campaign")
 HOVER_S = 10.0
@@ -74,11 +77,10 @@ class CampaignQuick(unittest.TestCase):
             if outcome["status"] != "landed":
                 continue
             last = rows(os.path.join(trial, "trial.csv"))[-1]
-            offset_m = math.hypot(last["true_x_n"] - last["deck_x_n"],
-                                  last["true_y_n"] - last["deck_y_n"])
-            # A success rests on the 60 cm plate (README, the campaign's experiments).
-            if abs(last["true_z_n"] - last["deck_z_n"]) < 0.10 and offset_m < 0.30:
-                errors.append(100 * offset_m)
+            offset = [last["true_%s_n" % a] - last["deck_%s_n" % a] for a in "xyz"]
+            # The one definition of a success (resting on the plate), here from the CSV's truth.
+            if deck_landing_metrics.landing_succeeded(outcome["status"], offset):
+                errors.append(100 * math.hypot(offset[0], offset[1]))
         s = self.summary["landing_stationary"]
         self.assertEqual(s["successes"], len(errors))
         self.assertEqual(flagged, s["successes"], "trial.json and the campaign disagree")

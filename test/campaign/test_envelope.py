@@ -29,6 +29,7 @@ CAMPAIGN = os.path.join(PKG_DIR, "scripts", "campaign")
 SCENARIOS = os.path.join(PKG_DIR, "config", "scenarios")
 sys.path.insert(0, os.path.join(PKG_DIR, "scripts"))
 import campaign_sweep  # noqa: E402
+import deck_landing_metrics  # noqa: E402  (the one definition of a landing's success)
 
 LAND, LANDED = 6, 8
 Z = 1.959963984540054
@@ -153,10 +154,9 @@ class Sweep2x2(unittest.TestCase):
             outcome = json.load(open(os.path.join(trial, "trial.json")))
             data = rows(os.path.join(trial, "trial.csv"))
             last = data[-1]
-            offset_m = math.hypot(last["true_x_n"] - last["deck_x_n"],
-                                  last["true_y_n"] - last["deck_y_n"])
-            if (outcome["status"] == "landed" and abs(last["true_z_n"] - last["deck_z_n"]) < 0.10
-                    and offset_m < 0.30):
+            offset = [last["true_%s_n" % a] - last["deck_%s_n" % a] for a in "xyz"]
+            offset_m = math.hypot(offset[0], offset[1])
+            if deck_landing_metrics.landing_succeeded(outcome["status"], offset):
                 landed += 1
                 errors.append(100 * offset_m)
                 # touchdown: the first landing row within 1 cm of the final height above the deck

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/params/validation.h"
 
 namespace deck_landing {
@@ -60,82 +61,92 @@ const char* cameraName(Camera camera) {
   return camera == Camera::kFront ? "front" : "bottom";
 }
 
-bool MissionParams::isValid(std::string* why) const {
-  const struct {
-    const char* name;
-    double value;
-  } positive[] = {{"search_altitude_m", search_altitude_m},
-                  {"hover_altitude_m", hover_altitude_m},
-                  {"commit_height_m", commit_height_m},
-                  {"altitude_tolerance_m", altitude_tolerance_m},
-                  {"takeoff_altitude_m", takeoff_altitude_m},
-                  {"takeoff_timeout_s", takeoff_timeout_s},
-                  {"leds_lost_timeout_s", leds_lost_timeout_s},
-                  {"h_lost_timeout_s", h_lost_timeout_s},
-                  {"hover_tolerance_m", hover_tolerance_m},
-                  {"land_drift_m", land_drift_m},
-                  {"reacquire_timeout_s", reacquire_timeout_s},
-                  {"land_in_place_speed_mps", land_in_place_speed_mps},
-                  {"stale_timeout_s", stale_timeout_s},
-                  {"detection_timeout_s", detection_timeout_s},
-                  {"future_tolerance_s", future_tolerance_s},
-                  {"takeoff_repeat_s", takeoff_repeat_s},
-                  {"land_repeat_s", land_repeat_s},
-                  {"land_call_height_m", land_call_height_m},
-                  {"land_call_timeout_s", land_call_timeout_s},
-                  {"touchdown_height_m", touchdown_height_m},
-                  {"touchdown_timeout_s", touchdown_timeout_s},
-                  {"max_tilt_rad", limits.max_tilt_rad},
-                  {"max_yaw_rate_radps", limits.max_yaw_rate_radps},
-                  {"max_vertical_speed_mps", limits.max_vertical_speed_mps}};
-  for (const auto& field : positive) {
-    if (!std::isfinite(field.value) || field.value <= 0.0) {
-      return fail(why, std::string(field.name) + " must be a finite number > 0");
-    }
-  }
-  const struct {
-    const char* name;
-    double value;
-  } non_negative[] = {{"search_timeout_s", search_timeout_s},
-                      {"hover_settle_s", hover_settle_s},
-                      {"altitude_lost_timeout_s", altitude_lost_timeout_s},
-                      {"land_call_min_lean_rad", land_call_min_lean_rad},
-                      {"search_climb_step_m", search_climb_step_m}};
-  for (const auto& field : non_negative) {
-    if (!std::isfinite(field.value) || field.value < 0.0) {
-      return fail(why, std::string(field.name) + " must be a finite number >= 0");
-    }
-  }
-  if (!std::isfinite(search_yaw_rate_radps) || search_yaw_rate_radps == 0.0) {
+namespace {
+// The mission's own numbers with their bounds (the nested parts' fields are theirs, visited after).
+params::FieldList ownFields(MissionParams& p) {
+  using params::Bounds;
+  using params::real;
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      real("search_altitude_m", p.search_altitude_m, "m", positive, "search at"),
+      real("hover_altitude_m", p.hover_altitude_m, "m", positive, "hover at"),
+      real("commit_height_m", p.commit_height_m, "m", positive, "commit the landing at"),
+      real("altitude_tolerance_m", p.altitude_tolerance_m, "m", positive, "at an altitude within"),
+      real("takeoff_altitude_m", p.takeoff_altitude_m, "m", positive, "airborne above"),
+      real("takeoff_timeout_s", p.takeoff_timeout_s, "s", positive, "airborne by"),
+      real("search_yaw_rate_radps", p.search_yaw_rate_radps, "rad/s", Bounds::finite(),
+           "search's yaw rate, not 0"),
+      real("search_timeout_s", p.search_timeout_s, "s", non_negative, "search for at most"),
+      real("search_climb_step_m", p.search_climb_step_m, "m", non_negative, "climb per turn"),
+      real("max_search_altitude_m", p.max_search_altitude_m, "m", Bounds::finite(),
+           "search no higher"),
+      real("leds_lost_timeout_s", p.leds_lost_timeout_s, "s", positive, "LEDs lost after"),
+      real("h_lost_timeout_s", p.h_lost_timeout_s, "s", positive, "H lost after"),
+      real("hover_tolerance_m", p.hover_tolerance_m, "m", positive, "settled within"),
+      real("hover_settle_s", p.hover_settle_s, "s", non_negative, "settled for"),
+      real("land_drift_m", p.land_drift_m, "m", positive, "drifted beyond"),
+      real("reacquire_timeout_s", p.reacquire_timeout_s, "s", positive, "H not reacquired by"),
+      real("land_in_place_speed_mps", p.land_in_place_speed_mps, "m/s", positive,
+           "a landing in place's descent"),
+      real("stale_timeout_s", p.stale_timeout_s, "s", positive, "estimate stale after"),
+      real("detection_timeout_s", p.detection_timeout_s, "s", positive, "detection stale after"),
+      real("future_tolerance_s", p.future_tolerance_s, "s", positive, "stamps ahead within"),
+      real("min_plausible_altitude_m", p.min_plausible_altitude_m, "m", Bounds::finite(),
+           "no altitude below"),
+      real("max_plausible_altitude_m", p.max_plausible_altitude_m, "m", Bounds::finite(),
+           "no altitude above"),
+      real("takeoff_repeat_s", p.takeoff_repeat_s, "s", positive, "takeoff repeated every"),
+      real("land_repeat_s", p.land_repeat_s, "s", positive, "land repeated every"),
+      real("land_call_height_m", p.land_call_height_m, "m", positive, "land called at"),
+      real("land_call_timeout_s", p.land_call_timeout_s, "s", positive, "land called by"),
+      real("land_call_min_lean_rad", p.land_call_min_lean_rad, "rad", non_negative,
+           "fly down below the commit with at least this lean"),
+      real("touchdown_height_m", p.touchdown_height_m, "m", positive, "touched down below"),
+      real("touchdown_timeout_s", p.touchdown_timeout_s, "s", positive, "touched down by"),
+      real("altitude_lost_timeout_s", p.altitude_lost_timeout_s, "s", non_negative,
+           "altitude lost after (0: never)"),
+      real("max_tilt_rad", p.limits.max_tilt_rad, "rad", positive, "|roll|, |pitch| at most"),
+      real("max_yaw_rate_radps", p.limits.max_yaw_rate_radps, "rad/s", positive,
+           "|yaw rate| at most"),
+      real("max_vertical_speed_mps", p.limits.max_vertical_speed_mps, "m/s", positive,
+           "|vertical speed| at most"),
+      real("flow_timeout_s", p.flow_timeout_s, "s", positive, "flow velocity stale after"),
+  };
+}
+
+// The checks that relate fields to each other; each message starts with the field it names.
+bool relationsHold(const MissionParams& p, std::string* why) {
+  if (p.search_yaw_rate_radps == 0.0)
     return fail(why, "search_yaw_rate_radps must be a finite number other than 0");
-  }
-  if (!std::isfinite(min_plausible_altitude_m) || !std::isfinite(max_plausible_altitude_m) ||
-      min_plausible_altitude_m > 0.0 || max_plausible_altitude_m <= search_altitude_m ||
-      max_plausible_altitude_m < max_search_altitude_m) {
+  if (p.min_plausible_altitude_m > 0.0 || p.max_plausible_altitude_m <= p.search_altitude_m ||
+      p.max_plausible_altitude_m < p.max_search_altitude_m) {
     return fail(why,
                 "min_plausible_altitude_m must be <= 0 and max_plausible_altitude_m above "
                 "max_search_altitude_m (both finite)");
   }
-  if (max_go_arounds < 0)
+  if (p.max_go_arounds < 0)
     return fail(why, "max_go_arounds must be >= 0");
-  if (commit_height_m >= hover_altitude_m) {
+  if (p.commit_height_m >= p.hover_altitude_m)
     return fail(why, "commit_height_m must be below hover_altitude_m");
-  }
-  if (land_drift_m <= hover_tolerance_m) {
+  if (p.land_drift_m <= p.hover_tolerance_m)
     return fail(why, "land_drift_m must be above hover_tolerance_m");
-  }
-  if (land_call_height_m > commit_height_m) {
+  if (p.land_call_height_m > p.commit_height_m)
     return fail(why, "land_call_height_m must be at or below commit_height_m");
-  }
-  if (touchdown_height_m >= land_call_height_m) {
+  if (p.touchdown_height_m >= p.land_call_height_m)
     return fail(why, "touchdown_height_m must be below land_call_height_m");
-  }
-  if (!std::isfinite(max_search_altitude_m) || max_search_altitude_m < search_altitude_m) {
+  if (p.max_search_altitude_m < p.search_altitude_m)
     return fail(why, "max_search_altitude_m must be a finite number >= search_altitude_m");
-  }
-  if (takeoff_altitude_m >= search_altitude_m) {
+  if (p.takeoff_altitude_m >= p.search_altitude_m)
     return fail(why, "takeoff_altitude_m must be below search_altitude_m");
-  }
+  return true;
+}
+}  // namespace
+
+bool MissionParams::isValid(std::string* why) const {
+  MissionParams copy = *this;  // the list points into the fields it checks
+  if (!params::checkFields(ownFields(copy), why) || !relationsHold(*this, why))
+    return false;
   std::string field;
   if (!altitude_hold.isValid(&field))
     return fail(why, "altitude_hold_" + field);
@@ -145,50 +156,15 @@ bool MissionParams::isValid(std::string* why) const {
     return fail(why, "area_search_" + field);
   if (!deck_velocity.isValid(&field))
     return fail(why, "deck_velocity_" + field);
-  if (!std::isfinite(flow_timeout_s) || flow_timeout_s <= 0.0)
-    return fail(why, "flow_timeout_s must be a finite number > 0");
-
   return true;
 }
 
 void visitFields(MissionParams& p, const params::RealFieldVisitor& visit) {
-  visit("search_altitude_m", p.search_altitude_m);
-  visit("hover_altitude_m", p.hover_altitude_m);
-  visit("commit_height_m", p.commit_height_m);
-  visit("altitude_tolerance_m", p.altitude_tolerance_m);
-  visit("takeoff_altitude_m", p.takeoff_altitude_m);
-  visit("takeoff_timeout_s", p.takeoff_timeout_s);
-  visit("search_yaw_rate_radps", p.search_yaw_rate_radps);
-  visit("search_timeout_s", p.search_timeout_s);
-  visit("search_climb_step_m", p.search_climb_step_m);
-  visit("max_search_altitude_m", p.max_search_altitude_m);
-  visit("leds_lost_timeout_s", p.leds_lost_timeout_s);
-  visit("h_lost_timeout_s", p.h_lost_timeout_s);
-  visit("hover_tolerance_m", p.hover_tolerance_m);
-  visit("hover_settle_s", p.hover_settle_s);
-  visit("land_drift_m", p.land_drift_m);
-  visit("reacquire_timeout_s", p.reacquire_timeout_s);
-  visit("land_in_place_speed_mps", p.land_in_place_speed_mps);
-  visit("stale_timeout_s", p.stale_timeout_s);
-  visit("detection_timeout_s", p.detection_timeout_s);
-  visit("future_tolerance_s", p.future_tolerance_s);
-  visit("min_plausible_altitude_m", p.min_plausible_altitude_m);
-  visit("max_plausible_altitude_m", p.max_plausible_altitude_m);
-  visit("takeoff_repeat_s", p.takeoff_repeat_s);
-  visit("land_repeat_s", p.land_repeat_s);
-  visit("land_call_height_m", p.land_call_height_m);
-  visit("land_call_timeout_s", p.land_call_timeout_s);
-  visit("land_call_min_lean_rad", p.land_call_min_lean_rad);
-  visit("touchdown_height_m", p.touchdown_height_m);
-  visit("touchdown_timeout_s", p.touchdown_timeout_s);
-  visit("altitude_lost_timeout_s", p.altitude_lost_timeout_s);
-  visit("max_tilt_rad", p.limits.max_tilt_rad);
-  visit("max_yaw_rate_radps", p.limits.max_yaw_rate_radps);
-  visit("max_vertical_speed_mps", p.limits.max_vertical_speed_mps);
+  for (const params::Field& field : ownFields(p))
+    visit(field.name, *field.real);
   control::visitFields(p.altitude_hold, "altitude_hold", visit);
   control::visitFields(p.velocity_hold, "velocity_hold", visit);
   visitFields(p.area_search, "area_search", visit);
-  visit("flow_timeout_s", p.flow_timeout_s);
   visitFields(p.deck_velocity, "deck_velocity", visit);
 }
 
