@@ -43,8 +43,8 @@ class Script {
   double offset_m = 0.0;
   bool leds_visible = false;
   bool h_visible = false;
-  bool approach_finished = false;
-  bool land_requested = false;
+  bool approach_finished = false;  ///< the approach controller reports l < 0 when it flies
+  bool land_requested = false;     ///< the landing controller asks for land when it flies
   dm::MissionOutput last;
   int takeoffs_sent = 0;
   int lands_sent = 0;
@@ -70,9 +70,16 @@ class Script {
       input_.flow = {t, flow_forward_mps, flow_right_mps};
     input_.leds = {t, leds_visible};  // the detectors publish every frame, found or not
     input_.h = {t + h_lead_s, h_visible};
-    input_.approach_finished = approach_finished;
-    input_.land_requested = land_requested;
     last = machine.step(input_);
+    // As MissionRos does: the controller that flew the step reports, and that acts at once.
+    const bool finished = (last.source == dm::CommandSource::kApproach && approach_finished) ||
+                          (last.source == dm::CommandSource::kLanding && land_requested);
+    if (finished && machine.controllerFinished(last.source, input_)) {
+      last.phase = machine.phase();
+      last.reason = machine.reason();
+      last.camera = machine.camera();
+      last.changed = true;
+    }
     takeoffs_sent += last.send_takeoff;
     lands_sent += last.send_land;
     return last;
@@ -513,9 +520,13 @@ TEST(MissionStateMachine, ApproachHandsOverWhenTheControllerSaysLBelowZero) {
   Script s;
   s.toApproach();
   s.approach_finished = true;
-  s.step();
+  s.step();  // the approach flew it, and its report hands over at once
   EXPECT_EQ(s.last.phase, Phase::kHover);
   EXPECT_EQ(s.last.reason, "switch_to_bottom_camera");
+  EXPECT_EQ(s.last.camera, dm::Camera::kBottom);
+  EXPECT_EQ(s.last.source, dm::CommandSource::kApproach);
+  s.step();                      // the landing controller flies the next, from a reset
+  EXPECT_FALSE(s.last.changed);  // announced with the report, not again
   EXPECT_EQ(s.last.source, dm::CommandSource::kLanding);
   EXPECT_FALSE(s.last.descend);
   EXPECT_TRUE(s.last.reset_controller);
@@ -703,6 +714,8 @@ TEST(MissionStateMachine, TheLandingControllerMayCommitWhileItSeesTheH) {
   s.land_requested = true;
   s.step();
   EXPECT_EQ(s.last.reason, "land_requested");
+  EXPECT_FALSE(s.last.send_land);  // the report came after this step's command
+  s.step();
   EXPECT_TRUE(s.last.send_land);
 }
 

@@ -9,10 +9,10 @@
 // through, on every switch, when ~camera_switching is true). Private: ~rejected_estimates
 // (std_msgs/UInt64, latched: estimates with a NaN or inf, implausible, or stamped more than
 // ~max_clock_lead_s ahead of this node's clock), ~callback_exceptions (std_msgs/UInt64, latched:
-// exceptions contained in callbacks), ~altitude_setpoint (geometry_msgs/PointStamped in L: the reference
-// (0, 0, z_d) of the estimate's (x_l, y_l, z_l), published with each command that has an altitude
-// set-point), services ~start, ~abort, ~reset (std_srvs/Trigger). Parameters: config/mission.yaml;
-// the controllers' under ~approach/ and ~landing/ (config/controllers.yaml).
+// exceptions contained in callbacks), ~altitude_setpoint (geometry_msgs/PointStamped in L: the
+// reference (0, 0, z_d) of the estimate's (x_l, y_l, z_l), published with each command that has an
+// altitude set-point), services ~start, ~abort, ~reset (std_srvs/Trigger). Parameters:
+// config/mission.yaml; the controllers' under ~approach/ and ~landing/ (config/controllers.yaml).
 #pragma once
 
 #include <cstdint>
@@ -68,7 +68,8 @@ class MissionRos {
   /// estimate is stale, stamped `cmd_stamp`.
   void step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp);
   AttitudeCommand controllerCommand(const mission::MissionOutput& out, const ros::Time& now,
-                                    const ros::Time& cmd_stamp, double* altitude_setpoint_m);
+                                    const ros::Time& cmd_stamp, double* altitude_setpoint_m,
+                                    bool* finished);
   mission::MissionInput makeInput(const ros::Time& now) const;
   void publishStatus(const ros::Time& now);
   void publishHover(const ros::Time& stamp);
@@ -113,8 +114,6 @@ class MissionRos {
 
   mission::CommandSource last_source_ = mission::CommandSource::kMission;
   ros::Time last_control_stamp_;
-  bool approach_finished_ = false;
-  bool land_requested_ = false;
 
   mission::MissionOutput last_output_;
   ros::Time last_step_time_;

@@ -218,13 +218,11 @@ struct DetectionSample {
 };
 
 struct MissionInput {
-  double time_s = 0.0;             ///< now [s]
-  EstimateSample estimate;         ///< the latest estimate (its stamp tells its age)
-  DetectionSample leds;            ///< the latest LED detection
-  DetectionSample h;               ///< the latest H detection
-  FlowSample flow;                 ///< the latest flow velocity (none: stamp -inf)
-  bool approach_finished = false;  ///< the approach controller's last step reported l < 0
-  bool land_requested = false;     ///< the landing controller's last step asked for land
+  double time_s = 0.0;      ///< now [s]
+  EstimateSample estimate;  ///< the latest estimate (its stamp tells its age)
+  DetectionSample leds;     ///< the latest LED detection
+  DetectionSample h;        ///< the latest H detection
+  FlowSample flow;          ///< the latest flow velocity (none: stamp -inf)
 };
 
 struct MissionOutput {
@@ -279,6 +277,12 @@ class MissionStateMachine {
 
   /// One step: transitions, then the command to apply.
   MissionOutput step(const MissionInput& input);
+  /// The controller that flew this step (the step's output's `source`), given the step's
+  /// `input`, reports its stage done: the approach's l < 0 hands over to the hover
+  /// ("switch_to_bottom_camera"), the landing's request commits while the H is in view and the
+  /// estimate fresh ("land_requested"). True when that changed the phase or the reason (then the
+  /// caller announces it; the next step's output does not again).
+  bool controllerFinished(CommandSource source, const MissionInput& input);
 
   Phase phase() const { return phase_; }
   /// The camera the current phase looks through.

@@ -308,8 +308,6 @@ mission::MissionInput MissionRos::makeInput(const ros::Time& now) const {
   in.leds = leds_;
   in.h = h_;
   in.flow = flow_;
-  in.approach_finished = approach_finished_;
-  in.land_requested = land_requested_;
   return in;
 }
 
@@ -335,11 +333,11 @@ control::AttitudeSetpoint fromMessage(const AttitudeCommand& cmd) {
 }
 }  // namespace
 
-// The approach or landing plugin's command for this step, within the platform's limits; its
-// `finished` flag and altitude setpoint are kept for the next step and the setpoint topic.
+// The approach or landing plugin's command for this step, within the platform's limits, with its
+// altitude setpoint (for the setpoint topic) and whether it reports its stage done.
 AttitudeCommand MissionRos::controllerCommand(const mission::MissionOutput& out,
                                               const ros::Time& now, const ros::Time& cmd_stamp,
-                                              double* altitude_setpoint_m) {
+                                              double* altitude_setpoint_m, bool* finished) {
   FlightController& controller =
       out.source == mission::CommandSource::kApproach ? *approach_ : *landing_;
   ros::Duration dt(0.0);
@@ -377,15 +375,14 @@ AttitudeCommand MissionRos::controllerCommand(const mission::MissionOutput& out,
   cmd = toMessage(bounded, header.stamp);
   cmd.header = header;
   last_control_stamp_ = cmd_stamp;
-  const bool finished = controller.status().finished;
+  *finished = controller.status().finished;
   *altitude_setpoint_m = controller.status().altitude_setpoint_m;
-  approach_finished_ = out.source == mission::CommandSource::kApproach && finished;
-  land_requested_ = out.source == mission::CommandSource::kLanding && finished;
   return cmd;
 }
 
 void MissionRos::step(const ros::Time& now, bool publish_cmd, const ros::Time& cmd_stamp) {
-  const mission::MissionOutput out = machine_.step(makeInput(now));
+  const mission::MissionInput in = makeInput(now);
+  const mission::MissionOutput out = machine_.step(in);
   last_step_time_ = now;
   if (out.send_takeoff)
     takeoff_pub_.publish(boost::make_shared<std_msgs::Empty>());
@@ -393,14 +390,14 @@ void MissionRos::step(const ros::Time& now, bool publish_cmd, const ros::Time& c
     land_pub_.publish(boost::make_shared<std_msgs::Empty>());
 
   double altitude_setpoint_m = out.altitude_target_m;
-  const AttitudeCommand cmd = out.source == mission::CommandSource::kMission
-                                  ? toMessage(out.command, cmd_stamp)
-                                  : controllerCommand(out, now, cmd_stamp, &altitude_setpoint_m);
+  bool finished = false;
+  const AttitudeCommand cmd =
+      out.source == mission::CommandSource::kMission
+          ? toMessage(out.command, cmd_stamp)
+          : controllerCommand(out, now, cmd_stamp, &altitude_setpoint_m, &finished);
   last_source_ = out.source;
-  if (out.source == mission::CommandSource::kMission) {
-    approach_finished_ = false;
-    land_requested_ = false;
-  }
+  // The controller's report acts now (the camera switch below goes out with this step).
+  const bool finished_changed = finished && machine_.controllerFinished(out.source, in);
   if (out.estimate_stale) {
     ROS_WARN_THROTTLE(1.0, "mission: state estimate stale (older than %.2f s): hover command",
                       machine_.params().stale_timeout_s);
@@ -424,7 +421,11 @@ void MissionRos::step(const ros::Time& now, bool publish_cmd, const ros::Time& c
              out.go_arounds);
   }
   last_output_ = out;
-  if (out.changed)
+  if (finished_changed) {
+    ROS_INFO("mission: %s (%s), go-arounds %u", mission::phaseName(machine_.phase()),
+             machine_.reason().c_str(), machine_.goArounds());
+  }
+  if (out.changed || finished_changed)
     publishStatus(now);
 }
 
@@ -514,7 +515,6 @@ bool MissionRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Respons
   machine_.requestReset(now.toSec());
   approach_->reset();
   landing_->reset();
-  approach_finished_ = land_requested_ = false;
   response.success = true;
   response.message = "mission reset: idle";
   step(now, false, now);

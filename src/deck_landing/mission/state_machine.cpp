@@ -354,9 +354,7 @@ void MissionStateMachine::transition(const MissionInput& in, bool estimate_fresh
       }
       break;
     case Phase::kApproach:
-      if (in.approach_finished) {
-        enter(Phase::kHover, "switch_to_bottom_camera", t);
-      } else if (now.h_fresh && now.position_fresh) {
+      if (now.h_fresh && now.position_fresh) {
         enter(Phase::kHover, "h_found", t);
       } else if (unseenFor(last_leds_seen_s_, t) > params_.leds_lost_timeout_s) {
         enter(Phase::kSearch, "leds_lost", t);
@@ -418,8 +416,6 @@ void MissionStateMachine::transitionFromLand(const MissionInput& in, const Situa
   }
   if (now.below_commit) {
     commit("land_committed", t);
-  } else if (in.land_requested && now.h_fresh && now.estimate_fresh) {
-    commit("land_requested", t);
   } else if (unseenFor(last_h_seen_s_, t) > params_.h_lost_timeout_s) {
     goAroundOrSafeEnd(t);  // never land blind above the commit height
   } else if (now.h_fresh && now.position_fresh &&
@@ -640,6 +636,21 @@ void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* ou
                             in.estimate.yaw_rad, hold_target_local_mps_);
   out->command.roll_rad = lean.roll_rad;
   out->command.pitch_rad = lean.pitch_rad;
+}
+
+bool MissionStateMachine::controllerFinished(CommandSource source, const MissionInput& in) {
+  const Situation now =
+      situation(in, recent(in.estimate.stamp_s, in.time_s, params_.stale_timeout_s));
+  if (source == CommandSource::kApproach && phase_ == Phase::kApproach) {
+    enter(Phase::kHover, "switch_to_bottom_camera", now.time_s);
+  } else if (source == CommandSource::kLanding && phase_ == Phase::kLand && !committed_ &&
+             now.h_fresh && now.estimate_fresh) {
+    commit("land_requested", now.time_s);  // the mission never lands blind above the commit
+  } else {
+    return false;
+  }
+  changed_ = false;  // the caller announces it
+  return true;
 }
 
 MissionOutput MissionStateMachine::step(const MissionInput& in) {
