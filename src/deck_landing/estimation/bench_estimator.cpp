@@ -1,7 +1,7 @@
 // bench_estimator: the estimator's cost per input, one JSON object per line (see scripts/bench).
 //   estimator_h_update_us  Estimator::addHDetection (Eqs. 25-27 with its numerical Jacobian, KF2)
 //                          against a bare LinearKalmanFilter<5> update with a 3-D measurement
-//   estimator_imu_step_us  Estimator::addImu + estimate (predicts KF1, KF2, the approach filter)
+//   estimator_imu_step_us  Estimator::addImu + advanceTo (predicts KF1, KF2, the approach filter)
 //                          against a bare LinearKalmanFilter<5> predict
 #include <chrono>
 #include <cmath>

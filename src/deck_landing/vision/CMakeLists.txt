@@ -10,29 +10,29 @@ install(TARGETS deck_landing_vision_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 # Test support (also used by bench_vision): frames of the pad with known ground truth.
-add_library(deck_landing_vision_render STATIC ${PROJECT_SOURCE_DIR}/test/vision/pad_renderer.cpp)
-target_include_directories(deck_landing_vision_render PUBLIC ${PROJECT_SOURCE_DIR}/test/vision)
-target_link_libraries(deck_landing_vision_render deck_landing_pad_core deck_landing_geometry_core
+add_library(deck_landing_vision_test_renderer STATIC ${PROJECT_SOURCE_DIR}/test/vision/pad_renderer.cpp)
+target_include_directories(deck_landing_vision_test_renderer PUBLIC ${PROJECT_SOURCE_DIR}/test/vision)
+target_link_libraries(deck_landing_vision_test_renderer deck_landing_pad_core deck_landing_geometry_core
   ${OpenCV_LIBS})
-deck_landing_warnings(deck_landing_vision_render)
+deck_landing_warnings(deck_landing_vision_test_renderer)
 
 deck_landing_core_gtest(test_h_sign_detector ${PROJECT_SOURCE_DIR}/test/vision/test_h_sign_detector.cpp)
 if(TARGET test_h_sign_detector)
-  target_link_libraries(test_h_sign_detector deck_landing_vision_core deck_landing_vision_render)
+  target_link_libraries(test_h_sign_detector deck_landing_vision_core deck_landing_vision_test_renderer)
   target_compile_definitions(test_h_sign_detector PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
 deck_landing_core_gtest(test_h_tracking ${PROJECT_SOURCE_DIR}/test/vision/test_h_tracking.cpp)
 if(TARGET test_h_tracking)
-  target_link_libraries(test_h_tracking deck_landing_vision_core deck_landing_vision_render)
+  target_link_libraries(test_h_tracking deck_landing_vision_core deck_landing_vision_test_renderer)
   target_compile_definitions(test_h_tracking PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
 deck_landing_core_gtest(test_led_tracking ${PROJECT_SOURCE_DIR}/test/vision/test_led_tracking.cpp)
 if(TARGET test_led_tracking)
-  target_link_libraries(test_led_tracking deck_landing_vision_core deck_landing_vision_render)
+  target_link_libraries(test_led_tracking deck_landing_vision_core deck_landing_vision_test_renderer)
 endif()
 
 deck_landing_core_gtest(test_h_shape ${PROJECT_SOURCE_DIR}/test/vision/test_h_shape.cpp)
@@ -67,7 +67,7 @@ endif()
 
 deck_landing_core_gtest(test_led_detector ${PROJECT_SOURCE_DIR}/test/vision/test_led_detector.cpp)
 if(TARGET test_led_detector)
-  target_link_libraries(test_led_detector deck_landing_vision_core deck_landing_vision_render)
+  target_link_libraries(test_led_detector deck_landing_vision_core deck_landing_vision_test_renderer)
 endif()
 
 # ROS wrappers and their nodelet shells (one library, exported in nodelet_plugins.xml).
@@ -91,7 +91,7 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_vision_nodelets ${PROJECT_NAME}_generate_messages_cpp
       deck_landing_vision_ros)
     # deck_landing_vision_ros: the start-up tests build the wrappers in the test's process.
-    target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_render
+    target_link_libraries(test_vision_nodelets ${catkin_LIBRARIES} deck_landing_vision_test_renderer
       deck_landing_vision_ros)
   endif()
 endif()
@@ -116,7 +116,7 @@ install(TARGETS eval_detector RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATI
 
 deck_landing_core_gtest(test_detect_image ${PROJECT_SOURCE_DIR}/test/vision/test_detect_image.cpp)
 if(TARGET test_detect_image)
-  target_link_libraries(test_detect_image deck_landing_vision_render)
+  target_link_libraries(test_detect_image deck_landing_vision_test_renderer)
   target_compile_definitions(test_detect_image PRIVATE DETECT_IMAGE_PATH="$<TARGET_FILE:detect_image>")
   add_dependencies(test_detect_image detect_image)
 endif()
@@ -129,7 +129,7 @@ find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h)
 if(OpenCV_aruco_FOUND AND APRILTAG_LIBRARY AND APRILTAG_UTILS_LIBRARY AND APRILTAG_INCLUDE_DIR)
   add_executable(bench_vision bench_vision.cpp)
   target_include_directories(bench_vision SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(bench_vision deck_landing_vision_core deck_landing_vision_render
+  target_link_libraries(bench_vision deck_landing_vision_core deck_landing_vision_test_renderer
     ${APRILTAG_LIBRARY} ${APRILTAG_UTILS_LIBRARY} ${OpenCV_LIBS})
   target_compile_definitions(bench_vision PRIVATE DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   deck_landing_warnings(bench_vision)
