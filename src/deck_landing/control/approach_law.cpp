@@ -9,12 +9,6 @@
 namespace deck_landing {
 namespace control {
 
-namespace {
-bool finiteAtLeast(double value, double minimum) {
-  return std::isfinite(value) && value >= minimum;
-}
-}  // namespace
-
 bool ApproachLaw::closeAcrossTrack(double heading_rad, double distance_m) const {
   // Ahead (l >= 0) and within a right angle of the nose: l tan(psi) is then the offset across the
   // track the drone flies along.
@@ -30,21 +24,23 @@ bool ApproachParams::isValid(std::string* why) const {
       align_threshold_rad > M_PI) {
     return params::fail(why, "align_threshold_rad must be in (0, pi]");
   }
-  if (!finiteAtLeast(align_hysteresis_rad, 0.0) || align_hysteresis_rad >= align_threshold_rad) {
+  if (!params::nonNegativeFinite(align_hysteresis_rad) ||
+      align_hysteresis_rad >= align_threshold_rad) {
     return params::fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
   }
-  if (!finiteAtLeast(align_lateral_m, 0.0))
+  if (!params::nonNegativeFinite(align_lateral_m))
     return params::fail(why, "align_lateral_m must be a finite number >= 0");
-  if (!finiteAtLeast(min_forward_pitch_rad, 0.0) || min_forward_pitch_rad > distance.output_limit) {
+  if (!params::nonNegativeFinite(min_forward_pitch_rad) ||
+      min_forward_pitch_rad > distance.output_limit) {
     return params::fail(why,
                         "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
   }
-  if (!finiteAtLeast(descend_u_px, 0.0))
+  if (!params::nonNegativeFinite(descend_u_px))
     return params::fail(why, "descend_u_px must be a finite number >= 0");
-  if (!finiteAtLeast(descent_rate_mps, 0.0)) {
+  if (!params::nonNegativeFinite(descent_rate_mps)) {
     return params::fail(why, "descent_rate_mps must be a finite number >= 0");
   }
-  if (!std::isfinite(min_altitude_m) || min_altitude_m <= 0.0) {
+  if (!params::positiveFinite(min_altitude_m)) {
     return params::fail(why, "min_altitude_m must be a finite number > 0");
   }
   return true;
