@@ -10,15 +10,14 @@
 
 #include "deck_landing/AttitudeCommand.h"
 #include "deck_landing/CameraChannel.h"
-#include "deck_landing/control/param_loading.h"
 #include "deck_landing/geometry/frames.h"
-#include "deck_landing/ros/strict_params.h"
+#include "deck_landing/params/field_list.h"
+#include "deck_landing/ros/field_loading_ros.h"
 
 namespace deck_sim {
 
 namespace db = deck_landing::bridge;
-namespace sp = deck_landing::strict_params;
-using deck_landing::control_params::load;
+namespace dp = deck_landing::params;
 
 namespace {
 
@@ -39,39 +38,49 @@ geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
 
 ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh) {
-  sp::rejectUnknown(private_nh_,
-                    {"euler_angle_max", "control_vz_max", "control_yaw", "navdata_rate_hz",
-                     "yaw_zero_heading_rad", "simulator_namespace", "hold_until_connected",
-                     "hold_subscribers", "hold_until_advertised", "lost_toggles", "video_channel",
-                     "drone_frame_id", "lockstep_estimate_topic"},
-                    "config/ardrone_driver_sim.yaml");
-  load(private_nh_, "euler_angle_max", &limits_.euler_angle_max_rad);
   double vz_max_mm_s = limits_.control_vz_max_mps * 1000.0;
-  load(private_nh_, "control_vz_max", &vz_max_mm_s);
+  std::string sim_ns = "sim";
+  bool hold = true;
+  int video_channel = 0;
+  std::string frame_id = "ardrone_base";
+  {
+    using dp::Bounds;
+    using dp::real;
+    // config/ardrone_driver_sim.yaml; the topic lists are read below.
+    const dp::FieldList list = {
+        real("euler_angle_max", limits_.euler_angle_max_rad, "rad", Bounds::finite(),
+             "tilt at |linear.x| = 1"),
+        real("control_vz_max", vz_max_mm_s, "mm/s", Bounds::finite(), "climb at |linear.z| = 1"),
+        real("control_yaw", limits_.control_yaw_radps, "rad/s", Bounds::finite(),
+             "yaw rate at |angular.z| = 1"),
+        real("navdata_rate_hz", navdata_rate_hz_, "Hz", Bounds::within(1.0, 1000.0),
+             "navdata at most this often"),
+        real("yaw_zero_heading_rad", yaw_zero_heading_rad_, "rad", Bounds::within(-M_PI, M_PI),
+             "heading where the reported yaw is 0"),
+        dp::text("simulator_namespace", sim_ns, "the simulator's namespace"),
+        dp::boolean("hold_until_connected", hold, "hold the lockstep until the ground side is up"),
+        dp::integer("hold_subscribers", hold_subscribers_, "-", Bounds::within(1, 10),
+                    "subscribers each held topic needs"),
+        dp::integer("lost_toggles", lost_toggles_, "-", Bounds::within(0, 1000),
+                    "togglecam calls that have no effect"),
+        dp::integer("video_channel", video_channel, "-", Bounds::within(0, 1),
+                    "the camera streaming at start: 0 front, 1 bottom"),
+        dp::text("drone_frame_id", frame_id, "prefix of the driver's frame ids"),
+    };
+    deck_landing::field_loading::loadFields(private_nh_, "ardrone_driver_sim", {&list},
+                                            {"hold_until_advertised", "lockstep_estimate_topic"});
+  }
   limits_.control_vz_max_mps = vz_max_mm_s / 1000.0;
-  load(private_nh_, "control_yaw", &limits_.control_yaw_radps);
   std::string why;
   if (!limits_.isValid(&why))
     throw std::invalid_argument("parameter " + private_nh_.getNamespace() + "/" + why);
-  load(private_nh_, "navdata_rate_hz", &navdata_rate_hz_);
-  sp::requireWithin(private_nh_, "navdata_rate_hz", navdata_rate_hz_, 1.0, 1000.0, "Hz");
-  load(private_nh_, "yaw_zero_heading_rad", &yaw_zero_heading_rad_);
-  sp::requireWithin(private_nh_, "yaw_zero_heading_rad", yaw_zero_heading_rad_, -M_PI, M_PI, "rad");
-  std::string sim_ns = "sim";
-  sp::loadName(private_nh_, "simulator_namespace", &sim_ns);
   sim_nh_ = ros::NodeHandle(nh_, sim_ns);
-  bool hold = true;
-  sp::loadBool(private_nh_, "hold_until_connected", &hold);
-  sp::loadInt(private_nh_, "hold_subscribers", 1, 10, &hold_subscribers_);
   if (private_nh_.hasParam("hold_until_advertised") &&
       !private_nh_.getParam("hold_until_advertised", hold_topics_))
     throw std::invalid_argument("parameter " + private_nh_.resolveName("hold_until_advertised") +
                                 " must be a list of topic names");
   for (std::string& topic : hold_topics_)
     topic = nh_.resolveName(topic);
-  sp::loadInt(private_nh_, "lost_toggles", 0, 1000, &lost_toggles_);
-  int video_channel = 0;
-  sp::loadInt(private_nh_, "video_channel", 0, 1, &video_channel);
   front_streaming_ = video_channel == 0;
   std::string estimate_topic = "state_estimate";
   if (private_nh_.hasParam("lockstep_estimate_topic") &&
@@ -81,8 +90,6 @@ ArdroneDriverSim::ArdroneDriverSim(ros::NodeHandle nh, ros::NodeHandle private_n
   if (!estimate_topic.empty())
     estimate_sub_ = deck_landing::subscribeGuarded(nh_, guard_, estimate_topic, 100,
                                                    &ArdroneDriverSim::onEstimate, this);
-  std::string frame_id = "ardrone_base";
-  sp::loadName(private_nh_, "drone_frame_id", &frame_id);
   base_frame_ = frame_id + "_link";
   front_frame_ = frame_id + "_frontcam";
   bottom_frame_ = frame_id + "_bottomcam";

@@ -1,8 +1,7 @@
 // Shared by the tests that a shipped YAML file holds exactly a field list's fields, each with the
 // struct's default (config/sim.yaml, config/estimator.yaml, config/scenarios/reference.yaml, the
 // detectors', config/controllers.yaml, config/mission.yaml): the file's leaves by their nested
-// names, one field against its YAML value, and the whole check; and, for the control laws and the
-// mission, whose visitFields() give (name, double&) pairs, those pairs as a list.
+// names, one field against its YAML value, and the whole check.
 // Header-only, for gtest targets that link yaml-cpp.
 #pragma once
 
@@ -37,14 +36,6 @@ inline std::map<std::string, YAML::Node> loadLeaves(const std::string& path) {
   std::map<std::string, YAML::Node> leaves;
   flatten(YAML::LoadFile(path), "", &leaves);
   return leaves;
-}
-
-/// A visitor of (name, double&) pairs (params::RealFieldVisitor: the laws' and the mission's
-/// visitFields()) that appends each to `list` as a real field, any finite value.
-inline std::function<void(const std::string&, double&)> collectReals(params::FieldList* list) {
-  return [list](const std::string& name, double& value) {
-    list->push_back(params::real(name, value, "-", params::Bounds::finite(), "a visited number"));
-  };
 }
 
 /// Expects the file's `value` to be the field's value, exactly (a vector element by element), or

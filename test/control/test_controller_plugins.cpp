@@ -80,46 +80,31 @@ void expectSameDefaults(Params defaults) {
   std::map<std::string, double> cfg;
   for (const auto& p : message.doubles)
     cfg[p.name] = p.value;
-  std::size_t visited = 0;
-  deck_landing::control::visitFields(defaults, [&](const std::string& name, double& value) {
-    ++visited;
-    ASSERT_TRUE(cfg.count(name)) << name << " is not in the .cfg";
-    EXPECT_NEAR(cfg[name], value, 1e-9) << name;
-  });
-  EXPECT_EQ(visited, cfg.size());
+  EXPECT_TRUE(message.ints.empty() && message.bools.empty() && message.strs.empty());
+  const deck_landing::params::FieldList list = fieldList(defaults);
+  for (const deck_landing::params::Field& field : list) {
+    ASSERT_TRUE(cfg.count(field.name)) << field.name << " is not in the .cfg";
+    EXPECT_NEAR(cfg[field.name], *field.real, 1e-9) << field.name;
+  }
+  EXPECT_EQ(list.size(), cfg.size());
 }
 
 // Every field of `Params` set to a value of its own, through the config and back.
 template <typename Config, typename Params>
 void expectRoundTrip() {
+  namespace rf = deck_landing::reconfigure_fields;
   Params original;
   double offset = 0.0;
-  deck_landing::control::visitFields(original, [&](const std::string&, double& value) {
-    offset += 0.001;
-    value += offset;
-  });
-  const Config config = deck_landing::reconfigure_fields::configFromParams<Config>(original);
-  Params back = deck_landing::reconfigure_fields::paramsFromConfig<Params>(config);
-  std::map<std::string, double> sent;
-  deck_landing::control::visitFields(
-      original, [&](const std::string& name, double& value) { sent[name] = value; });
-  std::size_t compared = 0;
-  deck_landing::control::visitFields(back, [&](const std::string& name, double& value) {
-    ++compared;
-    EXPECT_DOUBLE_EQ(value, sent[name]) << name;
-  });
-  EXPECT_EQ(compared, sent.size());
-}
-
-// A parameter set with a field the config has no entry for.
-struct ParamsWithAFieldTheCfgLacks {
-  double heading_kp = 1.0;
-  double not_in_the_cfg = 2.0;
-};
-void visitFields(ParamsWithAFieldTheCfgLacks& p,
-                 const deck_landing::params::RealFieldVisitor& visit) {
-  visit("heading_kp", p.heading_kp);
-  visit("not_in_the_cfg", p.not_in_the_cfg);
+  const deck_landing::params::FieldList sent = fieldList(original);
+  for (const deck_landing::params::Field& field : sent)
+    *field.real += (offset += 0.001);
+  const Config config = rf::configFromFields<Config>(sent, "test");
+  Params back;
+  const deck_landing::params::FieldList received = fieldList(back);
+  rf::fieldsFromConfig(config, received, "test");
+  ASSERT_EQ(received.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i)
+    EXPECT_DOUBLE_EQ(*received[i].real, *sent[i].real) << sent[i].name;
 }
 
 }  // namespace
@@ -130,17 +115,27 @@ TEST(ControllerPlugins, ConfigConversionsCarryEveryFieldBothWays) {
   expectRoundTrip<deck_landing::PidLandingControllerConfig, deck_landing::control::LandingParams>();
 }
 
-TEST(ControllerPlugins, AFieldTheCfgLacksIsAnErrorNamingIt) {
+// A .cfg entry that is no field of the list (here: the list without its first field), or one of
+// another type, is a programming error naming it, both ways.
+TEST(ControllerPlugins, AnEntryThatIsNoFieldIsAnErrorNamingIt) {
   using deck_landing::PidApproachControllerConfig;
   namespace rf = deck_landing::reconfigure_fields;
+  deck_landing::control::ApproachParams params;
+  deck_landing::params::FieldList list = fieldList(params);
+  const std::string missing = list.front().name;
+  list.erase(list.begin());
   try {
-    rf::configFromParams<PidApproachControllerConfig>(ParamsWithAFieldTheCfgLacks());
+    rf::configFromFields<PidApproachControllerConfig>(list, "test");
     FAIL() << "no error";
   } catch (const std::logic_error& error) {
-    EXPECT_NE(std::string(error.what()).find("not_in_the_cfg"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(missing), std::string::npos) << error.what();
   }
-  EXPECT_THROW(rf::paramsFromConfig<ParamsWithAFieldTheCfgLacks>(
-                   PidApproachControllerConfig::__getDefault__()),
+  EXPECT_THROW(rf::fieldsFromConfig(PidApproachControllerConfig::__getDefault__(), list, "test"),
+               std::logic_error);
+  int not_a_real = 1;
+  list.insert(list.begin(), deck_landing::params::integer(missing, not_a_real, "-",
+                                                          deck_landing::params::Bounds(), ""));
+  EXPECT_THROW(rf::fieldsFromConfig(PidApproachControllerConfig::__getDefault__(), list, "test"),
                std::logic_error);
 }
 

@@ -1,5 +1,5 @@
 // config/controllers.yaml documents the laws' defaults: each section holds exactly the fields the
-// plugins read (their visitFields()), each with the core's default value, and no key the plugins
+// plugins read (their fieldList()), each with the core's default value, and no key the plugins
 // would ignore (a typo). The check is test/common/field_yaml_checks.h's, as for the other files.
 #include <map>
 #include <set>
@@ -31,12 +31,10 @@ std::map<std::string, YAML::Node> sectionLeaves(const std::string& section) {
   return leaves;
 }
 
-// The fields `Params` visitFields() gives, bound to `*params`.
+// The field list of `Params`, bound to `*params`.
 template <typename Params>
 dp::FieldList fields(Params* params) {
-  dp::FieldList list;
-  dc::visitFields(*params, field_yaml::collectReals(&list));
-  return list;
+  return dc::fieldList(*params);
 }
 
 }  // namespace

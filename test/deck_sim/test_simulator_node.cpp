@@ -276,13 +276,13 @@ TEST(Simulator, ABadParameterStopsStartUpNamingIt) {
     bad.deleteParam(key);
   };
   bad.setParam("camera_channel", "side");
-  expectStartUpError("camera_channel", "~camera_channel");
+  expectStartUpError("camera_channel", bad.resolveName("camera_channel"));
   bad.setParam("lockstep_timout_s", 2.0);  // misspelt: would silently keep the default
-  expectStartUpError("lockstep_timout_s", "~lockstep_timout_s");
+  expectStartUpError("lockstep_timout_s", bad.resolveName("lockstep_timout_s"));
   bad.setParam("real_time_factor", "fast");
-  expectStartUpError("real_time_factor", "~real_time_factor");
+  expectStartUpError("real_time_factor", bad.resolveName("real_time_factor"));
   bad.setParam("body_frame", "");
-  expectStartUpError("body_frame", "~body_frame");
+  expectStartUpError("body_frame", bad.resolveName("body_frame"));
   bad.setParam("hold_until_subscribed", "imu");  // not a list
   expectStartUpError("hold_until_subscribed", "~hold_until_subscribed");
   bad.setParam("hold_until_subscribed", std::vector<std::string>{"imu", "cmd"});  // not published

@@ -244,7 +244,9 @@ TEST(EstimatorRos, ABadParameterStopsStartUpNamingIt) {
     deck_landing::EstimatorRos estimator(nh, bad);
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("~kf2/gate_nis"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(bad.resolveName("kf2/gate_nis") + " must be"),
+              std::string::npos)
+        << error.what();
   }
   bad.deleteParam("kf2/gate_nis");
   bad.setParam("approach_model", "guess");
@@ -267,7 +269,8 @@ TEST(EstimatorRos, AMisspeltKeyStopsStartUpNamingIt) {
       deck_landing::EstimatorRos estimator(nh, ns);
       ADD_FAILURE() << "no exception for " << key;
     } catch (const std::invalid_argument& error) {
-      EXPECT_NE(std::string(error.what()).find("~" + key + " is not a parameter of the estimator"),
+      EXPECT_NE(std::string(error.what())
+                    .find(ns.resolveName(key) + " is not a parameter of the estimator"),
                 std::string::npos)
           << error.what();
     }
@@ -314,8 +317,8 @@ TEST(EstimatorNodeletLoad, AMisspeltKeyFailsTheLoadNamingIt) {
   EXPECT_TRUE(waitFor([] {},
                       [] {
                         return logged(rosgraph_msgs::Log::FATAL,
-                                      "estimator: parameter ~kf2/gate_nis_99 is not a parameter "
-                                      "of the estimator");
+                                      "estimator: parameter /misspelt_estimator/kf2/gate_nis_99 is "
+                                      "not a parameter of the estimator");
                       },
                       5.0));
   ros::param::del("/misspelt_estimator");

@@ -63,8 +63,9 @@ TEST(MissionStartup, BadMissionParametersAreNamed) {
 // A misspelt key would otherwise be ignored and its default flown without a word.
 TEST(MissionStartup, AMisspeltKeyIsNamed) {
   std::string message = startupError("misspelt_mission");
-  EXPECT_NE(message.find("misspelt_mission/comit_height_m"), std::string::npos) << message;
-  EXPECT_NE(message.find("unknown"), std::string::npos) << message;
+  EXPECT_NE(message.find("misspelt_mission/comit_height_m is not a parameter of the mission"),
+            std::string::npos)
+      << message;
   message = startupError("misspelt_gain");
   EXPECT_NE(message.find("misspelt_gain/landing/x_kpp"), std::string::npos) << message;
   message = startupError("bad_auto_start");

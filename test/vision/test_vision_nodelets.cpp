@@ -402,7 +402,8 @@ TEST(VisionNodeletLoad, MisspeltParameterFailsTheLoadNamingIt) {
   EXPECT_TRUE(waitFor([] {},
                       [] {
                         return logged(rosgraph_msgs::Log::FATAL,
-                                      "h_sign_detector: parameter ~threshhold_mode is not a "
+                                      "h_sign_detector: parameter "
+                                      "/misspelt_h_sign_detector/threshhold_mode is not a "
                                       "parameter of the h_sign_detector (misspelt?)");
                       },
                       5.0));
@@ -474,7 +475,8 @@ int expectEachMisspeltKeyStopsStartUp(const std::string& shipped_ns, const std::
       ADD_FAILURE() << "no exception for " << misspelt;
     } catch (const std::invalid_argument& error) {
       EXPECT_NE(std::string(error.what())
-                    .find(name + ": parameter ~" + misspelt + " is not a parameter of the " + name),
+                    .find(name + ": parameter " + ns + "/" + misspelt +
+                          " is not a parameter of the " + name),
                 std::string::npos)
           << error.what();
     }
@@ -510,11 +512,11 @@ TEST(VisionWrapperStartUp, ABadValueStopsStartUpNamingIt) {
   };
   const std::vector<Case> cases = {
       {"red_min", XmlRpc::XmlRpcValue(150.5),
-       "led_detector: parameter ~red_min must be an integer"},
+       "led_detector: parameter /bad_led_in_process/red_min must be an integer"},
       {"max_blobs", XmlRpc::XmlRpcValue(3),
-       "led_detector: parameter ~max_blobs must be within [4, 12]"},
+       "led_detector: parameter /bad_led_in_process/max_blobs must be within [4, 12]"},
       {"max_range_m", XmlRpc::XmlRpcValue(0.2),
-       "led_detector: parameter ~max_range_m must be above min_range_m"}};
+       "led_detector: parameter /bad_led_in_process/max_range_m must be above min_range_m"}};
   for (Case c : cases) {
     ros::param::set(ns + "/" + c.key, c.value);
     try {

@@ -19,11 +19,11 @@
 //                      retries, failed toggle calls, callback exceptions), ~streaming_camera
 //                      (std_msgs/String)
 // With ~hold_until_connected the driver's sensors are subscribed to only once cmd has a publisher
-// (the mission) and imu, sonar and both cameras' image_raw have subscribers (a simulated driver or a replay then waits for it).
-// Every command goes out as one cmd_vel, unless the watchdog has expired (no estimate, no
-// navdata or no command for ~watchdog_timeout_s): then the hover twist, also at
-// ~watchdog_rate_hz while it stays expired. Parameters: config/ardrone_bridge.yaml; an unknown
-// or bad one throws std::invalid_argument naming it.
+// (the mission) and imu, sonar and both cameras' image_raw have subscribers (a simulated driver or
+// a replay then waits for it). Every command goes out as one cmd_vel, unless the watchdog has
+// expired (no estimate, no navdata or no command for ~watchdog_timeout_s): then the hover twist,
+// also at ~watchdog_rate_hz while it stays expired. Parameters: config/ardrone_bridge.yaml; an
+// unknown or bad one throws std::invalid_argument naming it.
 #pragma once
 
 #include <array>
@@ -47,6 +47,7 @@
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/bridge/ardrone_conventions.h"
 #include "deck_landing/bridge/link_monitor.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
@@ -76,6 +77,10 @@ struct ArdroneBridgeParams {
   std::string front_camera_frame = "front_camera_optical";
   std::string bottom_camera_frame = "bottom_camera_optical";
 };
+
+/// The bridge's parameters with their bounds, by their ROS names (config/ardrone_bridge.yaml),
+/// all but the driver's limits (read here or from the driver's node).
+params::FieldList fieldList(ArdroneBridgeParams& params);
 
 /// Loads and checks the parameters in `private_nh` (the driver's limits from
 /// /<driver_node>/... when not set here). Throws std::invalid_argument naming an unknown or bad

@@ -31,7 +31,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace control {
@@ -52,13 +52,15 @@ struct ApproachParams {
   double descent_rate_mps = 0.3;  ///< ramp rate of the altitude set-point while descending [m/s]
   double min_altitude_m = 1.0;    ///< the set-point never goes below this [m]
 
-  /// True when every field is valid; otherwise false and `why` names the field as the ROS
-  /// parameter is named, e.g. "heading_kp", "align_threshold_rad".
+  /// True when every field is within its bounds (fieldList()) and the hysteresis is below the
+  /// threshold, the least forward pitch at most the distance PID's limit; otherwise false and `why`
+  /// names the field as the ROS parameter is named, e.g. "heading_kp", "align_threshold_rad".
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, approach).
-void visitFields(ApproachParams& params, const params::RealFieldVisitor& visit);
+/// Every field of `params` with its bounds, by its ROS parameter name (config/controllers.yaml,
+/// approach): the loading, the dynamic_reconfigure mapping, isValid() and the YAML test read it.
+params::FieldList fieldList(ApproachParams& params);
 
 struct ApproachInput {
   double dt_s = 0.0;            ///< since the last step [s] (<= 0: first step, no I or D)

@@ -25,7 +25,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace control {
@@ -38,13 +38,14 @@ struct LandingParams {
   double descent_rate_mps = 0.15;                   ///< q of the planner z_d = c - q t [m/s], > 0
   double deck_heading_rad = 0.0;  ///< delta of Eq. 24: the H's axis from north [rad]
 
-  /// True when every field is valid; otherwise false and `why` names the field as the ROS
-  /// parameter is named, e.g. "x_kp", "descent_rate_mps".
+  /// True when every field is within its bounds (fieldList()); otherwise false and `why` names the
+  /// field as the ROS parameter is named, e.g. "x_kp", "descent_rate_mps".
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Visits every field of `params` by its ROS parameter name (config/controllers.yaml, landing).
-void visitFields(LandingParams& params, const params::RealFieldVisitor& visit);
+/// Every field of `params` with its bounds, by its ROS parameter name (config/controllers.yaml,
+/// landing): the loading, the dynamic_reconfigure mapping, isValid() and the YAML test read it.
+params::FieldList fieldList(LandingParams& params);
 
 struct LandingInput {
   double time_s = 0.0;            ///< time of this step [s] (the planner's clock)

@@ -1,10 +1,12 @@
 // The part the PID controller plugins (PidApproachController, PidLandingController) share: a
-// FlightController around one ROS-free control law, whose parameters come from ~<name>/ (every
-// field the core's visitFields() names), are validated before the dynamic_reconfigure server
-// starts (it would clamp a bad value silently) and are retuned live, a bad set being rejected and
-// the values in effect published back. The law is shared with the reconfigure callback under one
-// lock. The config's entries are named as the fields, so visitFields() maps them both ways
-// (ros/reconfigure_fields.h); a plugin derives from it and supplies only computeCommand().
+// FlightController around one ROS-free control law, whose parameters come from ~<name>/ through
+// the core's field list (fieldList(Params&): a misspelt key, a value of another type or out of its
+// bounds stops start-up naming it, ros/field_loading_ros.h), are validated before the
+// dynamic_reconfigure server starts (it would clamp a bad value silently) and are retuned live, a
+// bad set being rejected and the values in effect published back. The law is shared with the
+// reconfigure callback under one lock. The config's entries are named as the fields, so the same
+// list maps them both ways (ros/reconfigure_fields.h); a plugin derives from it and supplies only
+// computeCommand().
 #pragma once
 
 #include <cstdint>
@@ -17,9 +19,9 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/flight_controller.h"
-#include "deck_landing/control/param_loading.h"
+#include "deck_landing/params/field_list.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/reconfigure_fields.h"
-#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
@@ -59,14 +61,17 @@ class LawController : public FlightController {
   void onInitialize() override {
     ros::NodeHandle& nh = nodeHandle();
     Params p;
-    // visitFields(Params&, ...) is the law's, in control::, found through its argument.
-    strict_params::rejectUnknown(nh, control_params::loadFields(nh, &p), "config/controllers.yaml");
-    control_params::validate(nh, p);  // before the server, which would clamp silently
+    // fieldList(Params&) is the law's, in control::, found through its argument.
+    const params::FieldList list = fieldList(p);
+    field_loading::loadFields(nh, kWho, {&list});
+    std::string why;
+    if (!p.isValid(&why))  // the checks that relate fields; before the server, which would clamp
+      field_loading::failOnProblem(nh, kWho, why);
     law_.setParams(p);
-    ROS_INFO("%s: %s", nh.getNamespace().c_str(), reconfigure_fields::describe(p).c_str());
+    ROS_INFO("%s: %s", nh.getNamespace().c_str(), reconfigure_fields::describe(list).c_str());
 
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<Config>>(mutex_, nh);
-    reconfigure_->updateConfig(reconfigure_fields::configFromParams<Config>(p));
+    reconfigure_->updateConfig(configOf(p));
     reconfigure_->setCallback(
         [this](Config& config, std::uint32_t level) { onReconfigure(config, level); });
   }
@@ -77,15 +82,22 @@ class LawController : public FlightController {
   }
 
  private:
+  static constexpr const char* kWho = "controller";
+
+  static Config configOf(Params p) {
+    return reconfigure_fields::configFromFields<Config>(fieldList(p), kWho);
+  }
+
   void onReconfigure(Config& config, std::uint32_t /*level*/) {
     boost::recursive_mutex::scoped_lock lock(mutex_);
-    const Params p = reconfigure_fields::paramsFromConfig<Params>(config);
+    Params p = law_.params();
+    reconfigure_fields::fieldsFromConfig(config, fieldList(p), kWho);
     std::string why;
     if (!p.isValid(&why)) {
       ROS_ERROR("%s: rejected a reconfiguration: %s", nodeHandle().getNamespace().c_str(),
                 why.c_str());
       // The server publishes what is in effect.
-      config = reconfigure_fields::configFromParams<Config>(law_.params());
+      config = configOf(law_.params());
       return;
     }
     law_.setParams(p);

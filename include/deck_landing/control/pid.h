@@ -27,11 +27,10 @@
 // ROS-free: std only.
 #pragma once
 
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace control {
@@ -46,8 +45,8 @@ struct PidGains {
   double integral_limit = 0.0;       ///< bound on |ki I| [out], >= 0 (0 disables the integral)
   double derivative_filter_s = 0.0;  ///< time constant of the derivative's low-pass [s], >= 0
 
-  /// True when every field is finite, the gains and `integral_limit` and `derivative_filter_s`
-  /// are >= 0 and `output_limit` is > 0; otherwise false and `why` names the field ("kp", ...).
+  /// True when every field is within its bounds (fieldList()); otherwise false and `why` names
+  /// the field ("kp must be ...").
   bool isValid(std::string* why = nullptr) const;
 };
 
@@ -88,22 +87,17 @@ class Pid {
   bool saturated_ = false;
 };
 
-/// Visits the six fields of `gains` as "<prefix>_kp", "_ki", "_kd", "_output_limit",
-/// "_integral_limit", "_derivative_filter_s".
-void visitFields(PidGains& gains, const std::string& prefix, const params::RealFieldVisitor& visit);
+/// The six fields of `gains` with their bounds, named "<prefix>_kp", "_ki", "_kd",
+/// "_output_limit", "_integral_limit", "_derivative_filter_s" (without the prefix's underscore
+/// when it is empty): the ROS parameters of a law's or the mission's PID.
+params::FieldList fieldList(PidGains& gains, const std::string& prefix);
+
+/// "<prefix>_<name>", or `name` alone when `prefix` is empty: how a part's field list names its
+/// fields inside a larger set's (config/controllers.yaml, config/mission.yaml).
+std::string prefixed(const std::string& prefix, const char* name);
 
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);
-
-/// One PID's gains in a law's parameters, with the prefix of its ROS parameters.
-struct NamedGains {
-  const char* prefix;  ///< e.g. "heading": its parameters are heading_kp, heading_ki, ...
-  const PidGains& gains;
-};
-
-/// True when every one of `gains` is valid; otherwise false and `why` (when given) names the
-/// first bad field as its ROS parameter, "<prefix>_<field>" (e.g. "heading_kp must be ...").
-bool validGains(std::initializer_list<NamedGains> gains, std::string* why);
 
 /// Throws std::invalid_argument "<what>: <why>" when `params.isValid(&why)` is false: the check
 /// the core's setters start with, so that a bad set never replaces a good one.

@@ -25,7 +25,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace control {
@@ -44,13 +44,14 @@ struct VelocityHoldParams {
   /// (from the H, Eq. 24), not a turn: the integral turns with it so that it stays put in B [rad].
   double yaw_jump_rad = 0.3;
 
-  /// True when every field is valid; otherwise false and `why` names the field.
+  /// True when every field is within its bounds (fieldList()); otherwise false and `why` names
+  /// the field.
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// The parameters' one field list, each name after `prefix` and an underscore.
-void visitFields(VelocityHoldParams& params, const std::string& prefix,
-                 const params::RealFieldVisitor& visit);
+/// The parameters' one field list with their bounds, each name after `prefix` and an underscore
+/// (control::prefixed()).
+params::FieldList fieldList(VelocityHoldParams& params, const std::string& prefix);
 
 /// A lean in L (north, east) [rad] as the roll and pitch that fly it at heading yaw_rad [rad].
 AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad);

@@ -25,7 +25,7 @@
 #include <string>
 
 #include "deck_landing/control/pid.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace mission {
@@ -43,14 +43,14 @@ struct AreaSearchParams {
   double heading_gain_per_s = 1.0;  ///< yaw rate per radian off the outward heading [1/s], >= 0
   double home_tolerance_m = 0.3;    ///< home within this: the area is exhausted [m], > 0
 
-  /// True when every field is valid; otherwise false and `why` names the field after `prefix`
-  /// ("area_search_radius_m", ...).
+  /// True when every field is within its bounds (fieldList()); otherwise false and `why` names
+  /// the field.
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// The fields by their ROS parameter names: `prefix`_radius_m, ... (config/mission.yaml).
-void visitFields(AreaSearchParams& params, const std::string& prefix,
-                 const params::RealFieldVisitor& visit);
+/// The fields with their bounds by their ROS parameter names: `prefix`_radius_m, ...
+/// (config/mission.yaml).
+params::FieldList fieldList(AreaSearchParams& params, const std::string& prefix);
 
 /// The drone's position over the ground from the flow velocity, in L (north, east) [m], from
 /// wherever it was at the first sample.

@@ -30,7 +30,7 @@
 
 #include "deck_landing/control/attitude_setpoint.h"
 #include "deck_landing/control/pid.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace mission {
@@ -53,15 +53,14 @@ struct DeckVelocityParams {
   /// 0.
   double max_speed_mps = 5.0;
 
-  /// True when every field is valid; otherwise false and `why` names the field after `prefix`
-  /// ("deck_velocity_time_constant_s", ...).
+  /// True when every field is within its bounds (fieldList()); otherwise false and `why` names
+  /// the field.
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// The fields by their ROS parameter names: `prefix`_feedforward_drag_per_s, ...
+/// The fields with their bounds by their ROS parameter names: `prefix`_feedforward_drag_per_s, ...
 /// (config/mission.yaml).
-void visitFields(DeckVelocityParams& params, const std::string& prefix,
-                 const params::RealFieldVisitor& visit);
+params::FieldList fieldList(DeckVelocityParams& params, const std::string& prefix);
 
 /// One sample of what the estimate learns from: all in L (north, east).
 struct DeckVelocitySample {

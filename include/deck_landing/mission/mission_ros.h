@@ -30,13 +30,34 @@
 #include "deck_landing/StateEstimate.h"
 #include "deck_landing/control/flight_controller.h"
 #include "deck_landing/mission/state_machine.h"
+#include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
 
 namespace deck_landing {
 
-/// Loads the mission's parameters from `private_nh` (see config/mission.yaml). Throws
-/// std::invalid_argument naming a bad parameter.
-mission::MissionParams loadMissionParams(const ros::NodeHandle& private_nh);
+/// The wrapper's own parameters (config/mission.yaml, beside the state machine's).
+struct MissionRosParams {
+  std::string approach_controller = "deck_landing/PidApproachController";  ///< pluginlib name
+  std::string landing_controller = "deck_landing/PidLandingController";    ///< pluginlib name
+  bool auto_start = false;         ///< start the mission as soon as the node runs
+  bool camera_switching = true;    ///< select the phase's camera on camera_channel
+  double status_rate_hz = 10.0;    ///< mission_status at least this often [Hz]
+  double watchdog_rate_hz = 20.0;  ///< the stale-estimate check and the hover command [Hz]
+  /// A stamp later than this node's clock by more than this is from the future [s]. In lockstep
+  /// the steps follow the estimates' stamps, which may run ahead of this process's reading of
+  /// /clock (by seconds on a loaded machine).
+  double max_clock_lead_s = 5.0;
+};
+
+/// The one list of the wrapper's parameters; loaded with the state machine's
+/// (mission::fieldList), and config/mission.yaml holds exactly the two lists' fields.
+params::FieldList fieldList(MissionRosParams& params);
+
+/// Loads the mission's parameters and the wrapper's from `private_nh` (see config/mission.yaml);
+/// the controllers' namespaces (approach/, landing/) are theirs. Throws std::invalid_argument
+/// naming a bad or unknown parameter.
+mission::MissionParams loadMissionParams(const ros::NodeHandle& private_nh,
+                                         MissionRosParams* wrapper);
 
 class MissionRos {
  public:
@@ -52,9 +73,10 @@ class MissionRos {
   mission::Phase phase() const { return machine_.phase(); }
 
  private:
+  /// The plugin `type` (named by ~`type_param`), initialised under ~`name`.
   pluginlib::UniquePtr<FlightController> loadController(const std::string& type_param,
-                                                        const std::string& default_type,
-                                                        const std::string& name, std::string* type);
+                                                        const std::string& type,
+                                                        const std::string& name);
   void onEstimate(const StateEstimate::ConstPtr& estimate);
   void onLeds(const LedDetection::ConstPtr& detection);
   void onH(const HSignDetection::ConstPtr& detection);
@@ -79,7 +101,7 @@ class MissionRos {
   bool estimateStale(const ros::Time& now) const;
   /// Counts and reports a rejected estimate; the hover command, stamped `now`.
   void rejectEstimate(const char* why, const ros::Time& now);
-  /// False (counted) for a detection stamped more than max_clock_lead_s_ ahead of `now`.
+  /// False (counted) for a detection stamped more than max_clock_lead_s ahead of `now`.
   bool detectionStampUsable(const ros::Time& stamp, const ros::Time& now);
   void onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow);
   /// Runs `callback` inside guard_; publishes ~callback_exceptions when it threw.
@@ -93,14 +115,12 @@ class MissionRos {
   ros::NodeHandle private_nh_;
   // Declared before the controllers: the loader must outlive the instances it made.
   pluginlib::ClassLoader<FlightController> loader_;
-  std::string approach_type_;
-  std::string landing_type_;
   pluginlib::UniquePtr<FlightController> approach_;
   pluginlib::UniquePtr<FlightController> landing_;
+  MissionRosParams wrapper_params_;  // before machine_: its loading fills it
   mission::MissionStateMachine machine_;
 
-  bool auto_start_ = false;
-  bool camera_switching_ = true;  ///< ~camera_switching: select the phase's camera
+  bool auto_start_ = false;  ///< ~auto_start, until the mission has started once
   bool camera_published_ = false;
   mission::Camera published_camera_ = mission::Camera::kFront;
   bool has_estimate_ = false;
@@ -119,10 +139,6 @@ class MissionRos {
   ros::Time last_step_time_;
   std::uint64_t rejected_count_ = 0;
   std::uint64_t rejected_detections_ = 0;
-  /// ~max_clock_lead_s: a stamp later than this node's clock by more is from the future [s]. In
-  /// lockstep the steps follow the estimates' stamps, which may run ahead of this
-  /// process's reading of /clock (by seconds on a loaded machine).
-  double max_clock_lead_s_ = 5.0;
   CallbackGuard guard_;
 
   ros::Publisher cmd_pub_;

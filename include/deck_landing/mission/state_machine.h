@@ -57,7 +57,7 @@
 #include "deck_landing/control/velocity_hold.h"
 #include "deck_landing/mission/area_search.h"
 #include "deck_landing/mission/deck_velocity.h"
-#include "deck_landing/params/real_fields.h"
+#include "deck_landing/params/field_list.h"
 
 namespace deck_landing {
 namespace mission {
@@ -179,9 +179,9 @@ struct MissionParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
-/// Visits every floating-point field of `params` by its ROS parameter name (config/mission.yaml);
-/// max_go_arounds and safe_end are not numbers of this kind and are left out.
-void visitFields(MissionParams& params, const params::RealFieldVisitor& visit);
+/// Every field of `params` with its bounds, by its ROS parameter name (config/mission.yaml): the
+/// loading, isValid() and the YAML test read it.
+params::FieldList fieldList(MissionParams& params);
 
 /// What the mission needs of the latest state estimate.
 struct EstimateSample {

@@ -3,7 +3,7 @@
 // not one of a choice's) fails, and so does any key under the namespace that is no field of the
 // lists (a misspelt key would otherwise be ignored and its default used without a word). A field
 // "kf1.sonar_sigma_m" is the parameter ~kf1/sonar_sigma_m. Each failure throws
-// std::invalid_argument "<who>: parameter ~<key> <what>"; the nodelet shells stop start-up on it.
+// std::invalid_argument "<who>: parameter <its full name> <what>"; the shells stop start-up on it.
 #pragma once
 
 #include <algorithm>
@@ -26,24 +26,26 @@ inline std::string parameterKey(std::string name) {
   return name;
 }
 
-/// "<who>: parameter ~<key> <what>" as std::invalid_argument.
-[[noreturn]] inline void fail(const std::string& who, const std::string& key,
-                              const std::string& what) {
-  throw std::invalid_argument(who + ": parameter ~" + key + " " + what);
+/// "<who>: parameter <nh's namespace>/<key> <what>" as std::invalid_argument.
+[[noreturn]] inline void fail(const ros::NodeHandle& nh, const std::string& who,
+                              const std::string& key, const std::string& what) {
+  throw std::invalid_argument(who + ": parameter " + nh.resolveName(key) + " " + what);
 }
 
 /// Throws when `problem` ("<field name> must be ...", from Field::problem() or an isValid()) is
-/// not empty, naming the field as its parameter.
-inline void failOnProblem(const std::string& who, const std::string& problem) {
+/// not empty, naming the field as its parameter under `nh`.
+inline void failOnProblem(const ros::NodeHandle& nh, const std::string& who,
+                          const std::string& problem) {
   if (problem.empty())
     return;
   const std::size_t space = problem.find(' ');
-  fail(who, parameterKey(problem.substr(0, space)),
+  fail(nh, who, parameterKey(problem.substr(0, space)),
        space == std::string::npos ? "is not valid" : problem.substr(space + 1));
 }
 
 /// A visitor that reads each field it is given from `nh` when its parameter is present (a number,
-/// an integer, true or false, a string: anything else fails), and adds the parameter to `known`.
+/// an integer, true or false, a string, a list of numbers: anything else fails), and adds the
+/// parameter to `known`. Seeds are no ROS parameter (a list with one needs its own reader).
 /// params::visitFields() walks a list with it.
 inline params::ParamVisitor rosReader(const ros::NodeHandle& nh, const std::string& who,
                                       std::set<std::string>* known) {
@@ -55,7 +57,7 @@ inline params::ParamVisitor rosReader(const ros::NodeHandle& nh, const std::stri
     return nh.getParam(key, *value);
   };
   params::ParamVisitor visit;
-  visit.real = [raw, who](const std::string& name, double& value) {
+  visit.real = [raw, nh, who](const std::string& name, double& value) {
     XmlRpcValue v;
     if (!raw(name, &v))
       return;
@@ -64,36 +66,54 @@ inline params::ParamVisitor rosReader(const ros::NodeHandle& nh, const std::stri
     else if (v.getType() == XmlRpcValue::TypeInt)
       value = static_cast<int>(v);
     else
-      fail(who, parameterKey(name), "must be a number");
+      fail(nh, who, parameterKey(name), "must be a number");
   };
-  visit.integer = [raw, who](const std::string& name, int& value) {
+  visit.integer = [raw, nh, who](const std::string& name, int& value) {
     XmlRpcValue v;
     if (!raw(name, &v))
       return;
     if (v.getType() != XmlRpcValue::TypeInt)
-      fail(who, parameterKey(name), "must be an integer");
+      fail(nh, who, parameterKey(name), "must be an integer");
     value = static_cast<int>(v);
   };
-  visit.boolean = [raw, who](const std::string& name, bool& value) {
+  visit.boolean = [raw, nh, who](const std::string& name, bool& value) {
     XmlRpcValue v;
     if (!raw(name, &v))
       return;
     if (v.getType() != XmlRpcValue::TypeBoolean)
-      fail(who, parameterKey(name), "must be true or false");
+      fail(nh, who, parameterKey(name), "must be true or false");
     value = static_cast<bool>(v);
   };
-  visit.text = [raw, who](const std::string& name, std::string& value) {
+  visit.text = [raw, nh, who](const std::string& name, std::string& value) {
     XmlRpcValue v;
     if (!raw(name, &v))
       return;
     if (v.getType() != XmlRpcValue::TypeString)
-      fail(who, parameterKey(name), "must be a string");
+      fail(nh, who, parameterKey(name), "must be a string");
     value = static_cast<std::string>(v);
+  };
+  visit.vector = [raw, nh, who](const std::string& name, double* values, int size) {
+    XmlRpcValue v;
+    if (!raw(name, &v))
+      return;
+    const std::string what = "must be a list of " + std::to_string(size) + " numbers";
+    if (v.getType() != XmlRpcValue::TypeArray || v.size() != size)
+      fail(nh, who, parameterKey(name), what);
+    for (int i = 0; i < size; ++i) {
+      if (v[i].getType() == XmlRpcValue::TypeDouble)
+        values[i] = static_cast<double>(v[i]);
+      else if (v[i].getType() == XmlRpcValue::TypeInt)
+        values[i] = static_cast<int>(v[i]);
+      else
+        fail(nh, who, parameterKey(name), what);
+    }
   };
   return visit;
 }
 
-/// Throws naming the first parameter under `nh`'s namespace that is not one of `known`.
+/// Throws naming the first parameter under `nh`'s namespace that is not one of `known` or an entry
+/// of one: a map's entries, or a namespace that another part reads and checks itself (the
+/// mission's "landing" for its controller), are listed as NAME/ENTRY and NAME is the parameter.
 inline void rejectUnknownKeys(const ros::NodeHandle& nh, const std::string& who,
                               const std::set<std::string>& known) {
   const std::string prefix = nh.getNamespace() + "/";
@@ -104,8 +124,8 @@ inline void rejectUnknownKeys(const ros::NodeHandle& nh, const std::string& who,
     if (full.compare(0, prefix.size(), prefix) != 0)
       continue;
     const std::string key = full.substr(prefix.size());
-    if (known.count(key) == 0)
-      fail(who, key, "is not a parameter of the " + who + " (misspelt?)");
+    if (known.count(key) == 0 && known.count(key.substr(0, key.find('/'))) == 0)
+      fail(nh, who, key, "is not a parameter of the " + who + " (misspelt?)");
   }
 }
 
@@ -124,10 +144,10 @@ inline void loadFields(const ros::NodeHandle& nh, const std::string& who,
       std::string chosen;
       if (field.type == params::Field::Type::kChoice &&
           nh.getParam(parameterKey(field.name), chosen) && !field.choice.set(chosen)) {
-        fail(who, parameterKey(field.name),
+        fail(nh, who, parameterKey(field.name),
              "must be " + field.choiceText() + ", not \"" + chosen + "\"");
       }
-      failOnProblem(who, field.problem());
+      failOnProblem(nh, who, field.problem());
     }
   }
   rejectUnknownKeys(nh, who, known);

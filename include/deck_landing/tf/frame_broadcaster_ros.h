@@ -29,9 +29,9 @@ class FrameBroadcasterRos {
  private:
   void onEstimate(const StateEstimate::ConstPtr& estimate);
 
-  std::string inertial_frame_;
-  std::string local_frame_;
-  std::string body_frame_;
+  std::string inertial_frame_ = "N";
+  std::string local_frame_ = "L";
+  std::string body_frame_ = "B";
   Eigen::Vector3d h_centre_in_inertial_m_ = Eigen::Vector3d::Zero();
 
   ros::Publisher rejected_pub_;

@@ -24,7 +24,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <typeinfo>
 #include <utility>
 
 #include <cv_bridge/cv_bridge.h>
@@ -33,7 +32,6 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <std_msgs/UInt64.h>
-#include <boost/any.hpp>
 #include <boost/bind/bind.hpp>
 #include <boost/make_shared.hpp>
 #include <boost/thread/recursive_mutex.hpp>
@@ -41,6 +39,7 @@
 #include "deck_landing/params/field_list.h"
 #include "deck_landing/ros/callback_guard.h"
 #include "deck_landing/ros/field_loading_ros.h"
+#include "deck_landing/ros/reconfigure_fields.h"
 #include "deck_landing/vision/frozen_frame.h"
 #include "deck_landing/vision/ros_image.h"
 
@@ -69,33 +68,22 @@ class DetectorRos {
   DetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string name)
       : nh_(nh), private_nh_(private_nh), name_(std::move(name)), transport_(nh) {}
 
-  /// The detector's parameters from the private namespace through fieldList(Params&)
-  /// (field_loading::loadFields): a missing key keeps the core's default; a value of another type,
-  /// out of its bounds or failing Params::isValid(), and any key that is neither a field nor one of
-  /// the wrapper's (image_width, image_height, reject_frozen_frames and `own_keys`), throws
-  /// std::invalid_argument "<name>: parameter ~<key> ..." naming it.
-  Params loadParams(const std::set<std::string>& own_keys = {}) const {
+  /// The detector's parameters from the private namespace through fieldList(Params&), with the
+  /// wrapper's own (wrapperFields()), all by field_loading::loadFields: a missing key keeps its
+  /// default; a value of another type, out of its bounds or failing Params::isValid(), and any key
+  /// that is neither a field nor one of `own_keys` (read by the derived wrapper), throws
+  /// std::invalid_argument "<name>: parameter <key> ..." naming it.
+  Params loadParams(const std::set<std::string>& own_keys = {}) {
     Params params;
     const params::FieldList list = fieldList(params);
-    std::set<std::string> wrapper_keys = {"image_width", "image_height", "reject_frozen_frames"};
-    wrapper_keys.insert(own_keys.begin(), own_keys.end());
-    field_loading::loadFields(private_nh_, name_, {&list}, wrapper_keys);
+    const params::FieldList wrapper = wrapperFields();
+    field_loading::loadFields(private_nh_, name_, {&list, &wrapper}, own_keys);
     std::string why;
     if (!params.isValid(&why))  // the checks that relate fields
-      field_loading::failOnProblem(name_, why);
+      field_loading::failOnProblem(private_nh_, name_, why);
     return params;
   }
 
-  /// Reads ~image_width and ~image_height [px] (0 accepts any size). Throws
-  /// std::invalid_argument when one is negative.
-  void loadImageSize() {
-    private_nh_.param("image_width", width_px_, width_px_);
-    private_nh_.param("image_height", height_px_, height_px_);
-    if (width_px_ < 0 || height_px_ < 0)
-      throw std::invalid_argument(name_ +
-                                  ": parameters ~image_width and ~image_height must "
-                                  "not be negative [px] (0 accepts any size)");
-  }
   int widthPx() const { return width_px_; }
   int heightPx() const { return height_px_; }
 
@@ -110,7 +98,6 @@ class DetectorRos {
     detection_pub_ = nh_.advertise<Detection>(detection_topic, 2000);
     bad_images_pub_ = private_nh_.advertise<std_msgs::UInt64>("bad_images", 1, true);
     frozen_frames_pub_ = private_nh_.advertise<std_msgs::UInt64>("frozen_frames", 1, true);
-    private_nh_.param("reject_frozen_frames", reject_frozen_frames_, reject_frozen_frames_);
     debug_pub_ = transport_.advertise(detection_topic + "/debug_image", 1);
     // The server starts from the parameters loaded (same names) and may retune them later.
     reconfigure_ =
@@ -123,11 +110,11 @@ class DetectorRos {
             guard_.run("camera_info", [&] { onCameraInfo(info); });
           });
     // Inside guard_: an exception is counted and logged, never the end of the nodelet manager.
-    image_sub_ = transport_.subscribe(
-        image_topic, 1, boost::function<void(const sensor_msgs::ImageConstPtr&)>(
-                            [this](const sensor_msgs::ImageConstPtr& image) {
-                              guard_.run("image", [&] { onImage(image); });
-                            }));
+    image_sub_ = transport_.subscribe(image_topic, 1,
+                                      boost::function<void(const sensor_msgs::ImageConstPtr&)>(
+                                          [this](const sensor_msgs::ImageConstPtr& image) {
+                                            guard_.run("image", [&] { onImage(image); });
+                                          }));
   }
 
   /// The image size frames must have now [px] (0: any): camera_info's once one came.
@@ -144,6 +131,16 @@ class DetectorRos {
   virtual void fillRejected(const Params& /*params*/, Detection* /*detection*/) const {}
 
  private:
+  // The wrapper's own parameters: the image size frames must have without a camera_info [px]
+  // (0: any) and whether a frozen frame is rejected.
+  params::FieldList wrapperFields() {
+    const params::Bounds size = params::Bounds::within(0, 100000);
+    return {params::integer("image_width", width_px_, "px", size, "frames' width (0: any)"),
+            params::integer("image_height", height_px_, "px", size, "frames' height (0: any)"),
+            params::boolean("reject_frozen_frames", reject_frozen_frames_,
+                            "a frame with the last one's pixels under a new stamp is bad input")};
+  }
+
   // The parameters in effect with the fields of `config` (the cfg's parameters, by name) from it;
   // the others (tracking, set at start-up only) as they are. Throws std::logic_error for a cfg
   // parameter that is no field, or of another type: the first call, from start(), fails the load.
@@ -153,26 +150,7 @@ class DetectorRos {
       std::lock_guard<std::mutex> lock(detector_mutex_);
       params = detector_->params();
     }
-    const params::FieldList list = fieldList(params);
-    for (const auto& description : Config::__getParamDescriptions__()) {
-      const auto field = std::find_if(list.begin(), list.end(), [&](const params::Field& f) {
-        return f.name == description->name;
-      });
-      if (field == list.end())
-        throw std::logic_error(name_ + ": the reconfigure parameter " + description->name +
-                               " is no field of the detector");
-      boost::any value;
-      description->getValue(config, value);
-      if (field->type == params::Field::Type::kReal && value.type() == typeid(double))
-        *field->real = boost::any_cast<double>(value);
-      else if (field->type == params::Field::Type::kInteger && value.type() == typeid(int))
-        field->setInteger(boost::any_cast<int>(value));
-      else if (field->type == params::Field::Type::kBoolean && value.type() == typeid(bool))
-        *field->boolean = boost::any_cast<bool>(value);
-      else
-        throw std::logic_error(name_ + ": the reconfigure parameter " + description->name +
-                               " is not of its field's type");
-    }
+    reconfigure_fields::fieldsFromConfig(config, fieldList(params), name_);
     return params;
   }
 
@@ -233,8 +211,9 @@ class DetectorRos {
       return;
     }
     if (reject_frozen_frames_ &&
-        frozen_check_.frozen(image->data.data(), image->data.size(), static_cast<int>(image->height),
-                             static_cast<int>(image->width), image->header.stamp.toSec())) {
+        frozen_check_.frozen(image->data.data(), image->data.size(),
+                             static_cast<int>(image->height), static_cast<int>(image->width),
+                             image->header.stamp.toSec())) {
       ++frozen_frames_;
       std_msgs::UInt64 count;
       count.data = frozen_frames_;
@@ -283,7 +262,7 @@ class DetectorRos {
   cv::Mat rgb_buffer_;
 
   image_transport::ImageTransport transport_;
-  mutable std::mutex info_mutex_;  // camera_info and images may arrive on two threads
+  mutable std::mutex info_mutex_;               // camera_info and images may arrive on two threads
   int info_width_px_ = 0, info_height_px_ = 0;  // the last camera_info's size [px], 0 before one
   boost::array<double, 9> info_k_{};            // and its intrinsic matrix [px]
   image_transport::Publisher debug_pub_;

@@ -47,6 +47,17 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
+  # The field list against config/ardrone_bridge.yaml (no roscore: the list is plain data).
+  catkin_add_gtest(test_bridge_config ${PROJECT_SOURCE_DIR}/test/bridge/test_bridge_config.cpp)
+  if(TARGET test_bridge_config)
+    target_include_directories(test_bridge_config PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_bridge_config SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_bridge_config ${PROJECT_NAME}_generate_messages_cpp)
+    target_link_libraries(test_bridge_config deck_landing_bridge_ros yaml-cpp GTest::gtest_main)
+    target_compile_definitions(test_bridge_config PRIVATE
+      DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
+
   add_rostest_gtest(test_bridge_node
     ${PROJECT_SOURCE_DIR}/test/bridge/bridge_startup.test
     ${PROJECT_SOURCE_DIR}/test/bridge/test_bridge_node.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -12,10 +13,9 @@
 #include <std_srvs/Empty.h>
 #include <boost/make_shared.hpp>
 
-#include "deck_landing/control/param_loading.h"
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/safe_time.h"
-#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
@@ -32,6 +32,8 @@ const char* const kCounterLabels[] = {"rejected_driver_messages",
                                       "failed_toggle_calls",
                                       "callback_exceptions"};
 
+constexpr const char* kWho = "ardrone_bridge";
+
 // `value` from the bridge's own key, else from the driver's node, else the default; `scale`
 // turns the driver's unit into the bridge's (control_vz_max is in mm/s).
 void loadDriverLimit(const ros::NodeHandle& own, const ros::NodeHandle& driver,
@@ -43,7 +45,8 @@ void loadDriverLimit(const ros::NodeHandle& own, const ros::NodeHandle& driver,
     return;
   }
   double raw = *value / scale;
-  control_params::load(from, key, &raw);
+  std::set<std::string> read;
+  field_loading::rosReader(from, kWho, &read).real(key, raw);
   *value = raw * scale;
   ROS_INFO("ardrone_bridge: %s = %g from %s", key.c_str(), raw, from.resolveName(key).c_str());
 }
@@ -64,19 +67,49 @@ boost::array<double, 9> flipCovariance(const boost::array<double, 9>& c) {
 
 }  // namespace
 
+params::FieldList fieldList(ArdroneBridgeParams& p) {
+  using params::Bounds;
+  using params::real;
+  using params::text;
+  return {
+      text("driver_node", p.driver_node, "where the driver's own limits are read from"),
+      real("yaw_zero_heading_rad", p.yaw_zero_heading_rad, "rad", Bounds::within(-M_PI, M_PI),
+           "heading (clockwise from north) where the driver's yaw is 0"),
+      real("watchdog_timeout_s", p.watchdog_timeout_s, "s", Bounds::within(0.05, 5.0),
+           "hover when no command came for"),
+      real("watchdog_rate_hz", p.watchdog_rate_hz, "Hz", Bounds::within(1.0, 200.0),
+           "the watchdog's rate"),
+      params::boolean("toggle_camera", p.toggle_camera, "call togglecam (false: a replay)"),
+      params::boolean("hold_until_connected", p.hold_until_connected,
+                      "subscribe to the driver once the ground side subscribes"),
+      real("toggle_timeout_s", p.tracker.toggle_timeout_s, "s", Bounds::within(0.1, 10.0),
+           "a toggle without effect for this long is retried"),
+      real("video_latency_s", p.video_latency_s, "s", Bounds::within(0.0, 2.0),
+           "subtracted from the images' stamps"),
+      real("navdata_latency_s", p.navdata_latency_s, "s", Bounds::within(0.0, 2.0),
+           "subtracted from the IMU's and altitude's stamps"),
+      real("min_range_m", p.min_range_m, "m", Bounds::within(0.0, 10.0), "the sonar's least range"),
+      real("max_range_m", p.max_range_m, "m", Bounds::within(0.0, 100.0),
+           "the sonar's greatest range"),
+      real("sonar_field_of_view_rad", p.sonar_field_of_view_rad, "rad", Bounds::within(0.01, M_PI),
+           "the sonar's cone"),
+      real("max_stamp_lead_s", p.max_stamp_lead_s, "s", Bounds::within(0.0, 60.0),
+           "a driver stamp further ahead of the clock is rejected"),
+      text("body_frame", p.body_frame, "frame of the IMU and the commands"),
+      text("sonar_frame", p.sonar_frame, "frame of the Range message"),
+      text("front_camera_frame", p.front_camera_frame, "frame of the front camera's images"),
+      text("bottom_camera_frame", p.bottom_camera_frame, "frame of the bottom camera's images"),
+  };
+}
+
 ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
-  // Every private parameter of the bridge; any other key under its namespace is an error.
-  strict_params::rejectUnknown(
-      nh, {"driver_node",        "euler_angle_max",      "control_vz_max",
-           "control_yaw",        "yaw_zero_heading_rad", "watchdog_timeout_s",
-           "watchdog_rate_hz",   "toggle_camera",        "hold_until_connected",
-           "toggle_timeout_s",   "video_latency_s",      "navdata_latency_s",
-           "min_range_m",        "max_range_m",          "sonar_field_of_view_rad",
-           "max_stamp_lead_s",   "body_frame",           "sonar_frame",
-           "front_camera_frame", "bottom_camera_frame"},
-      "config/ardrone_bridge.yaml");
   ArdroneBridgeParams p;
-  strict_params::loadName(nh, "driver_node", &p.driver_node);
+  const params::FieldList list = fieldList(p);
+  // The driver's limits are read below, here or from the driver's node.
+  field_loading::loadFields(nh, kWho, {&list},
+                            {"euler_angle_max", "control_vz_max", "control_yaw"});
+  if (p.max_range_m < p.min_range_m + 0.01)
+    field_loading::fail(nh, kWho, "max_range_m", "must be at least min_range_m + 0.01 [m]");
   const ros::NodeHandle driver(ros::names::resolve("/" + p.driver_node));
   loadDriverLimit(nh, driver, "euler_angle_max", 1.0, &p.limits.euler_angle_max_rad);
   loadDriverLimit(nh, driver, "control_vz_max", 0.001, &p.limits.control_vz_max_mps);
@@ -84,35 +117,6 @@ ArdroneBridgeParams loadArdroneBridgeParams(const ros::NodeHandle& nh) {
   std::string why;
   if (!p.limits.isValid(&why))
     throw std::invalid_argument("parameter " + why + " (the bridge's, or the driver's)");
-
-  control_params::load(nh, "yaw_zero_heading_rad", &p.yaw_zero_heading_rad);
-  strict_params::requireWithin(nh, "yaw_zero_heading_rad", p.yaw_zero_heading_rad, -M_PI, M_PI,
-                               "rad");
-  control_params::load(nh, "watchdog_timeout_s", &p.watchdog_timeout_s);
-  strict_params::requireWithin(nh, "watchdog_timeout_s", p.watchdog_timeout_s, 0.05, 5.0, "s");
-  control_params::load(nh, "watchdog_rate_hz", &p.watchdog_rate_hz);
-  strict_params::requireWithin(nh, "watchdog_rate_hz", p.watchdog_rate_hz, 1.0, 200.0, "Hz");
-  strict_params::loadBool(nh, "toggle_camera", &p.toggle_camera);
-  strict_params::loadBool(nh, "hold_until_connected", &p.hold_until_connected);
-  control_params::load(nh, "toggle_timeout_s", &p.tracker.toggle_timeout_s);
-  strict_params::requireWithin(nh, "toggle_timeout_s", p.tracker.toggle_timeout_s, 0.1, 10.0, "s");
-  control_params::load(nh, "video_latency_s", &p.video_latency_s);
-  strict_params::requireWithin(nh, "video_latency_s", p.video_latency_s, 0.0, 2.0, "s");
-  control_params::load(nh, "navdata_latency_s", &p.navdata_latency_s);
-  strict_params::requireWithin(nh, "navdata_latency_s", p.navdata_latency_s, 0.0, 2.0, "s");
-  control_params::load(nh, "min_range_m", &p.min_range_m);
-  strict_params::requireWithin(nh, "min_range_m", p.min_range_m, 0.0, 10.0, "m");
-  control_params::load(nh, "max_range_m", &p.max_range_m);
-  strict_params::requireWithin(nh, "max_range_m", p.max_range_m, p.min_range_m + 0.01, 100.0, "m");
-  control_params::load(nh, "sonar_field_of_view_rad", &p.sonar_field_of_view_rad);
-  strict_params::requireWithin(nh, "sonar_field_of_view_rad", p.sonar_field_of_view_rad, 0.01, M_PI,
-                               "rad");
-  control_params::load(nh, "max_stamp_lead_s", &p.max_stamp_lead_s);
-  strict_params::requireWithin(nh, "max_stamp_lead_s", p.max_stamp_lead_s, 0.0, 60.0, "s");
-  strict_params::loadName(nh, "body_frame", &p.body_frame);
-  strict_params::loadName(nh, "sonar_frame", &p.sonar_frame);
-  strict_params::loadName(nh, "front_camera_frame", &p.front_camera_frame);
-  strict_params::loadName(nh, "bottom_camera_frame", &p.bottom_camera_frame);
   return p;
 }
 
@@ -438,7 +442,8 @@ void ArdroneBridge::onDriverOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
       static_cast<float>(db::rep117Range(range_m, params_.min_range_m, params_.max_range_m));
   sonar_pub_.publish(out);
   // The navdata's flow velocity with it (the mission holds the drone still with it).
-  const Eigen::Vector2d flow = db::flowFromDriverTwist(msg->twist.twist.linear.x, msg->twist.twist.linear.y);
+  const Eigen::Vector2d flow =
+      db::flowFromDriverTwist(msg->twist.twist.linear.x, msg->twist.twist.linear.y);
   if (flow.allFinite()) {
     auto velocity = boost::make_shared<geometry_msgs::TwistStamped>();
     velocity->header.stamp = stamp;

@@ -13,18 +13,19 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "deck_landing/StateEstimate.h"
-#include "deck_landing/control/param_loading.h"
-#include "deck_landing/ros/strict_params.h"
+#include "deck_landing/params/field_list.h"
+#include "deck_landing/ros/field_loading_ros.h"
 
 namespace deck_landing {
 
 BagRecord::BagRecord(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh) {
-  strict_params::rejectUnknown(private_nh_, {"bag", "duration_s", "topics"},
-                               "include/deck_landing/bridge/bag_record.h");
-  strict_params::loadName(private_nh_, "bag", &path_);
-  control_params::load(private_nh_, "duration_s", &duration_s_);
-  strict_params::requireWithin(private_nh_, "duration_s", duration_s_, 0.0, 1e6, "s");
+  const params::FieldList list = {
+      params::text("bag", path_, "the bag to write"),
+      params::real("duration_s", duration_s_, "s", params::Bounds::within(0.0, 1e6),
+                   "stop recording after (0: at shutdown)"),
+  };
+  field_loading::loadFields(private_nh_, "bag_record", {&list}, {"topics"});
   XmlRpc::XmlRpcValue topics;
   const std::string bad_topics =
       "parameter " + private_nh_.resolveName("topics") + " must be a list of [topic, type] pairs";

@@ -16,8 +16,8 @@
 #include <std_msgs/UInt64.h>
 #include <boost/make_shared.hpp>
 
-#include "deck_landing/control/param_loading.h"
-#include "deck_landing/ros/strict_params.h"
+#include "deck_landing/params/field_list.h"
+#include "deck_landing/ros/field_loading_ros.h"
 
 namespace deck_landing {
 
@@ -136,10 +136,18 @@ Stream* earliest(std::vector<Stream>& streams) {
 
 BagReplay::BagReplay(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh), private_nh_(private_nh) {
-  strict_params::rejectUnknown(
-      private_nh_, {"bag", "topics", "mode", "rate", "answer_timeout_s", "wait_for_listeners"},
-      "config/bag_replay.yaml");
-  strict_params::loadName(private_nh_, "bag", &bag_path_);
+  const params::FieldList list = {
+      params::text("bag", bag_path_, "the bag to play"),
+      params::choice<bool>("mode", lockstep_, {{"lockstep", true}, {"paced", false}},
+                           "answered message by message, or paced by the recorded stamps"),
+      params::real("rate", rate_, "-", params::Bounds::within(0.01, 100.0),
+                   "paced: the recorded time's rate"),
+      params::real("answer_timeout_s", answer_timeout_s_, "s", params::Bounds::within(0.01, 60.0),
+                   "lockstep: go on without an answer after"),
+      params::integer("wait_for_listeners", wait_for_listeners_, "-",
+                      params::Bounds::within(0, 100), "subscribers to wait for before playing"),
+  };
+  field_loading::loadFields(private_nh_, "bag_replay", {&list}, {"topics"});
   topics_ = {"ardrone/imu",
              "ardrone/odometry",
              "ardrone/front/image_raw",
@@ -149,17 +157,6 @@ BagReplay::BagReplay(ros::NodeHandle nh, ros::NodeHandle private_nh)
   if (private_nh_.hasParam("topics") && !private_nh_.getParam("topics", topics_))
     throw std::invalid_argument("parameter " + private_nh_.resolveName("topics") +
                                 " must be a list of topic names");
-  std::string mode = "lockstep";
-  strict_params::loadName(private_nh_, "mode", &mode);
-  if (mode != "lockstep" && mode != "paced")
-    throw std::invalid_argument("parameter " + private_nh_.resolveName("mode") +
-                                " must be lockstep or paced, not '" + mode + "'");
-  lockstep_ = mode == "lockstep";
-  control_params::load(private_nh_, "rate", &rate_);
-  strict_params::requireWithin(private_nh_, "rate", rate_, 0.01, 100.0, "");
-  control_params::load(private_nh_, "answer_timeout_s", &answer_timeout_s_);
-  strict_params::requireWithin(private_nh_, "answer_timeout_s", answer_timeout_s_, 0.01, 60.0, "s");
-  strict_params::loadInt(private_nh_, "wait_for_listeners", 0, 100, &wait_for_listeners_);
   {
     // Fail at start-up on a bag that cannot be read; play() opens it again on its thread.
     rosbag::Bag bag;

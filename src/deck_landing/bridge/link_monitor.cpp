@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace bridge {
 
@@ -66,11 +68,8 @@ const char* videoChannelName(VideoChannel channel) {
 }
 
 bool ChannelTrackerParams::isValid(std::string* why) const {
-  if (!(toggle_timeout_s > 0.0) || !std::isfinite(toggle_timeout_s)) {
-    if (why)
-      *why = "toggle_timeout_s must be finite and positive [s]";
-    return false;
-  }
+  if (!params::positiveFinite(toggle_timeout_s))
+    return params::fail(why, "toggle_timeout_s must be finite and positive [s]");
   return true;
 }
 

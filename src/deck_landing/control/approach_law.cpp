@@ -17,46 +17,40 @@ bool ApproachLaw::closeAcrossTrack(double heading_rad, double distance_m) const 
   return std::fabs(distance_m * std::tan(heading_rad)) < params_.align_lateral_m;
 }
 
-bool ApproachParams::isValid(std::string* why) const {
-  if (!validGains({{"heading", heading}, {"distance", distance}, {"altitude", altitude}}, why))
-    return false;
-  if (!std::isfinite(align_threshold_rad) || align_threshold_rad <= 0.0 ||
-      align_threshold_rad > M_PI) {
-    return params::fail(why, "align_threshold_rad must be in (0, pi]");
-  }
-  if (!params::nonNegativeFinite(align_hysteresis_rad) ||
-      align_hysteresis_rad >= align_threshold_rad) {
-    return params::fail(why, "align_hysteresis_rad must be >= 0 and below align_threshold_rad");
-  }
-  if (!params::nonNegativeFinite(align_lateral_m))
-    return params::fail(why, "align_lateral_m must be a finite number >= 0");
-  if (!params::nonNegativeFinite(min_forward_pitch_rad) ||
-      min_forward_pitch_rad > distance.output_limit) {
-    return params::fail(why,
-                        "min_forward_pitch_rad must be >= 0 and at most distance_output_limit");
-  }
-  if (!params::nonNegativeFinite(descend_u_px))
-    return params::fail(why, "descend_u_px must be a finite number >= 0");
-  if (!params::nonNegativeFinite(descent_rate_mps)) {
-    return params::fail(why, "descent_rate_mps must be a finite number >= 0");
-  }
-  if (!params::positiveFinite(min_altitude_m)) {
-    return params::fail(why, "min_altitude_m must be a finite number > 0");
-  }
-  return true;
+params::FieldList fieldList(ApproachParams& p) {
+  using params::Bounds;
+  using params::real;
+  params::FieldList list = fieldList(p.heading, "heading");
+  params::append(list, fieldList(p.distance, "distance"));
+  params::append(list, fieldList(p.altitude, "altitude"));
+  return params::append(
+      list, {
+                real("align_threshold_rad", p.align_threshold_rad, "rad",
+                     Bounds::aboveUpTo(0.0, M_PI), "pitch forward only while |psi| below"),
+                real("align_hysteresis_rad", p.align_hysteresis_rad, "rad", Bounds::nonNegative(),
+                     "re-align below the threshold less this"),
+                real("align_lateral_m", p.align_lateral_m, "m", Bounds::nonNegative(),
+                     "aligned too while the platform is less than this across the track"),
+                real("min_forward_pitch_rad", p.min_forward_pitch_rad, "rad", Bounds::nonNegative(),
+                     "|pitch| at least this while aligned"),
+                real("descend_u_px", p.descend_u_px, "px", Bounds::nonNegative(),
+                     "descend while the LED centroid's u is above"),
+                real("descent_rate_mps", p.descent_rate_mps, "m/s", Bounds::nonNegative(),
+                     "the altitude set-point's ramp"),
+                real("min_altitude_m", p.min_altitude_m, "m", Bounds::positive(),
+                     "the set-point never below"),
+            });
 }
 
-void visitFields(ApproachParams& p, const params::RealFieldVisitor& visit) {
-  visitFields(p.heading, "heading", visit);
-  visitFields(p.distance, "distance", visit);
-  visitFields(p.altitude, "altitude", visit);
-  visit("align_threshold_rad", p.align_threshold_rad);
-  visit("align_hysteresis_rad", p.align_hysteresis_rad);
-  visit("align_lateral_m", p.align_lateral_m);
-  visit("min_forward_pitch_rad", p.min_forward_pitch_rad);
-  visit("descend_u_px", p.descend_u_px);
-  visit("descent_rate_mps", p.descent_rate_mps);
-  visit("min_altitude_m", p.min_altitude_m);
+bool ApproachParams::isValid(std::string* why) const {
+  ApproachParams copy = *this;  // the list points into the fields it checks
+  if (!params::checkFields(fieldList(copy), why))
+    return false;
+  if (align_hysteresis_rad >= align_threshold_rad)
+    return params::fail(why, "align_hysteresis_rad must be below align_threshold_rad");
+  if (min_forward_pitch_rad > distance.output_limit)
+    return params::fail(why, "min_forward_pitch_rad must be at most distance_output_limit");
+  return true;
 }
 
 ApproachLaw::ApproachLaw(const ApproachParams& params) {

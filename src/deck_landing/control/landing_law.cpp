@@ -5,29 +5,29 @@
 #include <stdexcept>
 
 #include "deck_landing/geometry/frames.h"
-#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
 
-bool LandingParams::isValid(std::string* why) const {
-  if (!validGains({{"x", x}, {"y", y}, {"yaw", yaw}, {"altitude", altitude}}, why))
-    return false;
-  if (!std::isfinite(descent_rate_mps) || descent_rate_mps <= 0.0) {
-    return params::fail(why, "descent_rate_mps must be a finite number > 0");
-  }
-  if (!std::isfinite(deck_heading_rad))
-    return params::fail(why, "deck_heading_rad must be finite");
-  return true;
+params::FieldList fieldList(LandingParams& p) {
+  using params::Bounds;
+  using params::real;
+  params::FieldList list = fieldList(p.x, "x");
+  params::append(list, fieldList(p.y, "y"));
+  params::append(list, fieldList(p.yaw, "yaw"));
+  params::append(list, fieldList(p.altitude, "altitude"));
+  return params::append(list,
+                        {
+                            real("descent_rate_mps", p.descent_rate_mps, "m/s", Bounds::positive(),
+                                 "q of the planner z_d = c - q t"),
+                            real("deck_heading_rad", p.deck_heading_rad, "rad", Bounds::finite(),
+                                 "delta of Eq. 24: the H's axis from north"),
+                        });
 }
 
-void visitFields(LandingParams& p, const params::RealFieldVisitor& visit) {
-  visitFields(p.x, "x", visit);
-  visitFields(p.y, "y", visit);
-  visitFields(p.yaw, "yaw", visit);
-  visitFields(p.altitude, "altitude", visit);
-  visit("descent_rate_mps", p.descent_rate_mps);
-  visit("deck_heading_rad", p.deck_heading_rad);
+bool LandingParams::isValid(std::string* why) const {
+  LandingParams copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy), why);
 }
 
 LandingLaw::LandingLaw(const LandingParams& params) {

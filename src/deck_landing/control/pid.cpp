@@ -4,48 +4,33 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deck_landing/params/validation.h"
-
 namespace deck_landing {
 namespace control {
 
+std::string prefixed(const std::string& prefix, const char* name) {
+  return prefix.empty() ? std::string(name) : prefix + "_" + name;
+}
+
+params::FieldList fieldList(PidGains& g, const std::string& prefix) {
+  using params::Bounds;
+  using params::real;
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      real(prefixed(prefix, "kp"), g.kp, "out/err", non_negative, "proportional gain"),
+      real(prefixed(prefix, "ki"), g.ki, "out/(err s)", non_negative, "integral gain"),
+      real(prefixed(prefix, "kd"), g.kd, "out s/err", non_negative, "derivative gain"),
+      real(prefixed(prefix, "output_limit"), g.output_limit, "out", Bounds::positive(),
+           "|u| saturation"),
+      real(prefixed(prefix, "integral_limit"), g.integral_limit, "out", non_negative,
+           "bound on |ki I| (0 disables the integral)"),
+      real(prefixed(prefix, "derivative_filter_s"), g.derivative_filter_s, "s", non_negative,
+           "the derivative's low-pass time constant (0: unfiltered)"),
+  };
+}
+
 bool PidGains::isValid(std::string* why) const {
-  const struct {
-    const char* name;
-    double value;
-  } non_negative[] = {{"kp", kp},
-                      {"ki", ki},
-                      {"kd", kd},
-                      {"integral_limit", integral_limit},
-                      {"derivative_filter_s", derivative_filter_s}};
-  for (const auto& field : non_negative) {
-    if (!std::isfinite(field.value) || field.value < 0.0) {
-      return params::fail(why, std::string(field.name) + " must be a finite number >= 0");
-    }
-  }
-  if (!std::isfinite(output_limit) || output_limit <= 0.0) {
-    return params::fail(why, "output_limit must be a finite number > 0");
-  }
-  return true;
-}
-
-void visitFields(PidGains& gains, const std::string& prefix,
-                 const params::RealFieldVisitor& visit) {
-  visit(prefix + "_kp", gains.kp);
-  visit(prefix + "_ki", gains.ki);
-  visit(prefix + "_kd", gains.kd);
-  visit(prefix + "_output_limit", gains.output_limit);
-  visit(prefix + "_integral_limit", gains.integral_limit);
-  visit(prefix + "_derivative_filter_s", gains.derivative_filter_s);
-}
-
-bool validGains(std::initializer_list<NamedGains> gains, std::string* why) {
-  std::string field;
-  for (const NamedGains& named : gains) {
-    if (!named.gains.isValid(&field))
-      return params::fail(why, std::string(named.prefix) + "_" + field);
-  }
-  return true;
+  PidGains copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy, ""), why);
 }
 
 double clampSymmetric(double value, double limit) {

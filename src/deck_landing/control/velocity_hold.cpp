@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
-#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
@@ -26,31 +25,29 @@ void boundNorm(Eigen::Vector2d* v, double max_norm) {
 
 }  // namespace
 
-bool VelocityHoldParams::isValid(std::string* why) const {
-  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!non_negative(kp_rad_per_mps))
-    return params::fail(why, "kp_rad_per_mps must be >= 0");
-  if (!non_negative(ki_rad_per_m))
-    return params::fail(why, "ki_rad_per_m must be >= 0");
-  if (!std::isfinite(max_tilt_rad) || max_tilt_rad <= 0.0 || max_tilt_rad >= M_PI_2)
-    return params::fail(why, "max_tilt_rad must lie in (0, pi/2)");
-  if (!std::isfinite(yaw_jump_rad) || yaw_jump_rad <= 0.0)
-    return params::fail(why, "yaw_jump_rad must be > 0");
-  if (!std::isfinite(wind_time_constant_s) || wind_time_constant_s <= 0.0)
-    return params::fail(why, "wind_time_constant_s must be > 0");
-  if (!std::isfinite(wind_learning_max_speed_mps) || wind_learning_max_speed_mps <= 0.0)
-    return params::fail(why, "wind_learning_max_speed_mps must be > 0");
-  return true;
+params::FieldList fieldList(VelocityHoldParams& p, const std::string& prefix) {
+  using params::Bounds;
+  using params::real;
+  const Bounds positive = Bounds::positive();
+  return {
+      real(prefixed(prefix, "kp_rad_per_mps"), p.kp_rad_per_mps, "rad s/m", Bounds::nonNegative(),
+           "lean per m/s of velocity"),
+      real(prefixed(prefix, "ki_rad_per_m"), p.ki_rad_per_m, "rad/m", Bounds::nonNegative(),
+           "lean per m of drift since the hold began"),
+      real(prefixed(prefix, "max_tilt_rad"), p.max_tilt_rad, "rad", Bounds::between(0.0, M_PI_2),
+           "bound on the lean and on its integral part"),
+      real(prefixed(prefix, "yaw_jump_rad"), p.yaw_jump_rad, "rad", positive,
+           "a heading step beyond this is the estimate re-fixed"),
+      real(prefixed(prefix, "wind_time_constant_s"), p.wind_time_constant_s, "s", positive,
+           "low-pass of the wind's lean"),
+      real(prefixed(prefix, "wind_learning_max_speed_mps"), p.wind_learning_max_speed_mps, "m/s",
+           positive, "a hold beginning faster learns nothing of the wind"),
+  };
 }
 
-void visitFields(VelocityHoldParams& p, const std::string& prefix,
-                 const params::RealFieldVisitor& visit) {
-  visit(prefix + "_kp_rad_per_mps", p.kp_rad_per_mps);
-  visit(prefix + "_ki_rad_per_m", p.ki_rad_per_m);
-  visit(prefix + "_max_tilt_rad", p.max_tilt_rad);
-  visit(prefix + "_yaw_jump_rad", p.yaw_jump_rad);
-  visit(prefix + "_wind_time_constant_s", p.wind_time_constant_s);
-  visit(prefix + "_wind_learning_max_speed_mps", p.wind_learning_max_speed_mps);
+bool VelocityHoldParams::isValid(std::string* why) const {
+  VelocityHoldParams copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy, ""), why);
 }
 
 AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double yaw_rad) {

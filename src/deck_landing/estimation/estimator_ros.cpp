@@ -29,10 +29,10 @@ void loadParams(const ros::NodeHandle& pnh, est::EstimatorParams* p, EstimatorRo
   // The checks that relate fields: the core's names them "kf1.sonar_sigma_m" (~kf1/sonar_sigma_m).
   std::string why;
   if (!p->isValid(&why))
-    field_loading::failOnProblem("estimator", why);
+    field_loading::failOnProblem(pnh, "estimator", why);
   if (r->max_clock_lead_s < p->future_tolerance_s)
-    throw std::invalid_argument(
-        "estimator: parameter ~max_clock_lead_s must be a number >= ~future_tolerance_s [s]");
+    field_loading::fail(pnh, "estimator", "max_clock_lead_s",
+                        "must be a number >= ~future_tolerance_s [s]");
 }
 
 // Takes B vectors to the IMU's body frame (and back: it is its own inverse).

@@ -16,15 +16,24 @@ target_link_libraries(deck_landing_mission_ros deck_landing_mission_core)
 deck_landing_core_gtest(test_mission_core
   ${PROJECT_SOURCE_DIR}/test/mission/test_state_machine.cpp
   ${PROJECT_SOURCE_DIR}/test/mission/test_area_search.cpp
-  ${PROJECT_SOURCE_DIR}/test/mission/test_deck_velocity.cpp
-  ${PROJECT_SOURCE_DIR}/test/mission/test_mission_config.cpp)
+  ${PROJECT_SOURCE_DIR}/test/mission/test_deck_velocity.cpp)
 if(TARGET test_mission_core)
-  target_link_libraries(test_mission_core deck_landing_mission_core yaml-cpp)
-  target_compile_definitions(test_mission_core PRIVATE
-    DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  target_link_libraries(test_mission_core deck_landing_mission_core)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
+  # The field lists against config/mission.yaml (no roscore: the wrapper's list is plain data).
+  catkin_add_gtest(test_mission_config ${PROJECT_SOURCE_DIR}/test/mission/test_mission_config.cpp)
+  if(TARGET test_mission_config)
+    target_include_directories(test_mission_config PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(test_mission_config SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+    add_dependencies(test_mission_config ${PROJECT_NAME}_generate_messages_cpp)
+    target_link_libraries(test_mission_config deck_landing_mission_ros deck_landing_mission_core
+      yaml-cpp GTest::gtest_main)
+    target_compile_definitions(test_mission_config PRIVATE
+      DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
+
   # The nodelet through a whole scripted mission.
   add_rostest_gtest(test_mission_node
     ${PROJECT_SOURCE_DIR}/test/mission/mission.test

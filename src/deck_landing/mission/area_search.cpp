@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
-#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace mission {
@@ -25,30 +24,31 @@ Eigen::Vector2d boundedNorm(const Eigen::Vector2d& v, double max_norm) {
 
 }  // namespace
 
-bool AreaSearchParams::isValid(std::string* why) const {
-  if (!params::nonNegativeFinite(radius_m))
-    return params::fail(why, "radius_m must be a finite number >= 0");
-  if (!params::positiveFinite(ring_spacing_m))
-    return params::fail(why, "ring_spacing_m must be a finite number > 0");
-  if (!params::positiveFinite(speed_mps))
-    return params::fail(why, "speed_mps must be a finite number > 0");
-  if (!params::nonNegativeFinite(position_gain_per_s))
-    return params::fail(why, "position_gain_per_s must be a finite number >= 0");
-  if (!params::nonNegativeFinite(heading_gain_per_s))
-    return params::fail(why, "heading_gain_per_s must be a finite number >= 0");
-  if (!params::positiveFinite(home_tolerance_m))
-    return params::fail(why, "home_tolerance_m must be a finite number > 0");
-  return true;
+params::FieldList fieldList(AreaSearchParams& p, const std::string& prefix) {
+  using control::prefixed;
+  using params::Bounds;
+  using params::real;
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      real(prefixed(prefix, "radius_m"), p.radius_m, "m", non_negative,
+           "the area's radius (0: turn in place)"),
+      real(prefixed(prefix, "ring_spacing_m"), p.ring_spacing_m, "m", positive,
+           "the spiral's growth per turn"),
+      real(prefixed(prefix, "speed_mps"), p.speed_mps, "m/s", positive,
+           "along the spiral and home"),
+      real(prefixed(prefix, "position_gain_per_s"), p.position_gain_per_s, "1/s", non_negative,
+           "velocity toward the pattern's point per metre off it"),
+      real(prefixed(prefix, "heading_gain_per_s"), p.heading_gain_per_s, "1/s", non_negative,
+           "yaw rate per radian off the outward heading"),
+      real(prefixed(prefix, "home_tolerance_m"), p.home_tolerance_m, "m", positive,
+           "home within this: the area is exhausted"),
+  };
 }
 
-void visitFields(AreaSearchParams& p, const std::string& prefix,
-                 const params::RealFieldVisitor& visit) {
-  visit(prefix + "_radius_m", p.radius_m);
-  visit(prefix + "_ring_spacing_m", p.ring_spacing_m);
-  visit(prefix + "_speed_mps", p.speed_mps);
-  visit(prefix + "_position_gain_per_s", p.position_gain_per_s);
-  visit(prefix + "_heading_gain_per_s", p.heading_gain_per_s);
-  visit(prefix + "_home_tolerance_m", p.home_tolerance_m);
+bool AreaSearchParams::isValid(std::string* why) const {
+  AreaSearchParams copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy, ""), why);
 }
 
 void FlowOdometry::update(double stamp_s, const Eigen::Vector2d& velocity_level_mps, double yaw_rad,

@@ -4,35 +4,34 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deck_landing/params/validation.h"
-
 namespace deck_landing {
 namespace mission {
 
-bool DeckVelocityParams::isValid(std::string* why) const {
-  if (!params::nonNegativeFinite(feedforward_drag_per_s))
-    return params::fail(why, "feedforward_drag_per_s must be a finite number >= 0");
-  if (!params::positiveFinite(time_constant_s))
-    return params::fail(why, "time_constant_s must be a finite number > 0");
-  if (!params::nonNegativeFinite(learn_beyond_m))
-    return params::fail(why, "learn_beyond_m must be a finite number >= 0");
-  if (!params::nonNegativeFinite(settle_s))
-    return params::fail(why, "settle_s must be a finite number >= 0");
-  if (!params::nonNegativeFinite(min_learning_s))
-    return params::fail(why, "min_learning_s must be a finite number >= 0");
-  if (!params::positiveFinite(max_speed_mps))
-    return params::fail(why, "max_speed_mps must be a finite number > 0");
-  return true;
+params::FieldList fieldList(DeckVelocityParams& p, const std::string& prefix) {
+  using control::prefixed;
+  using params::Bounds;
+  using params::real;
+  const Bounds positive = Bounds::positive();
+  const Bounds non_negative = Bounds::nonNegative();
+  return {
+      real(prefixed(prefix, "feedforward_drag_per_s"), p.feedforward_drag_per_s, "1/s",
+           non_negative, "drag per unit mass of the feedforward (0: none)"),
+      real(prefixed(prefix, "time_constant_s"), p.time_constant_s, "s", positive,
+           "the low-pass after the first samples' mean"),
+      real(prefixed(prefix, "learn_beyond_m"), p.learn_beyond_m, "m", non_negative,
+           "learns only while the platform is farther ahead"),
+      real(prefixed(prefix, "settle_s"), p.settle_s, "s", non_negative,
+           "an LED track younger is not learnt from"),
+      real(prefixed(prefix, "min_learning_s"), p.min_learning_s, "s", non_negative,
+           "the estimate counts once it has learnt this long"),
+      real(prefixed(prefix, "max_speed_mps"), p.max_speed_mps, "m/s", positive,
+           "a faster sample is not a deck's"),
+  };
 }
 
-void visitFields(DeckVelocityParams& p, const std::string& prefix,
-                 const params::RealFieldVisitor& visit) {
-  visit(prefix + "_feedforward_drag_per_s", p.feedforward_drag_per_s);
-  visit(prefix + "_time_constant_s", p.time_constant_s);
-  visit(prefix + "_learn_beyond_m", p.learn_beyond_m);
-  visit(prefix + "_settle_s", p.settle_s);
-  visit(prefix + "_min_learning_s", p.min_learning_s);
-  visit(prefix + "_max_speed_mps", p.max_speed_mps);
+bool DeckVelocityParams::isValid(std::string* why) const {
+  DeckVelocityParams copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy, ""), why);
 }
 
 DeckVelocityEstimate::DeckVelocityEstimate(const DeckVelocityParams& params) : params_(params) {

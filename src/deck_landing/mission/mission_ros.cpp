@@ -11,28 +11,15 @@
 #include <boost/make_shared.hpp>
 
 #include "deck_landing/AttitudeCommand.h"
-#include "deck_landing/control/param_loading.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
 #include "deck_landing/ros/safe_time.h"
-#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
 using ros_time::secondsBetween;
 
 namespace {
-constexpr const char* kDefaultApproach = "deck_landing/PidApproachController";
-constexpr const char* kDefaultLanding = "deck_landing/PidLandingController";
-
-double positiveParam(const ros::NodeHandle& nh, const std::string& key, double fallback) {
-  double value = fallback;
-  control_params::load(nh, key, &value);
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be a number > 0");
-  }
-  return value;
-}
-
 std::string join(const std::vector<std::string>& items) {
   std::ostringstream out;
   for (size_t i = 0; i < items.size(); ++i)
@@ -45,28 +32,32 @@ ros::Time stampOr(const ros::Time& stamp, const ros::Time& fallback) {
 }
 }  // namespace
 
-mission::MissionParams loadMissionParams(const ros::NodeHandle& nh) {
-  mission::MissionParams p;
-  std::set<std::string> known = control_params::loadFields(nh, &p);
-  // The wrapper's own keys (MissionRos's constructor reads them), and the controllers' namespaces,
-  // which each controller checks itself.
-  known.insert({"max_go_arounds", "safe_end", "approach_controller", "landing_controller",
-                "auto_start", "camera_switching", "status_rate_hz", "watchdog_rate_hz",
-                "max_clock_lead_s", "approach", "landing"});
-  strict_params::rejectUnknown(nh, known, "config/mission.yaml");
+params::FieldList fieldList(MissionRosParams& r) {
+  using params::Bounds;
+  using params::real;
+  return {
+      params::text("approach_controller", r.approach_controller,
+                   "the approach's FlightController plugin"),
+      params::text("landing_controller", r.landing_controller,
+                   "the hover's and landing's FlightController plugin"),
+      params::boolean("auto_start", r.auto_start, "start the mission at once"),
+      params::boolean("camera_switching", r.camera_switching, "select the phase's camera"),
+      real("status_rate_hz", r.status_rate_hz, "Hz", Bounds::positive(), "mission_status rate"),
+      real("watchdog_rate_hz", r.watchdog_rate_hz, "Hz", Bounds::positive(), "watchdog rate"),
+      real("max_clock_lead_s", r.max_clock_lead_s, "s", Bounds::positive(),
+           "stamps ahead of the clock by more are from the future"),
+  };
+}
 
-  strict_params::loadInt(nh, "max_go_arounds", 0, 1000, &p.max_go_arounds);
-  std::string safe_end = "hover";
-  strict_params::loadName(nh, "safe_end", &safe_end);
-  if (safe_end == "hover") {
-    p.safe_end = mission::SafeEnd::kHover;
-  } else if (safe_end == "land") {
-    p.safe_end = mission::SafeEnd::kLandInPlace;
-  } else {
-    throw std::invalid_argument("parameter " + nh.resolveName("safe_end") +
-                                " must be \"hover\" or \"land\", not \"" + safe_end + "\"");
-  }
-  control_params::validate(nh, p);
+mission::MissionParams loadMissionParams(const ros::NodeHandle& nh, MissionRosParams* wrapper) {
+  mission::MissionParams p;
+  const params::FieldList core = mission::fieldList(p);
+  const params::FieldList own = fieldList(*wrapper);
+  // The controllers' namespaces: each controller checks its own keys.
+  field_loading::loadFields(nh, "mission", {&core, &own}, {"approach", "landing"});
+  std::string why;
+  if (!p.isValid(&why))  // the checks that relate fields
+    field_loading::failOnProblem(nh, "mission", why);
   return p;
 }
 
@@ -74,23 +65,20 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : nh_(nh),
       private_nh_(private_nh),
       loader_("deck_landing", "deck_landing::FlightController"),
-      machine_(loadMissionParams(private_nh)),
+      machine_(loadMissionParams(private_nh, &wrapper_params_)),
       guard_("mission") {
-  approach_ = loadController("approach_controller", kDefaultApproach, "approach", &approach_type_);
-  landing_ = loadController("landing_controller", kDefaultLanding, "landing", &landing_type_);
-  strict_params::loadBool(private_nh_, "auto_start", &auto_start_);
-  strict_params::loadBool(private_nh_, "camera_switching", &camera_switching_);
-  const double status_rate_hz = positiveParam(private_nh_, "status_rate_hz", 10.0);
-  const double watchdog_rate_hz = positiveParam(private_nh_, "watchdog_rate_hz", 20.0);
-  max_clock_lead_s_ = positiveParam(private_nh_, "max_clock_lead_s", max_clock_lead_s_);
+  approach_ =
+      loadController("approach_controller", wrapper_params_.approach_controller, "approach");
+  landing_ = loadController("landing_controller", wrapper_params_.landing_controller, "landing");
+  auto_start_ = wrapper_params_.auto_start;
   const mission::MissionParams& p = machine_.params();
   ROS_INFO(
       "mission: approach %s, landing %s; search at %.2f m, hover at %.2f m, commit at "
       "%.2f m, %d go-around(s) then %s; auto_start %s; camera switching %s",
-      approach_type_.c_str(), landing_type_.c_str(), p.search_altitude_m, p.hover_altitude_m,
-      p.commit_height_m, p.max_go_arounds,
+      wrapper_params_.approach_controller.c_str(), wrapper_params_.landing_controller.c_str(),
+      p.search_altitude_m, p.hover_altitude_m, p.commit_height_m, p.max_go_arounds,
       p.safe_end == mission::SafeEnd::kHover ? "hover" : "land in place",
-      auto_start_ ? "on" : "off", camera_switching_ ? "on" : "off");
+      auto_start_ ? "on" : "off", wrapper_params_.camera_switching ? "on" : "off");
 
   // Deep queues: a lockstep run outpaces a subscriber over TCP (a trial's recorder, rosbag), and a
   // publisher drops what such a subscriber has not read yet.
@@ -98,7 +86,7 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   takeoff_pub_ = nh_.advertise<std_msgs::Empty>("takeoff", 1);
   land_pub_ = nh_.advertise<std_msgs::Empty>("land", 1);
   status_pub_ = nh_.advertise<MissionStatus>("mission_status", 2000, true);
-  if (camera_switching_)
+  if (wrapper_params_.camera_switching)
     camera_pub_ = nh_.advertise<CameraChannel>("camera_channel", 1, true);
   phase_marker_pub_ = private_nh_.advertise<visualization_msgs::Marker>("phase_marker", 1);
   rejected_pub_ = private_nh_.advertise<std_msgs::UInt64>("rejected_estimates", 1, true);
@@ -123,10 +111,10 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   flow_sub_ = subscribeGuarded(nh_, guard_, "flow_velocity", 10, &MissionRos::onFlow, this,
                                ros::TransportHints(), countException);
   watchdog_timer_ = nh_.createTimer(
-      ros::Duration(1.0 / watchdog_rate_hz),
+      ros::Duration(1.0 / wrapper_params_.watchdog_rate_hz),
       [this](const ros::TimerEvent& e) { guarded("watchdog", [&] { onWatchdog(e); }); });
   status_timer_ = nh_.createTimer(
-      ros::Duration(1.0 / status_rate_hz),
+      ros::Duration(1.0 / wrapper_params_.status_rate_hz),
       [this](const ros::TimerEvent& e) { guarded("status timer", [&] { onStatusTimer(e); }); });
   publishExceptionCount();
   last_step_time_ = ros::Time::now();
@@ -135,18 +123,15 @@ MissionRos::MissionRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
 }
 
 pluginlib::UniquePtr<FlightController> MissionRos::loadController(const std::string& type_param,
-                                                                  const std::string& default_type,
-                                                                  const std::string& name,
-                                                                  std::string* type) {
-  *type = default_type;
-  strict_params::loadName(private_nh_, type_param, type);
+                                                                  const std::string& type,
+                                                                  const std::string& name) {
   pluginlib::UniquePtr<FlightController> controller;
   try {
-    controller = loader_.createUniqueInstance(*type);
+    controller = loader_.createUniqueInstance(type);
   } catch (const pluginlib::PluginlibException& error) {
     throw std::invalid_argument(
         "parameter " + private_nh_.resolveName(type_param) + ": cannot load the controller '" +
-        *type + "' (declared: " + join(loader_.getDeclaredClasses()) + "): " + error.what());
+        type + "' (declared: " + join(loader_.getDeclaredClasses()) + "): " + error.what());
   }
   controller->initialize(name, private_nh_);
   return controller;
@@ -200,7 +185,7 @@ void MissionRos::onEstimate(const StateEstimate::ConstPtr& estimate) {
     return;
   }
   // The estimate's stamp drives the steps (below); one from the future would freeze them there.
-  if (ros_time::checkStamp(stamp, now, max_clock_lead_s_, INFINITY) ==
+  if (ros_time::checkStamp(stamp, now, wrapper_params_.max_clock_lead_s, INFINITY) ==
       ros_time::StampCheck::kFromFuture) {
     rejectEstimate("stamped ahead of this node's clock", now);
     return;
@@ -220,7 +205,7 @@ void MissionRos::onEstimate(const StateEstimate::ConstPtr& estimate) {
 }
 
 bool MissionRos::detectionStampUsable(const ros::Time& stamp, const ros::Time& now) {
-  if (ros_time::checkStamp(stamp, now, max_clock_lead_s_, INFINITY) !=
+  if (ros_time::checkStamp(stamp, now, wrapper_params_.max_clock_lead_s, INFINITY) !=
       ros_time::StampCheck::kFromFuture)
     return true;
   ++rejected_detections_;
@@ -255,7 +240,7 @@ void MissionRos::onFlow(const geometry_msgs::TwistStamped::ConstPtr& flow) {
   const double right = flow->twist.linear.y;
   if (!std::isfinite(forward) || !std::isfinite(right) ||
       std::hypot(forward, right) > kMaxPlausibleSpeedMps ||
-      ros_time::checkStamp(flow->header.stamp, now, max_clock_lead_s_, INFINITY) ==
+      ros_time::checkStamp(flow->header.stamp, now, wrapper_params_.max_clock_lead_s, INFINITY) ==
           ros_time::StampCheck::kFromFuture) {
     ++rejected_flow_;
     std_msgs::UInt64 count;
@@ -437,7 +422,8 @@ void MissionRos::publishHover(const ros::Time& stamp) {
 }
 
 void MissionRos::publishCamera(const ros::Time& stamp) {
-  if (!camera_switching_ || (camera_published_ && machine_.camera() == published_camera_))
+  if (!wrapper_params_.camera_switching ||
+      (camera_published_ && machine_.camera() == published_camera_))
     return;
   CameraChannel channel;
   channel.header.stamp = stamp;
@@ -459,10 +445,10 @@ void MissionRos::publishStatus(const ros::Time& now) {
           : 0.0;
   switch (last_output_.source) {
     case mission::CommandSource::kApproach:
-      status.active_controller = approach_type_;
+      status.active_controller = wrapper_params_.approach_controller;
       break;
     case mission::CommandSource::kLanding:
-      status.active_controller = landing_type_;
+      status.active_controller = wrapper_params_.landing_controller;
       break;
     default:
       break;

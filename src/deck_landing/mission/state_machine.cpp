@@ -62,7 +62,7 @@ const char* cameraName(Camera camera) {
 }
 
 namespace {
-// The mission's own numbers with their bounds (the nested parts' fields are theirs, visited after).
+// The mission's own fields with their bounds (the nested parts' lists are theirs, appended after).
 params::FieldList ownFields(MissionParams& p) {
   using params::Bounds;
   using params::real;
@@ -112,6 +112,11 @@ params::FieldList ownFields(MissionParams& p) {
       real("max_vertical_speed_mps", p.limits.max_vertical_speed_mps, "m/s", positive,
            "|vertical speed| at most"),
       real("flow_timeout_s", p.flow_timeout_s, "s", positive, "flow velocity stale after"),
+      params::integer("max_go_arounds", p.max_go_arounds, "-", Bounds::within(0, 1000),
+                      "go-arounds allowed in one mission"),
+      params::choice<SafeEnd>("safe_end", p.safe_end,
+                              {{"hover", SafeEnd::kHover}, {"land", SafeEnd::kLandInPlace}},
+                              "after too many go-arounds: hover, or land where it is"),
   };
 }
 
@@ -125,8 +130,6 @@ bool relationsHold(const MissionParams& p, std::string* why) {
                 "min_plausible_altitude_m must be <= 0 and max_plausible_altitude_m above "
                 "max_search_altitude_m (both finite)");
   }
-  if (p.max_go_arounds < 0)
-    return fail(why, "max_go_arounds must be >= 0");
   if (p.commit_height_m >= p.hover_altitude_m)
     return fail(why, "commit_height_m must be below hover_altitude_m");
   if (p.land_drift_m <= p.hover_tolerance_m)
@@ -143,29 +146,17 @@ bool relationsHold(const MissionParams& p, std::string* why) {
 }
 }  // namespace
 
-bool MissionParams::isValid(std::string* why) const {
-  MissionParams copy = *this;  // the list points into the fields it checks
-  if (!params::checkFields(ownFields(copy), why) || !relationsHold(*this, why))
-    return false;
-  std::string field;
-  if (!altitude_hold.isValid(&field))
-    return fail(why, "altitude_hold_" + field);
-  if (!velocity_hold.isValid(&field))
-    return fail(why, "velocity_hold_" + field);
-  if (!area_search.isValid(&field))
-    return fail(why, "area_search_" + field);
-  if (!deck_velocity.isValid(&field))
-    return fail(why, "deck_velocity_" + field);
-  return true;
+params::FieldList fieldList(MissionParams& p) {
+  params::FieldList list = ownFields(p);
+  params::append(list, control::fieldList(p.altitude_hold, "altitude_hold"));
+  params::append(list, control::fieldList(p.velocity_hold, "velocity_hold"));
+  params::append(list, fieldList(p.area_search, "area_search"));
+  return params::append(list, fieldList(p.deck_velocity, "deck_velocity"));
 }
 
-void visitFields(MissionParams& p, const params::RealFieldVisitor& visit) {
-  for (const params::Field& field : ownFields(p))
-    visit(field.name, *field.real);
-  control::visitFields(p.altitude_hold, "altitude_hold", visit);
-  control::visitFields(p.velocity_hold, "velocity_hold", visit);
-  visitFields(p.area_search, "area_search", visit);
-  visitFields(p.deck_velocity, "deck_velocity", visit);
+bool MissionParams::isValid(std::string* why) const {
+  MissionParams copy = *this;  // the list points into the fields it checks
+  return params::checkFields(fieldList(copy), why) && relationsHold(*this, why);
 }
 
 MissionStateMachine::MissionStateMachine(const MissionParams& params)

@@ -11,8 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/field_list.h"
+#include "deck_landing/ros/field_loading_ros.h"
 #include "deck_landing/ros/message_checks.h"
-#include "deck_landing/ros/strict_params.h"
 
 namespace deck_landing {
 
@@ -27,44 +28,19 @@ geometry_msgs::Quaternion toMsg(const Eigen::Matrix3d& rotation) {
   return msg;
 }
 
-std::string frameParam(ros::NodeHandle& nh, const std::string& name, const std::string& fallback) {
-  std::string value = fallback;
-  strict_params::loadName(nh, name, &value);
-  return value;
-}
-
-// Three finite numbers [m], or the fallback when absent.
-std::vector<double> pointParam(ros::NodeHandle& nh, const std::string& name,
-                               const std::vector<double>& fallback) {
-  XmlRpc::XmlRpcValue raw;
-  if (!nh.getParam(name, raw))
-    return fallback;
-  std::vector<double> point;
-  const bool is_list = raw.getType() == XmlRpc::XmlRpcValue::TypeArray && raw.size() == 3;
-  for (int i = 0; is_list && i < 3; ++i) {
-    if (raw[i].getType() == XmlRpc::XmlRpcValue::TypeDouble)
-      point.push_back(static_cast<double>(raw[i]));
-    else if (raw[i].getType() == XmlRpc::XmlRpcValue::TypeInt)
-      point.push_back(static_cast<int>(raw[i]));
-  }
-  if (point.size() != 3 ||
-      !std::all_of(point.begin(), point.end(), [](double v) { return std::isfinite(v); })) {
-    throw std::invalid_argument("parameter " + nh.resolveName(name) +
-                                " must be three finite numbers [m]");
-  }
-  return point;
-}
 }  // namespace
 
 FrameBroadcasterRos::FrameBroadcasterRos(ros::NodeHandle nh, ros::NodeHandle private_nh) {
-  strict_params::rejectUnknown(
-      private_nh, {"inertial_frame", "local_frame", "body_frame", "h_centre_in_inertial"},
-      "config/frame_broadcaster.yaml");
-  inertial_frame_ = frameParam(private_nh, "inertial_frame", "N");
-  local_frame_ = frameParam(private_nh, "local_frame", "L");
-  body_frame_ = frameParam(private_nh, "body_frame", "B");
-  const std::vector<double> h_centre = pointParam(private_nh, "h_centre_in_inertial", {0, 0, 0});
-  h_centre_in_inertial_m_ = Eigen::Vector3d(h_centre[0], h_centre[1], h_centre[2]);
+  // config/frame_broadcaster.yaml; the defaults are the members'.
+  const params::FieldList list = {
+      params::text("inertial_frame", inertial_frame_, "the inertial, east-north-up frame"),
+      params::text("local_frame", local_frame_, "the local frame, at the drone, north-east-down"),
+      params::text("body_frame", body_frame_, "the body frame: x forward, y right, z down"),
+      params::vector("h_centre_in_inertial", h_centre_in_inertial_m_.data(), 3, "m",
+                     params::Bounds::finite(), "where the H centre is in N"),
+  };
+  field_loading::loadFields(private_nh, "frame_broadcaster", {&list});
+  const Eigen::Vector3d& h_centre = h_centre_in_inertial_m_;
   ROS_INFO("frame_broadcaster: %s -> %s -> %s, H centre in %s at (%.3f, %.3f, %.3f) m",
            inertial_frame_.c_str(), local_frame_.c_str(), body_frame_.c_str(),
            inertial_frame_.c_str(), h_centre[0], h_centre[1], h_centre[2]);

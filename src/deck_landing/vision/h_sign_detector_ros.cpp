@@ -13,7 +13,6 @@ namespace vision {
 HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "h_sign_detector") {
   const HSignDetectorParams params = loadParams({"reference_image"});
-  loadImageSize();
   const std::string reference = private_nh.param(
       "reference_image", ros::package::getPath("deck_landing") + "/data/h_reference.png");
   std::unique_ptr<HSignDetector> detector;
@@ -23,13 +22,14 @@ HSignDetectorRos::HSignDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_n
     throw std::runtime_error(std::string("h_sign_detector: parameter ~reference_image: ") +
                              error.what());
   }
-  ROS_INFO("h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f, "
-           "tracking %s, frames of %s until bottom_camera/camera_info gives the size",
-           reference.c_str(), static_cast<int>(params.threshold_mode),
-           params.search_all_passes ? "yes" : "no", params.shape.max_residual,
-           params.track ? "on" : "off",
-           widthPx() > 0 ? (std::to_string(widthPx()) + "x" + std::to_string(heightPx())).c_str()
-                         : "any size");
+  ROS_INFO(
+      "h_sign_detector: reference %s, threshold mode %d, all passes %s, shape residual %.3f, "
+      "tracking %s, frames of %s until bottom_camera/camera_info gives the size",
+      reference.c_str(), static_cast<int>(params.threshold_mode),
+      params.search_all_passes ? "yes" : "no", params.shape.max_residual,
+      params.track ? "on" : "off",
+      widthPx() > 0 ? (std::to_string(widthPx()) + "x" + std::to_string(heightPx())).c_str()
+                    : "any size");
   start(std::move(detector), "bottom_camera/image_raw", "h_detection", "bottom_camera/camera_info");
 }
 

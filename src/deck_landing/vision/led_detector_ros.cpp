@@ -17,7 +17,6 @@ std::uint8_t modeField(LedMode mode) {
 LedDetectorRos::LedDetectorRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     : DetectorRos(nh, private_nh, "led_detector") {
   const LedDetectorParams params = loadParams();
-  loadImageSize();
   auto detector = std::make_unique<LedDetector>(params);
   ROS_INFO("led_detector: %s mode, red R > %d, G < %d, B < %d, tracking %s, %dx%d frames",
            params.mode == LedMode::kPaper ? "paper" : "pattern", params.red_min, params.green_max,
