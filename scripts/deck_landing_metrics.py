@@ -6,8 +6,10 @@ Ground truth comes as poses in N (the simulator's Vicon analogue); the estimate 
 relative to the drone in L and the Euler angles of B relative to L (Eq. 6).
 """
 import math
+import os
 
 import numpy as np
+import yaml
 
 # C_L^N of Eq. 5: a vector in L (north, east, down) to N (east, north, up).
 C_L_N = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
@@ -17,6 +19,11 @@ def wrap(angle):
     """Angle wrapped to (-pi, pi]."""
     wrapped = math.remainder(angle, 2.0 * math.pi)
     return math.pi if wrapped <= -math.pi else wrapped
+
+
+def wrap_array(angles):
+    """Angles (an array) wrapped to [-pi, pi), element by element: wrap() for whole columns."""
+    return (np.asarray(angles) + np.pi) % (2.0 * np.pi) - np.pi
 
 
 def quaternion_to_matrix(x, y, z, w):
@@ -62,9 +69,23 @@ def approach_heading_truth(drone_position_n, drone_rotation_b_n, platform_n):
 
 # A landing succeeds when the mission ends landed with the drone at rest on the 60 cm plate: its
 # centre within the plate's half size of the plate's centre, its height above the deck below
-# RESTING_HEIGHT_M (the simulator's drone rests at about 0.05 m).
-PLATE_HALF_SIZE_M = 0.30
-RESTING_HEIGHT_M = 0.10
+# RESTING_HEIGHT_M. The two numbers are config/landing_success.yaml's, which the closed-loop
+# rostests read too.
+def _landing_success_limits():
+    here = os.path.dirname(os.path.realpath(__file__))
+    # The repository's scripts/ (devel space), or an install's lib/deck_landing/.
+    candidates = [os.path.join(here, os.pardir, "config"),
+                  os.path.join(here, os.pardir, os.pardir, "share", "deck_landing", "config")]
+    for config in candidates:
+        path = os.path.join(config, "landing_success.yaml")
+        if os.path.exists(path):
+            with open(path) as f:
+                limits = yaml.safe_load(f)
+            return float(limits["plate_half_size_m"]), float(limits["resting_height_m"])
+    raise FileNotFoundError("deck_landing_metrics: no config/landing_success.yaml beside " + here)
+
+
+PLATE_HALF_SIZE_M, RESTING_HEIGHT_M = _landing_success_limits()
 
 
 def landing_succeeded(status, drone_minus_deck_m):

@@ -5,7 +5,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_closed_loop_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
     ${EIGEN3_INCLUDE_DIRS})
   target_link_libraries(test_closed_loop_node ${catkin_LIBRARIES} deck_landing_geometry_core
-    GTest::gtest)
+    yaml-cpp GTest::gtest)
+  target_compile_definitions(test_closed_loop_node PRIVATE
+    DECK_LANDING_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(test_closed_loop_node ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests test_closed_loop_node)
   foreach(trial approach_landing_moving landing_stationary hover_stationary hover_moving

@@ -1,7 +1,8 @@
 // rostest: the whole loop in the simulator (sim_landing.launch), judged against its ground truth.
 //   ~mode: "land"  - the mission lands; the landing error (the body-frame centre to the H centre,
 //                    horizontal) must be at most ~max_landing_error_m and the drone must rest on
-//                    the plate.
+//                    the plate as config/landing_success.yaml defines it (the campaign's
+//                    definition: scripts/deck_landing_metrics.py reads the same file).
 //          "hover" - the mission hovers over the H (the launch file keeps it from landing); over
 //                    ~hover_s of simulated time the estimation errors of x_l, y_l, z_l, roll,
 //                    pitch and yaw are printed beside the paper's Table 1 or 2 (~table) and each
@@ -27,6 +28,7 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <yaml-cpp/yaml.h>
 #include <Eigen/Geometry>
 
 #include "deck_landing/MissionStatus.h"
@@ -36,6 +38,17 @@
 namespace dg = deck_landing::geometry;
 
 namespace {
+
+// What counts as a landing on the plate (config/landing_success.yaml).
+struct LandingSuccessLimits {
+  double plate_half_size_m;  ///< the drone's centre within this of the plate's, horizontally
+  double resting_height_m;   ///< and less than this above it
+};
+
+LandingSuccessLimits landingSuccessLimits() {
+  const YAML::Node file = YAML::LoadFile(DECK_LANDING_CONFIG_DIR "/landing_success.yaml");
+  return {file["plate_half_size_m"].as<double>(), file["resting_height_m"].as<double>()};
+}
 
 // The sample of `history` (stamp [s], value) nearest to `t_s`; the estimate is compared with the
 // truth at its own stamp, since the streams arrive on different threads and, in lockstep, in
@@ -258,7 +271,10 @@ TEST_F(ClosedLoop, Mission) {
     std::printf("closed loop: landed %.1f cm from the H centre, %.1f cm above it, %u go-arounds\n",
                 100.0 * error_m, 100.0 * offset.z(), go_arounds_);
     EXPECT_LE(error_m, max_error_m);
-    EXPECT_LT(offset.z(), 0.10) << "the drone does not rest on the plate";
+    const LandingSuccessLimits success = landingSuccessLimits();
+    EXPECT_LT(error_m, success.plate_half_size_m) << "the drone is not on the plate";
+    EXPECT_LT(std::fabs(offset.z()), success.resting_height_m)
+        << "the drone does not rest on the plate";
     checkTransitions();
   } else {
     const double hover_s = pnh.param("hover_s", 60.0);
