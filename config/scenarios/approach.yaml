@@ -10,6 +10,6 @@ initial:
 deck:
   model: stationary
 
-# The paper's sensor envelope (README, "The sensor envelope"), written once for every experiment
+# The paper's sensor envelope (docs/campaign.md, "The sensor envelope"), written once for every experiment
 # file; keys set above or below it here override it.
 include: ../envelopes/paper_lab.yaml

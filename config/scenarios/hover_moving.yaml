@@ -15,6 +15,6 @@ deck:
       - {amplitude_m: 0.03, period_s: 5.0, phase_rad: 2.1}
       - {amplitude_m: 0.03, period_s: 6.0, phase_rad: 4.2}
 
-# The paper's sensor envelope (README, "The sensor envelope"), written once for every experiment
+# The paper's sensor envelope (docs/campaign.md, "The sensor envelope"), written once for every experiment
 # file; keys set above or below it here override it.
 include: ../envelopes/paper_lab.yaml
