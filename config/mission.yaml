@@ -32,6 +32,15 @@ area_search_speed_mps: 0.8             # along the spiral and home, over the gro
 area_search_position_gain_per_s: 0.5   # velocity toward the pattern's point per m off it [1/s]
 area_search_heading_gain_per_s: 1.0    # yaw rate per rad off the outward heading [1/s]
 area_search_home_tolerance_m: 0.3      # home within this: the area is exhausted [m]
+# A search that begins because the LEDs were lost in the approach first flies, at the ceiling, to
+# where the deck was last seen, moved on at its learnt velocity (mission/deck_pursuit.h): a deck
+# under way runs out of the front camera's view before the drone has its speed.
+deck_pursuit_duration_s: 6.0           # at most this long, then the turn in place (0: never) [s]
+deck_pursuit_position_gain_per_s: 1.0  # velocity toward the predicted deck per m off it [1/s]
+deck_pursuit_max_speed_mps: 2.0        # over the ground at most [m/s]
+deck_pursuit_heading_gain_per_s: 1.5   # yaw rate per rad off the deck's bearing [1/s]
+deck_pursuit_min_track_s: 0.5          # only an LED track this long is pursued (a glimpse at the
+                                       # view's far edge places the deck too poorly) [s]
 leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [s]
 h_lost_timeout_s: 0.5          # hover/land: H unseen this long above the commit height: go-around [s]
 hover_tolerance_m: 0.1         # settled over the H within this horizontal offset [m]

@@ -36,6 +36,7 @@ class Script {
   bool position_valid = false;
   bool approach_stage = false;                               ///< the estimate's stage is the LEDs'
   double approach_distance_m = 0.0;                          ///< l [m]
+  double approach_heading_rad = 0.0;                         ///< psi [rad]
   double relative_north_mps = 0.0, relative_east_mps = 0.0;  ///< (vx_l, vy_l) [m/s]
   double yaw_rad = 0.0;                                      ///< the estimated heading [rad]
   bool flow_live = false;  ///< the firmware's flow velocity arrives, stamped now
@@ -62,6 +63,7 @@ class Script {
       input_.estimate.yaw_rad = yaw_rad;
       input_.estimate.approach_stage = approach_stage;
       input_.estimate.approach_distance_m = approach_distance_m;
+      input_.estimate.approach_heading_rad = approach_heading_rad;
       input_.estimate.relative_velocity_north_mps = relative_north_mps;
       input_.estimate.relative_velocity_east_mps = relative_east_mps;
     }
@@ -514,6 +516,49 @@ TEST(MissionStateMachine, LedsLostDuringApproachSearchesAgain) {
   s.step();
   EXPECT_EQ(s.last.phase, Phase::kApproach);
   EXPECT_TRUE(s.last.reset_controller);
+}
+
+// A deck under way that ran out of view: the search first flies after it, at the ceiling, toward
+// where it was seen moved on at its learnt velocity, then turns in place.
+TEST(MissionStateMachine, LedsLostDuringApproachPursueTheDeckFirst) {
+  dm::MissionParams p;
+  Script s(p);
+  s.flow_live = true;
+  s.toApproach();
+  // Facing east, at rest; the platform 2.5 m ahead pulls away east at 1 m/s.
+  s.yaw_rad = M_PI_2;
+  s.approach_stage = true;
+  s.approach_distance_m = 2.5;
+  s.relative_east_mps = 1.0;
+  s.runFor(p.deck_velocity.settle_s + p.deck_velocity.min_learning_s);
+  ASSERT_NEAR(s.machine.deckVelocity().velocityInLocal().y(), 1.0, 1e-6);
+  s.leds_visible = s.approach_valid = s.approach_stage = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 1.0));
+  EXPECT_EQ(s.last.reason, "leds_lost");
+  // The deck is straight ahead: no turn; the hold flies east (nose down), toward the ceiling.
+  s.step();
+  EXPECT_NEAR(s.last.command.yaw_rate_radps, 0.0, 1e-6);
+  EXPECT_LT(s.last.command.pitch_rad, 0.0);
+  EXPECT_NEAR(s.last.command.roll_rad, 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(s.last.altitude_target_m, p.max_search_altitude_m);
+  // Once the pursuit has lasted its time, the paper's turn in place.
+  s.runFor(p.deck_pursuit.duration_s);
+  EXPECT_DOUBLE_EQ(s.last.command.yaw_rate_radps, p.search_yaw_rate_radps);
+}
+
+TEST(MissionStateMachine, WithoutAPursuitTheSearchTurnsInPlaceAtOnce) {
+  dm::MissionParams p;
+  p.deck_pursuit.duration_s = 0.0;
+  Script s(p);
+  s.flow_live = true;
+  s.toApproach();
+  s.approach_stage = true;
+  s.approach_distance_m = 2.5;
+  s.runFor(0.5);
+  s.leds_visible = s.approach_valid = s.approach_stage = false;
+  ASSERT_TRUE(s.runUntilPhase(Phase::kSearch, 1.0));
+  s.step();
+  EXPECT_DOUBLE_EQ(s.last.command.yaw_rate_radps, p.search_yaw_rate_radps);
 }
 
 TEST(MissionStateMachine, ApproachHandsOverWhenTheControllerSaysLBelowZero) {

@@ -56,6 +56,7 @@
 #include "deck_landing/control/pid.h"
 #include "deck_landing/control/velocity_hold.h"
 #include "deck_landing/mission/area_search.h"
+#include "deck_landing/mission/deck_pursuit.h"
 #include "deck_landing/mission/deck_velocity.h"
 #include "deck_landing/params/field_list.h"
 
@@ -123,6 +124,10 @@ struct MissionParams {
   /// hold (both its gains 0) or a flow velocity, or with area_search.radius_m 0, the search turns
   /// in place as long as it lasts.
   AreaSearchParams area_search;
+  /// A search that begins because the LEDs were lost in the approach first flies to where the
+  /// deck was last seen, moved on at its learnt velocity (deck_pursuit.h), for up to
+  /// deck_pursuit.duration_s, at the search's ceiling; then it turns in place as above.
+  DeckPursuitParams deck_pursuit;
   double leds_lost_timeout_s = 0.5;  ///< approach: LEDs unseen this long -> search [s]
   double h_lost_timeout_s = 0.5;     ///< hover/land: H unseen this long -> go-around [s]
   double hover_tolerance_m = 0.1;    ///< settled: horizontal offset to the H below this [m]
@@ -196,6 +201,8 @@ struct EstimateSample {
   /// below is the LEDs', and approach_distance_m its distance ahead.
   bool approach_stage = false;
   double approach_distance_m = 0.0;  ///< l [m]
+  /// psi: the platform's bearing from x_B, positive to the left (Eq. 14) [rad].
+  double approach_heading_rad = 0.0;
   /// d/dt of the H's position relative to the drone, in L (vx_l, vy_l) [m/s].
   double relative_velocity_north_mps = 0.0;
   double relative_velocity_east_mps = 0.0;
@@ -340,6 +347,8 @@ class MissionStateMachine {
   bool velocityHoldOn() const;
   /// Learns the deck's velocity from a new estimate of the approach stage and the latest flow.
   void learnDeckVelocity(const MissionInput& in, bool estimate_fresh);
+  /// Keeps where a fresh estimate of the approach stage places the deck, for a pursuit.
+  void fixDeckPosition(const MissionInput& in, bool estimate_fresh);
 
   MissionParams params_;
   /// Seconds spent searching in this mission before the current search, over all searches [s].
@@ -351,6 +360,10 @@ class MissionStateMachine {
   control::VelocityHold velocity_hold_;
   FlowOdometry odometry_;  // the drone's position over the ground, for the area's pattern
   AreaSearch area_search_;
+  DeckPursuit deck_pursuit_;
+  /// Where the approach last placed the deck, in the odometry's frame [m], and when [s].
+  Eigen::Vector2d last_deck_local_m_ = Eigen::Vector2d::Zero();
+  double last_deck_fix_s_ = -std::numeric_limits<double>::infinity();
   DeckVelocityEstimate deck_velocity_;
   double deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();   // last learnt from
   double approach_track_since_s_ = std::numeric_limits<double>::quiet_NaN();  // the LEDs' track

@@ -1,6 +1,7 @@
 # Mission: the ROS-free state machine and the deck_landing/Mission nodelet around it.
 deck_landing_core_library(deck_landing_mission_core
   area_search.cpp
+  deck_pursuit.cpp
   deck_velocity.cpp
   state_machine.cpp)
 target_link_libraries(deck_landing_mission_core deck_landing_control_core)
@@ -16,7 +17,8 @@ target_link_libraries(deck_landing_mission_ros deck_landing_mission_core)
 deck_landing_core_gtest(test_mission_core
   ${PROJECT_SOURCE_DIR}/test/mission/test_state_machine.cpp
   ${PROJECT_SOURCE_DIR}/test/mission/test_area_search.cpp
-  ${PROJECT_SOURCE_DIR}/test/mission/test_deck_velocity.cpp)
+  ${PROJECT_SOURCE_DIR}/test/mission/test_deck_velocity.cpp
+  ${PROJECT_SOURCE_DIR}/test/mission/test_deck_pursuit.cpp)
 if(TARGET test_mission_core)
   target_link_libraries(test_mission_core deck_landing_mission_core)
 endif()

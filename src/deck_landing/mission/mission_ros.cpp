@@ -284,6 +284,7 @@ mission::MissionInput MissionRos::makeInput(const ros::Time& now) const {
     in.estimate.attitude_valid = estimate_.attitude_valid;
     in.estimate.approach_stage = estimate_.stage == StateEstimate::STAGE_APPROACH;
     in.estimate.approach_distance_m = estimate_.approach_distance;
+    in.estimate.approach_heading_rad = estimate_.approach_heading;
     in.estimate.relative_velocity_north_mps = estimate_.vx_l;
     in.estimate.relative_velocity_east_mps = estimate_.vy_l;
     in.estimate.roll_rad = estimate_.roll;

@@ -151,6 +151,7 @@ params::FieldList fieldList(MissionParams& p) {
   params::append(list, control::fieldList(p.altitude_hold, "altitude_hold"));
   params::append(list, control::fieldList(p.velocity_hold, "velocity_hold"));
   params::append(list, fieldList(p.area_search, "area_search"));
+  params::append(list, fieldList(p.deck_pursuit, "deck_pursuit"));
   return params::append(list, fieldList(p.deck_velocity, "deck_velocity"));
 }
 
@@ -163,6 +164,7 @@ MissionStateMachine::MissionStateMachine(const MissionParams& params)
     : params_(params),
       velocity_hold_(params.velocity_hold),
       area_search_(params.area_search, params.search_yaw_rate_radps),
+      deck_pursuit_(params.deck_pursuit),
       deck_velocity_(params.deck_velocity) {
   std::string why;
   if (!params.isValid(&why))
@@ -199,6 +201,14 @@ void MissionStateMachine::enter(Phase phase, const std::string& reason, double t
       break;  // hover (or land) where it is, looking where it looked
   }
   area_search_.stop();
+  deck_pursuit_.end();
+  // The LEDs lost in the approach: the deck is where it was seen last, moved on since (followed
+  // from the approach's start to that sighting: a glimpse is not pursued).
+  if (phase == Phase::kSearch && phase_ == Phase::kApproach && odometry_.valid() &&
+      std::isfinite(last_deck_fix_s_)) {
+    deck_pursuit_.begin(time_s, last_deck_fix_s_, last_deck_fix_s_ - phase_entry_s_,
+                        last_deck_local_m_, deck_velocity_.velocityInLocal());
+  }
   area_exhausted_ = false;
   hold_target_local_mps_.setZero();
   phase_ = phase;
@@ -224,6 +234,7 @@ bool MissionStateMachine::requestStart(double time_s, std::string* why) {
   searched_s_ = 0.0;
   velocity_hold_.reset();  // a new flight: what the last one learnt of the wind is gone
   odometry_.reset();
+  last_deck_fix_s_ = -std::numeric_limits<double>::infinity();
   deck_velocity_.reset();  // a new flight: the deck may have changed its speed
   deck_velocity_stamp_s_ = -std::numeric_limits<double>::infinity();
   approach_track_since_s_ = std::numeric_limits<double>::quiet_NaN();
@@ -465,6 +476,17 @@ void MissionStateMachine::searchCommand(const MissionInput& in, bool estimate_fr
   out->command.vertical_speed_mps = altitudeHold(altitude_m, in, estimate_fresh);
   out->altitude_target_m = altitude_m;
   hold_target_local_mps_.setZero();
+  if (deck_pursuit_.active(t) && canFlyPattern(in, estimate_fresh)) {
+    const DeckPursuitCommand pursuit =
+        deck_pursuit_.update(t, odometry_.positionInLocal(), in.estimate.yaw_rad);
+    out->command.yaw_rate_radps = pursuit.yaw_rate_radps;
+    // At the ceiling: the view's far edge lies one altitude ahead.
+    out->command.vertical_speed_mps =
+        altitudeHold(params_.max_search_altitude_m, in, estimate_fresh);
+    out->altitude_target_m = params_.max_search_altitude_m;
+    hold_target_local_mps_ = pursuit.velocity_local_mps;
+    return;
+  }
   // The pattern once the paper's turn in place has not found the LEDs; every search after that
   // flies it from where it starts (its own first turn is in place too). The search climbs on,
   // a step per turn, while it flies it.
@@ -600,6 +622,22 @@ void MissionStateMachine::learnDeckVelocity(const MissionInput& in, bool estimat
     deck_velocity_stamp_s_ = e.stamp_s;
 }
 
+void MissionStateMachine::fixDeckPosition(const MissionInput& in, bool estimate_fresh) {
+  const EstimateSample& e = in.estimate;
+  // Only with the LEDs in view: the approach filter runs on for a while after they are gone.
+  if (!estimate_fresh || !fresh(in.leds, in.time_s) || !e.approach_stage || !e.approach_valid ||
+      !odometry_.valid() || !std::isfinite(e.approach_distance_m) ||
+      !std::isfinite(e.approach_heading_rad) || !(e.stamp_s > last_deck_fix_s_)) {
+    return;
+  }
+  // Bearing clockwise from north: psi is positive to the left of x_B.
+  const double bearing_rad = e.yaw_rad - e.approach_heading_rad;
+  last_deck_local_m_ =
+      odometry_.positionInLocal() +
+      e.approach_distance_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
+  last_deck_fix_s_ = e.stamp_s;
+}
+
 void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* out) {
   const double t = in.time_s;
   if (recent(in.estimate.stamp_s, t, params_.stale_timeout_s) && in.estimate.attitude_valid) {
@@ -657,6 +695,7 @@ MissionOutput MissionStateMachine::step(const MissionInput& in) {
                      in.estimate.yaw_rad, params_.flow_timeout_s);
   }
   learnDeckVelocity(in, estimate_fresh);
+  fixDeckPosition(in, estimate_fresh);
 
   transition(in, estimate_fresh);
 
