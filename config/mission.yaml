@@ -41,6 +41,8 @@ deck_pursuit_max_speed_mps: 2.0        # over the ground at most [m/s]
 deck_pursuit_heading_gain_per_s: 1.5   # yaw rate per rad off the deck's bearing [1/s]
 deck_pursuit_min_track_s: 0.5          # only an LED track this long is pursued (a glimpse at the
                                        # view's far edge places the deck too poorly) [s]
+deck_pursuit_min_deck_speed_mps: 0.25  # only a deck learnt to move this fast is pursued: a still
+                                       # one is found again by the turn in place [m/s]
 leds_lost_timeout_s: 0.5       # approach: LEDs unseen this long: search again [s]
 h_lost_timeout_s: 0.5          # hover/land: H unseen this long above the commit height: go-around [s]
 hover_tolerance_m: 0.1         # settled over the H within this horizontal offset [m]

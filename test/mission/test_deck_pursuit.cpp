@@ -28,7 +28,7 @@ TEST(DeckPursuit, FliesTowardThePredictedDeckFasterThanTheDeck) {
 
 TEST(DeckPursuit, TurnsTowardTheDecksBearing) {
   dm::DeckPursuit pursuit;
-  pursuit.begin(0.0, 0.0, 1.0, Vector2d(0.0, 2.0), Vector2d::Zero());           // 2 m east, at rest
+  pursuit.begin(0.0, 0.0, 1.0, Vector2d(0.0, 2.0), Vector2d(0.0, 0.5));  // 2 m east, steaming east
   const dm::DeckPursuitCommand c = pursuit.update(0.1, Vector2d::Zero(), 0.0);  // facing north
   EXPECT_GT(c.yaw_rate_radps, 0.0);  // turn right (clockwise), toward the east
   EXPECT_NEAR(c.yaw_rate_radps, dm::DeckPursuitParams().heading_gain_per_s * M_PI_2, 1e-9);
@@ -40,11 +40,11 @@ TEST(DeckPursuit, EndsAfterItsDurationOrWhenEnded) {
   p.duration_s = 2.0;
   dm::DeckPursuit pursuit(p);
   EXPECT_FALSE(pursuit.active(0.0));  // never begun
-  pursuit.begin(1.0, 1.0, 1.0, Vector2d(1.0, 0.0), Vector2d::Zero());
+  pursuit.begin(1.0, 1.0, 1.0, Vector2d(1.0, 0.0), Vector2d(0.5, 0.0));
   EXPECT_TRUE(pursuit.active(2.9));
   EXPECT_FALSE(pursuit.active(3.0));
   EXPECT_TRUE(pursuit.update(3.5, Vector2d::Zero(), 0.0).velocity_local_mps.isZero());
-  pursuit.begin(4.0, 4.0, 1.0, Vector2d(1.0, 0.0), Vector2d::Zero());
+  pursuit.begin(4.0, 4.0, 1.0, Vector2d(1.0, 0.0), Vector2d(0.5, 0.0));
   pursuit.end();
   EXPECT_FALSE(pursuit.active(4.1));
 }
@@ -53,16 +53,18 @@ TEST(DeckPursuit, BadInputNeverBeginsNorSteers) {
   dm::DeckPursuit pursuit;
   pursuit.begin(0.0, 0.0, 1.0, Vector2d(NAN, 0.0), Vector2d::Zero());
   EXPECT_FALSE(pursuit.active(0.1));
-  pursuit.begin(0.0, 0.0, 1.0, Vector2d(1.0, 0.0), Vector2d::Zero());
+  pursuit.begin(0.0, 0.0, 1.0, Vector2d(1.0, 0.0), Vector2d(0.5, 0.0));
   const dm::DeckPursuitCommand c = pursuit.update(0.1, Vector2d(INFINITY, 0.0), 0.0);
   EXPECT_TRUE(c.velocity_local_mps.isZero());
   EXPECT_EQ(c.yaw_rate_radps, 0.0);
-  pursuit.begin(0.0, 0.0, 0.2, Vector2d(1.0, 0.0), Vector2d::Zero());  // a glimpse
+  pursuit.begin(0.0, 0.0, 0.2, Vector2d(1.0, 0.0), Vector2d(0.5, 0.0));  // a glimpse
+  EXPECT_FALSE(pursuit.active(0.1));
+  pursuit.begin(0.0, 0.0, 1.0, Vector2d(1.0, 0.0), Vector2d(0.1, 0.0));  // a still deck
   EXPECT_FALSE(pursuit.active(0.1));
   dm::DeckPursuitParams none;
   none.duration_s = 0.0;
   dm::DeckPursuit off(none);
-  off.begin(0.0, 0.0, 1.0, Vector2d(1.0, 0.0), Vector2d::Zero());
+  off.begin(0.0, 0.0, 1.0, Vector2d(1.0, 0.0), Vector2d(0.5, 0.0));
   EXPECT_FALSE(off.active(0.0));
 }
 

@@ -35,6 +35,10 @@ struct DeckPursuitParams {
   /// Only an LED track that lasted this long is pursued [s], >= 0: a glimpse at the far edge of
   /// the view places the deck too poorly to fly to (the search's own pattern does better).
   double min_track_s = 0.5;
+  /// Only a deck learnt to move at least this fast is pursued [m/s], >= 0: a still deck lost from
+  /// view is found again by the turn in place where it was lost, and a pursuit toward it arrives
+  /// fast and high (landing_real: the hover then lost the H until go_around_limit).
+  double min_deck_speed_mps = 0.25;
 
   /// True when every field is within its bounds (fieldList()); otherwise false and `why` names
   /// the field.
@@ -58,8 +62,8 @@ class DeckPursuit {
 
   /// Begins at `time_s`: the deck was at `deck_position_local_m` (FlowOdometry's frame) at
   /// `seen_s`, at the end of an LED track `track_s` long, moving at `deck_velocity_local_mps`
-  /// (zero when unknown: the drone then flies to where it was last seen). Does nothing with
-  /// non-finite input, a track shorter than min_track_s or duration_s 0.
+  /// (zero before any sample). Does nothing with non-finite input, a track shorter than
+  /// min_track_s, a deck slower than min_deck_speed_mps or duration_s 0.
   void begin(double time_s, double seen_s, double track_s,
              const Eigen::Vector2d& deck_position_local_m,
              const Eigen::Vector2d& deck_velocity_local_mps);

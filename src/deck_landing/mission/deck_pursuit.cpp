@@ -25,6 +25,8 @@ params::FieldList fieldList(DeckPursuitParams& p, const std::string& prefix) {
            "yaw rate per radian off the deck's bearing"),
       real(prefixed(prefix, "min_track_s"), p.min_track_s, "s", non_negative,
            "only an LED track that lasted this long is pursued"),
+      real(prefixed(prefix, "min_deck_speed_mps"), p.min_deck_speed_mps, "m/s", non_negative,
+           "only a deck learnt to move this fast is pursued"),
   };
 }
 
@@ -43,7 +45,8 @@ void DeckPursuit::begin(double time_s, double seen_s, double track_s,
                         const Eigen::Vector2d& deck_position_local_m,
                         const Eigen::Vector2d& deck_velocity_local_mps) {
   end();
-  if (params_.duration_s <= 0.0 || !(track_s >= params_.min_track_s) || !std::isfinite(time_s) ||
+  if (params_.duration_s <= 0.0 || !(track_s >= params_.min_track_s) ||
+      !(deck_velocity_local_mps.norm() >= params_.min_deck_speed_mps) || !std::isfinite(time_s) ||
       !std::isfinite(seen_s) || !deck_position_local_m.allFinite() ||
       !deck_velocity_local_mps.allFinite()) {
     return;
