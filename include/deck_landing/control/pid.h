@@ -92,21 +92,8 @@ class Pid {
 /// when it is empty): the ROS parameters of a law's or the mission's PID.
 params::FieldList fieldList(PidGains& gains, const std::string& prefix);
 
-/// "<prefix>_<name>", or `name` alone when `prefix` is empty: how a part's field list names its
-/// fields inside a larger set's (config/controllers.yaml, config/mission.yaml).
-std::string prefixed(const std::string& prefix, const char* name);
-
 /// `value` clamped to [-limit, limit] (limit >= 0).
 double clampSymmetric(double value, double limit);
-
-/// Throws std::invalid_argument "<what>: <why>" when `params.isValid(&why)` is false: the check
-/// the core's setters start with, so that a bad set never replaces a good one.
-template <typename Params>
-void requireValid(const Params& params, const std::string& what) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument(what + ": " + why);
-}
 
 }  // namespace control
 }  // namespace deck_landing

@@ -50,7 +50,7 @@ struct VelocityHoldParams {
 };
 
 /// The parameters' one field list with their bounds, each name after `prefix` and an underscore
-/// (control::prefixed()).
+/// (params::prefixed()).
 params::FieldList fieldList(VelocityHoldParams& params, const std::string& prefix);
 
 /// A lean in L (north, east) [rad] as the roll and pitch that fly it at heading yaw_rad [rad].

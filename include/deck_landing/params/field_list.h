@@ -99,9 +99,9 @@ struct Field {
   std::function<int()> get_integer;
   std::function<void(int)> set_integer;
   bool* boolean = nullptr;
-  std::string* text = nullptr;  ///< kText: must not be empty
+  std::string* text = nullptr;                ///< kText: must not be empty
   std::uint64_t* unsigned_integer = nullptr;  ///< kUnsigned: any value (a seed)
-  double* vector = nullptr;  ///< kVector: `size` numbers, each within `bounds`
+  double* vector = nullptr;                   ///< kVector: `size` numbers, each within `bounds`
   int size = 0;
   Choice choice;
   const char* unit = "";  ///< "m", "rad", "px", "s", "Hz", "-" (none); "" for non-numbers
@@ -269,6 +269,12 @@ Field choice(const std::string& name, T& value, std::vector<std::pair<std::strin
     return false;
   };
   return f;
+}
+
+/// "<prefix>_<name>", or `name` alone when `prefix` is empty: how a part's field list names its
+/// fields inside a larger flat set's (config/controllers.yaml, config/mission.yaml).
+inline std::string prefixed(const std::string& prefix, const char* name) {
+  return prefix.empty() ? std::string(name) : prefix + "_" + name;
 }
 
 /// `list` with `more` appended.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace deck_landing {
@@ -25,6 +26,15 @@ inline bool positiveFinite(double value) {
 /// True for a finite value >= 0 (false for NaN).
 inline bool nonNegativeFinite(double value) {
   return std::isfinite(value) && value >= 0.0;
+}
+
+/// Throws std::invalid_argument "<what>: <why>" when `params.isValid(&why)` is false: the check a
+/// core's constructor or setter starts with, so that a bad set never replaces a good one.
+template <typename Params>
+void requireValid(const Params& params, const std::string& what) {
+  std::string why;
+  if (!params.isValid(&why))
+    throw std::invalid_argument(what + ": " + why);
 }
 
 }  // namespace params

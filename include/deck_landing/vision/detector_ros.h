@@ -17,7 +17,6 @@
 // nodelet manager).
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <mutex>

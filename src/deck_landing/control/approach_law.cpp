@@ -58,7 +58,7 @@ ApproachLaw::ApproachLaw(const ApproachParams& params) {
 }
 
 void ApproachLaw::setParams(const ApproachParams& params) {
-  requireValid(params, "approach law");
+  params::requireValid(params, "approach law");
   params_ = params;
   heading_pid_.setGains(params.heading);
   distance_pid_.setGains(params.distance);

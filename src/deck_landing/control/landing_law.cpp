@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
@@ -35,7 +36,7 @@ LandingLaw::LandingLaw(const LandingParams& params) {
 }
 
 void LandingLaw::setParams(const LandingParams& params) {
-  requireValid(params, "landing law");
+  params::requireValid(params, "landing law");
   params_ = params;
   x_pid_.setGains(params.x);
   y_pid_.setGains(params.y);

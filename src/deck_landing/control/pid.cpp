@@ -4,27 +4,25 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deck_landing/params/validation.h"
+
 namespace deck_landing {
 namespace control {
-
-std::string prefixed(const std::string& prefix, const char* name) {
-  return prefix.empty() ? std::string(name) : prefix + "_" + name;
-}
 
 params::FieldList fieldList(PidGains& g, const std::string& prefix) {
   using params::Bounds;
   using params::real;
   const Bounds non_negative = Bounds::nonNegative();
   return {
-      real(prefixed(prefix, "kp"), g.kp, "out/err", non_negative, "proportional gain"),
-      real(prefixed(prefix, "ki"), g.ki, "out/(err s)", non_negative, "integral gain"),
-      real(prefixed(prefix, "kd"), g.kd, "out s/err", non_negative, "derivative gain"),
-      real(prefixed(prefix, "output_limit"), g.output_limit, "out", Bounds::positive(),
+      real(params::prefixed(prefix, "kp"), g.kp, "out/err", non_negative, "proportional gain"),
+      real(params::prefixed(prefix, "ki"), g.ki, "out/(err s)", non_negative, "integral gain"),
+      real(params::prefixed(prefix, "kd"), g.kd, "out s/err", non_negative, "derivative gain"),
+      real(params::prefixed(prefix, "output_limit"), g.output_limit, "out", Bounds::positive(),
            "|u| saturation"),
-      real(prefixed(prefix, "integral_limit"), g.integral_limit, "out", non_negative,
+      real(params::prefixed(prefix, "integral_limit"), g.integral_limit, "out", non_negative,
            "bound on |ki I| (0 disables the integral)"),
-      real(prefixed(prefix, "derivative_filter_s"), g.derivative_filter_s, "s", non_negative,
-           "the derivative's low-pass time constant (0: unfiltered)"),
+      real(params::prefixed(prefix, "derivative_filter_s"), g.derivative_filter_s, "s",
+           non_negative, "the derivative's low-pass time constant (0: unfiltered)"),
   };
 }
 
@@ -42,7 +40,7 @@ Pid::Pid(const PidGains& gains) {
 }
 
 void Pid::setGains(const PidGains& gains) {
-  requireValid(gains, "PID gains");
+  params::requireValid(gains, "PID gains");
   gains_ = gains;
   clampIntegral();
 }

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace control {
@@ -30,18 +31,18 @@ params::FieldList fieldList(VelocityHoldParams& p, const std::string& prefix) {
   using params::real;
   const Bounds positive = Bounds::positive();
   return {
-      real(prefixed(prefix, "kp_rad_per_mps"), p.kp_rad_per_mps, "rad s/m", Bounds::nonNegative(),
-           "lean per m/s of velocity"),
-      real(prefixed(prefix, "ki_rad_per_m"), p.ki_rad_per_m, "rad/m", Bounds::nonNegative(),
+      real(params::prefixed(prefix, "kp_rad_per_mps"), p.kp_rad_per_mps, "rad s/m",
+           Bounds::nonNegative(), "lean per m/s of velocity"),
+      real(params::prefixed(prefix, "ki_rad_per_m"), p.ki_rad_per_m, "rad/m", Bounds::nonNegative(),
            "lean per m of drift since the hold began"),
-      real(prefixed(prefix, "max_tilt_rad"), p.max_tilt_rad, "rad", Bounds::between(0.0, M_PI_2),
-           "bound on the lean and on its integral part"),
-      real(prefixed(prefix, "yaw_jump_rad"), p.yaw_jump_rad, "rad", positive,
+      real(params::prefixed(prefix, "max_tilt_rad"), p.max_tilt_rad, "rad",
+           Bounds::between(0.0, M_PI_2), "bound on the lean and on its integral part"),
+      real(params::prefixed(prefix, "yaw_jump_rad"), p.yaw_jump_rad, "rad", positive,
            "a heading step beyond this is the estimate re-fixed"),
-      real(prefixed(prefix, "wind_time_constant_s"), p.wind_time_constant_s, "s", positive,
+      real(params::prefixed(prefix, "wind_time_constant_s"), p.wind_time_constant_s, "s", positive,
            "low-pass of the wind's lean"),
-      real(prefixed(prefix, "wind_learning_max_speed_mps"), p.wind_learning_max_speed_mps, "m/s",
-           positive, "a hold beginning faster learns nothing of the wind"),
+      real(params::prefixed(prefix, "wind_learning_max_speed_mps"), p.wind_learning_max_speed_mps,
+           "m/s", positive, "a hold beginning faster learns nothing of the wind"),
   };
 }
 
@@ -59,9 +60,7 @@ AttitudeSetpoint leanInLocalToSetpoint(const Eigen::Vector2d& lean_local, double
 }
 
 VelocityHold::VelocityHold(const VelocityHoldParams& params) : params_(params) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument("velocity hold: " + why);
+  params::requireValid(params, "velocity hold");
 }
 
 void VelocityHold::reset() {

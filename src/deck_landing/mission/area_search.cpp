@@ -25,8 +25,8 @@ Eigen::Vector2d boundedNorm(const Eigen::Vector2d& v, double max_norm) {
 }  // namespace
 
 params::FieldList fieldList(AreaSearchParams& p, const std::string& prefix) {
-  using control::prefixed;
   using params::Bounds;
+  using params::prefixed;
   using params::real;
   const Bounds positive = Bounds::positive();
   const Bounds non_negative = Bounds::nonNegative();

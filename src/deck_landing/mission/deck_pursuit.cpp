@@ -3,15 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deck_landing/control/pid.h"
 #include "deck_landing/geometry/frames.h"
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace mission {
 
 params::FieldList fieldList(DeckPursuitParams& p, const std::string& prefix) {
-  using control::prefixed;
   using params::Bounds;
+  using params::prefixed;
   using params::real;
   const Bounds non_negative = Bounds::nonNegative();
   return {
@@ -36,9 +36,7 @@ bool DeckPursuitParams::isValid(std::string* why) const {
 }
 
 DeckPursuit::DeckPursuit(const DeckPursuitParams& params) : params_(params) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument("deck pursuit: " + why);
+  params::requireValid(params, "deck pursuit");
 }
 
 void DeckPursuit::begin(double time_s, double seen_s, double track_s,

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include "deck_landing/params/validation.h"
 
 namespace deck_landing {
 namespace mission {
 
 params::FieldList fieldList(DeckVelocityParams& p, const std::string& prefix) {
-  using control::prefixed;
   using params::Bounds;
+  using params::prefixed;
   using params::real;
   const Bounds positive = Bounds::positive();
   const Bounds non_negative = Bounds::nonNegative();
@@ -35,9 +36,7 @@ bool DeckVelocityParams::isValid(std::string* why) const {
 }
 
 DeckVelocityEstimate::DeckVelocityEstimate(const DeckVelocityParams& params) : params_(params) {
-  std::string why;
-  if (!params.isValid(&why))
-    throw std::invalid_argument("deck velocity: " + why);
+  params::requireValid(params, "deck velocity");
 }
 
 bool DeckVelocityEstimate::learn(const DeckVelocitySample& s) {

@@ -1,8 +1,5 @@
 #include "deck_landing/tf/frame_broadcaster_ros.h"
 
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
