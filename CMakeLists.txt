@@ -9,7 +9,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs visualization_msgs nodelet pluginlib
-  tf2 tf2_ros tf2_eigen tf2_geometry_msgs image_transport cv_bridge dynamic_reconfigure
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs image_transport dynamic_reconfigure
   message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
@@ -28,7 +28,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES deck_landing_geometry_core deck_landing_pad_core deck_sim_core deck_landing_control_core deck_landing_estimation_core
   CATKIN_DEPENDS roscpp std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs nodelet pluginlib tf2 tf2_ros
-    image_transport cv_bridge dynamic_reconfigure message_runtime
+    image_transport dynamic_reconfigure message_runtime
   DEPENDS EIGEN3)
 
 # Warnings for the package's own targets only; no fast-math anywhere (it breaks NaN checks).

@@ -28,13 +28,14 @@
   <depend>tf2_eigen</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>image_transport</depend>
-  <depend>cv_bridge</depend>
   <depend>rosbag</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>bullet</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <depend>libjpeg</depend>
+  <depend>libpng-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

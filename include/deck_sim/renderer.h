@@ -33,6 +33,7 @@
 #include "deck_landing/geometry/front_camera.h"
 #include "deck_landing/pad/landing_pad.h"
 #include "deck_landing/params/field_list.h"
+#include "deck_sim/jpeg_codec.h"
 
 namespace deck_sim {
 
@@ -91,7 +92,8 @@ struct ImageEffects {
 /// scenario); isValid() checks both lists.
 deck_landing::params::FieldList fieldList(ImageEffects& params, const std::string& prefix = "");
 /// The real camera's errors and the frame's effects beyond noise, blur and gain.
-deck_landing::params::FieldList cameraErrorFieldList(ImageEffects& params, const std::string& prefix = "");
+deck_landing::params::FieldList cameraErrorFieldList(ImageEffects& params,
+                                                     const std::string& prefix = "");
 
 /// A red light that is not the pad's (a distractor, paper Sec. 4.2's limitation).
 struct RedLight {
@@ -223,15 +225,15 @@ class CameraRenderer {
     std::vector<Eigen::Vector2d> corners_m;  // in the pad's frame [m]
     cv::Scalar colour;
   };
-  std::vector<PadShape> pad_shapes_;      // plate, plate inside its rim, H, LED discs
-  std::vector<cv::Rect> pad_boxes_;       // the pixels each pad shape changed in the last frame
+  std::vector<PadShape> pad_shapes_;  // plate, plate inside its rim, H, LED discs
+  std::vector<cv::Rect> pad_boxes_;   // the pixels each pad shape changed in the last frame
   // The blur of the frame being drawn: its radius [px] when only the regions drawScene collects
   // need it (0: everywhere or nowhere), the sigma the floor gets at its own resolution [px].
   int blur_radius_px_ = 0;
   double floor_blur_sigma_px_ = 0.0;
   std::vector<cv::Rect> blur_rois_;
   bool blur_everywhere_ = true;
-  cv::Mat sharp_;  // the frame before its blur
+  cv::Mat sharp_;                         // the frame before its blur
   std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
   std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);
@@ -243,8 +245,8 @@ class CameraRenderer {
   cv::Mat pinhole_, distort_map_x_, distort_map_y_;
   Eigen::Matrix3d distort_intrinsics_ = Eigen::Matrix3d::Zero();
   double distort_k1_ = 0.0, distort_k2_ = 0.0, distort_scale_ = 1.0;
-  std::vector<uchar> jpeg_bytes_;
-  cv::Mat jpeg_decoded_, sensor_;
+  JpegCodec jpeg_;
+  cv::Mat sensor_;
 };
 
 }  // namespace deck_sim

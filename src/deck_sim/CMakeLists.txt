@@ -12,12 +12,16 @@ deck_landing_core_library(deck_sim_core
   fault_injection.cpp
   wind.cpp
   sea_state.cpp
-  lockstep.cpp)
+  lockstep.cpp
+  jpeg_codec.cpp)
 target_include_directories(deck_sim_core SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 # calib3d: the real camera's lens distortion (cv::undistortPoints) and the tests' projections.
+# libjpeg, not imgcodecs, for the video's artefacts (jpeg_codec.h): imgcodecs would load GDAL and
+# about a hundred more libraries into the simulator's process.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(JPEG REQUIRED)
 target_link_libraries(deck_sim_core deck_landing_geometry_core deck_landing_pad_core ${BULLET_LIBRARIES}
-  ${OpenCV_LIBS} yaml-cpp)
+  opencv_core opencv_imgproc opencv_calib3d JPEG::JPEG yaml-cpp)
 install(TARGETS deck_sim_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -37,13 +41,14 @@ deck_landing_core_gtest(test_deck_sim_core
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_simulation.cpp
   ${PROJECT_SOURCE_DIR}/test/deck_sim/test_lockstep.cpp)
 if(TARGET test_deck_sim_core)
-  target_link_libraries(test_deck_sim_core deck_sim_core)
+  # imgcodecs: the JPEG codec checked against OpenCV's.
+  target_link_libraries(test_deck_sim_core deck_sim_core opencv_imgcodecs)
   target_compile_definitions(test_deck_sim_core PRIVATE
     DECK_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
 endif()
 
 add_executable(render_samples tools/render_samples.cpp)
-target_link_libraries(render_samples deck_sim_core)
+target_link_libraries(render_samples deck_sim_core opencv_imgcodecs)
 deck_landing_warnings(render_samples)
 install(TARGETS render_samples RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

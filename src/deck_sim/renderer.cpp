@@ -6,9 +6,8 @@
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "deck_landing/params/validation.h"
 #include "deck_sim/deck_motion.h"
@@ -112,8 +111,8 @@ FieldList fieldList(SceneParams& p, const std::string& prefix) {
                Bounds::aboveUpTo(0.0, 1000.0), "resolution of the floor texture"),
       dp::real(prefix + "floor_extent_m", p.floor_extent_m, "m", Bounds::positive(),
                "textured floor square around N's origin, at most 8000 texture pixels"),
-      dp::real(prefix + "led_core_min_radius_px", p.led_core_min_radius_px, "px", Bounds::positive(),
-               "an LED's saturated core is never smaller"),
+      dp::real(prefix + "led_core_min_radius_px", p.led_core_min_radius_px, "px",
+               Bounds::positive(), "an LED's saturated core is never smaller"),
       dp::real(prefix + "led_glow_sigma_px", p.led_glow_sigma_px, "px", Bounds::positive(),
                "minimum spread of the glow around the core"),
       dp::real(prefix + "led_glow_strength", p.led_glow_strength, "-", Bounds::within(0.0, 1.0),
@@ -155,8 +154,8 @@ FieldList cameraErrorFieldList(ImageEffects& p, const std::string& prefix) {
   return {
       dp::real(prefix + "focal_error", p.focal_error, "-", Bounds::within(-0.2, 0.2),
                "the true focal length is the model's x (1 + this)"),
-      dp::vector(prefix + "principal_point_offset_px", p.principal_point_offset_px.data(), 2,
-                 "px", Bounds::within(-50.0, 50.0), "the true principal point minus the model's"),
+      dp::vector(prefix + "principal_point_offset_px", p.principal_point_offset_px.data(), 2, "px",
+                 Bounds::within(-50.0, 50.0), "the true principal point minus the model's"),
       dp::real(prefix + "distortion_k1", p.distortion_k1, "-", Bounds::within(-1.0, 1.0),
                "radial distortion of the true lens, r^2 term"),
       dp::real(prefix + "distortion_k2", p.distortion_k2, "-", Bounds::within(-1.0, 1.0),
@@ -174,8 +173,7 @@ FieldList cameraErrorFieldList(ImageEffects& p, const std::string& prefix) {
 
 bool ImageEffects::isValid(std::string* why) const {
   ImageEffects copy = *this;
-  return dp::checkFields(fieldList(copy), why) &&
-         dp::checkFields(cameraErrorFieldList(copy), why);
+  return dp::checkFields(fieldList(copy), why) && dp::checkFields(cameraErrorFieldList(copy), why);
 }
 
 CameraView trueCameraView(const CameraView& model, const ImageEffects& effects) {
@@ -186,8 +184,8 @@ CameraView trueCameraView(const CameraView& model, const ImageEffects& effects) 
   view.intrinsics(1, 2) += effects.principal_point_offset_px.y();
   const Eigen::Vector3d& a = effects.misalignment_rad;
   if (!a.isZero()) {
-    view.optical_in_n.linear() = view.optical_in_n.linear() *
-                                 Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
+    view.optical_in_n.linear() =
+        view.optical_in_n.linear() * Eigen::AngleAxisd(a.norm(), a.normalized()).toRotationMatrix();
   }
   return view;
 }
@@ -396,10 +394,10 @@ void CameraRenderer::drawFloor(const CameraView& view, const cv::Rect& covered, 
       continue;
     const int x0 = std::max(0, (band.x / kFloorScale - 1) * kFloorScale);
     const int y0 = std::max(0, (band.y / kFloorScale - 1) * kFloorScale);
-    const int x1 = std::min(frame.width, ((band.br().x + kFloorScale - 1) / kFloorScale + 1) *
-                                             kFloorScale);
-    const int y1 = std::min(frame.height, ((band.br().y + kFloorScale - 1) / kFloorScale + 1) *
-                                              kFloorScale);
+    const int x1 =
+        std::min(frame.width, ((band.br().x + kFloorScale - 1) / kFloorScale + 1) * kFloorScale);
+    const int y1 =
+        std::min(frame.height, ((band.br().y + kFloorScale - 1) / kFloorScale + 1) * kFloorScale);
     drawFloorRegion(h, cv::Rect(x0, y0, x1 - x0, y1 - y0), band, out);
   }
 }
@@ -545,7 +543,8 @@ void CameraRenderer::drawPad(const CameraView& view, const Eigen::Isometry3d& de
   // and several times cheaper than resampling a texture over most of the frame.
   pad_boxes_.clear();
   for (const PadShape& shape : pad_shapes_)
-    pad_boxes_.push_back(fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out));
+    pad_boxes_.push_back(
+        fillPlanarShape(view, deck_pose, shape.corners_m, true, shape.colour, out));
 }
 
 cv::Rect CameraRenderer::drawGlow(const CameraView& view, const Eigen::Vector3d& centre_n,
@@ -642,7 +641,8 @@ void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffect
         pixels.emplace_back(static_cast<float>(u), static_cast<float>(v));
     cv::Mat k;
     cv::eigen2cv(view.intrinsics, k);
-    const cv::Mat d = (cv::Mat_<double>(1, 4) << effects.distortion_k1, effects.distortion_k2, 0, 0);
+    const cv::Mat d =
+        (cv::Mat_<double>(1, 4) << effects.distortion_k1, effects.distortion_k2, 0, 0);
     cv::undistortPoints(pixels, normalised, k, d);
     // The pinhole frame's focal, shrunk so that every pixel's source lies inside it.
     const double fx = view.intrinsics(0, 0), fy = view.intrinsics(1, 1);
@@ -650,10 +650,14 @@ void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffect
     double scale = 1.0;
     for (const cv::Point2f& n : normalised) {
       const double su = fx * n.x, sv = fy * n.y;
-      if (su > 0) scale = std::min(scale, (width_px_ - 1 - cx) / su);
-      if (su < 0) scale = std::min(scale, -cx / su);
-      if (sv > 0) scale = std::min(scale, (height_px_ - 1 - cy) / sv);
-      if (sv < 0) scale = std::min(scale, -cy / sv);
+      if (su > 0)
+        scale = std::min(scale, (width_px_ - 1 - cx) / su);
+      if (su < 0)
+        scale = std::min(scale, -cx / su);
+      if (sv > 0)
+        scale = std::min(scale, (height_px_ - 1 - cy) / sv);
+      if (sv < 0)
+        scale = std::min(scale, -cy / sv);
     }
     distort_map_x_.create(height_px_, width_px_, CV_32F);
     distort_map_y_.create(height_px_, width_px_, CV_32F);
@@ -677,9 +681,10 @@ void CameraRenderer::prepareDistortion(const CameraView& view, const ImageEffect
 }
 
 void CameraRenderer::compressJpeg(int quality, cv::Mat* out) {
-  cv::imencode(".jpg", *out, jpeg_bytes_, {cv::IMWRITE_JPEG_QUALITY, quality});
-  jpeg_decoded_ = cv::imdecode(jpeg_bytes_, cv::IMREAD_COLOR);
-  jpeg_decoded_.copyTo(*out);  // into the frame's own buffer, which others may share
+  std::string why;
+  // A rendered frame is always 8-bit BGR and the quality was validated: a failure is a bug.
+  if (!jpeg_.roundTrip(*out, quality, out, &why))
+    throw std::logic_error("CameraRenderer: " + why);
 }
 
 void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -688,7 +693,8 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
   out->create(height_px_, width_px_, CV_8UC3);
   // Where the blur is needed is known from the pinhole drawing of the pad over the floor (not
   // through a distortion, nor over a deck surface, which is blurred everywhere).
-  blur_everywhere_ = effects.distorted() || textures_->params().deck_surface_size_m.minCoeff() > 0.0;
+  blur_everywhere_ =
+      effects.distorted() || textures_->params().deck_surface_size_m.minCoeff() > 0.0;
   blur_radius_px_ = effects.blur_sigma_px > 0.0 && !blur_everywhere_
                         ? static_cast<int>(std::ceil(2.5 * effects.blur_sigma_px))
                         : 0;
@@ -729,8 +735,9 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
   }
   addNoise(effects.noise_std, rng, out);
   if (effects.sensor_scale < 1.0) {
-    const cv::Size sensor(std::max(8, static_cast<int>(std::lround(width_px_ * effects.sensor_scale))),
-                          std::max(8, static_cast<int>(std::lround(height_px_ * effects.sensor_scale))));
+    const cv::Size sensor(
+        std::max(8, static_cast<int>(std::lround(width_px_ * effects.sensor_scale))),
+        std::max(8, static_cast<int>(std::lround(height_px_ * effects.sensor_scale))));
     cv::resize(*out, sensor_, sensor, 0, 0, cv::INTER_AREA);
     if (effects.jpeg_quality > 0)
       compressJpeg(effects.jpeg_quality, &sensor_);
@@ -787,8 +794,10 @@ void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Iso
   const cv::Rect frame(0, 0, width_px_, height_px_);
   const int reach = blur_radius_px_ + 1;
   auto grown = [&](const cv::Rect& r) {
-    return r.empty() ? r : cv::Rect(r.x - reach, r.y - reach, r.width + 2 * reach,
-                                    r.height + 2 * reach) & frame;
+    return r.empty()
+               ? r
+               : cv::Rect(r.x - reach, r.y - reach, r.width + 2 * reach, r.height + 2 * reach) &
+                     frame;
   };
   blur_rois_.clear();
   if (pad_visible && pad_boxes_.size() == pad_shapes_.size()) {
@@ -798,8 +807,8 @@ void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Iso
     const double inner_half = 0.5 * sp.pad.plate_size_m - 2.0 / sp.pad_texture_pixels_per_m;
     cv::Rect flat = coveredRect(view, deck_pose, Eigen::Vector2d(inner_half, inner_half));
     if (!flat.empty())
-      flat = cv::Rect(flat.x + reach, flat.y + reach, flat.width - 2 * reach,
-                      flat.height - 2 * reach);
+      flat =
+          cv::Rect(flat.x + reach, flat.y + reach, flat.width - 2 * reach, flat.height - 2 * reach);
     if (flat.width <= 0 || flat.height <= 0 || (flat & pad) != flat) {
       blur_rois_.push_back(pad);
     } else {
@@ -825,7 +834,8 @@ void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Iso
 
 FieldList fieldList(RedLight& p) {
   return {
-      dp::vector("position_m", p.position_m.data(), 3, "m", Bounds::finite(), "the light's centre in N"),
+      dp::vector("position_m", p.position_m.data(), 3, "m", Bounds::finite(),
+                 "the light's centre in N"),
       dp::real("radius_m", p.radius_m, "m", Bounds::aboveUpTo(0.0, 1.0), "of the lit disc"),
   };
 }

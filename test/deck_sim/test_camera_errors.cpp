@@ -8,13 +8,15 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "deck_sim/jpeg_codec.h"
 #include "deck_sim/renderer.h"
 #include "deck_sim/scenario.h"
 #include "deck_sim/simulation.h"
@@ -50,6 +52,48 @@ std::string errorOf(const std::string& yaml) {
 }
 
 }  // namespace
+
+TEST(CameraErrors, TheJpegCodecGivesOpenCvsPixels) {
+  // jpeg_codec.h uses libjpeg with OpenCV's settings: the pixels of imencode and imdecode.
+  Bottom b;
+  const CameraView view = bottomCameraView(b.model, levelAt(Eigen::Vector3d(0.05, 0.02, 0.9)));
+  std::mt19937_64 rng(5);
+  cv::Mat frame;
+  b.renderer.render(view, Eigen::Isometry3d::Identity(), {}, ImageEffects(), &rng, &frame);
+  for (int quality : {20, 50, 90}) {
+    std::vector<uchar> bytes;
+    cv::imencode(".jpg", frame, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
+    const cv::Mat opencv = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    JpegCodec codec;
+    cv::Mat ours;
+    ASSERT_TRUE(codec.roundTrip(frame, quality, &ours));
+    EXPECT_EQ(cv::norm(opencv, ours, cv::NORM_INF), 0.0) << "quality " << quality;
+    EXPECT_EQ(codec.bytes().size(), bytes.size()) << "quality " << quality;
+  }
+  // In place, as the renderer calls it.
+  cv::Mat in_place = frame.clone();
+  const uchar* buffer = in_place.data;
+  JpegCodec codec;
+  cv::Mat copied;
+  ASSERT_TRUE(codec.roundTrip(frame, 50, &copied));
+  ASSERT_TRUE(codec.roundTrip(in_place, 50, &in_place));
+  EXPECT_EQ(in_place.data, buffer);  // the frame's own buffer, which others may share
+  EXPECT_EQ(cv::norm(copied, in_place, cv::NORM_INF), 0.0);
+}
+
+TEST(CameraErrors, TheJpegCodecRefusesWhatItCannotCompress) {
+  JpegCodec codec;
+  cv::Mat out;
+  std::string why;
+  EXPECT_FALSE(codec.roundTrip(cv::Mat(), 50, &out, &why));
+  EXPECT_NE(why.find("not an 8-bit BGR image"), std::string::npos) << why;
+  EXPECT_FALSE(codec.roundTrip(cv::Mat(8, 8, CV_32FC3, cv::Scalar::all(0)), 50, &out, &why));
+  EXPECT_FALSE(codec.roundTrip(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(0)), 0, &out, &why));
+  EXPECT_NE(why.find("quality"), std::string::npos) << why;
+  // Wider than JPEG allows (65500 px): libjpeg's error comes back, the process goes on.
+  EXPECT_FALSE(codec.roundTrip(cv::Mat(1, 70000, CV_8UC3, cv::Scalar::all(0)), 50, &out, &why));
+  EXPECT_NE(why.find("JPEG compression"), std::string::npos) << why;
+}
 
 TEST(CameraErrors, JpegArtefactsLieInTheirPsnrBandAndRepeat) {
   Bottom b;
@@ -160,8 +204,8 @@ TEST(CameraErrors, MotionBlurIsAsLongAsTheImageMotionDuringTheExposure) {
   ASSERT_TRUE(CameraRenderer::project(sim.bottomView(), Eigen::Vector3d::Zero(), &centre_uv));
   cv::Mat grey;
   cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  const double bar_offset_px = f * (0.5 * s.pad.h_width_m - 0.5 * s.pad.h_bar_width_m) /
-                               truth.pose.translation().z();
+  const double bar_offset_px =
+      f * (0.5 * s.pad.h_width_m - 0.5 * s.pad.h_bar_width_m) / truth.pose.translation().z();
   const int column = static_cast<int>(std::lround(centre_uv.x() - bar_offset_px));
   std::vector<double> profile;
   for (int r = 0; r < grey.rows; ++r)

@@ -109,6 +109,26 @@ TEST(HSignDetector, ReferenceFromMemoryEqualsTheFile) {
   EXPECT_EQ(from_mat.referenceContour(), from_file.referenceContour());
 }
 
+TEST(HSignDetector, ReadGreyPngReadsWhatImreadReads) {
+  // libpng's reading (no imgcodecs in the nodelets) against OpenCV's, on the shipped file and on
+  // a colour PNG, whose grey is cv::cvtColor's luminance.
+  std::string why;
+  const cv::Mat shipped = deck_landing::vision::readGreyPng(kReference, &why);
+  ASSERT_FALSE(shipped.empty()) << why;
+  EXPECT_EQ(cv::norm(shipped, cv::imread(kReference, cv::IMREAD_GRAYSCALE), cv::NORM_INF), 0.0);
+  cv::Mat colour(60, 80, CV_8UC3);
+  cv::randu(colour, cv::Scalar::all(0), cv::Scalar::all(256));
+  const std::string path = testing::TempDir() + "colour.png";
+  ASSERT_TRUE(cv::imwrite(path, colour));
+  const cv::Mat grey = deck_landing::vision::readGreyPng(path, &why);
+  ASSERT_EQ(grey.size(), colour.size()) << why;
+  cv::Mat expected;
+  cv::cvtColor(cv::imread(path, cv::IMREAD_COLOR), expected, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::norm(grey, expected, cv::NORM_INF), 0.0);
+  EXPECT_TRUE(deck_landing::vision::readGreyPng("/nonexistent/h.png", &why).empty());
+  EXPECT_FALSE(why.empty());
+}
+
 TEST(HSignDetector, ParamsNameTheBadField) {
   using P = HSignDetectorParams;
   const std::vector<vt::BadParams<P>> bad = {

@@ -25,7 +25,6 @@
 #include <string>
 #include <utility>
 
-#include <cv_bridge/cv_bridge.h>
 #include <dynamic_reconfigure/server.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
@@ -243,9 +242,9 @@ class DetectorRos {
 
     // Lazy: the annotated copy costs nothing while nobody listens.
     if (debug_pub_.getNumSubscribers() > 0) {
-      cv_bridge::CvImage debug(image->header, "bgr8", frame.clone());
-      Detector::drawResult(result_, &debug.image);
-      debug_pub_.publish(debug.toImageMsg());
+      cv::Mat debug = frame.clone();
+      Detector::drawResult(result_, &debug);
+      debug_pub_.publish(bgrImageMessage(image->header, debug));
     }
   }
 

@@ -135,6 +135,10 @@ struct HPass {
 /// Applies `pass`'s opening and closing to `binary` in place, their sides times `scale`.
 void applyMorphology(const HPass& pass, double scale, cv::Mat* binary);
 
+/// The PNG file `path` (any: grey, palette, colour, 16-bit) as an 8-bit grey image, the luminance
+/// cv::cvtColor computes; an empty image with `*why` set when it is missing or not a PNG.
+cv::Mat readGreyPng(const std::string& path, std::string* why = nullptr);
+
 class HSignDetector {
  public:
   /// Where a candidate's region is re-extracted from (examineCandidate() tries them in order).
@@ -150,7 +154,7 @@ class HSignDetector {
   using Params = HSignDetectorParams;
   using Result = HSignResult;
 
-  /// Reads the reference H from the image file `reference_path` (black H on white, as
+  /// Reads the reference H from the PNG file `reference_path` (black H on white, as
   /// data/h_reference.png): it gives match_score. Throws std::runtime_error naming the path when
   /// the file is missing, unreadable or holds no H; std::invalid_argument when `params` or `pad`
   /// is invalid. `pad` is the prior: of several H's, the one of its proportions wins.

@@ -18,5 +18,10 @@ std::string imageProblem(const sensor_msgs::Image& image, int width_px, int heig
 /// copy; valid while `image` lives), or `buffer` converted from rgb8.
 cv::Mat bgrView(const sensor_msgs::Image& image, cv::Mat* buffer);
 
+/// A bgr8 image message of the CV_8UC3 image `bgr` (its pixels copied), with `header`. Written
+/// here rather than taken from cv_bridge, which would load imgcodecs (and GDAL with it) into the
+/// detectors' process for this one conversion (docs/building-and-testing.md, "Memory").
+sensor_msgs::ImagePtr bgrImageMessage(const std_msgs::Header& header, const cv::Mat& bgr);
+
 }  // namespace vision
 }  // namespace deck_landing

@@ -1,11 +1,18 @@
 # Vision (paper Secs. 4.2 and 5.1): the H-sign detector and the red-LED detector.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
-deck_landing_core_library(deck_landing_vision_core h_shape.cpp h_sign_detector.cpp led_detector.cpp
-  detector_eval.cpp)
+# No imgcodecs in what the nodelets load: it brings GDAL and about a hundred more libraries, 38 MB
+# of memory and 0.1 s of start-up per process (docs/building-and-testing.md, "Memory"). The
+# reference H is read with libpng.
+find_package(PNG REQUIRED)
+deck_landing_core_library(deck_landing_vision_core h_shape.cpp h_sign_detector.cpp led_detector.cpp)
 target_include_directories(deck_landing_vision_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(deck_landing_vision_core deck_landing_pad_core deck_landing_geometry_core ${OpenCV_LIBS})
-install(TARGETS deck_landing_vision_core
+target_link_libraries(deck_landing_vision_core deck_landing_pad_core deck_landing_geometry_core
+  opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
+# The detectors' evaluation on labelled image files (eval_detector and the tests): imgcodecs.
+deck_landing_core_library(deck_landing_vision_eval detector_eval.cpp)
+target_link_libraries(deck_landing_vision_eval deck_landing_vision_core opencv_imgcodecs)
+install(TARGETS deck_landing_vision_core deck_landing_vision_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -43,13 +50,13 @@ endif()
 
 deck_landing_core_gtest(test_detector_eval ${PROJECT_SOURCE_DIR}/test/vision/test_detector_eval.cpp)
 if(TARGET test_detector_eval)
-  target_link_libraries(test_detector_eval deck_landing_vision_core)
+  target_link_libraries(test_detector_eval deck_landing_vision_eval)
 endif()
 
 # The real photographs of ../shared/data/real-h-dev (beside the repository; skipped when absent).
 deck_landing_core_gtest(test_h_real_dev ${PROJECT_SOURCE_DIR}/test/vision/test_h_real_dev.cpp)
 if(TARGET test_h_real_dev)
-  target_link_libraries(test_h_real_dev deck_landing_vision_core)
+  target_link_libraries(test_h_real_dev deck_landing_vision_eval)
   target_compile_definitions(test_h_real_dev PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     DECK_LANDING_REAL_H_DEV_DIR="${DECK_LANDING_REPOSITORY_DIR}/../shared/data/real-h-dev")
@@ -60,7 +67,7 @@ deck_landing_core_gtest(test_h_synthetic ${PROJECT_SOURCE_DIR}/test/vision/test_
   ${PROJECT_SOURCE_DIR}/test/vision/h_scene_generator.cpp)
 if(TARGET test_h_synthetic)
   target_include_directories(test_h_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/test/vision)
-  target_link_libraries(test_h_synthetic deck_landing_vision_core ${OpenCV_LIBS})
+  target_link_libraries(test_h_synthetic deck_landing_vision_eval ${OpenCV_LIBS})
   target_compile_definitions(test_h_synthetic PRIVATE
     DECK_LANDING_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
@@ -78,8 +85,7 @@ deck_landing_ros_library(deck_landing_vision_ros
   led_detector_ros.cpp
   detector_nodelets.cpp)
 target_include_directories(deck_landing_vision_ros SYSTEM PUBLIC ${roslib_INCLUDE_DIRS})
-target_link_libraries(deck_landing_vision_ros deck_landing_vision_core ${roslib_LIBRARIES}
-  ${OpenCV_LIBS})
+target_link_libraries(deck_landing_vision_ros deck_landing_vision_core ${roslib_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_vision_nodelets
@@ -107,7 +113,7 @@ install(TARGETS detect_image RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATIO
 
 # Command-line tool: the H detector's recall, precision and centre errors on labelled images.
 add_executable(eval_detector eval_detector.cpp)
-target_link_libraries(eval_detector deck_landing_vision_core ${OpenCV_LIBS})
+target_link_libraries(eval_detector deck_landing_vision_eval ${OpenCV_LIBS})
 target_compile_definitions(eval_detector PRIVATE
   DECK_LANDING_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   DECK_LANDING_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/data")

@@ -1,12 +1,13 @@
 #include "deck_landing/vision/h_sign_detector.h"
 
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "deck_landing/params/validation.h"
@@ -181,14 +182,42 @@ bool HSignDetectorParams::isValid(std::string* why) const {
   return shape.isValid(why);  // the relations between its fields
 }
 
+cv::Mat readGreyPng(const std::string& path, std::string* why) {
+  // libpng's simplified API, not cv::imread: imgcodecs would load about a hundred libraries
+  // (GDAL among them) into the flying process for one file read at start-up
+  // (docs/building-and-testing.md, "Memory").
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    if (why)
+      *why = image.message;
+    return cv::Mat();
+  }
+  // Any PNG (grey, palette, colour, 16-bit) as 8-bit BGR, then OpenCV's luminance: the grey of
+  // cv::imread's colour image (libpng's own grey conversion works in linear light instead).
+  image.format = PNG_FORMAT_BGR;
+  cv::Mat bgr(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC3);
+  if (!png_image_finish_read(&image, nullptr, bgr.data, static_cast<png_int_32>(bgr.step[0]),
+                             nullptr)) {
+    if (why)
+      *why = image.message;
+    png_image_free(&image);
+    return cv::Mat();
+  }
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
 HSignDetector::HSignDetector(const std::string& reference_path, const HSignDetectorParams& params,
                              const pad::LandingPad& pad)
     : pad_(pad) {
   setParams(params);
-  const cv::Mat reference = cv::imread(reference_path, cv::IMREAD_GRAYSCALE);
+  std::string why;
+  const cv::Mat reference = readGreyPng(reference_path, &why);
   if (reference.empty()) {
     throw std::runtime_error("HSignDetector: cannot read the reference image '" + reference_path +
-                             "' (missing or not an image)");
+                             "' (missing or not a PNG: " + why + ")");
   }
   try {
     setReference(reference);

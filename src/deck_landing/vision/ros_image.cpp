@@ -1,6 +1,7 @@
 #include "deck_landing/vision/ros_image.h"
 
 #include <sensor_msgs/image_encodings.h>
+#include <boost/make_shared.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace deck_landing {
@@ -35,6 +36,22 @@ cv::Mat bgrView(const sensor_msgs::Image& image, cv::Mat* buffer) {
     return view;
   cv::cvtColor(view, *buffer, cv::COLOR_RGB2BGR);
   return *buffer;
+}
+
+sensor_msgs::ImagePtr bgrImageMessage(const std_msgs::Header& header, const cv::Mat& bgr) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  auto message = boost::make_shared<sensor_msgs::Image>();
+  message->header = header;
+  message->height = static_cast<std::uint32_t>(bgr.rows);
+  message->width = static_cast<std::uint32_t>(bgr.cols);
+  message->encoding = sensor_msgs::image_encodings::BGR8;
+  message->is_bigendian = 0;
+  message->step = static_cast<std::uint32_t>(bgr.cols * 3);
+  message->data.resize(static_cast<std::size_t>(message->step) * message->height);
+  // Row by row: `bgr` may be a view with a longer step.
+  cv::Mat packed(bgr.rows, bgr.cols, CV_8UC3, message->data.data(), message->step);
+  bgr.copyTo(packed);
+  return message;
 }
 
 }  // namespace vision
