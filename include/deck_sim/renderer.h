@@ -205,8 +205,7 @@ class CameraRenderer {
   /// blur_rois_ for the frame just drawn: what is within the blur's reach of a pixel that is
   /// not flat (the floor aside, blurred at its own resolution); blur_everywhere_ when unknown.
   void collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
-                          bool pad_visible, const cv::Rect& distractor_glows,
-                          const cv::Rect& led_glows);
+                          bool pad_visible);
   void addNoise(double std_dev, std::mt19937_64* rng, cv::Mat* out);
   /// The scene's pixels (floor, deck, pad, lights) seen through `view`'s pinhole into `out`.
   void drawScene(const CameraView& view, const Eigen::Isometry3d& deck_pose,
@@ -232,8 +231,10 @@ class CameraRenderer {
   int blur_radius_px_ = 0;
   double floor_blur_sigma_px_ = 0.0;
   std::vector<cv::Rect> blur_rois_;
+  std::vector<cv::Rect> led_glows_, light_glows_;  // the pixels each glow changed
   bool blur_everywhere_ = true;
   cv::Mat sharp_;                         // the frame before its blur
+  cv::Mat blurred_;                       // one region of it blurred
   std::vector<Eigen::Vector2d> shape_m_;  // a quad being drawn, on its plane [m]
   std::vector<Eigen::Vector3d> shape_camera_, shape_clipped_;  // in the camera frame, cut
   std::vector<std::vector<cv::Point>> shape_px_ = std::vector<std::vector<cv::Point>>(1);

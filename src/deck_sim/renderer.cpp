@@ -723,11 +723,20 @@ void CameraRenderer::render(const CameraView& view, const Eigen::Isometry3d& dec
     const cv::Size kernel(2 * radius + 1, 2 * radius + 1);
     if (blur_radius_px_ > 0 && !blur_everywhere_) {
       // Only where the drawing is not flat (drawScene's blur_rois_), from a copy of the sharp
-      // frame: each region's border pixels read their true neighbours, and regions may overlap.
+      // frame, as regions may overlap. Each region is blurred with the kernel's reach around it
+      // as an isolated image: OpenCV blurs an isolated 8-bit image in fixed point, as it blurs a
+      // whole frame, and three times faster than a region that reads beyond its edges (the
+      // float path). The region's pixels read their true neighbours (the frame's edge reflected
+      // as the whole frame's blur reflects it): they are the whole frame's blur, bit for bit.
       out->copyTo(sharp_);
+      const cv::Rect frame(0, 0, out->cols, out->rows);
       for (const cv::Rect& roi : blur_rois_) {
-        cv::Mat target = (*out)(roi);
-        cv::GaussianBlur(sharp_(roi), target, kernel, effects.blur_sigma_px);
+        const cv::Rect source = cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius,
+                                         roi.height + 2 * radius) &
+                                frame;
+        cv::GaussianBlur(sharp_(source), blurred_, kernel, effects.blur_sigma_px,
+                         effects.blur_sigma_px, cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+        blurred_(roi - source.tl()).copyTo((*out)(roi));
       }
     } else {
       cv::GaussianBlur(*out, *out, kernel, effects.blur_sigma_px);
@@ -769,25 +778,26 @@ void CameraRenderer::drawScene(const CameraView& view, const Eigen::Isometry3d& 
   if (deck_surface && under_plate != frame) {
     drawPlanarQuad(view, deck_pose, surface_half, cv::Scalar(92, 96, 98), out);
   }
-  cv::Rect led_glows;  // all of the LEDs' glows, which hold their discs
+  // Each glow's pixels (holding its disc), kept apart: the union of four LEDs at the plate's
+  // corners is the whole plate, which would then be blurred all over.
+  led_glows_.clear();
+  light_glows_.clear();
   if (pad_visible) {
     drawPad(view, deck_pose, out);
     const Eigen::Vector3d normal = deck_pose.linear().col(2);
     for (const Eigen::Vector2d& led : sp.pad.ledCentres()) {
-      led_glows |=
-          drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out);
+      led_glows_.push_back(
+          drawGlow(view, deck_pose * padPointInDeck(led), sp.pad.led_radius_m, &normal, out));
     }
   }
-  cv::Rect glows;
   for (const RedLight& light : distractors)
-    glows |= drawGlow(view, light.position_m, light.radius_m, nullptr, out);
+    light_glows_.push_back(drawGlow(view, light.position_m, light.radius_m, nullptr, out));
   if (blur_radius_px_ > 0)
-    collectBlurRegions(view, deck_pose, pad_visible, glows, led_glows);
+    collectBlurRegions(view, deck_pose, pad_visible);
 }
 
 void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Isometry3d& deck_pose,
-                                        bool pad_visible, const cv::Rect& distractor_glows,
-                                        const cv::Rect& led_glows) {
+                                        bool pad_visible) {
   // The pixels within the kernel's reach of a pixel that is not flat: the plate's edges and rim,
   // the H, the LEDs, the distractors. The floor has been blurred at its own resolution (drawFloor)
   // and the inside of the plate is flat but for the H and the LEDs.
@@ -822,11 +832,12 @@ void CameraRenderer::collectBlurRegions(const CameraView& view, const Eigen::Iso
           blur_rois_.push_back(band);
       }
       blur_rois_.push_back(grown(pad_boxes_[kHShape]) & flat);
-      blur_rois_.push_back(grown(led_glows) & flat);
+      for (const cv::Rect& glow : led_glows_)
+        blur_rois_.push_back(grown(glow) & flat);
     }
   }
-  if (!distractor_glows.empty())
-    blur_rois_.push_back(grown(distractor_glows));
+  for (const cv::Rect& glow : light_glows_)
+    blur_rois_.push_back(grown(glow));
   blur_rois_.erase(std::remove_if(blur_rois_.begin(), blur_rois_.end(),
                                   [](const cv::Rect& r) { return r.empty(); }),
                    blur_rois_.end());

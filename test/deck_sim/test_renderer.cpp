@@ -375,7 +375,7 @@ TEST(Renderer, FloorIsLeftOutOnlyUnderThePlate) {
 
 // The camera's blur is drawn only around what is not flat (the pad's edges, the H, the LEDs, the
 // lights) and over the floor at the floor's own resolution: on and around the plate the frame is
-// the whole frame's blur to a grey level, and elsewhere the floor within 5 (its tile lines, drawn
+// the whole frame's blur bit for bit, and elsewhere the floor within 5 (its tile lines, drawn
 // at a quarter of the resolution) and half a grey level on average.
 TEST(Renderer, BlurAroundThePadIsTheWholeFramesBlur) {
   Fixture f;
@@ -415,7 +415,7 @@ TEST(Renderer, BlurAroundThePadIsTheWholeFramesBlur) {
         continue;  // the plate crosses the camera's near plane
       double worst_near = 0.0;
       cv::minMaxLoc(diff, nullptr, &worst_near, nullptr, nullptr, near);
-      EXPECT_LE(worst_near, 1.0) << "the pad's blur differs from the whole frame's";
+      EXPECT_EQ(worst_near, 0.0) << "the pad's blur differs from the whole frame's";
       cv::Mat away;
       cv::bitwise_not(near, away);
       if (cv::countNonZero(away) > 0) {
