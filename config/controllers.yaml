@@ -60,3 +60,7 @@ landing:  # deck_landing/PidLandingController (paper Sec. 5.3)
   altitude_derivative_filter_s: 0.1  # [s]
   descent_rate_mps: 0.15           # q of the planner z_d = c - q t [m/s] (c: mission's hover_altitude_m)
   deck_heading_rad: 0.0            # delta of Eq. 24, the H's axis from north [rad]; as the estimator's
+  view_fraction: 0.4               # hovering, no lower than where the H centre is this fraction of
+                                   # the bottom camera's half field of view (0: off, the paper's)
+  view_half_tan_forward: 0.2628    # tan of the bottom camera's half view along x_B (180 px x k/f)
+  view_half_tan_right: 0.4672      # the same along y_B (320 px x k/f)

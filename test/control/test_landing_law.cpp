@@ -94,6 +94,50 @@ TEST(LandingLaw, HoverPlannerHoldsTheHoverAltitude) {
   EXPECT_FALSE(out.land_requested);
 }
 
+TEST(LandingLaw, HoveringItDescendsNoLowerThanKeepsTheHInView) {
+  dc::LandingParams params;
+  params.view_fraction = 0.5;
+  params.view_half_tan_forward = 0.25;  // x_B: 0.125 m of offset per metre of height
+  params.view_half_tan_right = 0.5;     // y_B: 0.25 m per metre
+  dc::LandingLaw law(params);
+  // 0.3 m ahead at 3 m: in view down to 0.3 / 0.125 = 2.4 m, and no lower.
+  dc::LandingOutput out = law.update(input(0.3, 0.0, 0.0, 3.0));
+  EXPECT_NEAR(out.altitude_setpoint_m, 2.4, 1e-12);
+  EXPECT_TRUE(out.view_floor);
+  EXPECT_LT(out.command.vertical_speed_mps, 0.0);
+  // The same offset across the frame's wider side: 0.3 / 0.25 = 1.2 m.
+  law.reset();
+  EXPECT_NEAR(law.update(input(0.0, 0.3, 0.0, 3.0)).altitude_setpoint_m, 1.2, 1e-12);
+  // Lower than that already: it holds where it is, it does not climb.
+  law.reset();
+  out = law.update(input(0.3, 0.0, 0.0, 1.5));
+  EXPECT_NEAR(out.altitude_setpoint_m, 1.5, 1e-12);
+  EXPECT_NEAR(out.command.vertical_speed_mps, 0.0, 1e-12);
+  // Centred: the hover altitude c, as without the floor.
+  law.reset();
+  out = law.update(input(0.02, 0.0, 0.0, 3.0));
+  EXPECT_DOUBLE_EQ(out.altitude_setpoint_m, 1.0);
+  EXPECT_FALSE(out.view_floor);
+  // Landing (descending) keeps the paper's planner: z_d = c - q t whatever the offset.
+  law.reset();
+  EXPECT_DOUBLE_EQ(law.update(input(0.3, 0.0, 0.0, 1.0, true, 0.0)).altitude_setpoint_m, 1.0);
+  EXPECT_LT(law.update(input(0.3, 0.0, 0.0, 1.0, true, 1.0)).altitude_setpoint_m, 1.0);
+  // Off (the paper's planner): c.
+  dc::LandingParams paper_params;
+  paper_params.view_fraction = 0.0;
+  dc::LandingLaw paper(paper_params);
+  EXPECT_DOUBLE_EQ(paper.update(input(0.3, 0.0, 0.0, 3.0)).altitude_setpoint_m, 1.0);
+  // Bad values name the field.
+  params.view_fraction = 1.5;
+  std::string why;
+  EXPECT_FALSE(params.isValid(&why));
+  EXPECT_NE(why.find("view_fraction"), std::string::npos) << why;
+  params.view_fraction = 0.5;
+  params.view_half_tan_forward = 0.0;
+  EXPECT_FALSE(params.isValid(&why));
+  EXPECT_NE(why.find("view_half_tan_forward"), std::string::npos) << why;
+}
+
 TEST(LandingLaw, LandPlannerDescendsAtQFromTheFirstDescendingStep) {
   dc::LandingParams params;
   params.descent_rate_mps = 0.2;
@@ -127,7 +171,8 @@ TEST(LandingLaw, RequestsLandAtTheCommitHeightOnlyWhileDescending) {
 }
 
 TEST(LandingLaw, OutputsAreSaturated) {
-  const dc::LandingParams params;
+  dc::LandingParams params;
+  params.view_fraction = 0.0;  // the planner's c, not the view floor: full descent
   dc::LandingLaw law(params);
   const dc::LandingOutput out = law.update(input(10.0, -10.0, 80 * kDeg, 9.0));
   EXPECT_DOUBLE_EQ(std::fabs(out.command.pitch_rad), params.x.output_limit);

@@ -125,6 +125,16 @@ TEST(VelocityHold, OnlyAHoldThatBeganSlowlyLearnsTheWindsLean) {
   const double lean_rad = std::atan(0.244 * 3.0 / (0.42 * kG));
   EXPECT_NEAR(learner.windLeanInLocal().x(), 0.0, 0.01);
   EXPECT_NEAR(learner.windLeanInLocal().y(), -lean_rad, 0.01);  // leaning west, into the wind
+  // The same hold begun over the deck (a go-around): the flow is over a surface that may move,
+  // and the lean is not the wind's alone. It holds as before and learns nothing.
+  ToyDrone over_deck;
+  over_deck.yaw_rate = 0.0;
+  dc::VelocityHold deck_hold;
+  deck_hold.startHold(over_deck.levelVelocity(), /*over_ground=*/false);
+  for (double t = 0.0; t < 60.0; t += dt)
+    over_deck.step(dt, deck_hold.update(dt, over_deck.levelVelocity(), over_deck.yaw));
+  EXPECT_LT(over_deck.velocity.norm(), 0.05);
+  EXPECT_EQ(deck_hold.windLeanInLocal().norm(), 0.0);
 }
 
 TEST(VelocityHold, BrakesAgainstTheVelocityWithinItsBound) {
@@ -155,8 +165,9 @@ TEST(VelocityHold, IgnoresBadInputAndRejectsBadParameters) {
   EXPECT_EQ(hold.update(NAN, Eigen::Vector2d::Zero(), 0.0).roll_rad, good.roll_rad);
   EXPECT_EQ(hold.update(0.05, Eigen::Vector2d::Zero(), NAN).roll_rad, good.roll_rad);
   EXPECT_TRUE(hold.integralLeanInLocal().allFinite());
-  for (auto field : {&dc::VelocityHoldParams::kp_rad_per_mps, &dc::VelocityHoldParams::ki_rad_per_m,
-                     &dc::VelocityHoldParams::max_tilt_rad, &dc::VelocityHoldParams::yaw_jump_rad}) {
+  for (auto field :
+       {&dc::VelocityHoldParams::kp_rad_per_mps, &dc::VelocityHoldParams::ki_rad_per_m,
+        &dc::VelocityHoldParams::max_tilt_rad, &dc::VelocityHoldParams::yaw_jump_rad}) {
     dc::VelocityHoldParams p;
     p.*field = -1.0;
     std::string why;

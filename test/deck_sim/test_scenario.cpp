@@ -227,7 +227,7 @@ TEST(Scenario, ShippedExperimentsLoad) {
   for (const char* name :
        {"hover_stationary", "hover_moving", "landing_stationary", "landing_moving", "approach",
         "approach_paper_start", "demo", "approach_leds_hidden", "landing_h_hidden", "approach_far",
-        "search_area_exhausted", "landing_real", "deck_underway"}) {
+        "search_area_exhausted", "landing_real", "deck_underway", "deck_underway_1mps"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(deck_sim::loadScenario(kDir + "/" + name + ".yaml"));
   }

@@ -14,6 +14,14 @@
 //   PID_z(z_d - z_l), z_l the height above the deck.
 // - Commit: while descending, once z_l is at or below the commit height (about 26 cm, where the H
 //   no longer fits the image) the output requests the platform's land function.
+// - Keeping the H in view (not the paper's; view_fraction 0 turns it off): while hovering, the
+//   planner takes the drone no lower than the height at which the H centre's offset is
+//   view_fraction of the bottom camera's half field of view, z_view = max(|x_b| / (f t_x),
+//   |y_b| / (f t_y)), t_x and t_y the tangents of the half field of view along x_B and y_B; and
+//   never higher than the drone already is (it stops descending, it does not climb for it):
+//   z_d = max(c, min(z_view, z_l)). A drone coming down from its search altitude behind a deck
+//   under way lags it (less thrust while descending, less lean for the same thrust); at 1 m/s the
+//   lag put the H out of the frame's short side at about 1.1 m, and the mission went around.
 //
 // Without a valid position or yaw the law holds zero roll, pitch and yaw rate (the inner loops'
 // hover); without a valid altitude it commands zero vertical speed.
@@ -37,6 +45,15 @@ struct LandingParams {
   PidGains altitude{1.0, 0.1, 0.1, 0.7, 0.2, 0.1};  ///< error z_d - z_l [m] -> vertical speed [m/s]
   double descent_rate_mps = 0.15;                   ///< q of the planner z_d = c - q t [m/s], > 0
   double deck_heading_rad = 0.0;  ///< delta of Eq. 24: the H's axis from north [rad]
+  /// f of the view floor: while hovering, the H centre is kept within this fraction of the
+  /// bottom camera's half field of view by descending no lower [-], in [0, 1] (0: off, the
+  /// paper's planner).
+  double view_fraction = 0.4;
+  /// t_x: tangent of the bottom camera's half field of view along x_B, the image's rows
+  /// (v0 k/f of geometry::BottomCameraModel: 180 px x 0.00146) [-], > 0.
+  double view_half_tan_forward = 0.2628;
+  /// t_y: the same along y_B, the image's columns (320 px x 0.00146) [-], > 0.
+  double view_half_tan_right = 0.4672;
 
   /// True when every field is within its bounds (fieldList()); otherwise false and `why` names the
   /// field as the ROS parameter is named, e.g. "x_kp", "descent_rate_mps".
@@ -68,6 +85,7 @@ struct LandingOutput {
   double y_b_m = 0.0;                ///< the H right of the drone [m] (frame B, level)
   double gamma_rad = 0.0;            ///< the H's axis from x_B [rad]
   double altitude_setpoint_m = 0.0;  ///< z_d of this step [m]
+  bool view_floor = false;           ///< z_d was raised to keep the H in view (hovering)
   bool land_requested = false;       ///< descending and at or below the commit height
 };
 

@@ -62,7 +62,9 @@ class VelocityHold {
   explicit VelocityHold(const VelocityHoldParams& params = VelocityHoldParams());
 
   /// A hold begins at this flow velocity [m/s] (level body frame): whether it learns the wind.
-  void startHold(const Eigen::Vector2d& velocity_level_mps);
+  /// `over_ground` false: the flow is over a surface that may move (the deck below the drone), so
+  /// the hold's lean is the wind's and the deck's together, and it learns nothing of the wind.
+  void startHold(const Eigen::Vector2d& velocity_level_mps, bool over_ground = true);
 
   /// Follows the estimate's heading between updates too [rad]: a step larger than yaw_jump_rad is
   /// the yaw being re-fixed, and the integral turns with it so that it stays put in B.

@@ -17,13 +17,21 @@ params::FieldList fieldList(LandingParams& p) {
   params::append(list, fieldList(p.y, "y"));
   params::append(list, fieldList(p.yaw, "yaw"));
   params::append(list, fieldList(p.altitude, "altitude"));
-  return params::append(list,
-                        {
-                            real("descent_rate_mps", p.descent_rate_mps, "m/s", Bounds::positive(),
-                                 "q of the planner z_d = c - q t"),
-                            real("deck_heading_rad", p.deck_heading_rad, "rad", Bounds::finite(),
-                                 "delta of Eq. 24: the H's axis from north"),
-                        });
+  return params::append(
+      list,
+      {
+          real("descent_rate_mps", p.descent_rate_mps, "m/s", Bounds::positive(),
+               "q of the planner z_d = c - q t"),
+          real("deck_heading_rad", p.deck_heading_rad, "rad", Bounds::finite(),
+               "delta of Eq. 24: the H's axis from north"),
+          real("view_fraction", p.view_fraction, "-", Bounds::within(0.0, 1.0),
+               "hovering, no lower than where the H centre is this fraction of "
+               "the half field of view (0: off)"),
+          real("view_half_tan_forward", p.view_half_tan_forward, "-", Bounds::aboveUpTo(0.0, 10.0),
+               "tangent of the bottom camera's half field of view along x_B"),
+          real("view_half_tan_right", p.view_half_tan_right, "-", Bounds::aboveUpTo(0.0, 10.0),
+               "tangent of the bottom camera's half field of view along y_B"),
+      });
 }
 
 bool LandingParams::isValid(std::string* why) const {
@@ -73,6 +81,23 @@ LandingOutput LandingLaw::update(const LandingInput& in) {
   }
 
   const bool altitude_ok = in.altitude_valid && std::isfinite(in.altitude_m);
+  const bool horizontal_ok = in.position_valid && in.yaw_valid && std::isfinite(in.x_l_m) &&
+                             std::isfinite(in.y_l_m) && std::isfinite(in.yaw_rad);
+  // L -> B with the yaw alone: the position to hold is horizontal.
+  if (horizontal_ok) {
+    const double c = std::cos(in.yaw_rad);
+    const double s = std::sin(in.yaw_rad);
+    out.x_b_m = c * in.x_l_m + s * in.y_l_m;
+    out.y_b_m = -s * in.x_l_m + c * in.y_l_m;
+  }
+  if (!descending_ && horizontal_ok && altitude_ok && params_.view_fraction > 0.0) {
+    const double view_floor_m =
+        std::max(std::abs(out.x_b_m) / (params_.view_fraction * params_.view_half_tan_forward),
+                 std::abs(out.y_b_m) / (params_.view_fraction * params_.view_half_tan_right));
+    const double held_m = std::max(hover_altitude, std::min(view_floor_m, in.altitude_m));
+    out.view_floor = held_m > out.altitude_setpoint_m;
+    out.altitude_setpoint_m = std::max(out.altitude_setpoint_m, held_m);
+  }
   if (altitude_ok) {
     out.command.vertical_speed_mps =
         altitude_pid_.update(out.altitude_setpoint_m - in.altitude_m, dt);
@@ -82,20 +107,12 @@ LandingOutput LandingLaw::update(const LandingInput& in) {
     altitude_pid_.reset();
   }
 
-  const bool horizontal_ok = in.position_valid && in.yaw_valid && std::isfinite(in.x_l_m) &&
-                             std::isfinite(in.y_l_m) && std::isfinite(in.yaw_rad);
   if (!horizontal_ok) {
     x_pid_.reset();
     y_pid_.reset();
     yaw_pid_.reset();
     return out;
   }
-
-  // L -> B with the yaw alone: the position to hold is horizontal.
-  const double c = std::cos(in.yaw_rad);
-  const double s = std::sin(in.yaw_rad);
-  out.x_b_m = c * in.x_l_m + s * in.y_l_m;
-  out.y_b_m = -s * in.x_l_m + c * in.y_l_m;
   out.gamma_rad = geometry::wrapHalfTurn(in.yaw_rad - params_.deck_heading_rad);  // Eq. 24
 
   out.command.pitch_rad = x_pid_.update(-out.x_b_m, dt);

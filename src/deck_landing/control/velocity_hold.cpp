@@ -71,8 +71,8 @@ void VelocityHold::reset() {
   learning_wind_ = true;
 }
 
-void VelocityHold::startHold(const Eigen::Vector2d& velocity_level_mps) {
-  learning_wind_ = velocity_level_mps.allFinite() &&
+void VelocityHold::startHold(const Eigen::Vector2d& velocity_level_mps, bool over_ground) {
+  learning_wind_ = over_ground && velocity_level_mps.allFinite() &&
                    velocity_level_mps.norm() < params_.wind_learning_max_speed_mps;
 }
 

@@ -656,7 +656,11 @@ void MissionStateMachine::holdVelocity(const MissionInput& in, MissionOutput* ou
   if (!holding_velocity_) {
     holding_velocity_ = held_velocity_ = true;  // from the lean the last hold left
     last_hold_s_ = t;
-    velocity_hold_.startHold(Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps));
+    // A go-around begins over the deck: holding still over a deck under way is flying along with
+    // it, and the lean that takes would be learnt as wind and fed forward on top of the deck's
+    // own (the drone then hovered 15-30 cm ahead of the H at 1 m/s).
+    velocity_hold_.startHold(Eigen::Vector2d(in.flow.forward_mps, in.flow.right_mps),
+                             /*over_ground=*/phase_ != Phase::kGoAround);
   }
   const double dt_s = std::clamp(t - last_hold_s_, 0.0, params_.flow_timeout_s);
   last_hold_s_ = t;
