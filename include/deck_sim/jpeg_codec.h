@@ -8,8 +8,8 @@
 // and imdecode at the same quality.
 #pragma once
 
+#include <cstddef>
 #include <string>
-#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -22,11 +22,11 @@ class JpegCodec {
   /// `*why` set on a bad input or when libjpeg reports an error.
   bool roundTrip(const cv::Mat& bgr, int quality, cv::Mat* out, std::string* why = nullptr);
 
-  /// The compressed bytes of the last roundTrip.
-  const std::vector<unsigned char>& bytes() const { return bytes_; }
+  /// The size of the last roundTrip's compressed image [bytes].
+  std::size_t compressedBytes() const { return compressed_bytes_; }
 
  private:
-  std::vector<unsigned char> bytes_;
+  std::size_t compressed_bytes_ = 0;
 };
 
 }  // namespace deck_sim

@@ -3,6 +3,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 // jpeglib.h needs FILE and size_t declared first.
 #include <jpeglib.h>
@@ -92,18 +93,17 @@ bool JpegCodec::roundTrip(const cv::Mat& bgr, int quality, cv::Mat* out, std::st
   if (quality < 1 || quality > 100)
     return failed("input", "quality is not within 1-100");
   ErrorManager errors;
-  unsigned char* encoded = nullptr;
+  unsigned char* encoded = nullptr;  // jpeg_mem_dest's buffer, freed with free()
   unsigned long encoded_size = 0;
-  if (!compress(bgr, quality, &encoded, &encoded_size, &errors)) {
-    std::free(encoded);
+  const bool compressed = compress(bgr, quality, &encoded, &encoded_size, &errors);
+  const std::unique_ptr<unsigned char, decltype(&std::free)> owned(encoded, &std::free);
+  if (!compressed)
     return failed("compression", errors.message);
-  }
-  bytes_.assign(encoded, encoded + encoded_size);
-  std::free(encoded);
+  compressed_bytes_ = encoded_size;
   // Into `*out`'s own buffer, which others may share (`bgr` may be `*out`: it has been read).
   const int rows = bgr.rows, cols = bgr.cols;
   out->create(rows, cols, CV_8UC3);
-  if (!decompress(bytes_.data(), bytes_.size(), out, &errors))
+  if (!decompress(encoded, encoded_size, out, &errors))
     return failed("decompression", errors.message);
   return true;
 }

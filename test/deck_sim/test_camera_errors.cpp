@@ -68,7 +68,7 @@ TEST(CameraErrors, TheJpegCodecGivesOpenCvsPixels) {
     cv::Mat ours;
     ASSERT_TRUE(codec.roundTrip(frame, quality, &ours));
     EXPECT_EQ(cv::norm(opencv, ours, cv::NORM_INF), 0.0) << "quality " << quality;
-    EXPECT_EQ(codec.bytes().size(), bytes.size()) << "quality " << quality;
+    EXPECT_EQ(codec.compressedBytes(), bytes.size()) << "quality " << quality;
   }
   // In place, as the renderer calls it.
   cv::Mat in_place = frame.clone();

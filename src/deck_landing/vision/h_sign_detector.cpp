@@ -193,6 +193,14 @@ cv::Mat readGreyPng(const std::string& path, std::string* why) {
       *why = image.message;
     return cv::Mat();
   }
+  // A reference is a few hundred pixels a side; refuse a header that would allocate gigabytes.
+  constexpr double kMaxPixels = 1 << 26;
+  if (static_cast<double>(image.width) * image.height > kMaxPixels) {
+    png_image_free(&image);
+    if (why)
+      *why = "larger than " + std::to_string(static_cast<long>(kMaxPixels)) + " pixels";
+    return cv::Mat();
+  }
   // Any PNG (grey, palette, colour, 16-bit) as 8-bit BGR, then OpenCV's luminance: the grey of
   // cv::imread's colour image (libpng's own grey conversion works in linear light instead).
   image.format = PNG_FORMAT_BGR;
